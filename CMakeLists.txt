@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(luster VERSION 0.1.0 LANGUAGES CXX)
+
+# Options default on only when Luster is the top-level project, so that an
+# engine doing add_subdirectory(luster) gets just luster::passes.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(LUSTER_TOP_LEVEL ON)
+else()
+  set(LUSTER_TOP_LEVEL OFF)
+endif()
+option(LUSTER_BUILD_ENGINE "Build the engine, demo and tools (needs GLFW, tinygltf, GLM)" ${LUSTER_TOP_LEVEL})
+option(LUSTER_BUILD_TESTS "Build the ctest suite" ${LUSTER_TOP_LEVEL})
+option(LUSTER_INSTALL "Generate the install/export rules for luster::passes" ON)
+option(LUSTER_WERROR "Treat warnings in Luster's own code as errors" ${LUSTER_TOP_LEVEL})
+option(LUSTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(LUSTER_ASSETS_DIR "${PROJECT_SOURCE_DIR}/../shared/assets" CACHE PATH
+    "Folder of the shared glTF scenes (read in place, never copied); tests skip when missing")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(LusterWarnings)
+include(LusterShaders)
+
+find_package(Vulkan 1.3 REQUIRED)
+
+add_subdirectory(shaders)
+add_subdirectory(passes)
+
+if(LUSTER_BUILD_ENGINE)
+  add_subdirectory(engine)
+  add_subdirectory(demo)
+  add_subdirectory(tools)
+endif()
+
+if(LUSTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# luster-demo: headless walkthrough renderer (and, later, the interactive viewer).

@@ -1,0 +1,8 @@
+# The cyclopean G-buffer pass and the CPU reference of its BRDF.
+add_library(luster_gbuffer STATIC
+  gbuffer.cpp
+  brdf_cpu.cpp
+)
+target_include_directories(luster_gbuffer PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(luster_gbuffer PUBLIC luster_engine PRIVATE luster_engine_shaders)
+luster_target_warnings(luster_gbuffer)

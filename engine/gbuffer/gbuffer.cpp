@@ -1,0 +1,541 @@
+// Luster engine: the cyclopean G-buffer pass (see gbuffer.h for the target contract).
+#include "gbuffer/gbuffer.h"
+
+#include "engine/engine_shared.h"
+#include "gbuffer.frag.spv.h"
+#include "gbuffer.vert.spv.h"
+#include "stereo.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+
+namespace luster::engine {
+
+using shader::LusterEngDraw;
+using shader::LusterEngLight;
+using shader::LusterEngMaterial;
+using shader::LusterEngView;
+
+// The shared header's structs must match std140/std430 exactly (vec4/mat4 at 16-byte offsets).
+static_assert(sizeof(LusterEngLight) == 64);
+static_assert(offsetof(LusterEngLight, spot) == 48);
+static_assert(sizeof(LusterEngView) == 160 + 64 * shader::LUSTER_ENG_MAX_LIGHTS);
+static_assert(offsetof(LusterEngView, viewProj) == 64);
+static_assert(offsetof(LusterEngView, shadingEye) == 128);
+static_assert(offsetof(LusterEngView, ambient) == 144);
+static_assert(offsetof(LusterEngView, lights) == 160);
+static_assert(sizeof(LusterEngMaterial) == 32);
+static_assert(offsetof(LusterEngMaterial, factors) == 16);
+static_assert(sizeof(LusterEngDraw) == 128, "128 bytes: the guaranteed push-constant minimum");
+static_assert(offsetof(LusterEngDraw, normal0) == 64);
+static_assert(offsetof(LusterEngDraw, params) == 112);
+static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, tangent) == 24 && offsetof(Vertex, uv) == 40);
+
+namespace {
+
+struct DrawItem {
+  uint32_t firstIndex = 0, indexCount = 0;
+  int32_t vertexOffset = 0;
+  int material = 0;
+  bool doubleSided = false, flip = false;
+  LusterEngDraw push{};
+};
+
+uint32_t mipCount(uint32_t w, uint32_t h) {
+  uint32_t n = 1;
+  while ((w | h) >> n) ++n;
+  return n;
+}
+
+}  // namespace
+
+struct GBufferPass::Impl {
+  Device* device = nullptr;
+  VkFormat radiance = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+  Buffer vertices, indices, materials;
+  std::vector<Image> textures;
+  Image white, flatNormal;
+  std::vector<int> baseTex, mrTex, normalTex;  // per material: texture image index or -1
+  VkSampler sampler = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
+  std::vector<DrawItem> draws;
+  LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
+
+  ~Impl() {
+    if (!device) return;
+    VkDevice d = device->device();
+    vkDeviceWaitIdle(d);
+    if (pipeline) vkDestroyPipeline(d, pipeline, nullptr);
+    if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
+    if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
+    if (sampler) vkDestroySampler(d, sampler, nullptr);
+    for (auto& t : textures) destroyImage(*device, t);
+    destroyImage(*device, white);
+    destroyImage(*device, flatNormal);
+    destroyBuffer(*device, vertices);
+    destroyBuffer(*device, indices);
+    destroyBuffer(*device, materials);
+  }
+
+  bool uploadGeometry(const Scene& scene, std::string& error);
+  bool uploadMaterials(const Scene& scene, std::string& error);
+  bool buildPipeline(std::string& error);
+  void setLights(const Scene& scene);
+  const Image& texture(int index, const Image& fallback) const {
+    return index >= 0 ? textures[size_t(index)] : fallback;
+  }
+};
+
+bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
+  // One merged vertex and index buffer; each mesh remembers its offsets.
+  std::vector<Vertex> allVertices;
+  std::vector<uint32_t> allIndices;
+  std::vector<uint32_t> firstIndex(scene.meshes.size()), firstVertex(scene.meshes.size());
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const Mesh& m = scene.meshes[i];
+    firstIndex[i] = uint32_t(allIndices.size());
+    firstVertex[i] = uint32_t(allVertices.size());
+    allVertices.insert(allVertices.end(), m.vertices.begin(), m.vertices.end());
+    allIndices.insert(allIndices.end(), m.indices.begin(), m.indices.end());
+  }
+  const VkDeviceSize vbytes = allVertices.size() * sizeof(Vertex), ibytes = allIndices.size() * sizeof(uint32_t);
+  vertices = createBuffer(*device, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  indices = createBuffer(*device, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  if (!vertices.buffer || !indices.buffer || !uploadBuffer(*device, vertices, allVertices.data(), vbytes) ||
+      !uploadBuffer(*device, indices, allIndices.data(), ibytes)) {
+    error = "Could not upload the scene's " + std::to_string(allVertices.size()) + " vertices to the GPU.";
+    return false;
+  }
+  const int defaultMaterial = int(scene.materials.size());  // appended by uploadMaterials
+  for (const Instance& inst : scene.instances) {
+    if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) {
+      error = "An instance refers to mesh " + std::to_string(inst.mesh) + ", which the scene does not have.";
+      return false;
+    }
+    const Mesh& m = scene.meshes[size_t(inst.mesh)];
+    if (m.indices.empty()) continue;
+    DrawItem d;
+    d.firstIndex = firstIndex[size_t(inst.mesh)];
+    d.indexCount = uint32_t(m.indices.size());
+    d.vertexOffset = int32_t(firstVertex[size_t(inst.mesh)]);
+    d.material = (m.material >= 0 && size_t(m.material) < scene.materials.size()) ? m.material : defaultMaterial;
+    d.doubleSided = d.material < defaultMaterial && scene.materials[size_t(d.material)].doubleSided;
+    d.flip = inst.flipWinding;
+    d.push.model = inst.transform;
+    const glm::mat3 n = glm::inverseTranspose(glm::mat3(inst.transform));
+    d.push.normal0 = glm::vec4(n[0], 0.0f);
+    d.push.normal1 = glm::vec4(n[1], 0.0f);
+    d.push.normal2 = glm::vec4(n[2], 0.0f);
+    const float det = glm::determinant(glm::mat3(inst.transform));
+    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
+    draws.push_back(d);
+  }
+  // Sorted by material, so textures are pushed once per material run.
+  std::stable_sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  return true;
+}
+
+bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) {
+  const VkImageUsageFlags usage =
+      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  for (size_t i = 0; i < scene.textures.size(); ++i) {
+    const Texture& t = scene.textures[i];
+    if (t.width == 0 || t.height == 0 || t.rgba8.size() != size_t(t.width) * t.height * 4) {
+      error = "Texture " + std::to_string(i) + " has " + std::to_string(t.rgba8.size()) + " bytes for " +
+              std::to_string(t.width) + "x" + std::to_string(t.height) + " RGBA8 texels.";
+      return false;
+    }
+    const VkFormat f = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    Image img = createImage(*device, t.width, t.height, f, usage, mipCount(t.width, t.height));
+    textures.push_back(img);
+    if (!img.image || !uploadImage(*device, textures.back(), t.rgba8.data(), t.rgba8.size())) {
+      error = "Could not upload texture " + std::to_string(i) + " (" + std::to_string(t.width) + "x" +
+              std::to_string(t.height) + ").";
+      return false;
+    }
+  }
+  // 1x1 stand-ins keep the shader branch-free: white multiplies factors by 1, flat is (0,0,1).
+  const uint8_t whiteTexel[4] = {255, 255, 255, 255}, flatTexel[4] = {128, 128, 255, 255};
+  white = createImage(*device, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, usage);
+  flatNormal = createImage(*device, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, usage);
+  if (!uploadImage(*device, white, whiteTexel, 4) || !uploadImage(*device, flatNormal, flatTexel, 4)) {
+    error = "Could not upload the 1x1 default textures.";
+    return false;
+  }
+
+  std::vector<Material> mats = scene.materials;
+  mats.push_back(Material{});  // glTF's default material: white, metallic 1, roughness 1
+  std::vector<LusterEngMaterial> gpu;
+  auto tex = [&](int i) { return (i >= 0 && size_t(i) < textures.size()) ? i : -1; };
+  for (const Material& m : mats) {
+    LusterEngMaterial g{};
+    g.baseColorFactor = m.baseColorFactor;
+    const int nt = tex(m.normalTexture);
+    g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, nt >= 0 ? 1.0f : 0.0f);
+    gpu.push_back(g);
+    baseTex.push_back(tex(m.baseColorTexture));
+    mrTex.push_back(tex(m.metallicRoughnessTexture));
+    normalTex.push_back(nt);
+  }
+  const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);
+  materials = createBuffer(*device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  if (!materials.buffer || !uploadBuffer(*device, materials, gpu.data(), bytes)) {
+    error = "Could not upload the material table.";
+    return false;
+  }
+  return true;
+}
+
+void GBufferPass::Impl::setLights(const Scene& scene) {
+  uint32_t count = 0;
+  for (const Light& l : scene.lights) {
+    if (count == shader::LUSTER_ENG_MAX_LIGHTS) {
+      std::fprintf(stderr, "luster: scene has %zu lights, the G-buffer pass shades the first %u\n",
+                   scene.lights.size(), shader::LUSTER_ENG_MAX_LIGHTS);
+      break;
+    }
+    LusterEngLight& g = viewTemplate.lights[count++];
+    const int type = l.type == Light::Type::Point ? shader::LUSTER_ENG_LIGHT_POINT
+                   : l.type == Light::Type::Spot  ? shader::LUSTER_ENG_LIGHT_SPOT
+                                                  : shader::LUSTER_ENG_LIGHT_DIRECTIONAL;
+    g.positionRange = glm::vec4(l.position, std::max(l.range, 0.0f));
+    const float len = glm::length(l.direction);
+    g.directionType = glm::vec4(len > 0.0f ? l.direction / len : glm::vec3(0, 0, -1), float(type));
+    g.radiance = glm::vec4(l.color * l.intensity, 0.0f);
+    // KHR_lights_punctual spot cone: scale/offset so that the shader's clamp(cd*s+o) is the ramp.
+    const float cosOuter = std::cos(l.outerConeAngle), cosInner = std::cos(l.innerConeAngle);
+    const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
+    g.spot = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
+  }
+  viewTemplate.ambient = glm::vec4(scene.ambient, float(count));
+}
+
+bool GBufferPass::Impl::buildPipeline(std::string& error) {
+  VkDevice d = device->device();
+  pushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d, "vkCmdPushDescriptorSetKHR"));
+  if (!pushDescriptorSet) {
+    error = "The device does not expose vkCmdPushDescriptorSetKHR (VK_KHR_push_descriptor).";
+    return false;
+  }
+  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
+  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  sci.maxLod = VK_LOD_CLAMP_NONE;
+  if (vkCreateSampler(d, &sci, nullptr, &sampler) != VK_SUCCESS) { error = "vkCreateSampler failed."; return false; }
+
+  const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  VkDescriptorSetLayoutBinding b[5] = {
+      {shader::LUSTER_ENG_BIND_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
+      {shader::LUSTER_ENG_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {shader::LUSTER_ENG_BIND_BASECOLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {shader::LUSTER_ENG_BIND_METALROUGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+  };
+  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  dci.bindingCount = 5;
+  dci.pBindings = b;
+  VkPushConstantRange pcr{vf, 0, sizeof(LusterEngDraw)};
+  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &setLayout;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &pcr;
+  if (vkCreateDescriptorSetLayout(d, &dci, nullptr, &setLayout) != VK_SUCCESS ||
+      vkCreatePipelineLayout(d, &lci, nullptr, &layout) != VK_SUCCESS) {
+    error = "Could not create the G-buffer pipeline layout.";
+    return false;
+  }
+
+  VkShaderModule modules[2] = {};
+  const uint32_t* code[2] = {luster_spv_gbuffer_vert, luster_spv_gbuffer_frag};
+  const size_t sizes[2] = {sizeof(luster_spv_gbuffer_vert), sizeof(luster_spv_gbuffer_frag)};
+  for (int i = 0; i < 2; ++i) {
+    VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    mci.codeSize = sizes[i];
+    mci.pCode = code[i];
+    if (vkCreateShaderModule(d, &mci, nullptr, &modules[i]) != VK_SUCCESS) {
+      error = "Could not create the G-buffer shader modules.";
+      return false;
+    }
+  }
+  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = modules[0];
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = modules[1];
+  stages[1].pName = "main";
+
+  VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription va[4] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
+      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))},
+      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+  };
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vi.vertexBindingDescriptionCount = 1;
+  vi.pVertexBindingDescriptions = &vb;
+  vi.vertexAttributeDescriptionCount = 4;
+  vi.pVertexAttributeDescriptions = va;
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  vp.viewportCount = 1;
+  vp.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.lineWidth = 1.0f;  // cull mode and front face are dynamic (doubleSided, flipWinding)
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
+  VkPipelineColorBlendAttachmentState cb[3] = {};
+  for (auto& a : cb) a.colorWriteMask = 0xF;
+  VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cbs.attachmentCount = 3;
+  cbs.pAttachments = cb;
+  VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+                           VK_DYNAMIC_STATE_FRONT_FACE};
+  VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dy.dynamicStateCount = 4;
+  dy.pDynamicStates = dyn;
+  const VkFormat colorFormats[3] = {kNormalFormat, radiance, radiance};
+  VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rci.colorAttachmentCount = 3;
+  rci.pColorAttachmentFormats = colorFormats;
+  rci.depthAttachmentFormat = kDepthFormat;
+
+  VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  pci.pNext = &rci;
+  pci.stageCount = 2;
+  pci.pStages = stages;
+  pci.pVertexInputState = &vi;
+  pci.pInputAssemblyState = &ia;
+  pci.pViewportState = &vp;
+  pci.pRasterizationState = &rs;
+  pci.pMultisampleState = &ms;
+  pci.pDepthStencilState = &ds;
+  pci.pColorBlendState = &cbs;
+  pci.pDynamicState = &dy;
+  pci.layout = layout;
+  const VkResult r = vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline);
+  vkDestroyShaderModule(d, modules[0], nullptr);
+  vkDestroyShaderModule(d, modules[1], nullptr);
+  if (r != VK_SUCCESS) {
+    error = "vkCreateGraphicsPipelines failed for the G-buffer pass (VkResult " + std::to_string(r) + ").";
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
+  std::unique_ptr<GBufferPass> pass(new GBufferPass());
+  pass->impl_ = std::make_unique<Impl>();
+  Impl& p = *pass->impl_;
+  p.device = &device;
+  // B10G11R11 is 4 bytes per pixel instead of 8; it must render, be sampled and be filtered.
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+  if (!formatSupports(device, VK_FORMAT_B10G11R11_UFLOAT_PACK32, need)) p.radiance = VK_FORMAT_R16G16B16A16_SFLOAT;
+  if (!formatSupports(device, kNormalFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
+    error = "The device cannot render to R16G16_SNORM, which the G-buffer's normal target needs.";
+    return nullptr;
+  }
+  if (!p.uploadMaterials(scene, error) || !p.uploadGeometry(scene, error) || !p.buildPipeline(error)) return nullptr;
+  p.setLights(scene);
+  return pass;
+}
+
+GBufferPass::~GBufferPass() = default;
+
+VkFormat GBufferPass::radianceFormat() const { return impl_->radiance; }
+
+GBufferTargets GBufferPass::createTargets(uint32_t width, uint32_t height) {
+  Device& dev = *impl_->device;
+  GBufferTargets t;
+  t.width = width;
+  t.height = height;
+  const VkImageUsageFlags read = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  t.depth = createImage(dev, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | read);
+  t.normal = createImage(dev, width, height, kNormalFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
+  t.diffuse = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
+  t.specular = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
+  t.viewParams = createBuffer(dev, sizeof(LusterEngView),
+                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  return t;
+}
+
+void GBufferPass::destroyTargets(GBufferTargets& t) {
+  Device& dev = *impl_->device;
+  vkDeviceWaitIdle(dev.device());
+  destroyImage(dev, t.depth);
+  destroyImage(dev, t.normal);
+  destroyImage(dev, t.diffuse);
+  destroyImage(dev, t.specular);
+  destroyBuffer(dev, t.viewParams);
+  t = GBufferTargets{};
+}
+
+namespace {
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+  b.srcStageMask = srcStage;
+  b.srcAccessMask = srcAccess;
+  b.dstStageMask = dstStage;
+  b.dstAccessMask = dstAccess;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.buffer = buffer;
+  b.size = VK_WHOLE_SIZE;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.bufferMemoryBarrierCount = 1;
+  dep.pBufferMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+VkDescriptorImageInfo sampled(VkSampler s, const Image& img) {
+  return {s, img.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+}
+}  // namespace
+
+void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
+  Impl& p = *impl_;
+  // Stages that may read the targets and the uniform buffer after a previous record.
+  const VkPipelineStageFlags2 readers = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  const VkPipelineStageFlags2 uniformReaders = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+
+  LusterEngView v = p.viewTemplate;
+  v.view = params.view;
+  v.viewProj = params.projection * params.view;
+  v.shadingEye = glm::vec4(params.shadingEye, 1.0f);
+  bufferBarrier(cmd, t.viewParams.buffer, uniformReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdUpdateBuffer(cmd, t.viewParams.buffer, 0, sizeof(v), &v);
+  bufferBarrier(cmd, t.viewParams.buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                uniformReaders, VK_ACCESS_2_UNIFORM_READ_BIT);
+
+  // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
+  const VkAccessFlags2 colorRW = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+  const VkPipelineStageFlags2 depthStages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
+    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, readers,
+                 VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, colorRW);
+  imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, readers,
+               VK_ACCESS_2_NONE, depthStages,
+               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+
+  VkRenderingAttachmentInfo color[3] = {};
+  const Image* colorImages[3] = {&t.normal, &t.diffuse, &t.specular};
+  for (int i = 0; i < 3; ++i) {
+    color[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    color[i].imageView = colorImages[i]->view;
+    color[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = t.depth.view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: 0 is infinitely far
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {t.width, t.height}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 3;
+  ri.pColorAttachments = color;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &ri);
+
+  VkViewport viewport{0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, {t.width, t.height}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+  VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &p.vertices.buffer, &zero);
+  vkCmdBindIndexBuffer(cmd, p.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+
+  VkDescriptorBufferInfo viewInfo{t.viewParams.buffer, 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo matInfo{p.materials.buffer, 0, VK_WHOLE_SIZE};
+  int currentMaterial = -1;
+  for (const DrawItem& d : p.draws) {
+    if (d.material != currentMaterial) {
+      // Push descriptors: the whole set per material run (5 writes, cheap, no pools to manage).
+      const size_t m = size_t(d.material);
+      VkDescriptorImageInfo images[3] = {sampled(p.sampler, p.texture(p.baseTex[m], p.white)),
+                                         sampled(p.sampler, p.texture(p.mrTex[m], p.white)),
+                                         sampled(p.sampler, p.texture(p.normalTex[m], p.flatNormal))};
+      VkWriteDescriptorSet w[5] = {};
+      for (uint32_t i = 0; i < 5; ++i) {
+        w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        w[i].dstBinding = i;
+        w[i].descriptorCount = 1;
+      }
+      w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+      w[0].pBufferInfo = &viewInfo;
+      w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      w[1].pBufferInfo = &matInfo;
+      for (int i = 0; i < 3; ++i) {
+        w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w[2 + i].pImageInfo = &images[i];
+      }
+      p.pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 5, w);
+      currentMaterial = d.material;
+    }
+    // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
+    vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    vkCmdSetFrontFace(cmd, d.flip ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(LusterEngDraw), &d.push);
+    vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
+  }
+  vkCmdEndRendering(cmd);
+
+  // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
+  const VkAccessFlags2 readAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
+    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, readers,
+                 readAccess);
+  imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+               depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, readers, readAccess);
+}
+
+void addDefaultLightIfNone(Scene& scene) {
+  if (!scene.lights.empty()) return;
+  Light l;
+  l.type = Light::Type::Directional;
+  l.direction = glm::normalize(glm::vec3(0.35f, -1.0f, -0.45f));
+  l.intensity = 3.0f;
+  scene.lights.push_back(l);
+}
+
+ViewParams cyclopeanView(const CameraPath& path, float t, uint32_t width, uint32_t height, float znear) {
+  const CameraPose pose = path.at(t);
+  const glm::mat4 world = pose.world();
+  ViewParams v;
+  v.view = glm::inverse(world);
+  v.projection = perspectiveReversedZ(path.yfov, float(width) / float(height), znear);
+  v.shadingEye = glm::vec3(world[3]);
+  return v;
+}
+
+}  // namespace luster::engine

@@ -1,0 +1,73 @@
+// Luster engine: the cyclopean G-buffer pass.
+//
+// Renders one view of a Scene with dynamic rendering into four targets, exactly what the
+// stereo passes read and nothing more:
+//   depth     D32_SFLOAT           reversed-Z, infinite far (engine/stereo.h): znear / distance, sky = 0
+//   normal    R16G16_SNORM         view-space normal (x right, y up, z towards the viewer),
+//                                  octahedral (luster_eng_oct_encode); sky = (0,0) which decodes to
+//                                  (0,0,1): recognise sky by depth == 0, never by the normal
+//   diffuse   B10G11R11_UFLOAT     linear HDR radiance, view independent (falls back to RGBA16F)
+//   specular  B10G11R11_UFLOAT     linear HDR radiance shaded from ViewParams::shadingEye
+// After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
+// to compute and fragment sampled reads and to transfer reads.
+#pragma once
+
+#include "scene/scene.h"
+#include "vk/device.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+
+namespace luster::engine {
+
+struct ViewParams {
+  glm::mat4 view{1.0f};        ///< world to view (inverse of the camera's world matrix)
+  glm::mat4 projection{1.0f};  ///< perspectiveReversedZ (or an eyeProjection of it)
+  glm::vec3 shadingEye{0.0f};  ///< world position the specular layer is shaded from
+};
+
+/// The four targets of one view plus its small per-view uniform buffer. Reusable every frame.
+struct GBufferTargets {
+  uint32_t width = 0, height = 0;
+  Image depth, normal, diffuse, specular;
+  Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
+};
+
+class GBufferPass {
+ public:
+  /// Uploads the scene's meshes (one merged vertex + index buffer), materials and textures
+  /// (with mipmaps) and builds the pipeline. Returns nullptr with `error` filled on failure.
+  static std::unique_ptr<GBufferPass> create(Device& device, const Scene& scene, std::string& error);
+  ~GBufferPass();
+  GBufferPass(const GBufferPass&) = delete;
+  GBufferPass& operator=(const GBufferPass&) = delete;
+
+  /// Targets for a width x height view (all SAMPLED; depth also TRANSFER_SRC, colour too).
+  GBufferTargets createTargets(uint32_t width, uint32_t height);
+  void destroyTargets(GBufferTargets& targets);
+
+  /// Records the clears and all draws. Several records (one per view, own targets or the same
+  /// ones) may go into one command buffer: each orders itself after the previous readers.
+  void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params);
+
+  VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
+
+ private:
+  GBufferPass() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A scene without lights renders only its ambient term. The demo and tests call this to add
+/// one directional key light (3 lux, from above, slightly from the front-left) when there is none.
+void addDefaultLightIfNone(Scene& scene);
+
+/// The camera of frame `t` in [0,1] of a walkthrough, as ViewParams for a width x height view
+/// (shading eye = the camera: the cyclopean view).
+ViewParams cyclopeanView(const CameraPath& path, float t, uint32_t width, uint32_t height, float znear = 0.05f);
+
+}  // namespace luster::engine

@@ -1,0 +1,22 @@
+# luster_scene: the CPU-side scene model (no Vulkan): glTF loading, scene descriptions and
+# the procedural default scene. Every source is listed; no globbing.
+add_library(luster_scene STATIC
+  scene.cpp
+  mesh_utils.cpp
+  gltf_accessor.cpp
+  gltf_files.cpp
+  gltf_loader.cpp
+  default_scene.cpp
+  scene_description.cpp
+  scene_compose.cpp
+)
+target_include_directories(luster_scene PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+# stb_image's own library gives stbi_info_from_memory (tinygltf links it too but does not
+# re-export it), used to refuse oversized images before they are decoded.
+find_library(LUSTER_STB_LIBRARY NAMES stb REQUIRED)
+target_link_libraries(luster_scene
+  PUBLIC glm::glm
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${LUSTER_STB_LIBRARY})
+# Where ${LUSTER_ASSETS_DIR} points when the environment variable of that name is unset.
+target_compile_definitions(luster_scene PRIVATE "LUSTER_DEFAULT_ASSETS_DIR=\"${LUSTER_ASSETS_DIR}\"")
+luster_target_warnings(luster_scene)

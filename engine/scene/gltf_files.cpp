@@ -1,0 +1,215 @@
+// Luster engine: byte-level checks around tinygltf (see gltf_files.h).
+#include "scene/gltf_files.h"
+
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace luster::engine::gltf_detail {
+
+namespace fs = std::filesystem;
+
+bool readFileLimited(const std::string& path, std::vector<unsigned char>& out, std::string& err) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    err = "cannot open '" + path + "' (missing or not a regular file)";
+    return false;
+  }
+  const uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxFileBytes) {
+    err = ec ? "cannot read the size of '" + path + "'"
+             : "'" + path + "' is " + std::to_string(size) + " bytes, over the limit of " +
+                   std::to_string(kMaxFileBytes);
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  out.resize(static_cast<size_t>(size));
+  if (!in || (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size)))) {
+    err = "cannot read '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+uint32_t le32(const std::vector<unsigned char>& b, size_t at) {
+  uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+// Path components, splitting on both separators so a Windows-style URI cannot hide a `..`.
+bool hasDotDot(const std::string& rel) {
+  size_t start = 0;
+  while (start <= rel.size()) {
+    const size_t end = rel.find_first_of("/\\", start);
+    const std::string part = rel.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (part == "..") return true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
+
+bool allowed(const std::string& path, Sandbox& sb) {
+  // tinygltf also tries "./<uri>" (the process's working directory): never allowed, and not
+  // worth a message since the root attempt comes first and is the one reported.
+  if (path.size() <= sb.root.size() + 1 || path.compare(0, sb.root.size(), sb.root) != 0 ||
+      path[sb.root.size()] != '/')
+    return false;
+  const std::string rel = path.substr(sb.root.size() + 1);
+  std::string why;
+  if (rel[0] == '/' || rel[0] == '\\' || (rel.size() > 1 && rel[1] == ':'))
+    why = "is an absolute path";
+  else if (hasDotDot(rel))
+    why = "contains '..'";
+  else {
+    // A symlink inside the folder must not lead out of it either.
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(path, ec);
+    const fs::path realRoot = fs::weakly_canonical(sb.root, ec);
+    const std::string r = real.string(), rr = realRoot.string();
+    if (ec || r.size() <= rr.size() || r.compare(0, rr.size(), rr) != 0 || r[rr.size()] != '/')
+      why = "resolves outside the scene folder";
+  }
+  if (why.empty()) return true;
+  if (sb.violation.empty()) sb.violation = "URI '" + rel + "' " + why + "; only files inside the scene's folder may be read";
+  return false;
+}
+
+bool sbFileExists(const std::string& path, void* user) {
+  Sandbox& sb = *static_cast<Sandbox*>(user);
+  std::error_code ec;
+  return allowed(path, sb) && fs::is_regular_file(path, ec);
+}
+
+// The default expands `~` and environment variables (wordexp on POSIX); URIs are data, not
+// shell words, so they are used verbatim.
+std::string sbExpand(const std::string& path, void*) { return path; }
+
+bool sbRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  Sandbox& sb = *static_cast<Sandbox*>(user);
+  std::string e;
+  if (!allowed(path, sb)) e = sb.violation.empty() ? "outside the scene folder" : sb.violation;
+  else if (readFileLimited(path, *out, e)) return true;
+  if (err) *err += e;
+  return false;
+}
+
+bool sbWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "the loader never writes files";
+  return false;
+}
+
+}  // namespace
+
+bool checkGlbContainer(const std::vector<unsigned char>& b, size_t& jsonOffset, size_t& jsonSize, std::string& err) {
+  if (b.size() < 20) {
+    err = "GLB is truncated: " + std::to_string(b.size()) + " bytes, less than a header and a chunk header";
+    return false;
+  }
+  if (std::memcmp(b.data(), "glTF", 4) != 0) {
+    err = "not a GLB file (bad magic)";
+    return false;
+  }
+  if (le32(b, 4) != 2) {
+    err = "GLB version " + std::to_string(le32(b, 4)) + " is not supported (only 2)";
+    return false;
+  }
+  const size_t total = le32(b, 8);
+  if (total > b.size()) {
+    err = "GLB is truncated: header says " + std::to_string(total) + " bytes, file has " + std::to_string(b.size());
+    return false;
+  }
+  const size_t jsonLen = le32(b, 12);
+  if (le32(b, 16) != 0x4E4F534Au) {
+    err = "GLB's first chunk is not JSON";
+    return false;
+  }
+  if (jsonLen == 0 || jsonLen > total - 20) {
+    err = "GLB is truncated: JSON chunk of " + std::to_string(jsonLen) + " bytes overruns the file";
+    return false;
+  }
+  size_t at = 20 + jsonLen;
+  // Chunks after JSON: an optional BIN chunk, then any unknown ones; each must fit.
+  while (at < total) {
+    if (total - at < 8) {
+      err = "GLB is truncated: partial chunk header at byte " + std::to_string(at);
+      return false;
+    }
+    const size_t len = le32(b, at);
+    if (len > total - at - 8) {
+      err = "GLB is truncated: chunk at byte " + std::to_string(at) + " of " + std::to_string(len) +
+            " bytes overruns the file";
+      return false;
+    }
+    at += 8 + len;
+  }
+  jsonOffset = 20;
+  jsonSize = jsonLen;
+  return true;
+}
+
+bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json, json + size);
+  } catch (const std::exception& e) {
+    err = std::string("bad JSON: ") + e.what();
+    return false;
+  }
+  if (!j.is_object()) {
+    err = "bad JSON: the top level is not an object";
+    return false;
+  }
+  const auto it = j.find("extensionsRequired");
+  if (it == j.end()) return true;
+  if (!it->is_array()) {
+    err = "extensionsRequired is not an array";
+    return false;
+  }
+  for (const auto& e : *it) {
+    if (!e.is_string()) {
+      err = "extensionsRequired holds a non-string";
+      return false;
+    }
+    const std::string name = e.get<std::string>();
+    if (std::find(supported.begin(), supported.end(), name) == supported.end()) {
+      err = "required extension " + name + " is not supported";
+      return false;
+    }
+  }
+  return true;
+}
+
+tinygltf::FsCallbacks sandboxCallbacks(Sandbox& sandbox) {
+  tinygltf::FsCallbacks cb{};
+  cb.FileExists = &sbFileExists;
+  cb.ExpandFilePath = &sbExpand;
+  cb.ReadWholeFile = &sbRead;
+  cb.WriteWholeFile = &sbWrite;
+  cb.user_data = &sandbox;
+  return cb;
+}
+
+bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::string* err, std::string* warn,
+                        int reqWidth, int reqHeight, const unsigned char* bytes, int size, void*) {
+  int w = 0, h = 0, comp = 0;
+  if (bytes && size > 0 && stbi_info_from_memory(bytes, size, &w, &h, &comp) &&
+      (w > kMaxTextureSize || h > kMaxTextureSize)) {
+    if (err)
+      *err += "image " + std::to_string(imageIndex) + " is " + std::to_string(w) + "x" + std::to_string(h) +
+              ", over the " + std::to_string(kMaxTextureSize) + "x" + std::to_string(kMaxTextureSize) + " limit";
+    return false;
+  }
+  // nullptr options: tinygltf's loader then asks stb for 4 channels (RGBA).
+  return tinygltf::LoadImageData(image, imageIndex, err, warn, reqWidth, reqHeight, bytes, size, nullptr);
+}
+
+}  // namespace luster::engine::gltf_detail

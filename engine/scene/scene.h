@@ -1,0 +1,113 @@
+// Luster engine: the in-memory scene every loader produces and every renderer consumes.
+//
+// Conventions (glTF's): right-handed world, +Y up, metres; a camera looks down its local -Z.
+// Loaders flatten the node hierarchy into instances with world transforms, so the
+// renderer never walks a graph.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace luster::engine {
+
+/// One decoded image, RGBA8, top row first. Mipmaps are built on upload.
+struct Texture {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba8;  ///< width * height * 4 bytes
+  bool srgb = false;           ///< base colour textures are sRGB; data textures (normal, MR) are not
+};
+
+/// glTF metallic-roughness material (core), factors multiplied with textures.
+struct Material {
+  glm::vec4 baseColorFactor{1.0f};
+  float metallicFactor = 1.0f;
+  float roughnessFactor = 1.0f;
+  float normalScale = 1.0f;
+  int baseColorTexture = -1;          ///< index into Scene::textures, -1 = none
+  int metallicRoughnessTexture = -1;  ///< glTF packing: G = roughness, B = metallic
+  int normalTexture = -1;             ///< tangent-space normal map
+  bool doubleSided = false;
+  std::string name;
+};
+
+struct Vertex {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
+  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  ///< xyz tangent, w = bitangent sign
+  glm::vec2 uv{0.0f};
+};
+
+/// One indexed triangle list with one material (a glTF primitive).
+struct Mesh {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;  ///< every index < vertices.size(), count divisible by 3
+  int material = -1;              ///< -1 = the default material
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  ///< object-space AABB
+};
+
+/// A mesh placed in the world. flipWinding is set when det(transform) < 0 (glTF spec:
+/// a mirrored node reverses the front-face winding).
+struct Instance {
+  int mesh = 0;
+  glm::mat4 transform{1.0f};
+  bool flipWinding = false;
+};
+
+/// KHR_lights_punctual, resolved to world space. Intensity in glTF units
+/// (candela for point/spot, lux for directional).
+struct Light {
+  enum class Type { Point, Spot, Directional };
+  Type type = Type::Point;
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  ///< world-space direction the light points to
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  float range = 0.0f;  ///< 0 = infinite
+  float innerConeAngle = 0.0f;
+  float outerConeAngle = 0.7853982f;
+};
+
+/// A perspective camera resolved to world space.
+struct Camera {
+  glm::mat4 world{1.0f};  ///< camera-to-world
+  float yfov = 0.8f;      ///< radians
+  float znear = 0.05f;
+  float zfar = 0.0f;      ///< 0 = infinite far plane
+  std::string name;
+};
+
+struct Scene {
+  std::string name;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  std::vector<Instance> instances;
+  std::vector<Light> lights;
+  std::vector<Camera> cameras;
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  ///< world-space AABB of all instances
+  glm::vec3 ambient{0.03f};                    ///< small constant ambient radiance
+
+  /// Recomputes boundsMin/boundsMax from the instances' mesh bounds.
+  void updateBounds();
+  size_t triangleCount() const;
+};
+
+/// A camera pose on a walkthrough.
+struct CameraPose {
+  glm::vec3 position{0.0f};
+  glm::vec3 target{0.0f, 0.0f, -1.0f};
+  glm::mat4 world() const;  ///< camera-to-world, +Y up
+};
+
+/// A smooth scripted path: Catmull-Rom through key poses, parameterised by t in [0, 1].
+struct CameraPath {
+  std::vector<CameraPose> keys;
+  float yfov = 0.9f;
+  CameraPose at(float t) const;
+};
+
+}  // namespace luster::engine

@@ -1,0 +1,7 @@
+# Glue between the engine and luster::passes: run the passes on in-memory frames.
+add_library(luster_stereo STATIC
+  frame_runner.cpp
+)
+target_include_directories(luster_stereo PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(luster_stereo PUBLIC luster_engine luster::passes luster::reference)
+luster_target_warnings(luster_stereo)

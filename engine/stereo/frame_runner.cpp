@@ -1,0 +1,150 @@
+#include "stereo/frame_runner.h"
+
+#include <cstring>
+
+namespace luster::engine {
+
+void FrameRunner::onMessage(Result, const char* message, void* user) {
+  static_cast<FrameRunner*>(user)->lastMessage_ = message;
+}
+
+std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
+                                                 float maxDisparityPx, std::string& error) {
+  std::unique_ptr<FrameRunner> r(new FrameRunner(device));
+  ContextDesc cd;
+  cd.physicalDevice = device.physicalDevice();
+  cd.device = device.device();
+  cd.maxInputWidth = maxWidth;
+  cd.maxInputHeight = maxHeight;
+  cd.depthFormat = VK_FORMAT_R32_SFLOAT;
+  cd.normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  cd.normalEncoding = NormalEncoding::XyzSigned;
+  cd.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  cd.outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  cd.maxDisparityPx = maxDisparityPx;
+  cd.onMessage = &FrameRunner::onMessage;
+  cd.messageUser = r.get();
+  const Result res = createContext(cd, &r->context_);
+  if (res != Result::Success) {
+    error = std::string("luster::createContext: ") + toString(res) + ": " + r->lastMessage_;
+    return nullptr;
+  }
+  return r;
+}
+
+FrameRunner::~FrameRunner() {
+  vkDeviceWaitIdle(device_.device());
+  destroyContext(context_);
+}
+
+Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm form, OutputEncoding encoding,
+                        float exposure, bool debugMaps, GpuFrameResult& out, std::string& error) {
+  const uint32_t wi = f.width, hi = f.height, n = wi * hi;
+  const VkImageUsageFlags inUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  Image depth = createImage(device_, wi, hi, VK_FORMAT_R32_SFLOAT, inUsage);
+  Image normal = createImage(device_, wi, hi, VK_FORMAT_R32G32B32A32_SFLOAT, inUsage);
+  Image diffuse = createImage(device_, wi, hi, VK_FORMAT_R32G32B32A32_SFLOAT, inUsage);
+  Image specular = createImage(device_, wi, hi, VK_FORMAT_R32G32B32A32_SFLOAT, inUsage);
+  std::vector<cpu::Vec4> normals(n);
+  for (uint32_t i = 0; i < n; ++i) normals[i] = {f.normal[i][0], f.normal[i][1], f.normal[i][2], 0.0f};
+  bool ok = uploadImage(device_, depth, f.depth.data(), n * 4) && uploadImage(device_, normal, normals.data(), n * 16) &&
+            uploadImage(device_, diffuse, f.diffuse.data(), n * 16) &&
+            uploadImage(device_, specular, f.specular.data(), n * 16);
+
+  const uint32_t ss = s.supersample ? s.supersample : 1;
+  const uint32_t wo = wi / ss, ho = hi / ss;
+  uint32_t count = 1, ow = wo, oh = ho;
+  if (form == OutputForm::Layers) count = 4;
+  if (form == OutputForm::StereoPair) count = 2;
+  if (form == OutputForm::SideBySide) ow = 2 * wo;
+  if (form == OutputForm::TopBottom) oh = 2 * ho;
+  std::vector<Image> outs(count);
+  for (Image& o : outs) {
+    o = createImage(device_, std::max(ow, 1u), std::max(oh, 1u), VK_FORMAT_R32G32B32A32_SFLOAT,
+                    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  }
+  Buffer debug{};
+  if (debugMaps) {
+    debug = createBuffer(device_, debugMapsSize(wi, hi), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  }
+
+  DispatchDesc d;
+  d.supersample = ss;
+  d.depth = {depth.view, VK_FORMAT_R32_SFLOAT, wi, hi};
+  d.normal = {normal.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
+  d.diffuse = {diffuse.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
+  d.specular = {specular.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
+  for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
+  std::memcpy(d.projection, s.projection, sizeof(d.projection));
+  d.depthConvention = s.depthConvention;
+  d.interaxial = s.interaxial;
+  d.zeroParallaxDistance = s.zeroParallaxDistance;
+  d.microdisparity.wb = s.wb;
+  d.microdisparity.cmax = s.cmax;
+  d.microdisparity.edgeThreshold = s.edgeThreshold;
+  d.microdisparity.constraints = s.constraints.data();
+  d.microdisparity.constraintCount = uint32_t(s.constraints.size());
+  d.mode = s.mode;
+  d.searchSteps = s.searchSteps;
+  d.specularMode = s.specular;
+  d.form = form;
+  d.encoding = encoding;
+  d.exposure = exposure;
+  d.debugMaps = debug.buffer;
+
+  Result result = ok ? Result::Success : Result::VulkanError;
+  if (!ok) error = "uploading the frame failed";
+  if (ok) {
+    lastMessage_.clear();
+    out.submitMs = device_.submitAndWait([&](VkCommandBuffer cmd) {
+      for (Image& o : outs) {
+        imageBarrier(cmd, o, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
+                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      }
+      d.commandBuffer = cmd;
+      result = recordDispatch(context_, d);
+      VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+      mb.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+      mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+      mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
+      mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dep.memoryBarrierCount = 1;
+      dep.pMemoryBarriers = &mb;
+      vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    if (result != Result::Success) error = lastMessage_;
+    if (out.submitMs < 0.0 && result == Result::Success) {
+      result = Result::VulkanError;
+      error = "submit failed";
+    }
+  }
+  if (result == Result::Success) {
+    out.width = wo;
+    out.height = ho;
+    out.outputs.assign(count, {});
+    out.outputWidths.assign(count, ow);
+    out.outputHeights.assign(count, oh);
+    for (uint32_t i = 0; i < count; ++i) {
+      std::vector<uint8_t> bytes;
+      if (!readbackImage(device_, outs[i], VK_IMAGE_LAYOUT_GENERAL, bytes)) {
+        result = Result::VulkanError;
+        error = "reading back an output failed";
+        break;
+      }
+      out.outputs[i].resize(size_t(ow) * oh);
+      std::memcpy(out.outputs[i].data(), bytes.data(), out.outputs[i].size() * sizeof(cpu::Vec4));
+    }
+    if (debugMaps) {
+      out.debug.resize(debugMapsSize(wi, hi) / sizeof(float));
+      std::memcpy(out.debug.data(), debug.mapped, out.debug.size() * sizeof(float));
+    }
+    readStatistics(context_, &out.statistics);
+  }
+  for (Image& o : outs) destroyImage(device_, o);
+  for (Image* im : {&depth, &normal, &diffuse, &specular}) destroyImage(device_, *im);
+  if (debugMaps) destroyBuffer(device_, debug);
+  return result;
+}
+
+}  // namespace luster::engine

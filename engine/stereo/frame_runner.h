@@ -1,0 +1,52 @@
+// Luster engine: runs luster::passes on a CPU-side frame (upload, dispatch, read back).
+//
+// Used by the tests (GPU against the CPU reference), luster-convert (files in, stereo out) and
+// anything else that holds a frame in memory rather than in G-buffer images. Inputs are uploaded
+// as exact float formats (R32 depth, RGBA32F normals and colours), so the GPU sees the same
+// numbers the CPU reference does.
+#pragma once
+
+#include "vk/device.h"
+
+#include <luster/passes.h>
+#include <luster/reference.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace luster::engine {
+
+/// What one GPU run produced, read back to the host.
+struct GpuFrameResult {
+  uint32_t width = 0, height = 0;          ///< output size (W x H)
+  std::vector<std::vector<cpu::Vec4>> outputs;  ///< one per output image of the form, RGBA32F
+  std::vector<uint32_t> outputWidths, outputHeights;
+  std::vector<float> debug;                ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
+  Statistics statistics{};
+  double submitMs = 0.0;                   ///< wall time of submit + wait of the dispatch
+};
+
+class FrameRunner {
+ public:
+  /// Creates a pass context for inputs up to maxWidth x maxHeight. nullptr + error on failure.
+  static std::unique_ptr<FrameRunner> create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
+                                             float maxDisparityPx, std::string& error);
+  ~FrameRunner();
+
+  /// Uploads `frame`, records one dispatch with `settings` and the given form and encoding, reads
+  /// everything back. Returns the library's result (and its message in `error`).
+  Result run(const cpu::Frame& frame, const cpu::Settings& settings, OutputForm form, OutputEncoding encoding,
+             float exposure, bool debugMaps, GpuFrameResult& out, std::string& error);
+
+  Context* context() const { return context_; }
+
+ private:
+  FrameRunner(Device& device) : device_(device) {}
+  Device& device_;
+  Context* context_ = nullptr;
+  std::string lastMessage_;
+  static void onMessage(Result r, const char* message, void* user);
+};
+
+}  // namespace luster::engine

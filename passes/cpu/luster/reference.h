@@ -1,0 +1,114 @@
+// Luster CPU reference: a plain C++ implementation of every stage of luster::passes.
+//
+// It is the executable specification the shaders are tested against (weights and warp maps to
+// 1e-4, source choice on >= 99.9 % of samples, images to >= 50 dB), and the engine of
+// `luster-convert --cpu`. Written independently of the GLSL: loops, doubles where it is cheap,
+// no shared code with the shader cores except the display transforms in luster_shared.h.
+//
+// Inputs are already-decoded floats (what a sampler returns): depth in [0,1], view-space normals
+// (any length), linear RGBA radiance. Conventions are those of luster/passes.h.
+#pragma once
+
+#include <luster/passes.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace luster::cpu {
+
+using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
+
+/// One cyclopean frame at input resolution, row-major, top row first.
+struct Frame {
+  uint32_t width = 0, height = 0;
+  std::vector<float> depth;   ///< width * height
+  std::vector<Vec3> normal;   ///< view space, decoded
+  std::vector<Vec4> diffuse;  ///< linear
+  std::vector<Vec4> specular; ///< linear
+};
+
+/// The subset of DispatchDesc the algorithm depends on (no Vulkan handles).
+struct Settings {
+  uint32_t supersample = 1;
+  float projection[16] = {};
+  DepthConvention depthConvention = DepthConvention::ReversedZ;
+  float interaxial = 0.065f;
+  float zeroParallaxDistance = 3.0f;
+  float maxDisparityPx = 128.0f;  ///< output px (the context's value)
+  float wb = 1.5f, cmax = 0.03f, edgeThreshold = 0.02f;
+  std::vector<Constraint> constraints;
+  DibrMode mode = DibrMode::Exact;
+  uint32_t searchSteps = 8;
+  SpecularMode specular = SpecularMode::Microdisparity;
+};
+
+/// Derived per-frame constants; the GPU path computes the same numbers on the host
+/// (see passes/src/frame_constants.cpp) and they are compared in the tests.
+struct FrameConstants {
+  float qScale = 0, qBias = 0, qFar = 0;  ///< q = 1/z = depth * qScale + qBias
+  float dispScale = 0;       ///< input px per unit of q: f_px(input) * b / 2
+  float qZeroParallax = 0;   ///< 1 / z_c
+  float maxDisparity = 0;    ///< input px
+  float wb = 0, wMax = 0;    ///< input px
+  int searchRadius = 0;      ///< ceil(wMax)
+};
+
+/// Validates the projection and derives the constants. false: `error` names the problem.
+bool deriveConstants(const Settings& settings, uint32_t inputWidth, FrameConstants& out, const char** error);
+
+/// Per-pixel maps of the centre view (input resolution).
+struct Maps {
+  uint32_t width = 0, height = 0;
+  std::vector<float> disparity;  ///< left-eye disparity d, input px (right eye: -d)
+  std::vector<float> wc, we, wa, w;
+  std::vector<float> wbarLeft, wbarRight;
+  uint32_t clamped = 0, nonFinite = 0;
+};
+
+void computeMaps(const Frame& frame, const Settings& settings, const FrameConstants& k, Maps& maps);
+
+/// Per 8x8 tile: the disparity range [lo, hi] an eye sample of that tile must search.
+struct TileRanges {
+  uint32_t tilesX = 0, tilesY = 0;
+  std::vector<float> tileMin, tileMax;  ///< disparity over the tile's own pixels
+  std::vector<std::array<float, 4>> range;  ///< (loLeft, hiLeft, loRight, hiRight)
+};
+
+void computeTileRanges(const Maps& maps, TileRanges& tiles);
+
+/// One eye sample (input resolution) after source selection.
+struct EyeSample {
+  float source = 0;  ///< sigma: continuous source x in the centre row (pixel centres at integers)
+  bool hole = false;
+  bool outOfRange = false;
+  Vec4 diffuse{}, specular{};
+};
+
+/// Source selection and colour for eye sign g (+1 left, -1 right) at eye sample (x, y).
+EyeSample reprojectSample(const Frame& frame, const Maps& maps, const TileRanges& tiles,
+                          const Settings& settings, int g, int x, int y);
+
+/// Output images at W x H (input / supersample): per eye, diffuse and specular (linear, alpha =
+/// 1 - hole fraction), plus the per-sample source and hole maps at input resolution.
+struct StereoResult {
+  uint32_t width = 0, height = 0;
+  std::vector<Vec4> diffuseLeft, diffuseRight, specularLeft, specularRight;
+  std::vector<float> sourceLeft, sourceRight;  ///< input resolution
+  std::vector<float> holeLeft, holeRight;      ///< input resolution, 0 or 1
+  uint32_t holesLeft = 0, holesRight = 0, outOfRange = 0;
+};
+
+/// The whole pipeline: maps, tile ranges, reprojection, supersample box filter.
+/// false when deriveConstants fails (`error` set).
+bool run(const Frame& frame, const Settings& settings, Maps& maps, StereoResult& result, const char** error);
+
+/// Composite and present like the GPU's output forms: L = D_L + S_L (alpha from diffuse).
+Vec4 composite(const Vec4& diffuse, const Vec4& specular);
+/// Dubois least-squares red-cyan anaglyph of two display-linear colours.
+Vec3 anaglyphDubois(const Vec3& left, const Vec3& right);
+/// Exposure, ACES fit, sRGB encoding (same functions as the shaders, from luster_shared.h).
+Vec4 encodeSrgb(const Vec4& linear, float exposure);
+
+}  // namespace luster::cpu

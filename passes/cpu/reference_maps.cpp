@@ -1,0 +1,195 @@
+// CPU reference, stage 1: frame constants, disparity and the microdisparity weights
+// w = w_b * w_c * w_e * w_a (paper section 3), the warp maps wbar, and the tile ranges.
+#include "luster/reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace luster::cpu {
+namespace {
+
+constexpr int kTile = 8;
+constexpr float kStretchLimit = 1.0f;   // mirrors LUSTER_STRETCH_LIMIT_PX
+constexpr float kSlopeEps = 1e-4f;      // mirrors LUSTER_SPHERE_SLOPE_EPS
+
+float m(const float* p, int col, int row) { return p[col * 4 + row]; }
+
+bool finite(float v) { return std::isfinite(v); }
+
+int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
+
+}  // namespace
+
+bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, const char** error) {
+  const float* p = s.projection;
+  for (int i = 0; i < 16; ++i) {
+    if (!finite(p[i])) {
+      *error = "projection has a non-finite element";
+      return false;
+    }
+  }
+  if (m(p, 2, 3) != -1.0f || m(p, 3, 3) != 0.0f || !(m(p, 0, 0) > 0.0f) || m(p, 3, 2) == 0.0f) {
+    *error = "projection is not a perspective matrix in the documented layout (need m[2][3] = -1, "
+             "m[3][3] = 0, m[0][0] > 0, m[3][2] != 0; column-major)";
+    return false;
+  }
+  // ndc_depth = -m22 + m32 / z  =>  q = 1/z = (depth + m22) / m32.
+  k.qScale = 1.0f / m(p, 3, 2);
+  k.qBias = m(p, 2, 2) / m(p, 3, 2);
+  const float nearDepth = s.depthConvention == DepthConvention::ReversedZ ? 1.0f : 0.0f;
+  const float farDepth = 1.0f - nearDepth;
+  const float qNear = nearDepth * k.qScale + k.qBias;
+  const float qFarRaw = farDepth * k.qScale + k.qBias;
+  if (!(qNear > 0.0f) || !(qFarRaw > -1e-6f * qNear) || !(qNear > qFarRaw)) {
+    *error = "projection does not match depthConvention (1/z must be positive and larger at the near plane)";
+    return false;
+  }
+  k.qFar = std::max(qFarRaw, 0.0f);
+  const float fpx = m(p, 0, 0) * float(inputWidth) * 0.5f;
+  k.dispScale = fpx * s.interaxial * 0.5f;
+  k.qZeroParallax = 1.0f / s.zeroParallaxDistance;
+  const float ss = float(s.supersample);
+  k.maxDisparity = s.maxDisparityPx * ss;
+  k.wb = s.wb * ss;
+  k.wMax = kMaxShiftPx * ss;
+  k.searchRadius = int(std::ceil(k.wMax));
+  return true;
+}
+
+void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Maps& out) {
+  const int W = int(f.width), H = int(f.height);
+  const size_t n = size_t(W) * size_t(H);
+  out.width = f.width;
+  out.height = f.height;
+  out.disparity.assign(n, 0.0f);
+  out.wc.assign(n, 0.0f);
+  out.we.assign(n, 0.0f);
+  out.wa.assign(n, 1.0f);
+  out.w.assign(n, 0.0f);
+  out.wbarLeft.assign(n, 0.0f);
+  out.wbarRight.assign(n, 0.0f);
+  out.clamped = out.nonFinite = 0;
+
+  // q = 1/z per pixel; non-finite depth is the far plane; depth clamped to [0,1].
+  std::vector<float> q(n);
+  for (size_t i = 0; i < n; ++i) {
+    const float d = f.depth[i];
+    if (!finite(d)) out.nonFinite++;
+    q[i] = finite(d) ? std::max(std::min(std::max(d, 0.0f), 1.0f) * k.qScale + k.qBias, 0.0f) : k.qFar;
+  }
+  // Slope g_x = n_x / n_z in our view space (z toward the viewer) equals the paper's -n_x / n_z
+  // (z away); its sign does not depend on the normal's orientation. NaN marks "infinite".
+  std::vector<float> g(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& nv = f.normal[i];
+    const float len = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+    const bool ok = finite(len) && len > 0.0f && std::fabs(nv[2]) >= kSlopeEps * len;
+    g[i] = ok ? nv[0] / nv[2] : std::numeric_limits<float>::quiet_NaN();
+  }
+
+  const float ssInv = 1.0f / float(s.supersample);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t i = size_t(y) * W + x;
+      const int xl = clampi(x - 1, 0, W - 1), xr = clampi(x + 1, 0, W - 1);
+      const int yu = clampi(y - 1, 0, H - 1), yd = clampi(y + 1, 0, H - 1);
+
+      float d = k.dispScale * (q[i] - k.qZeroParallax);
+      if (std::fabs(d) > k.maxDisparity) {
+        out.clamped++;
+        d = std::min(std::max(d, -k.maxDisparity), k.maxDisparity);
+      }
+      out.disparity[i] = d;
+
+      // w_c: curvature from the horizontal derivative of the slope, per output pixel.
+      const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
+      const float h = (gr - gl) * 0.5f * float(s.supersample);
+      const float wc = finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.cmax, 0.0f), 1.0f) : 0.0f;
+
+      // w_e: 3x3 Laplacian of q = 1/z (affine in NDC depth: zero on any plane), relative to q so
+      // the threshold is scale-free.
+      const float lap = q[size_t(y) * W + xl] + q[size_t(y) * W + xr] + q[size_t(yu) * W + x] +
+                        q[size_t(yd) * W + x] - 4.0f * q[i];
+      const float we = std::fabs(lap) > s.edgeThreshold * q[i] ? 0.0f : 1.0f;
+
+      // w_a = 2^s, Gaussian RBFs in output pixels.
+      float sum = 0.0f;
+      const float px = (float(x) + 0.5f) * ssInv, py = (float(y) + 0.5f) * ssInv;
+      for (const Constraint& c : s.constraints) {
+        const float dx = px - c.x, dy = py - c.y;
+        sum += std::exp(-c.falloff * (dx * dx + dy * dy)) * c.strength;
+      }
+      sum = std::min(std::max(sum, -16.0f), 16.0f);
+      const float wa = std::exp2(sum);
+
+      float w = k.wb * wc * we * wa;
+      w = finite(w) ? std::min(std::max(w, 0.0f), k.wMax) : 0.0f;
+      out.wc[i] = wc;
+      out.we[i] = we;
+      out.wa[i] = wa;
+      out.w[i] = w;
+    }
+  }
+
+  // Gathered warp maps: wbar_L(x) = +min_{i>=0} w(x+i) + i, wbar_R(x) = -min_{i>=0} w(x-i) + i.
+  // w <= wMax, so terms with i > searchRadius never win.
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      float bestL = std::numeric_limits<float>::infinity(), bestR = bestL;
+      for (int i = 0; i <= k.searchRadius; ++i) {
+        if (x + i < W) bestL = std::min(bestL, out.w[size_t(y) * W + x + i] + float(i));
+        if (x - i >= 0) bestR = std::min(bestR, out.w[size_t(y) * W + x - i] + float(i));
+      }
+      out.wbarLeft[size_t(y) * W + x] = bestL;
+      out.wbarRight[size_t(y) * W + x] = -bestR;
+    }
+  }
+}
+
+void computeTileRanges(const Maps& maps, TileRanges& t) {
+  const int W = int(maps.width), H = int(maps.height);
+  t.tilesX = uint32_t((W + kTile - 1) / kTile);
+  t.tilesY = uint32_t((H + kTile - 1) / kTile);
+  const size_t nt = size_t(t.tilesX) * t.tilesY;
+  t.tileMin.assign(nt, std::numeric_limits<float>::infinity());
+  t.tileMax.assign(nt, -std::numeric_limits<float>::infinity());
+  t.range.assign(nt, {0, 0, 0, 0});
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t ti = size_t(y / kTile) * t.tilesX + size_t(x / kTile);
+      const float d = maps.disparity[size_t(y) * W + x];
+      t.tileMin[ti] = std::min(t.tileMin[ti], d);
+      t.tileMax[ti] = std::max(t.tileMax[ti], d);
+    }
+  }
+  const int TX = int(t.tilesX);
+  for (int ty = 0; ty < int(t.tilesY); ++ty) {
+    float rowLo = std::numeric_limits<float>::infinity(), rowHi = -rowLo;
+    for (int tx = 0; tx < TX; ++tx) {
+      rowLo = std::min(rowLo, t.tileMin[size_t(ty) * TX + tx]);
+      rowHi = std::max(rowHi, t.tileMax[size_t(ty) * TX + tx]);
+    }
+    for (int tx = 0; tx < TX; ++tx) {
+      const int x0 = tx * kTile, x1 = std::min(x0 + kTile - 1, W - 1);
+      // Sources that can reach this tile: sigma = x - g*d with d in the row's range, +-1 for the
+      // segment's second end. The union of those tiles' own ranges is the tile's search range.
+      auto unionOver = [&](float s0, float s1, float& lo, float& hi) {
+        const int a = clampi(int(std::floor(s0)), 0, W - 1) / kTile;
+        const int b = clampi(int(std::floor(s1)), 0, W - 1) / kTile;
+        lo = std::numeric_limits<float>::infinity();
+        hi = -lo;
+        for (int j = a; j <= b; ++j) {
+          lo = std::min(lo, t.tileMin[size_t(ty) * TX + j]);
+          hi = std::max(hi, t.tileMax[size_t(ty) * TX + j]);
+        }
+      };
+      auto& r = t.range[size_t(ty) * TX + tx];
+      unionOver(float(x0) - rowHi - 1.0f, float(x1) - rowLo + 1.0f, r[0], r[1]);
+      unionOver(float(x0) + rowLo - 1.0f, float(x1) + rowHi + 1.0f, r[2], r[3]);
+    }
+  }
+  (void)kStretchLimit;
+}
+
+}  // namespace luster::cpu

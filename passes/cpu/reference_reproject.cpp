@@ -1,0 +1,230 @@
+// CPU reference, stage 2: per eye sample source selection (fast / search / exact), the diffuse
+// and specular fetches, supersample filtering and the presentation transforms.
+#include "luster/reference.h"
+
+#include "luster_shared.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace luster::cpu {
+namespace {
+
+constexpr int kTile = 8;
+constexpr float kStretchLimit = 1.0f;  // LUSTER_STRETCH_LIMIT_PX
+
+int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
+
+struct Row {
+  const Frame& f;
+  const Maps& m;
+  int W;
+  int y;
+  float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
+  float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
+  // Linear interpolation along the row with clamp-to-edge, as a linear sampler does at a texel row.
+  template <typename T>
+  T lerpRow(const std::vector<T>& v, float s) const {
+    s = std::min(std::max(s, 0.0f), float(W - 1));
+    const int i0 = int(std::floor(s));
+    const float t = s - float(i0);
+    const T& a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
+    const T& b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
+    T r{};
+    for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
+    return r;
+  }
+  float lerpScalar(const std::vector<float>& v, float s) const {
+    s = std::min(std::max(s, 0.0f), float(W - 1));
+    const int i0 = int(std::floor(s));
+    const float t = s - float(i0);
+    const float a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
+    const float b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
+    return a + (b - a) * t;
+  }
+};
+
+Vec4 sanitize(Vec4 c) {
+  for (float& v : c) {
+    if (!std::isfinite(v)) return Vec4{0, 0, 0, 0};
+  }
+  return c;
+}
+
+// Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
+// for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
+void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
+  const float s0 = x - float(g) * hi, s1 = x - float(g) * lo;
+  const int aLo = int(std::floor(std::min(s0, s1))) - 1, aHi = int(std::floor(std::max(s0, s1))) + 1;
+  const int aMin = clampi(aLo, -1, r.W - 1), aMax = clampi(aHi, -1, r.W - 1);
+  // Sources beyond the image border: an uncovered sample there is a screen-edge disocclusion.
+  const bool pastBorder = aLo < -1 || aHi > r.W - 1;
+  const int count = aMax - aMin + 1;
+  bool haveFallback = false;
+  float fallback = 0.0f;
+  for (int k = 0; k < count; ++k) {
+    const int a = g > 0 ? aMin + k : aMax - k;
+    const float d0 = r.d(a), d1 = r.d(a + 1);
+    const float f0 = float(a) + float(g) * d0, f1 = float(a + 1) + float(g) * d1;
+    if (std::fabs(d1 - d0) < kStretchLimit) {
+      if (f0 <= x && x <= f1) {
+        out.source = float(a) + (x - f0) / (f1 - f0);
+        out.hole = out.source < 0.0f || out.source > float(r.W - 1);
+        return;
+      }
+    } else if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
+      // A disocclusion: fill from the background (the farther end, smaller d).
+      haveFallback = true;
+      fallback = float(clampi(d0 < d1 ? a : a + 1, 0, r.W - 1));
+    }
+  }
+  out.hole = true;
+  if (haveFallback) {
+    out.source = fallback;
+  } else {
+    out.outOfRange = !pastBorder;
+    out.source = std::min(std::max(x - float(g) * r.d(int(x)), 0.0f), float(r.W - 1));
+  }
+}
+
+// Search: march a "ray" of candidate disparities from hi down to lo (POM-style) and stop at the
+// first sample whose own disparity reaches the ray; refine with one secant step.
+void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t steps, EyeSample& out) {
+  const float delta = (hi - lo) / float(steps);
+  float prevSigma = 0.0f, prevPhi = 0.0f;
+  for (uint32_t k = 0; k <= steps; ++k) {
+    const float ray = hi - float(k) * delta;
+    const float sigma = x - float(g) * ray;
+    const float phi = r.dNearest(sigma) - ray;
+    if (phi >= 0.0f) {
+      if (k == 0) {
+        out.source = sigma;
+      } else {
+        const float t = prevPhi / (prevPhi - phi);
+        out.source = prevSigma + (sigma - prevSigma) * t;
+      }
+      return;
+    }
+    prevSigma = sigma;
+    prevPhi = phi;
+  }
+  out.outOfRange = true;
+  out.source = prevSigma;
+}
+
+// Fast: CryENGINE-style. Four disparity taps across the range, keep the nearest (largest d).
+void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
+  const float c[4] = {0.0f, 1.0f / 3.0f, 2.0f / 3.0f, 1.0f};
+  float best = -1e30f;
+  for (float cj : c) {
+    const float t = lo + cj * (hi - lo);
+    best = std::max(best, r.dNearest(x - float(g) * t));
+  }
+  out.source = x - float(g) * best;
+}
+
+}  // namespace
+
+EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, const Settings& s, int g,
+                          int x, int y) {
+  const Row r{f, m, int(f.width), y};
+  const auto& range = t.range[size_t(y / kTile) * t.tilesX + size_t(x / kTile)];
+  const float lo = g > 0 ? range[0] : range[2];
+  const float hi = g > 0 ? range[1] : range[3];
+  EyeSample out;
+  switch (s.mode) {
+    case DibrMode::Exact: selectExact(r, g, float(x), lo, hi, out); break;
+    case DibrMode::Search: selectSearch(r, g, float(x), lo, hi, s.searchSteps, out); break;
+    case DibrMode::Fast: selectFast(r, g, float(x), lo, hi, out); break;
+    case DibrMode::CopyFloor: out.source = float(x); break;
+  }
+  out.source = std::min(std::max(out.source, 0.0f), float(r.W - 1));
+  out.diffuse = sanitize(r.lerpRow(f.diffuse, out.source));
+  float u = out.source;
+  if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
+    u += r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source);
+  }
+  out.specular = sanitize(r.lerpRow(f.specular, u));
+  return out;
+}
+
+bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const char** error) {
+  FrameConstants k;
+  if (!deriveConstants(s, f.width, k, error)) return false;
+  computeMaps(f, s, k, maps);
+  TileRanges tiles;
+  computeTileRanges(maps, tiles);
+
+  const uint32_t ss = s.supersample;
+  const int Wi = int(f.width), Hi = int(f.height);
+  res.width = f.width / ss;
+  res.height = f.height / ss;
+  const size_t no = size_t(res.width) * res.height, ni = size_t(Wi) * Hi;
+  for (auto* v : {&res.diffuseLeft, &res.diffuseRight, &res.specularLeft, &res.specularRight}) {
+    v->assign(no, Vec4{0, 0, 0, 0});
+  }
+  res.sourceLeft.assign(ni, 0.0f);
+  res.sourceRight.assign(ni, 0.0f);
+  res.holeLeft.assign(ni, 0.0f);
+  res.holeRight.assign(ni, 0.0f);
+  res.holesLeft = res.holesRight = res.outOfRange = 0;
+
+  const float norm = 1.0f / float(ss * ss);
+  for (uint32_t Y = 0; Y < res.height; ++Y) {
+    for (uint32_t X = 0; X < res.width; ++X) {
+      const size_t o = size_t(Y) * res.width + X;
+      for (int g : {+1, -1}) {
+        Vec4 dsum{0, 0, 0, 0}, ssum{0, 0, 0, 0};
+        float holes = 0.0f;
+        for (uint32_t j = 0; j < ss; ++j) {
+          for (uint32_t i = 0; i < ss; ++i) {
+            const int x = int(X * ss + i), y = int(Y * ss + j);
+            const EyeSample e = reprojectSample(f, maps, tiles, s, g, x, y);
+            for (int c = 0; c < 4; ++c) {
+              dsum[size_t(c)] += e.diffuse[size_t(c)];
+              ssum[size_t(c)] += e.specular[size_t(c)];
+            }
+            const size_t ii = size_t(y) * Wi + x;
+            (g > 0 ? res.sourceLeft : res.sourceRight)[ii] = e.source;
+            (g > 0 ? res.holeLeft : res.holeRight)[ii] = e.hole ? 1.0f : 0.0f;
+            if (e.hole) (g > 0 ? res.holesLeft : res.holesRight)++;
+            if (e.outOfRange) res.outOfRange++;
+            holes += e.hole ? 1.0f : 0.0f;
+          }
+        }
+        Vec4 dOut, sOut;
+        for (int c = 0; c < 3; ++c) {
+          dOut[size_t(c)] = dsum[size_t(c)] * norm;
+          sOut[size_t(c)] = ssum[size_t(c)] * norm;
+        }
+        dOut[3] = sOut[3] = 1.0f - holes * norm;
+        (g > 0 ? res.diffuseLeft : res.diffuseRight)[o] = dOut;
+        (g > 0 ? res.specularLeft : res.specularRight)[o] = sOut;
+      }
+    }
+  }
+  return true;
+}
+
+Vec4 composite(const Vec4& d, const Vec4& s) { return {d[0] + s[0], d[1] + s[1], d[2] + s[2], d[3]}; }
+
+Vec3 anaglyphDubois(const Vec3& l, const Vec3& r) {
+  // Dubois (2001) least-squares red-cyan matrices; rows = output r, g, b.
+  static const float L[3][3] = {{0.437f, 0.449f, 0.164f}, {-0.062f, -0.062f, -0.024f}, {-0.048f, -0.050f, -0.017f}};
+  static const float R[3][3] = {{-0.011f, -0.032f, -0.007f}, {0.377f, 0.761f, 0.009f}, {-0.026f, -0.093f, 1.234f}};
+  Vec3 out{};
+  for (int i = 0; i < 3; ++i) {
+    float v = 0.0f;
+    for (int j = 0; j < 3; ++j) v += L[i][j] * l[size_t(j)] + R[i][j] * r[size_t(j)];
+    out[size_t(i)] = std::max(v, 0.0f);
+  }
+  return out;
+}
+
+Vec4 encodeSrgb(const Vec4& c, float exposure) {
+  using namespace luster::shader;
+  return {luster_srgb_encode(luster_tonemap(c[0] * exposure)), luster_srgb_encode(luster_tonemap(c[1] * exposure)),
+          luster_srgb_encode(luster_tonemap(c[2] * exposure)), c[3]};
+}
+
+}  // namespace luster::cpu

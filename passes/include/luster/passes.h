@@ -1,0 +1,223 @@
+// Luster: stereo reprojection with highlight microdisparity.
+//
+// One cyclopean (centre) view with separate diffuse and specular layers, plus depth and
+// view-space normals, becomes a left and a right eye image:
+//   * the diffuse layer is reprojected to each eye by depth (DIBR, gathered per output pixel);
+//   * the specular layer uses the same source selection plus the per-pixel microdisparity
+//     offset of Templin et al., "Highlight Microdisparity for Improved Gloss Depiction",
+//     SIGGRAPH 2012, section 3: w = w_b * w_c * w_e * w_a, gathered into a fold-free warp map.
+//
+// Ownership: the application owns the VkDevice, the command buffer and every input and output
+// image. The library owns its pipelines, layouts, samplers and small intermediate buffers.
+// A Context is created once; each frame `recordDispatch` records dispatches and barriers into
+// the application's command buffer and touches nothing else of the application's.
+//
+// ============================ INPUT CONTRACT ===================================
+// Sizes. The inputs are W_in x H_in; the outputs are W x H with W_in = s * W, H_in = s * H,
+//   s = DispatchDesc::supersample in {1, 2}. With s = 2 the pass reprojects and warps at input
+//   resolution and box-filters 2x2 samples into each output pixel (the paper's 2x2 supersampling).
+// Depth (DispatchDesc::depth). Sampled image, any depth or R32 format listed in ContextDesc,
+//   holding post-projection depth in [0,1] of the centre camera whose projection matrix is
+//   DispatchDesc::projection. ReversedZ: 1 at the near plane, 0 at the far plane (or infinity);
+//   Standard: 0 near, 1 far. Values outside [0,1] are clamped; NaN/Inf are treated as the far
+//   plane and counted (Statistics::nonFinite). The sky must be at the far plane.
+// Projection (DispatchDesc::projection). 16 floats, COLUMN-MAJOR (m[col * 4 + row], glm layout),
+//   mapping view space to Vulkan clip space (depth [0,1]). View space: x right, y up, camera looks
+//   down -Z. It must be a perspective projection: m[2][3] = -1, m[3][3] = 0, m[0][0] > 0.
+//   A sheared (off-axis) centre projection is allowed; eye frusta are derived from it.
+// Normals (DispatchDesc::normal). Sampled image, VIEW-SPACE unit normal (x right, y up, z toward
+//   the viewer), encoded as ContextDesc::normalEncoding says. Zero, non-finite or grazing normals
+//   (|n_z| < 1e-4 |n|) are allowed: they mean "infinite curvature" and get no microdisparity.
+//   Front- and back-facing normals are handled alike (the slope n_x / n_z does not depend on sign).
+// Diffuse, specular (DispatchDesc::diffuse, ::specular). Sampled images, LINEAR radiance (HDR),
+//   same size as depth. The specular layer must be shaded from the centre (cyclopean) eye.
+//   Non-finite colour values are replaced by 0 in the output.
+// Image layouts. Every input: VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL (depth may also be
+//   DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL; set DispatchDesc::depthLayout).
+//   Outputs: VK_IMAGE_LAYOUT_GENERAL with VK_IMAGE_USAGE_STORAGE_BIT.
+// Synchronisation. Before the call, the application makes its writes to the inputs visible to
+//   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT / SHADER_SAMPLED_READ and transitions the images. After
+//   the call, the outputs have been written by COMPUTE_SHADER with SHADER_STORAGE_WRITE; the
+//   application adds its own barrier before reading them. The library orders its own
+//   intermediates, including against the previous frame's dispatch on the same queue.
+// Stereo rig. Parallel off-axis eyes at -b/2 (left) and +b/2 (right) along view-space x, with
+//   zero parallax at distance z_c. A point at distance z moves by
+//     +(f_px * b / 2) * (1/z - 1/z_c) output pixels in the left eye and by the negative in the right,
+//   f_px = m[0][0] * W / 2. b (interaxial) and z_c are in VIEW-SPACE UNITS (the same units as the
+//   projection's near plane: metres if the scene is in metres).
+// Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
+//   background). The `fast` and `search` modes do not detect holes (alpha 1).
+// Microdisparity units. w_b and the documented clamp are in OUTPUT pixels; constraint positions in
+//   output pixels (pixel centres at +0.5); eps in 1 / output px^2.
+// ===============================================================================
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+namespace luster {
+
+/// Result of every call. Nothing is recorded or created when the result is not Success.
+enum class Result : int32_t {
+  Success = 0,
+  InvalidArgument,      ///< a description field is out of range, null, non-finite or mismatched
+  UnsupportedFormat,    ///< a format is not in the supported lists below, or lacks a needed feature
+  UnsupportedDevice,    ///< the device lacks Vulkan 1.3 or VK_KHR_push_descriptor
+  OutOfDeviceMemory,    ///< an allocation of the library's own resources failed
+  VulkanError,          ///< any other Vulkan failure while creating the context's objects
+};
+
+/// A short English name of the result, e.g. "InvalidArgument".
+const char* toString(Result result);
+
+/// Optional message callback: receives a sentence naming the argument that is wrong.
+using MessageCallback = void (*)(Result result, const char* message, void* user);
+
+enum class DepthConvention : uint32_t {
+  ReversedZ = 0,  ///< 1 at the near plane, 0 at the far plane (recommended)
+  Standard = 1,   ///< 0 at the near plane, 1 at the far plane
+};
+
+enum class NormalEncoding : uint32_t {
+  Octahedral = 0,  ///< 2 channels, signed (e.g. R16G16_SNORM): octahedral map (Cigolle et al. 2014)
+  XyzSigned = 1,   ///< 3+ channels holding n in [-1, 1] (e.g. R16G16B16A16_SFLOAT, R8G8B8A8_SNORM)
+  XyzUnorm = 2,    ///< 3+ channels holding n * 0.5 + 0.5 (e.g. A2B10G10R10_UNORM, R8G8B8A8_UNORM)
+};
+
+/// How each output pixel finds its source in the centre view. A speed/accuracy curve.
+enum class DibrMode : uint32_t {
+  Fast = 0,       ///< CryENGINE-style: 4 disparity taps, the nearest wins, one colour fetch
+  Search = 1,     ///< parallax-occlusion-style scanline search of searchSteps steps + a secant refinement
+  Exact = 2,      ///< every candidate segment in the tile's range; front-most cover wins; holes filled
+  CopyFloor = 3,  ///< reads the same inputs, writes the same outputs, no reprojection (benchmark floor)
+};
+
+enum class SpecularMode : uint32_t {
+  OnSurface = 0,       ///< specular reprojected with the surface (offset 0)
+  Microdisparity = 1,  ///< specular sampled at x + wbar(x) (the paper's warp)
+};
+
+enum class OutputForm : uint32_t {
+  Layers = 0,      ///< outputs[0..3] = diffuse L, diffuse R, specular L, specular R (W x H each)
+  StereoPair = 1,  ///< outputs[0..1] = L = D_L + S_L, R = D_R + S_R (W x H each)
+  SideBySide = 2,  ///< outputs[0] = [L | R] (2W x H)
+  TopBottom = 3,   ///< outputs[0] = L over R (W x 2H)
+  Anaglyph = 4,    ///< outputs[0] = red-cyan anaglyph, Dubois least-squares matrices (W x H)
+};
+
+enum class OutputEncoding : uint32_t {
+  Linear = 0,          ///< linear radiance (use a float output format)
+  TonemappedSrgb = 1,  ///< exposure, ACES fit, sRGB-encoded values (use R8G8B8A8_UNORM or a float format)
+};
+
+/// Created once. The supported formats:
+///   depth:   D32_SFLOAT, D16_UNORM, X8_D24_UNORM_PACK32, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, R32_SFLOAT
+///   normal:  Octahedral: R16G16_SNORM, R16G16_SFLOAT, R32G32_SFLOAT, R8G8_SNORM;
+///            XyzSigned: R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R16G16B16A16_SNORM, R8G8B8A8_SNORM;
+///            XyzUnorm: A2B10G10R10_UNORM_PACK32, R8G8B8A8_UNORM, R16G16B16A16_UNORM
+///   colour:  R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32, R32G32B32A32_SFLOAT
+///   output:  R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R8G8B8A8_UNORM (storage-image capable)
+struct ContextDesc {
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  /// Vulkan 1.3 with VK_KHR_push_descriptor and the shaderStorageImageWriteWithoutFormat feature enabled.
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t maxInputWidth = 0;        ///< largest W_in any dispatch will use, 1..16384
+  uint32_t maxInputHeight = 0;       ///< largest H_in, 1..16384
+  VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+  VkFormat normalFormat = VK_FORMAT_R16G16_SNORM;
+  NormalEncoding normalEncoding = NormalEncoding::Octahedral;
+  VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  ///< diffuse and specular
+  VkFormat outputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
+  /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
+  float maxDisparityPx = 128.0f;
+  MessageCallback onMessage = nullptr;
+  void* messageUser = nullptr;
+  const VkAllocationCallbacks* allocator = nullptr;
+};
+
+/// One artistic constraint (p_i, h_i, eps_i): s(p) = sum_i exp(-eps_i * |p - p_i|^2) * h_i, w_a = 2^s.
+struct Constraint {
+  float x = 0.0f, y = 0.0f;  ///< p_i, output pixels (pixel centres at +0.5)
+  float strength = 0.0f;     ///< h_i: > 0 raises the highlight disparity, < 0 lowers it; |h| <= 16
+  float falloff = 1e-3f;     ///< eps_i > 0, 1 / output px^2
+};
+
+/// Maximum number of constraints per dispatch.
+constexpr uint32_t kMaxConstraints = 256;
+/// Clamp on the per-view microdisparity shift w, in output pixels (twice the paper's 2 px, so
+/// artistic boosts keep headroom; the default w_b stays within the paper's 2 px).
+constexpr float kMaxShiftPx = 4.0f;
+
+struct MicrodisparitySettings {
+  float wb = 1.5f;              ///< basic shift w_b, output pixels, in [0, kMaxShiftPx]
+  float cmax = 0.03f;           ///< curvature cut-off c_max > 0 on |h_x| per output pixel (paper: 0.03)
+  float edgeThreshold = 0.02f;  ///< edge if |laplacian(1/z)| > edgeThreshold * (1/z); > 0; scale-free
+  const Constraint* constraints = nullptr;
+  uint32_t constraintCount = 0;  ///< <= kMaxConstraints
+};
+
+/// An application image handed to a dispatch: its view plus what the library checks it against.
+struct ImageRef {
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;  ///< must equal the format declared in ContextDesc
+  uint32_t width = 0, height = 0;         ///< the view's size (mip 0 of the view)
+};
+
+/// Per frame.
+struct DispatchDesc {
+  VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  ///< recording, outside a render pass
+  uint32_t supersample = 1;  ///< s in {1, 2}: inputs are s*W x s*H, outputs W x H (see OutputForm)
+  ImageRef depth;            ///< its size is the input size W_in x H_in (<= the context's maxima)
+  VkImageLayout depthLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  ImageRef normal, diffuse, specular;  ///< same size as depth
+  ImageRef outputs[4];                 ///< see OutputForm for how many and which sizes
+  float projection[16] = {};    ///< centre camera, column-major, Vulkan clip space (see contract)
+  DepthConvention depthConvention = DepthConvention::ReversedZ;
+  float interaxial = 0.065f;           ///< b >= 0, view-space units; 0 gives the centre view
+  float zeroParallaxDistance = 3.0f;   ///< z_c > 0, view-space units
+  MicrodisparitySettings microdisparity;
+  DibrMode mode = DibrMode::Exact;
+  uint32_t searchSteps = 8;            ///< Search mode: 1..64
+  SpecularMode specularMode = SpecularMode::Microdisparity;
+  OutputForm form = OutputForm::StereoPair;
+  OutputEncoding encoding = OutputEncoding::Linear;
+  float exposure = 1.0f;               ///< TonemappedSrgb only, > 0
+  /// Optional: a buffer (STORAGE_BUFFER usage, >= debugMapsSize(W_in, H_in) bytes from the offset,
+  /// offset a multiple of 256) receiving 10 float planes of W_in * H_in each, row-major:
+  /// w_c, w_e, w_a, w, wbar_L, wbar_R (centre view, input px), hole_L, hole_R, source_L, source_R
+  /// (eye images at input resolution; source = the chosen centre-view x). Same synchronisation
+  /// rules as the outputs.
+  VkBuffer debugMaps = VK_NULL_HANDLE;
+  VkDeviceSize debugMapsOffset = 0;
+};
+
+/// Bytes a debug-map buffer needs for a W_in x H_in input.
+inline VkDeviceSize debugMapsSize(uint32_t inputWidth, uint32_t inputHeight) {
+  return VkDeviceSize(inputWidth) * inputHeight * 10u * sizeof(float);
+}
+
+/// Counters from the most recent dispatch whose command buffer has completed.
+struct Statistics {
+  uint32_t clampedDisparity = 0;  ///< input pixels whose |disparity| exceeded maxDisparityPx
+  uint32_t nonFinite = 0;         ///< input pixels with a non-finite depth (treated as the far plane)
+  uint32_t holesLeft = 0;         ///< left-eye samples filled from the background (Exact mode)
+  uint32_t holesRight = 0;
+  uint32_t outOfRange = 0;        ///< eye samples with no candidate in range (clamped sources)
+};
+
+struct Context;  ///< opaque
+
+/// Creates the pipelines, layouts, samplers and intermediates for the maxima in `desc`.
+Result createContext(const ContextDesc& desc, Context** outContext);
+/// Destroys everything the context created. The caller ensures the GPU is done with it.
+void destroyContext(Context* context);
+/// Validates `desc` and, on success, records the frame into desc.commandBuffer.
+Result recordDispatch(Context* context, const DispatchDesc& desc);
+/// Validates `desc` without recording anything (for tools and tests).
+Result validateDispatch(const Context* context, const DispatchDesc& desc);
+/// Reads the counters of the last recorded dispatch. Call only after its command buffer completed.
+Result readStatistics(const Context* context, Statistics* outStatistics);
+
+}  // namespace luster

@@ -1,0 +1,298 @@
+// Context creation: samplers, push-descriptor layouts, pipelines and the intermediate buffers.
+#include "internal.h"
+
+#include "prepare.comp.spv.h"
+#include "reproject.comp.spv.h"
+#include "tiles.comp.spv.h"
+#include "warpmap.comp.spv.h"
+
+#include <new>
+
+namespace luster {
+namespace {
+
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
+
+Result fromVk(VkResult r) {
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) return Result::OutOfDeviceMemory;
+  return r == VK_SUCCESS ? Result::Success : Result::VulkanError;
+}
+
+struct Binding {
+  uint32_t binding;
+  VkDescriptorType type;
+  const VkSampler* sampler;  // immutable sampler for combined image samplers
+};
+
+VkResult makeLayout(Context& c, std::initializer_list<Binding> bindings, uint32_t pushBytes,
+                    VkDescriptorSetLayout& setLayout, VkPipelineLayout& pipeLayout) {
+  std::vector<VkDescriptorSetLayoutBinding> b;
+  for (const Binding& x : bindings) {
+    VkDescriptorSetLayoutBinding l{};
+    l.binding = x.binding;
+    l.descriptorType = x.type;
+    l.descriptorCount = 1;
+    l.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    l.pImmutableSamplers = x.sampler;
+    b.push_back(l);
+  }
+  VkDescriptorSetLayoutCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  ci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  ci.bindingCount = uint32_t(b.size());
+  ci.pBindings = b.data();
+  VkResult r = vkCreateDescriptorSetLayout(c.desc.device, &ci, c.desc.allocator, &setLayout);
+  if (r != VK_SUCCESS) return r;
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
+  VkPipelineLayoutCreateInfo pci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pci.setLayoutCount = 1;
+  pci.pSetLayouts = &setLayout;
+  pci.pushConstantRangeCount = 1;
+  pci.pPushConstantRanges = &range;
+  return vkCreatePipelineLayout(c.desc.device, &pci, c.desc.allocator, &pipeLayout);
+}
+
+VkResult makeModule(Context& c, const uint32_t* code, size_t bytes, VkShaderModule& out) {
+  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  ci.codeSize = bytes;
+  ci.pCode = code;
+  return vkCreateShaderModule(c.desc.device, &ci, c.desc.allocator, &out);
+}
+
+VkPipeline makePipeline(Context& c, VkShaderModule module, VkPipelineLayout layout,
+                        const std::vector<std::pair<uint32_t, uint32_t>>& spec) {
+  std::vector<VkSpecializationMapEntry> entries;
+  std::vector<uint32_t> data;
+  for (const auto& [id, value] : spec) {
+    entries.push_back({id, uint32_t(data.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+    data.push_back(value);
+  }
+  VkSpecializationInfo si{uint32_t(entries.size()), entries.data(), data.size() * sizeof(uint32_t), data.data()};
+  VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  ci.stage.module = module;
+  ci.stage.pName = "main";
+  ci.stage.pSpecializationInfo = entries.empty() ? nullptr : &si;
+  ci.layout = layout;
+  VkPipeline p = VK_NULL_HANDLE;
+  if (vkCreateComputePipelines(c.desc.device, VK_NULL_HANDLE, 1, &ci, c.desc.allocator, &p) != VK_SUCCESS) {
+    return VK_NULL_HANDLE;
+  }
+  return p;
+}
+
+uint32_t memoryType(const Context& c, uint32_t bits, VkMemoryPropertyFlags want) {
+  VkPhysicalDeviceMemoryProperties mp{};
+  vkGetPhysicalDeviceMemoryProperties(c.desc.physicalDevice, &mp);
+  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
+    if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & want) == want) return i;
+  }
+  return UINT32_MAX;
+}
+
+VkResult makeBuffer(Context& c, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags props,
+                    VkBuffer& buffer, VkDeviceMemory& memory) {
+  VkBufferCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  ci.size = size;
+  ci.usage = usage;
+  VkResult r = vkCreateBuffer(c.desc.device, &ci, c.desc.allocator, &buffer);
+  if (r != VK_SUCCESS) return r;
+  VkMemoryRequirements req{};
+  vkGetBufferMemoryRequirements(c.desc.device, buffer, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = memoryType(c, req.memoryTypeBits, props);
+  if (ai.memoryTypeIndex == UINT32_MAX) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+  r = vkAllocateMemory(c.desc.device, &ai, c.desc.allocator, &memory);
+  if (r != VK_SUCCESS) return r;
+  return vkBindBufferMemory(c.desc.device, buffer, memory, 0);
+}
+
+Result createObjects(Context& c) {
+  const VkDevice dev = c.desc.device;
+  c.cmdPushDescriptorSet =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(dev, "vkCmdPushDescriptorSetKHR"));
+  if (!c.cmdPushDescriptorSet) {
+    c.message(Result::UnsupportedDevice, "VK_KHR_push_descriptor is not enabled on ContextDesc.device");
+    return Result::UnsupportedDevice;
+  }
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.maxLod = 0.0f;
+  VkResult r = vkCreateSampler(dev, &si, c.desc.allocator, &c.nearest);
+  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+  if (r == VK_SUCCESS) r = vkCreateSampler(dev, &si, c.desc.allocator, &c.linear);
+  if (r != VK_SUCCESS) return fromVk(r);
+
+  using namespace shader;
+  const VkDescriptorType SMP = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, BUF = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                         IMG = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  const VkSampler* N = &c.nearest;
+  const VkSampler* L = &c.linear;
+  r = makeLayout(c,
+                 {{LUSTER_BIND_PREPARE_DEPTH, SMP, N}, {LUSTER_BIND_PREPARE_NORMAL, SMP, N},
+                  {LUSTER_BIND_PREPARE_DISP, BUF, nullptr}, {LUSTER_BIND_PREPARE_WEIGHT, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_TILES, BUF, nullptr}, {LUSTER_BIND_PREPARE_STATS, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr}, {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr}},
+                 sizeof(LusterPrepareParams), c.prepareLayout, c.preparePipeLayout);
+  if (r == VK_SUCCESS)
+    r = makeLayout(c,
+                   {{LUSTER_BIND_WARP_WEIGHT, BUF, nullptr}, {LUSTER_BIND_WARP_WBAR, BUF, nullptr},
+                    {LUSTER_BIND_WARP_DEBUG, BUF, nullptr}},
+                   sizeof(LusterWarpParams), c.warpLayout, c.warpPipeLayout);
+  if (r == VK_SUCCESS)
+    r = makeLayout(c, {{LUSTER_BIND_TILES_MINMAX, BUF, nullptr}, {LUSTER_BIND_TILES_RANGE, BUF, nullptr}},
+                   sizeof(LusterTilesParams), c.tilesLayout, c.tilesPipeLayout);
+  if (r == VK_SUCCESS)
+    r = makeLayout(c,
+                   {{LUSTER_BIND_REPRO_DEPTH, SMP, N}, {LUSTER_BIND_REPRO_NORMAL, SMP, N},
+                    {LUSTER_BIND_REPRO_DIFFUSE, SMP, L}, {LUSTER_BIND_REPRO_SPECULAR, SMP, L},
+                    {LUSTER_BIND_REPRO_DISP, BUF, nullptr}, {LUSTER_BIND_REPRO_WBAR, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_RANGE, BUF, nullptr}, {LUSTER_BIND_REPRO_STATS, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_OUT0, IMG, nullptr}, {LUSTER_BIND_REPRO_OUT1, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_OUT2, IMG, nullptr}, {LUSTER_BIND_REPRO_OUT3, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_DEBUG, BUF, nullptr}},
+                   sizeof(LusterReprojectParams), c.reprojectLayout, c.reprojectPipeLayout);
+  if (r == VK_SUCCESS) r = makeModule(c, luster_spv_prepare_comp, sizeof(luster_spv_prepare_comp), c.prepareModule);
+  if (r == VK_SUCCESS) r = makeModule(c, luster_spv_warpmap_comp, sizeof(luster_spv_warpmap_comp), c.warpModule);
+  if (r == VK_SUCCESS) r = makeModule(c, luster_spv_tiles_comp, sizeof(luster_spv_tiles_comp), c.tilesModule);
+  if (r == VK_SUCCESS)
+    r = makeModule(c, luster_spv_reproject_comp, sizeof(luster_spv_reproject_comp), c.reprojectModule);
+  if (r != VK_SUCCESS) return fromVk(r);
+
+  const uint32_t enc = uint32_t(c.desc.normalEncoding);
+  for (uint32_t dbg = 0; dbg < 2; ++dbg) {
+    c.prepare[dbg] = makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                                  {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}});
+    c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
+    if (!c.prepare[dbg] || !c.warp[dbg]) return Result::VulkanError;
+  }
+  c.tiles = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {});
+  if (!c.tiles) return Result::VulkanError;
+
+  // Intermediates, sized for the maxima, in one buffer.
+  const VkDeviceSize align = std::max<VkDeviceSize>(c.properties.limits.minStorageBufferOffsetAlignment, 16);
+  const VkDeviceSize pixels = VkDeviceSize(c.desc.maxInputWidth) * c.desc.maxInputHeight;
+  const VkDeviceSize tilesX = (c.desc.maxInputWidth + LUSTER_TILE - 1) / LUSTER_TILE;
+  const VkDeviceSize tilesY = (c.desc.maxInputHeight + LUSTER_TILE - 1) / LUSTER_TILE;
+  VkDeviceSize at = 0;
+  auto place = [&](Range& rg, VkDeviceSize bytes) {
+    rg.offset = at;
+    rg.size = bytes;
+    at = alignUp(at + bytes, align);
+  };
+  place(c.disp, pixels * 4);
+  place(c.weight, pixels * 4);
+  place(c.wbar, pixels * 8);
+  place(c.tileMinMax, (tilesX * tilesY + tilesY) * 2 * 4);
+  place(c.tileRange, tilesX * tilesY * 16);
+  place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
+  r = makeBuffer(c, at,
+                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);
+  if (r != VK_SUCCESS) {
+    c.message(fromVk(r), "allocating the intermediate buffer (" + std::to_string(at) + " bytes) failed");
+    return fromVk(r);
+  }
+  r = makeBuffer(c, LUSTER_STAT_COUNT * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, c.statsBuffer,
+                 c.statsMemory);
+  if (r == VK_SUCCESS) r = vkMapMemory(dev, c.statsMemory, 0, VK_WHOLE_SIZE, 0, reinterpret_cast<void**>(&c.statsMapped));
+  if (r != VK_SUCCESS) return fromVk(r);
+  for (uint32_t i = 0; i < LUSTER_STAT_COUNT; ++i) c.statsMapped[i] = 0;
+  return Result::Success;
+}
+
+}  // namespace
+
+const char* toString(Result r) {
+  switch (r) {
+    case Result::Success: return "Success";
+    case Result::InvalidArgument: return "InvalidArgument";
+    case Result::UnsupportedFormat: return "UnsupportedFormat";
+    case Result::UnsupportedDevice: return "UnsupportedDevice";
+    case Result::OutOfDeviceMemory: return "OutOfDeviceMemory";
+    case Result::VulkanError: return "VulkanError";
+  }
+  return "Unknown";
+}
+
+VkPipeline reprojectPipeline(Context& c, const ReprojectKey& k) {
+  for (const auto& [key, pipe] : c.reproject) {
+    if (key == k) return pipe;
+  }
+  using namespace shader;
+  VkPipeline p = makePipeline(c, c.reprojectModule, c.reprojectPipeLayout,
+                              {{LUSTER_SPEC_MODE, k.mode},
+                               {LUSTER_SPEC_SEARCH_STEPS, k.steps},
+                               {LUSTER_SPEC_SUPERSAMPLE, k.supersample},
+                               {LUSTER_SPEC_OUTPUT_FORM, k.form},
+                               {LUSTER_SPEC_ENCODING, k.encoding},
+                               {LUSTER_SPEC_MICRODISPARITY, k.micro},
+                               {LUSTER_SPEC_NORMAL_ENCODING, uint32_t(c.desc.normalEncoding)},
+                               {LUSTER_SPEC_DEBUG, k.debug}});
+  if (p) c.reproject.emplace_back(k, p);
+  return p;
+}
+
+Result createContext(const ContextDesc& desc, Context** out) {
+  if (!out) return Result::InvalidArgument;
+  *out = nullptr;
+  std::string error;
+  Result r = validateContextDesc(desc, error);
+  if (r != Result::Success) {
+    if (desc.onMessage) desc.onMessage(r, error.c_str(), desc.messageUser);
+    return r;
+  }
+  VkPhysicalDeviceProperties props{};
+  vkGetPhysicalDeviceProperties(desc.physicalDevice, &props);
+  if (props.apiVersion < VK_API_VERSION_1_3) {
+    if (desc.onMessage) desc.onMessage(Result::UnsupportedDevice, "the device does not support Vulkan 1.3", desc.messageUser);
+    return Result::UnsupportedDevice;
+  }
+  Context* c = new (std::nothrow) Context();
+  if (!c) return Result::OutOfDeviceMemory;
+  c->desc = desc;
+  c->properties = props;
+  r = createObjects(*c);
+  if (r != Result::Success) {
+    destroyContext(c);
+    return r;
+  }
+  *out = c;
+  return Result::Success;
+}
+
+void destroyContext(Context* c) {
+  if (!c) return;
+  const VkDevice dev = c->desc.device;
+  const VkAllocationCallbacks* a = c->desc.allocator;
+  for (auto& [key, pipe] : c->reproject) vkDestroyPipeline(dev, pipe, a);
+  for (VkPipeline p : {c->prepare[0], c->prepare[1], c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
+  for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
+    vkDestroyShaderModule(dev, m, a);
+  for (VkPipelineLayout l : {c->preparePipeLayout, c->warpPipeLayout, c->tilesPipeLayout, c->reprojectPipeLayout})
+    vkDestroyPipelineLayout(dev, l, a);
+  for (VkDescriptorSetLayout l : {c->prepareLayout, c->warpLayout, c->tilesLayout, c->reprojectLayout})
+    vkDestroyDescriptorSetLayout(dev, l, a);
+  vkDestroySampler(dev, c->nearest, a);
+  vkDestroySampler(dev, c->linear, a);
+  vkDestroyBuffer(dev, c->buffer, a);
+  vkFreeMemory(dev, c->memory, a);
+  vkDestroyBuffer(dev, c->statsBuffer, a);
+  vkFreeMemory(dev, c->statsMemory, a);
+  delete c;
+}
+
+Result readStatistics(const Context* c, Statistics* out) {
+  if (!c || !out) return Result::InvalidArgument;
+  using namespace shader;
+  out->clampedDisparity = c->statsMapped[LUSTER_STAT_CLAMPED];
+  out->nonFinite = c->statsMapped[LUSTER_STAT_NONFINITE];
+  out->holesLeft = c->statsMapped[LUSTER_STAT_HOLES_LEFT];
+  out->holesRight = c->statsMapped[LUSTER_STAT_HOLES_RIGHT];
+  out->outOfRange = c->statsMapped[LUSTER_STAT_OUT_OF_RANGE];
+  return Result::Success;
+}
+
+}  // namespace luster

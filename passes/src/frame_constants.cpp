@@ -1,0 +1,53 @@
+// Host-side constants of one frame: depth -> 1/z, disparity scale, weights in input pixels.
+#include "internal.h"
+
+#include <cmath>
+
+namespace luster {
+
+bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::LusterPrepareParams& p,
+                          std::string& error) {
+  const float* m = d.projection;  // m[col * 4 + row]
+  for (int i = 0; i < 16; ++i) {
+    if (!std::isfinite(m[i])) {
+      error = "projection[" + std::to_string(i) + "] is not finite";
+      return false;
+    }
+  }
+  if (m[2 * 4 + 3] != -1.0f || m[3 * 4 + 3] != 0.0f || !(m[0] > 0.0f) || m[3 * 4 + 2] == 0.0f) {
+    error = "projection is not a perspective matrix in the documented layout (need m[2][3] = -1, "
+            "m[3][3] = 0, m[0][0] > 0, m[3][2] != 0; column-major)";
+    return false;
+  }
+  // ndc_depth = -m22 + m32 / z for a point at distance z, so 1/z is affine in depth.
+  const float qScale = 1.0f / m[3 * 4 + 2];
+  const float qBias = m[2 * 4 + 2] / m[3 * 4 + 2];
+  const float nearDepth = d.depthConvention == DepthConvention::ReversedZ ? 1.0f : 0.0f;
+  const float qNear = nearDepth * qScale + qBias;
+  const float qFar = (1.0f - nearDepth) * qScale + qBias;
+  if (!(qNear > 0.0f) || !(qFar > -1e-6f * qNear) || !(qNear > qFar)) {
+    error = "projection does not match depthConvention (1/z must be positive and larger at the near plane)";
+    return false;
+  }
+  const uint32_t ss = d.supersample;
+  const float fss = float(ss);
+  p.inputWidth = int(d.depth.width);
+  p.inputHeight = int(d.depth.height);
+  p.tilesX = int((d.depth.width + shader::LUSTER_TILE - 1) / shader::LUSTER_TILE);
+  p.constraintCount = int(d.microdisparity.constraintCount);
+  p.qScale = qScale;
+  p.qBias = qBias;
+  p.qFar = std::fmax(qFar, 0.0f);
+  p.dispScale = m[0] * float(d.depth.width) * 0.5f * d.interaxial * 0.5f;
+  p.qZeroParallax = 1.0f / d.zeroParallaxDistance;
+  p.maxDisparity = c.desc.maxDisparityPx * fss;
+  p.wb = d.microdisparity.wb * fss;
+  p.cmax = d.microdisparity.cmax;
+  p.curvatureScale = fss;
+  p.edgeThreshold = d.microdisparity.edgeThreshold;
+  p.wMax = kMaxShiftPx * fss;
+  p.outputPerInput = 1.0f / fss;
+  return true;
+}
+
+}  // namespace luster

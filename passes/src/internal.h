@@ -1,0 +1,65 @@
+// luster::passes internals: the context object and the helpers its files share.
+#pragma once
+
+#include <luster/passes.h>
+
+#include "luster_shared.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace luster {
+
+/// The pipeline variants a reproject dispatch can need (specialization constants).
+struct ReprojectKey {
+  uint32_t mode, steps, supersample, form, encoding, micro, debug;
+  bool operator==(const ReprojectKey& o) const {
+    return mode == o.mode && steps == o.steps && supersample == o.supersample && form == o.form &&
+           encoding == o.encoding && micro == o.micro && debug == o.debug;
+  }
+};
+
+/// Byte ranges of the intermediates inside the one device-local buffer.
+struct Range {
+  VkDeviceSize offset = 0, size = 0;
+};
+
+struct Context {
+  ContextDesc desc{};
+  VkPhysicalDeviceProperties properties{};
+  PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
+
+  VkSampler nearest = VK_NULL_HANDLE, linear = VK_NULL_HANDLE;
+  VkDescriptorSetLayout prepareLayout = VK_NULL_HANDLE, warpLayout = VK_NULL_HANDLE,
+                        tilesLayout = VK_NULL_HANDLE, reprojectLayout = VK_NULL_HANDLE;
+  VkPipelineLayout preparePipeLayout = VK_NULL_HANDLE, warpPipeLayout = VK_NULL_HANDLE,
+                   tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
+  VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
+                 reprojectModule = VK_NULL_HANDLE;
+  VkPipeline prepare[2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;  // [debug]
+  std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
+
+  VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  Range disp, weight, wbar, tileMinMax, tileRange, constraints;
+  VkBuffer statsBuffer = VK_NULL_HANDLE;  // host-visible counters
+  VkDeviceMemory statsMemory = VK_NULL_HANDLE;
+  uint32_t* statsMapped = nullptr;
+
+  void message(Result r, const std::string& text) const {
+    if (desc.onMessage) desc.onMessage(r, text.c_str(), desc.messageUser);
+  }
+};
+
+/// Host-side frame constants, derived from the projection and the rig (frame_constants.cpp).
+bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::LusterPrepareParams& out,
+                          std::string& error);
+
+Result validateContextDesc(const ContextDesc& desc, std::string& error);
+Result validateDispatchDesc(const Context& c, const DispatchDesc& d, std::string& error);
+
+/// Creates (or finds) the reproject pipeline of a key. VK_NULL_HANDLE on failure.
+VkPipeline reprojectPipeline(Context& c, const ReprojectKey& key);
+
+}  // namespace luster

@@ -1,0 +1,23 @@
+// Compile-time checks that the push-constant structs of luster_shared.h have the layout GLSL's
+// std430 push_constant block gives them: 4-byte scalars, no hidden padding, 16-byte multiples,
+// and within the 128 bytes every Vulkan device guarantees.
+#include "luster_shared.h"
+
+#include <cstddef>
+
+namespace luster::shader {
+
+static_assert(sizeof(LusterPrepareParams) == 64, "LusterPrepareParams: 16 scalars");
+static_assert(offsetof(LusterPrepareParams, qScale) == 16, "LusterPrepareParams layout");
+static_assert(offsetof(LusterPrepareParams, outputPerInput) == 60, "LusterPrepareParams layout");
+static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
+static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
+static_assert(sizeof(LusterReprojectParams) == 32, "LusterReprojectParams layout");
+static_assert(offsetof(LusterReprojectParams, exposure) == 20, "LusterReprojectParams layout");
+static_assert(sizeof(LusterPrepareParams) <= 128 && sizeof(LusterReprojectParams) <= 128,
+              "push constants must fit the guaranteed 128 bytes");
+static_assert(LUSTER_TILE == 8, "tile size is baked into the tile-range layout");
+static_assert(LUSTER_STAT_COUNT >= 5, "statistics counters");
+static_assert(LUSTER_DEBUG_PLANES == 10, "debugMapsSize() assumes 10 planes");
+
+}  // namespace luster::shader

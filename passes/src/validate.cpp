@@ -1,0 +1,196 @@
+// Argument validation: everything is checked before anything is created or recorded, and every
+// failure names the field that is wrong.
+#include "internal.h"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace luster {
+namespace {
+
+bool oneOf(VkFormat f, std::initializer_list<VkFormat> list) {
+  for (VkFormat g : list) {
+    if (f == g) return true;
+  }
+  return false;
+}
+
+bool finite(float v) { return std::isfinite(v); }
+
+struct Checker {
+  std::string& error;
+  Result result = Result::Success;
+  bool fail(Result r, const std::string& text) {
+    if (result == Result::Success) {
+      result = r;
+      error = text;
+    }
+    return false;
+  }
+  bool require(bool ok, const std::string& text) { return ok || fail(Result::InvalidArgument, text); }
+};
+
+const char* formName(OutputForm f) {
+  switch (f) {
+    case OutputForm::Layers: return "Layers";
+    case OutputForm::StereoPair: return "StereoPair";
+    case OutputForm::SideBySide: return "SideBySide";
+    case OutputForm::TopBottom: return "TopBottom";
+    case OutputForm::Anaglyph: return "Anaglyph";
+  }
+  return "?";
+}
+
+void checkImage(Checker& c, const ImageRef& img, const char* name, VkFormat format, uint32_t w, uint32_t h) {
+  if (!c.require(img.view != VK_NULL_HANDLE, std::string(name) + ".view is null")) return;
+  c.require(img.format == format, std::string(name) + ".format does not match the format declared in ContextDesc");
+  c.require(img.width == w && img.height == h,
+            std::string(name) + " is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                ", expected " + std::to_string(w) + "x" + std::to_string(h));
+}
+
+}  // namespace
+
+Result validateContextDesc(const ContextDesc& d, std::string& error) {
+  Checker c{error};
+  c.require(d.physicalDevice != VK_NULL_HANDLE, "ContextDesc.physicalDevice is null");
+  c.require(d.device != VK_NULL_HANDLE, "ContextDesc.device is null");
+  c.require(d.maxInputWidth >= 1 && d.maxInputWidth <= 16384, "ContextDesc.maxInputWidth must be in 1..16384");
+  c.require(d.maxInputHeight >= 1 && d.maxInputHeight <= 16384, "ContextDesc.maxInputHeight must be in 1..16384");
+  c.require(finite(d.maxDisparityPx) && d.maxDisparityPx >= 1.0f && d.maxDisparityPx <= 512.0f,
+            "ContextDesc.maxDisparityPx must be finite and in [1, 512]");
+  if (c.result != Result::Success) return c.result;
+
+  if (!oneOf(d.depthFormat, {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM, VK_FORMAT_X8_D24_UNORM_PACK32,
+                             VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_R32_SFLOAT})) {
+    c.fail(Result::UnsupportedFormat, "ContextDesc.depthFormat is not one of the supported depth formats");
+  }
+  bool normalOk = false;
+  switch (d.normalEncoding) {
+    case NormalEncoding::Octahedral:
+      normalOk = oneOf(d.normalFormat, {VK_FORMAT_R16G16_SNORM, VK_FORMAT_R16G16_SFLOAT, VK_FORMAT_R32G32_SFLOAT,
+                                        VK_FORMAT_R8G8_SNORM});
+      break;
+    case NormalEncoding::XyzSigned:
+      normalOk = oneOf(d.normalFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                        VK_FORMAT_R16G16B16A16_SNORM, VK_FORMAT_R8G8B8A8_SNORM});
+      break;
+    case NormalEncoding::XyzUnorm:
+      normalOk = oneOf(d.normalFormat, {VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_FORMAT_R8G8B8A8_UNORM,
+                                        VK_FORMAT_R16G16B16A16_UNORM});
+      break;
+    default:
+      return c.fail(Result::InvalidArgument, "ContextDesc.normalEncoding is not a NormalEncoding value"), c.result;
+  }
+  if (!normalOk) c.fail(Result::UnsupportedFormat, "ContextDesc.normalFormat is not supported for its normalEncoding");
+  if (!oneOf(d.colorFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32,
+                             VK_FORMAT_R32G32B32A32_SFLOAT})) {
+    c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat is not one of the supported colour formats");
+  }
+  if (!oneOf(d.outputFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
+                              VK_FORMAT_R8G8B8A8_UNORM})) {
+    c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat is not one of the supported output formats");
+  }
+  if (c.result != Result::Success) return c.result;
+
+  // The device must actually support what the passes do with each format.
+  auto features = [&](VkFormat f) {
+    VkFormatProperties p{};
+    vkGetPhysicalDeviceFormatProperties(d.physicalDevice, f, &p);
+    return p.optimalTilingFeatures;
+  };
+  if (!(features(d.depthFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.depthFormat cannot be sampled on this device");
+  if (!(features(d.normalFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.normalFormat cannot be sampled on this device");
+  if (!(features(d.colorFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat cannot be sampled with linear filtering on this device");
+  if (!(features(d.outputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
+  return c.result;
+}
+
+Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, std::string& error) {
+  Checker c{error};
+  const ContextDesc& cd = ctx.desc;
+  c.require(d.commandBuffer != VK_NULL_HANDLE, "DispatchDesc.commandBuffer is null");
+  c.require(d.supersample == 1 || d.supersample == 2, "DispatchDesc.supersample must be 1 or 2");
+  if (c.result != Result::Success) return c.result;
+
+  const uint32_t wi = d.depth.width, hi = d.depth.height;
+  if (!c.require(wi >= 1 && hi >= 1, "DispatchDesc.depth has a zero size")) return c.result;
+  c.require(wi <= cd.maxInputWidth && hi <= cd.maxInputHeight,
+            "DispatchDesc.depth is " + std::to_string(wi) + "x" + std::to_string(hi) +
+                ", larger than the context's maxInputWidth x maxInputHeight");
+  c.require(wi % d.supersample == 0 && hi % d.supersample == 0,
+            "the input size must be a multiple of DispatchDesc.supersample");
+  checkImage(c, d.depth, "DispatchDesc.depth", cd.depthFormat, wi, hi);
+  checkImage(c, d.normal, "DispatchDesc.normal", cd.normalFormat, wi, hi);
+  checkImage(c, d.diffuse, "DispatchDesc.diffuse", cd.colorFormat, wi, hi);
+  checkImage(c, d.specular, "DispatchDesc.specular", cd.colorFormat, wi, hi);
+  c.require(d.depthLayout == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL ||
+                d.depthLayout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
+                d.depthLayout == VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL ||
+                d.depthLayout == VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL,
+            "DispatchDesc.depthLayout must be a read-only layout");
+  if (c.result != Result::Success) return c.result;
+
+  const uint32_t w = wi / d.supersample, h = hi / d.supersample;
+  uint32_t outCount = 0, ow = w, oh = h;
+  switch (d.form) {
+    case OutputForm::Layers: outCount = 4; break;
+    case OutputForm::StereoPair: outCount = 2; break;
+    case OutputForm::SideBySide: outCount = 1; ow = 2 * w; break;
+    case OutputForm::TopBottom: outCount = 1; oh = 2 * h; break;
+    case OutputForm::Anaglyph: outCount = 1; break;
+    default: return c.fail(Result::InvalidArgument, "DispatchDesc.form is not an OutputForm value"), c.result;
+  }
+  for (uint32_t i = 0; i < outCount; ++i) {
+    const std::string name = "DispatchDesc.outputs[" + std::to_string(i) + "] (" + formName(d.form) + ")";
+    checkImage(c, d.outputs[i], name.c_str(), cd.outputFormat, ow, oh);
+  }
+
+  const float* m = d.projection;
+  for (int i = 0; i < 16; ++i) c.require(finite(m[i]), "DispatchDesc.projection has a non-finite element");
+  c.require(d.depthConvention == DepthConvention::ReversedZ || d.depthConvention == DepthConvention::Standard,
+            "DispatchDesc.depthConvention is not a DepthConvention value");
+  c.require(finite(d.interaxial) && d.interaxial >= 0.0f, "DispatchDesc.interaxial must be finite and >= 0");
+  c.require(finite(d.zeroParallaxDistance) && d.zeroParallaxDistance > 0.0f,
+            "DispatchDesc.zeroParallaxDistance must be finite and > 0");
+  const MicrodisparitySettings& md = d.microdisparity;
+  c.require(finite(md.wb) && md.wb >= 0.0f && md.wb <= kMaxShiftPx,
+            "DispatchDesc.microdisparity.wb must be finite and in [0, kMaxShiftPx]");
+  c.require(finite(md.cmax) && md.cmax > 0.0f, "DispatchDesc.microdisparity.cmax must be finite and > 0");
+  c.require(finite(md.edgeThreshold) && md.edgeThreshold > 0.0f,
+            "DispatchDesc.microdisparity.edgeThreshold must be finite and > 0");
+  c.require(md.constraintCount <= kMaxConstraints, "DispatchDesc.microdisparity.constraintCount exceeds kMaxConstraints");
+  c.require(md.constraintCount == 0 || md.constraints != nullptr,
+            "DispatchDesc.microdisparity.constraints is null but constraintCount > 0");
+  if (c.result != Result::Success) return c.result;
+  for (uint32_t i = 0; i < md.constraintCount; ++i) {
+    const Constraint& k = md.constraints[i];
+    const std::string at = "DispatchDesc.microdisparity.constraints[" + std::to_string(i) + "]";
+    c.require(finite(k.x) && finite(k.y), at + " has a non-finite position");
+    c.require(finite(k.strength) && std::fabs(k.strength) <= 16.0f, at + ".strength must be finite with |h| <= 16");
+    c.require(finite(k.falloff) && k.falloff > 0.0f, at + ".falloff (eps) must be finite and > 0");
+  }
+  c.require(d.mode == DibrMode::Fast || d.mode == DibrMode::Search || d.mode == DibrMode::Exact ||
+                d.mode == DibrMode::CopyFloor,
+            "DispatchDesc.mode is not a DibrMode value");
+  c.require(d.mode != DibrMode::Search || (d.searchSteps >= 1 && d.searchSteps <= 64),
+            "DispatchDesc.searchSteps must be in 1..64");
+  c.require(d.specularMode == SpecularMode::OnSurface || d.specularMode == SpecularMode::Microdisparity,
+            "DispatchDesc.specularMode is not a SpecularMode value");
+  c.require(d.encoding == OutputEncoding::Linear || d.encoding == OutputEncoding::TonemappedSrgb,
+            "DispatchDesc.encoding is not an OutputEncoding value");
+  c.require(finite(d.exposure) && d.exposure > 0.0f, "DispatchDesc.exposure must be finite and > 0");
+  c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
+  if (c.result != Result::Success) return c.result;
+
+  shader::LusterPrepareParams p{};
+  std::string why;
+  if (!deriveFrameConstants(d, ctx, p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
+  return c.result;
+}
+
+}  // namespace luster

@@ -1,0 +1,116 @@
+// Luster engine: the header shared by the engine's GLSL shaders and its C++ code.
+//
+// Same pattern as shaders/luster_shared.h: GLSL includes it with GL_GOOGLE_include_directive,
+// C++ includes it with __cplusplus defined (types map to glm) and static_asserts the layouts
+// (engine/gbuffer/gbuffer.cpp). Every symbol is prefixed LUSTER_ENG_ / LusterEng / luster_eng_.
+// Structs use vec4/mat4 members at 16-byte offsets only, so std140, std430 and C++ agree.
+#ifndef LUSTER_ENGINE_SHARED_H
+#define LUSTER_ENGINE_SHARED_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+#include <cstdint>
+namespace luster::engine::shader {
+using uint = uint32_t;
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using glm::abs;
+using glm::dot;
+using glm::normalize;
+#define LUSTER_ENG_CONST static constexpr
+#define LUSTER_ENG_INLINE inline
+#else
+#define LUSTER_ENG_CONST const
+#define LUSTER_ENG_INLINE
+#endif
+
+// ---------------------------------------------------------------------------
+// G-buffer pass: one push-descriptor set
+// ---------------------------------------------------------------------------
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_VIEW = 0;        // uniform LusterEngView
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_MATERIALS = 1;   // readonly buffer LusterEngMaterial[]
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 1x1 white texture)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
+
+LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;      // lights past the 16th are ignored (logged)
+
+LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_POINT = 0;
+LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_SPOT = 1;
+LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_DIRECTIONAL = 2;
+
+LUSTER_ENG_CONST float LUSTER_ENG_MIN_ROUGHNESS = 0.03f;    // keeps GGX D finite (alpha >= 9e-4)
+LUSTER_ENG_CONST float LUSTER_ENG_AMBIENT_SPECULAR = 0.5f;  // ambient specular = ambient * F0 * this
+
+// KHR_lights_punctual, world space.
+struct LusterEngLight {
+  vec4 positionRange;   // xyz position, w range (0 = infinite)
+  vec4 directionType;   // xyz direction the light points to (unit), w type (LUSTER_ENG_LIGHT_*)
+  vec4 radiance;        // rgb color * intensity (cd or lux), w unused
+  vec4 spot;            // x angle scale, y angle offset (spec: 1/(cos inner - cos outer), -cos outer * scale)
+};
+
+// Per view (uniform buffer, std140).
+struct LusterEngView {
+  mat4 view;            // world to view
+  mat4 viewProj;        // world to Vulkan clip (reversed-Z)
+  vec4 shadingEye;      // xyz world position the specular layer is shaded from
+  vec4 ambient;         // rgb ambient radiance, w light count (as float)
+  LusterEngLight lights[LUSTER_ENG_MAX_LIGHTS];
+};
+
+// Per material (storage buffer, std430).
+struct LusterEngMaterial {
+  vec4 baseColorFactor;
+  vec4 factors;         // x metallic, y roughness, z normal scale, w 1 = has a normal map
+};
+
+// Per draw (push constants, 128 bytes: the guaranteed minimum).
+struct LusterEngDraw {
+  mat4 model;           // object to world
+  vec4 normal0;         // columns of inverse-transpose(mat3(model)), xyz
+  vec4 normal1;
+  vec4 normal2;
+  vec4 params;          // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
+};
+
+// ---------------------------------------------------------------------------
+// Octahedral normal encoding (Cigolle et al. 2014, "A Survey of Efficient Representations
+// for Independent Unit Vectors", JCGT 3(2)): the unit sphere folded onto [-1,1]^2.
+// The G-buffer stores view-space normals this way in R16G16_SNORM.
+// ---------------------------------------------------------------------------
+LUSTER_ENG_INLINE float luster_eng_sign_nz(float v) { return v >= 0.0f ? 1.0f : -1.0f; }
+
+LUSTER_ENG_INLINE vec2 luster_eng_oct_encode(vec3 n) {
+  float inv = 1.0f / (abs(n.x) + abs(n.y) + abs(n.z));
+  float px = n.x * inv;
+  float py = n.y * inv;
+  if (n.z <= 0.0f) {
+    float fx = (1.0f - abs(py)) * luster_eng_sign_nz(px);
+    float fy = (1.0f - abs(px)) * luster_eng_sign_nz(py);
+    px = fx;
+    py = fy;
+  }
+  return vec2(px, py);
+}
+
+LUSTER_ENG_INLINE vec3 luster_eng_oct_decode(vec2 e) {
+  vec3 v = vec3(e.x, e.y, 1.0f - abs(e.x) - abs(e.y));
+  if (v.z < 0.0f) {
+    float fx = (1.0f - abs(e.y)) * luster_eng_sign_nz(e.x);
+    float fy = (1.0f - abs(e.x)) * luster_eng_sign_nz(e.y);
+    v.x = fx;
+    v.y = fy;
+  }
+  return normalize(v);
+}
+
+#ifdef __cplusplus
+}  // namespace luster::engine::shader
+#undef LUSTER_ENG_CONST
+#undef LUSTER_ENG_INLINE
+#endif
+
+#endif  // LUSTER_ENGINE_SHARED_H

@@ -1,0 +1,116 @@
+#version 460
+// Luster engine G-buffer pass, fragment stage: view-space normal (octahedral) and the
+// glTF metallic-roughness BRDF split into a view-independent diffuse layer and a
+// specular layer shaded from view.shadingEye (not necessarily the camera).
+#extension GL_GOOGLE_include_directive : require
+#include "engine/engine_shared.h"
+
+layout(location = 0) in vec3 inWorldPos;
+layout(location = 1) in vec3 inWorldNormal;
+layout(location = 2) in vec4 inWorldTangent;
+layout(location = 3) in vec2 inUv;
+
+layout(set = 0, binding = LUSTER_ENG_BIND_VIEW, std140) uniform ViewBlock { LusterEngView view; };
+layout(set = 0, binding = LUSTER_ENG_BIND_MATERIALS, std430) readonly buffer MaterialBlock { LusterEngMaterial materials[]; };
+layout(set = 0, binding = LUSTER_ENG_BIND_BASECOLOR) uniform sampler2D baseColorTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRoughTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
+layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
+
+layout(location = 0) out vec2 outNormal;    // R16G16_SNORM
+layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
+layout(location = 2) out vec4 outSpecular;
+
+const float PI = 3.14159265358979;
+
+// KHR_lights_punctual: incident irradiance on a surface facing the light (before N.L),
+// and the unit direction towards the light.
+vec3 lightIrradiance(LusterEngLight l, vec3 p, out vec3 L) {
+  int type = int(l.directionType.w);
+  if (type == LUSTER_ENG_LIGHT_DIRECTIONAL) {
+    L = -l.directionType.xyz;
+    return l.radiance.rgb;  // lux
+  }
+  vec3 d = l.positionRange.xyz - p;
+  float dist2 = max(dot(d, d), 1e-8);
+  float dist = sqrt(dist2);
+  L = d / dist;
+  float atten = 1.0 / dist2;  // inverse square, candela -> lux
+  float range = l.positionRange.w;
+  if (range > 0.0) {
+    // The spec's recommended window: smooth to zero at `range`.
+    float r = dist / range;
+    float w = clamp(1.0 - r * r * r * r, 0.0, 1.0);
+    atten *= w * w;
+  }
+  if (type == LUSTER_ENG_LIGHT_SPOT) {
+    float cd = dot(l.directionType.xyz, -L);
+    float a = clamp(cd * l.spot.x + l.spot.y, 0.0, 1.0);
+    atten *= a * a;
+  }
+  return l.radiance.rgb * atten;
+}
+
+void main() {
+  LusterEngMaterial m = materials[int(draw.params.x)];
+  vec4 base = m.baseColorFactor * texture(baseColorTex, inUv);
+  vec4 mr = texture(metalRoughTex, inUv);
+  float metallic = clamp(m.factors.x * mr.b, 0.0, 1.0);
+  float roughness = clamp(m.factors.y * mr.g, LUSTER_ENG_MIN_ROUGHNESS, 1.0);
+
+  // Shading frame. Back faces only reach here for double-sided materials: flip to face them.
+  vec3 N = normalize(inWorldNormal);
+  if (!gl_FrontFacing) N = -N;
+  if (m.factors.w > 0.5) {
+    vec3 T = inWorldTangent.xyz - N * dot(N, inWorldTangent.xyz);
+    float tl = length(T);
+    if (tl > 1e-6) {  // no usable tangent: keep the geometric normal
+      T /= tl;
+      vec3 B = cross(N, T) * (inWorldTangent.w < 0.0 ? -1.0 : 1.0);
+      vec3 tn = texture(normalTex, inUv).xyz * 2.0 - 1.0;
+      tn.xy *= m.factors.z;
+      N = normalize(mat3(T, B, N) * tn);
+    }
+  }
+
+  // Keep the normal in the hemisphere visible from the camera: interpolated and mapped
+  // normals can tilt away at silhouettes, which would give the stereo passes (and the
+  // shading) normals pointing into the surface.
+  vec3 camPos = vec3(inverse(view.view)[3]);
+  vec3 Vcam = normalize(camPos - inWorldPos);
+  float nv = dot(N, Vcam);
+  if (nv < 0.01) N = normalize(N + (0.01 - nv) * Vcam);
+
+  vec3 Nview = normalize(mat3(view.view) * N);
+  outNormal = luster_eng_oct_encode(Nview);
+
+  // BRDF, split: diffuse is view independent (it gets reprojected), specular uses shadingEye.
+  vec3 V = normalize(view.shadingEye.xyz - inWorldPos);
+  float NV = max(dot(N, V), 1e-4);
+  float alpha = roughness * roughness;
+  float a2 = alpha * alpha;
+  vec3 F0 = mix(vec3(0.04), base.rgb, metallic);
+  vec3 diffuseColor = base.rgb * (1.0 - metallic);
+
+  vec3 diffuse = view.ambient.rgb * diffuseColor;
+  vec3 specular = view.ambient.rgb * F0 * LUSTER_ENG_AMBIENT_SPECULAR;
+  int count = int(view.ambient.w);
+  for (int i = 0; i < count; ++i) {
+    vec3 L;
+    vec3 E = lightIrradiance(view.lights[i], inWorldPos, L);
+    float NL = dot(N, L);
+    if (NL <= 0.0) continue;
+    diffuse += diffuseColor * (1.0 / PI) * NL * E;
+    vec3 H = normalize(L + V);
+    float NH = max(dot(N, H), 0.0);
+    float VH = max(dot(V, H), 0.0);
+    float dd = NH * NH * (a2 - 1.0) + 1.0;
+    float D = a2 / (PI * dd * dd);
+    float Vis = 0.5 / (NL * sqrt(NV * NV * (1.0 - a2) + a2) + NV * sqrt(NL * NL * (1.0 - a2) + a2));
+    vec3 F = F0 + (1.0 - F0) * pow(1.0 - VH, 5.0);
+    specular += D * Vis * F * NL * E;
+  }
+  // The radiance formats hold no NaN/negatives meaningfully; clamp to the B10G11R11 range.
+  outDiffuse = vec4(clamp(diffuse, vec3(0.0), vec3(64512.0)), 1.0);
+  outSpecular = vec4(clamp(specular, vec3(0.0), vec3(64512.0)), 1.0);
+}

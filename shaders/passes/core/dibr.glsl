@@ -1,0 +1,114 @@
+// Luster core: per eye sample source selection (gathered DIBR). Needs: LusterReprojectParams P,
+// buffer luster_disp[], spec constants LUSTER_MODE, LUSTER_STEPS.
+//
+// Eye sign g: +1 left, -1 right. A centre pixel at sigma appears in the eye at sigma + g*d(sigma),
+// d = left-eye disparity (larger = nearer, for both eyes). A source reaching eye position x has
+// d = g*(x - sigma): scanning sigma front-most first (ascending for g=+1), the first cover wins.
+#ifndef LUSTER_DIBR_GLSL
+#define LUSTER_DIBR_GLSL
+
+#include "core/common.glsl"
+
+struct LusterSource {
+  float sigma;
+  bool hole;
+  bool outOfRange;
+};
+
+int luster_row;  // index of the current row's first element in luster_disp
+
+float luster_d(int x) { return luster_disp[luster_row + clamp(x, 0, P.inputWidth - 1)]; }
+float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
+
+LusterSource luster_select_exact(int g, float x, float lo, float hi) {
+  LusterSource r;
+  float fg = float(g);
+  float s0 = x - fg * hi, s1 = x - fg * lo;
+  int aLo = int(floor(min(s0, s1))) - 1, aHi = int(floor(max(s0, s1))) + 1;
+  int aMin = clamp(aLo, -1, P.inputWidth - 1), aMax = clamp(aHi, -1, P.inputWidth - 1);
+  // Sources beyond the image border: an uncovered sample there is a screen-edge disocclusion.
+  bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
+  int count = aMax - aMin + 1;
+  bool haveFallback = false;
+  float fallback = 0.0;
+  // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
+  int a = g > 0 ? aMin : aMax;
+  float dNext = luster_d(a + (g > 0 ? 0 : 1));
+  for (int k = 0; k < count; ++k) {
+    float d0, d1;
+    if (g > 0) {
+      d0 = dNext;
+      d1 = luster_d(a + 1);
+      dNext = d1;
+    } else {
+      d1 = dNext;
+      d0 = luster_d(a);
+      dNext = d0;
+    }
+    float f0 = float(a) + fg * d0, f1 = float(a + 1) + fg * d1;
+    if (abs(d1 - d0) < LUSTER_STRETCH_LIMIT_PX) {
+      if (f0 <= x && x <= f1) {
+        r.sigma = float(a) + (x - f0) / (f1 - f0);
+        r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
+        r.outOfRange = false;
+        return r;
+      }
+    } else if (!haveFallback && min(f0, f1) <= x && x <= max(f0, f1)) {
+      haveFallback = true;  // a disocclusion: fill from the background (smaller d)
+      fallback = float(clamp(d0 < d1 ? a : a + 1, 0, P.inputWidth - 1));
+    }
+    a += g;
+  }
+  r.hole = true;
+  r.outOfRange = !haveFallback && !pastBorder;
+  r.sigma = haveFallback ? fallback : clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
+  return r;
+}
+
+LusterSource luster_select_search(int g, float x, float lo, float hi) {
+  LusterSource r;
+  r.hole = false;
+  r.outOfRange = false;
+  float fg = float(g);
+  float delta = (hi - lo) / float(LUSTER_STEPS);
+  float prevSigma = 0.0, prevPhi = 0.0;
+  for (uint k = 0u; k <= LUSTER_STEPS; ++k) {
+    float ray = hi - float(k) * delta;
+    float sigma = x - fg * ray;
+    float phi = luster_d_nearest(sigma) - ray;
+    if (phi >= 0.0) {
+      r.sigma = k == 0u ? sigma : prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
+      return r;
+    }
+    prevSigma = sigma;
+    prevPhi = phi;
+  }
+  r.outOfRange = true;
+  r.sigma = prevSigma;
+  return r;
+}
+
+LusterSource luster_select_fast(int g, float x, float lo, float hi) {
+  LusterSource r;
+  r.hole = false;
+  r.outOfRange = false;
+  float best = -1e30;
+  for (int j = 0; j < 4; ++j) {
+    float t = lo + (float(j) / 3.0) * (hi - lo);
+    best = max(best, luster_d_nearest(x - float(g) * t));
+  }
+  r.sigma = x - float(g) * best;
+  return r;
+}
+
+LusterSource luster_select(int g, int x, float lo, float hi) {
+  LusterSource r;
+  if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
+  else if (LUSTER_MODE == LUSTER_MODE_SEARCH) r = luster_select_search(g, float(x), lo, hi);
+  else if (LUSTER_MODE == LUSTER_MODE_FAST) r = luster_select_fast(g, float(x), lo, hi);
+  else { r.sigma = float(x); r.hole = false; r.outOfRange = false; }
+  r.sigma = clamp(r.sigma, 0.0, float(P.inputWidth - 1));
+  return r;
+}
+
+#endif

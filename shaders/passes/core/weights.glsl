@@ -1,0 +1,71 @@
+// Luster core: disparity and the microdisparity weights of one centre pixel (paper section 3).
+// Needs: LusterPrepareParams P; sampler2D luster_depth, luster_normal; constraint buffer
+// luster_constraints[]; spec constant LUSTER_NORMAL_ENC.
+#ifndef LUSTER_WEIGHTS_GLSL
+#define LUSTER_WEIGHTS_GLSL
+
+#include "core/common.glsl"
+
+// q = 1/z of a pixel (clamped to the image); non-finite depth is the far plane.
+float luster_inverse_depth(ivec2 p, out bool nonFinite) {
+  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
+  float d = texelFetch(luster_depth, p, 0).r;
+  nonFinite = !luster_finite(d);
+  return nonFinite ? P.qFar : max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0);
+}
+
+// Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away.
+// Zero, non-finite or grazing normals return false: infinite curvature, no microdisparity.
+bool luster_slope(ivec2 p, out float g) {
+  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
+  vec3 n = luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+  float len = length(n);
+  bool ok = luster_finite(len) && len > 0.0 && abs(n.z) >= LUSTER_SPHERE_SLOPE_EPS * len;
+  g = ok ? n.x / n.z : 0.0;
+  return ok;
+}
+
+struct LusterWeights {
+  float disparity;  // left eye, input px, clamped
+  bool clamped;
+  bool nonFinite;
+  float wc, we, wa, w;
+};
+
+LusterWeights luster_weights(ivec2 p) {
+  LusterWeights r;
+  bool nfC, nfL, nfR, nfU, nfD;
+  float q = luster_inverse_depth(p, nfC);
+  float d = P.dispScale * (q - P.qZeroParallax);
+  r.clamped = abs(d) > P.maxDisparity;
+  r.disparity = clamp(d, -P.maxDisparity, P.maxDisparity);
+
+  // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max.
+  float gl, gr;
+  bool okL = luster_slope(p + ivec2(-1, 0), gl);
+  bool okR = luster_slope(p + ivec2(1, 0), gr);
+  float h = (gr - gl) * 0.5 * P.curvatureScale;
+  r.wc = (okL && okR && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
+
+  // w_e: 3x3 Laplacian of 1/z, relative to 1/z (zero on planes, independent of scene scale).
+  float lap = luster_inverse_depth(p + ivec2(-1, 0), nfL) + luster_inverse_depth(p + ivec2(1, 0), nfR) +
+              luster_inverse_depth(p + ivec2(0, -1), nfU) + luster_inverse_depth(p + ivec2(0, 1), nfD) - 4.0 * q;
+  r.we = abs(lap) > P.edgeThreshold * q ? 0.0 : 1.0;
+
+  // w_a = 2^s with s the sum of Gaussian RBF constraints, positions in output pixels.
+  float s = 0.0;
+  vec2 po = (vec2(p) + 0.5) * P.outputPerInput;
+  for (int i = 0; i < P.constraintCount; ++i) {
+    vec4 c = luster_constraints[i];  // (x, y, h, eps)
+    vec2 dv = po - c.xy;
+    s += exp(-c.w * dot(dv, dv)) * c.z;
+  }
+  r.wa = exp2(clamp(s, -16.0, 16.0));
+
+  float w = P.wb * r.wc * r.we * r.wa;
+  r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
+  r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
+  return r;
+}
+
+#endif

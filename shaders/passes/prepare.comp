@@ -1,0 +1,66 @@
+#version 460
+// Pass 1 of 3: per centre pixel, disparity and microdisparity weight; per tile, the disparity range.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+
+#include "luster_shared.h"
+
+layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
+layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
+layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+
+layout(push_constant) uniform Push { LusterPrepareParams P; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
+layout(set = 0, binding = LUSTER_BIND_PREPARE_NORMAL) uniform sampler2D luster_normal;
+layout(set = 0, binding = LUSTER_BIND_PREPARE_DISP, std430) writeonly buffer Disp { float luster_disp[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_WEIGHT, std430) writeonly buffer Weight { float luster_weight[]; };
+// [0, n): ordered min per tile then per tile row; [n, 2n): ordered max. n = tiles + tile rows.
+layout(set = 0, binding = LUSTER_BIND_PREPARE_TILES, std430) buffer Tiles { uint luster_tiles[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_STATS, std430) buffer Stats { uint luster_stats[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_CONSTRAINTS, std430) readonly buffer Constraints { vec4 luster_constraints[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
+
+#include "core/weights.glsl"
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  bool inside = p.x < P.inputWidth && p.y < P.inputHeight;
+  float d = 0.0;
+  uint clamped = 0u, nonFinite = 0u;
+  if (inside) {
+    LusterWeights r = luster_weights(p);
+    uint i = uint(p.y * P.inputWidth + p.x);
+    luster_disp[i] = r.disparity;
+    luster_weight[i] = r.w;
+    d = r.disparity;
+    clamped = r.clamped ? 1u : 0u;
+    nonFinite = r.nonFinite ? 1u : 0u;
+    if (LUSTER_DEBUG != 0u) {
+      uint plane = uint(P.inputWidth * P.inputHeight);
+      luster_debug[LUSTER_DEBUG_WC * plane + i] = r.wc;
+      luster_debug[LUSTER_DEBUG_WE * plane + i] = r.we;
+      luster_debug[LUSTER_DEBUG_WA * plane + i] = r.wa;
+      luster_debug[LUSTER_DEBUG_W * plane + i] = r.w;
+    }
+  }
+  // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup.
+  float lo = subgroupMin(inside ? d : 3.0e38);
+  float hi = subgroupMax(inside ? d : -3.0e38);
+  uint nClamped = subgroupAdd(clamped);
+  uint nNonFinite = subgroupAdd(nonFinite);
+  if (subgroupElect()) {
+    uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
+    uint n = uint(P.tilesX) * tilesY + tilesY;
+    uint tile = gl_WorkGroupID.y * uint(P.tilesX) + gl_WorkGroupID.x;
+    uint row = uint(P.tilesX) * tilesY + gl_WorkGroupID.y;
+    if (lo <= hi) {
+      atomicMin(luster_tiles[tile], luster_order_float(lo));
+      atomicMax(luster_tiles[n + tile], luster_order_float(hi));
+      atomicMin(luster_tiles[row], luster_order_float(lo));
+      atomicMax(luster_tiles[n + row], luster_order_float(hi));
+    }
+    if (nClamped != 0u) atomicAdd(luster_stats[LUSTER_STAT_CLAMPED], nClamped);
+    if (nNonFinite != 0u) atomicAdd(luster_stats[LUSTER_STAT_NONFINITE], nNonFinite);
+  }
+}

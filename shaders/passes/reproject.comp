@@ -1,0 +1,141 @@
+#version 460
+// Pass 3 of 3: every output pixel of both eyes. Per eye sample: source selection (core/dibr.glsl),
+// diffuse at the source, specular at the source plus the warp map; then the supersample box filter
+// and the output form (layers, pair, side-by-side, top-bottom, anaglyph), fused in one pass because
+// on lavapipe per-pixel work, not bandwidth, dominates.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+
+#include "luster_shared.h"
+
+layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
+layout(constant_id = LUSTER_SPEC_MODE) const uint LUSTER_MODE = LUSTER_MODE_EXACT;
+layout(constant_id = LUSTER_SPEC_SEARCH_STEPS) const uint LUSTER_STEPS = 8;
+layout(constant_id = LUSTER_SPEC_SUPERSAMPLE) const uint LUSTER_SS = 1;
+layout(constant_id = LUSTER_SPEC_OUTPUT_FORM) const uint LUSTER_FORM = LUSTER_FORM_STEREO_PAIR;
+layout(constant_id = LUSTER_SPEC_ENCODING) const uint LUSTER_ENCODING = LUSTER_ENCODING_LINEAR;
+layout(constant_id = LUSTER_SPEC_MICRODISPARITY) const uint LUSTER_MICRO = 1;
+layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
+layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+
+layout(push_constant) uniform Push { LusterReprojectParams P; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH) uniform sampler2D luster_depth;
+layout(set = 0, binding = LUSTER_BIND_REPRO_NORMAL) uniform sampler2D luster_normal;
+layout(set = 0, binding = LUSTER_BIND_REPRO_DIFFUSE) uniform sampler2D luster_diffuse;
+layout(set = 0, binding = LUSTER_BIND_REPRO_SPECULAR) uniform sampler2D luster_specular;
+layout(set = 0, binding = LUSTER_BIND_REPRO_DISP, std430) readonly buffer Disp { float luster_disp[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_WBAR, std430) readonly buffer Wbar { vec2 luster_wbar[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_RANGE, std430) readonly buffer Range { vec4 luster_range[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_STATS, std430) buffer Stats { uint luster_stats[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_OUT0) uniform writeonly image2D luster_out0;
+layout(set = 0, binding = LUSTER_BIND_REPRO_OUT1) uniform writeonly image2D luster_out1;
+layout(set = 0, binding = LUSTER_BIND_REPRO_OUT2) uniform writeonly image2D luster_out2;
+layout(set = 0, binding = LUSTER_BIND_REPRO_OUT3) uniform writeonly image2D luster_out3;
+layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
+
+#include "core/dibr.glsl"
+#include "core/present.glsl"
+
+// Linear interpolation along the row at continuous x = s (texel centres at integers): a linear
+// sampler exactly on the row's texel centre filters horizontally only.
+vec4 luster_fetch_row(sampler2D t, float s, int y) {
+  vec2 uv = vec2((s + 0.5) / float(P.inputWidth), (float(y) + 0.5) / float(P.inputHeight));
+  return luster_sanitize(textureLod(t, uv, 0.0));
+}
+
+float luster_wbar_at(int g, float s) {
+  int i0 = int(floor(s));
+  float t = s - float(i0);
+  vec2 a = luster_wbar[luster_row + clamp(i0, 0, P.inputWidth - 1)];
+  vec2 b = luster_wbar[luster_row + clamp(i0 + 1, 0, P.inputWidth - 1)];
+  vec2 v = a + (b - a) * t;
+  return g > 0 ? v.x : v.y;
+}
+
+void main() {
+  ivec2 o = ivec2(gl_GlobalInvocationID.xy);
+  bool inside = o.x < P.outputWidth && o.y < P.outputHeight;
+  vec4 dEye[2] = vec4[2](vec4(0.0), vec4(0.0));
+  vec4 sEye[2] = vec4[2](vec4(0.0), vec4(0.0));
+  float holes[2] = float[2](0.0, 0.0);
+  uint outOfRange = 0u;
+  if (inside) {
+    for (uint j = 0u; j < LUSTER_SS; ++j) {
+      for (uint i = 0u; i < LUSTER_SS; ++i) {
+        ivec2 p = o * int(LUSTER_SS) + ivec2(i, j);
+        luster_row = p.y * P.inputWidth;
+        if (LUSTER_MODE == LUSTER_MODE_COPY_FLOOR) {
+          // The least any pass must do: read each input once, write each output once.
+          float keep = P.floorKeep * (texelFetch(luster_depth, p, 0).r + texelFetch(luster_normal, p, 0).x);
+          vec4 dc = texelFetch(luster_diffuse, p, 0) + keep;
+          vec4 sc = texelFetch(luster_specular, p, 0);
+          dEye[0] += dc; dEye[1] += dc; sEye[0] += sc; sEye[1] += sc;
+          continue;
+        }
+        vec4 range = luster_range[(p.y / int(LUSTER_TILE)) * P.tilesX + p.x / int(LUSTER_TILE)];
+        for (int e = 0; e < 2; ++e) {
+          int g = e == 0 ? 1 : -1;
+          LusterSource src = luster_select(g, p.x, e == 0 ? range.x : range.z, e == 0 ? range.y : range.w);
+          dEye[e] += luster_fetch_row(luster_diffuse, src.sigma, p.y);
+          float u = src.sigma;
+          if (LUSTER_MICRO != 0u) u = clamp(u + luster_wbar_at(g, src.sigma), 0.0, float(P.inputWidth - 1));
+          sEye[e] += luster_fetch_row(luster_specular, u, p.y);
+          holes[e] += src.hole ? 1.0 : 0.0;
+          outOfRange += src.outOfRange ? 1u : 0u;
+          if (LUSTER_DEBUG != 0u) {
+            uint plane = uint(P.inputWidth * P.inputHeight);
+            uint at = uint(luster_row + p.x);
+            luster_debug[(e == 0 ? LUSTER_DEBUG_HOLE_L : LUSTER_DEBUG_HOLE_R) * plane + at] = src.hole ? 1.0 : 0.0;
+            luster_debug[(e == 0 ? LUSTER_DEBUG_SOURCE_L : LUSTER_DEBUG_SOURCE_R) * plane + at] = src.sigma;
+          }
+        }
+      }
+    }
+  }
+  uint hl = subgroupAdd(uint(holes[0])), hr = subgroupAdd(uint(holes[1])), oor = subgroupAdd(outOfRange);
+  if (subgroupElect()) {
+    if (hl != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_LEFT], hl);
+    if (hr != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_RIGHT], hr);
+    if (oor != 0u) atomicAdd(luster_stats[LUSTER_STAT_OUT_OF_RANGE], oor);
+  }
+  if (!inside) return;
+
+  float norm = 1.0 / float(LUSTER_SS * LUSTER_SS);
+  vec4 D[2], S[2];
+  for (int e = 0; e < 2; ++e) {
+    D[e] = vec4(dEye[e].rgb * norm, 1.0 - holes[e] * norm);
+    S[e] = vec4(sEye[e].rgb * norm, D[e].a);
+  }
+  if (LUSTER_FORM == LUSTER_FORM_LAYERS) {
+    imageStore(luster_out0, o, luster_encode(D[0], LUSTER_ENCODING, P.exposure));
+    imageStore(luster_out1, o, luster_encode(D[1], LUSTER_ENCODING, P.exposure));
+    imageStore(luster_out2, o, luster_encode(S[0], LUSTER_ENCODING, P.exposure));
+    imageStore(luster_out3, o, luster_encode(S[1], LUSTER_ENCODING, P.exposure));
+    return;
+  }
+  vec4 L = vec4(D[0].rgb + S[0].rgb, D[0].a), R = vec4(D[1].rgb + S[1].rgb, D[1].a);
+  if (LUSTER_FORM == LUSTER_FORM_ANAGLYPH) {
+    vec4 a;
+    if (LUSTER_ENCODING == LUSTER_ENCODING_SRGB) {
+      vec3 c = luster_anaglyph(luster_tonemap3(L.rgb, P.exposure), luster_tonemap3(R.rgb, P.exposure));
+      a = vec4(luster_srgb3(c), min(L.a, R.a));
+    } else {
+      a = vec4(luster_anaglyph(L.rgb, R.rgb), min(L.a, R.a));
+    }
+    imageStore(luster_out0, o, a);
+    return;
+  }
+  L = luster_encode(L, LUSTER_ENCODING, P.exposure);
+  R = luster_encode(R, LUSTER_ENCODING, P.exposure);
+  if (LUSTER_FORM == LUSTER_FORM_STEREO_PAIR) {
+    imageStore(luster_out0, o, L);
+    imageStore(luster_out1, o, R);
+  } else if (LUSTER_FORM == LUSTER_FORM_SIDE_BY_SIDE) {
+    imageStore(luster_out0, o, L);
+    imageStore(luster_out0, o + ivec2(P.outputWidth, 0), R);
+  } else {
+    imageStore(luster_out0, o, L);
+    imageStore(luster_out0, o + ivec2(0, P.outputHeight), R);
+  }
+}

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that need ../shared/assets read it from here and skip with a message when it is missing.
+set(LUSTER_TEST_ENV "LUSTER_ASSETS_DIR=${LUSTER_ASSETS_DIR}")
+
+# luster_add_test(name SOURCES ... LIBS ...): one gtest executable, each TEST a ctest entry.
+function(luster_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  luster_target_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${LUSTER_TEST_ENV}" LABELS "${ARG_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(shaders)
+if(LUSTER_BUILD_ENGINE)
+  add_subdirectory(scene)
+  add_subdirectory(engine)
+endif()
+add_subdirectory(passes)

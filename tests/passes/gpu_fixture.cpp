@@ -1,0 +1,41 @@
+#include "gpu_fixture.h"
+
+namespace luster::test {
+
+std::unique_ptr<engine::Device> GpuTest::device_;
+std::unique_ptr<engine::FrameRunner> GpuTest::runner_;
+std::string GpuTest::error_;
+
+void GpuTest::SetUpTestSuite() {
+  if (device_) return;
+  engine::DeviceOptions o;
+  o.validation = true;
+  o.requireValidation = true;
+  device_ = engine::Device::create(o, error_);
+  if (device_) runner_ = engine::FrameRunner::create(*device_, 512, 512, 128.0f, error_);
+}
+
+void GpuTest::TearDownTestSuite() {
+  runner_.reset();
+  device_.reset();
+}
+
+void GpuTest::SetUp() {
+  ASSERT_TRUE(device_ != nullptr) << "no validated Vulkan device: " << error_;
+  ASSERT_TRUE(runner_ != nullptr) << error_;
+  errorsBefore_ = device_->validationErrorCount();
+}
+
+void GpuTest::TearDown() {
+  if (!device_) return;
+  const uint32_t now = device_->validationErrorCount();
+  std::string all;
+  for (uint32_t i = errorsBefore_; i < now && i < device_->validationErrors().size(); ++i) {
+    all += device_->validationErrors()[i] + "\n";
+  }
+  EXPECT_EQ(now, errorsBefore_) << "validation errors during the test:\n" << all;
+}
+
+engine::FrameRunner& GpuTest::runner() { return *runner_; }
+
+}  // namespace luster::test
