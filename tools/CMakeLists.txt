@@ -1,1 +1,2 @@
 # Command-line programs: luster-bench, luster-convert.
+add_subdirectory(convert)

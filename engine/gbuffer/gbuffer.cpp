@@ -519,15 +519,6 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
                depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, readers, readAccess);
 }
 
-void addDefaultLightIfNone(Scene& scene) {
-  if (!scene.lights.empty()) return;
-  Light l;
-  l.type = Light::Type::Directional;
-  l.direction = glm::normalize(glm::vec3(0.35f, -1.0f, -0.45f));
-  l.intensity = 3.0f;
-  scene.lights.push_back(l);
-}
-
 ViewParams cyclopeanView(const CameraPath& path, float t, uint32_t width, uint32_t height, float znear) {
   const CameraPose pose = path.at(t);
   const glm::mat4 world = pose.world();

@@ -62,10 +62,6 @@ class GBufferPass {
   std::unique_ptr<Impl> impl_;
 };
 
-/// A scene without lights renders only its ambient term. The demo and tests call this to add
-/// one directional key light (3 lux, from above, slightly from the front-left) when there is none.
-void addDefaultLightIfNone(Scene& scene);
-
 /// The camera of frame `t` in [0,1] of a walkthrough, as ViewParams for a width x height view
 /// (shading eye = the camera: the cyclopean view).
 ViewParams cyclopeanView(const CameraPath& path, float t, uint32_t width, uint32_t height, float znear = 0.05f);

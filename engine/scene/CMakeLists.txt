@@ -5,6 +5,7 @@ add_library(luster_scene STATIC
   mesh_utils.cpp
   gltf_accessor.cpp
   gltf_files.cpp
+  gltf_materials.cpp
   gltf_loader.cpp
   default_scene.cpp
   scene_description.cpp

@@ -198,7 +198,8 @@ bool accessorCount(const tinygltf::Model& model, int index, size_t& count, std::
   return true;
 }
 
-bool readFloats(const tinygltf::Model& model, int index, int components, std::vector<float>& out, std::string& err) {
+bool readFloats(const tinygltf::Model& model, int index, int components, std::vector<float>& out, std::string& err,
+                bool allowNonFinite) {
   const tinygltf::Accessor* a = getAccessor(model, index, err);
   if (!a) return false;
   if (componentCount(a->type) != components) {
@@ -215,7 +216,7 @@ bool readFloats(const tinygltf::Model& model, int index, int components, std::ve
       out[e * static_cast<size_t>(components) + static_cast<size_t>(c)] = toFloat(p + c * cs, ct, norm);
   };
   if (!forEachElement(model, index, *a, static_cast<size_t>(cs * components), convert, err)) return false;
-  for (size_t i = 0; i < out.size(); ++i) {
+  for (size_t i = 0; i < out.size() && !allowNonFinite; ++i) {
     if (!std::isfinite(out[i])) {
       err = "accessor " + std::to_string(index) + " element " + std::to_string(i / static_cast<size_t>(components)) +
             " is not finite (NaN or infinity)";

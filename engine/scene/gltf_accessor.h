@@ -20,9 +20,11 @@ constexpr size_t kMaxAccessorCount = size_t(1) << 26;
 /// Reads accessor `index` as `components` floats per element into out (count * components).
 /// The accessor's type must have exactly `components` components. Integer components are
 /// converted as glTF says: normalized ones to [0,1] / [-1,1], others as plain values
-/// (KHR_mesh_quantization). Sparse substitution is applied. Non-finite floats are refused.
+/// (KHR_mesh_quantization). Sparse substitution is applied. Non-finite floats are refused
+/// unless allowNonFinite (for attributes the loader can repair, e.g. NORMAL).
 /// On failure returns false and sets err to a description without the accessor's context.
-bool readFloats(const tinygltf::Model& model, int index, int components, std::vector<float>& out, std::string& err);
+bool readFloats(const tinygltf::Model& model, int index, int components, std::vector<float>& out, std::string& err,
+                bool allowNonFinite = false);
 
 /// Reads a SCALAR unsigned-integer accessor (indices).
 bool readIndices(const tinygltf::Model& model, int index, std::vector<uint32_t>& out, std::string& err);

@@ -3,6 +3,7 @@
 
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_files.h"
+#include "scene/gltf_materials.h"
 #include "scene/mesh_utils.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -12,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <string>
 
 namespace luster::engine {
 
@@ -31,7 +33,6 @@ struct Ctx {
   std::vector<std::vector<int>> meshPrims;  // glTF mesh -> scene meshes, filled on first use
   std::vector<bool> meshDone;
   std::vector<bool> nodeSeen;
-  std::map<std::pair<int, bool>, int> textures;  // (image, srgb) -> scene texture
   std::map<std::string, bool> warnedOnce;
   size_t triangles = 0, drawn = 0;
 
@@ -54,113 +55,50 @@ bool finiteAll(const std::vector<double>& v) {
   return true;
 }
 
-// Converts image `source` into a scene texture (cached per colour space).
-bool convertTexture(Ctx& c, int texIndex, bool srgb, const std::string& where, int& out, std::string& err) {
-  out = -1;
-  if (texIndex < 0) return true;
-  const auto& m = c.model;
-  if (static_cast<size_t>(texIndex) >= m.textures.size()) {
-    err = where + ": texture " + std::to_string(texIndex) + " does not exist";
-    return false;
-  }
-  const int source = m.textures[static_cast<size_t>(texIndex)].source;
-  if (source < 0) {  // e.g. only a KHR_texture_basisu / EXT_texture_webp source: unsupported
-    c.warn(where + ": texture " + std::to_string(texIndex) + " has no core image source; ignored");
-    return true;
-  }
-  if (static_cast<size_t>(source) >= m.images.size()) {
-    err = where + ": texture " + std::to_string(texIndex) + " refers to missing image " + std::to_string(source);
-    return false;
-  }
-  const auto key = std::make_pair(source, srgb);
-  if (auto it = c.textures.find(key); it != c.textures.end()) {
-    out = it->second;
-    return true;
-  }
-  const tinygltf::Image& img = m.images[static_cast<size_t>(source)];
-  if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
-    c.warn(where + ": image " + std::to_string(source) + " could not be loaded; the texture is ignored");
-    return true;
-  }
-  const size_t w = static_cast<size_t>(img.width), h = static_cast<size_t>(img.height);
-  const size_t comp = static_cast<size_t>(img.component), bytes = img.bits == 16 ? 2 : 1;
-  if (w > size_t(GltfLimits::kMaxTextureSize) || h > size_t(GltfLimits::kMaxTextureSize) || comp < 1 ||
-      comp > 4 || (img.bits != 8 && img.bits != 16) || img.image.size() != w * h * comp * bytes) {
-    err = where + ": image " + std::to_string(source) + " has an unsupported layout (" + std::to_string(w) + "x" +
-          std::to_string(h) + ", " + std::to_string(comp) + " channels, " + std::to_string(img.bits) + " bits)";
-    return false;
-  }
-  Texture t;
-  t.width = static_cast<uint32_t>(w);
-  t.height = static_cast<uint32_t>(h);
-  t.srgb = srgb;
-  t.rgba8.resize(w * h * 4);
-  for (size_t p = 0; p < w * h; ++p) {
-    uint8_t ch[4] = {0, 0, 0, 255};
-    for (size_t k = 0; k < comp; ++k) {
-      const uint8_t* s = img.image.data() + (p * comp + k) * bytes;
-      if (bytes == 2) {
-        uint16_t v;
-        std::memcpy(&v, s, 2);
-        ch[k] = static_cast<uint8_t>(v >> 8);
-      } else {
-        ch[k] = *s;
-      }
-    }
-    // Grey (+alpha) images replicate the grey channel, as samplers would read them.
-    if (comp <= 2) {
-      ch[3] = comp == 2 ? ch[1] : 255;
-      ch[1] = ch[2] = ch[0];
-    }
-    std::memcpy(&t.rgba8[p * 4], ch, 4);
-  }
-  out = static_cast<int>(c.scene.textures.size());
-  c.scene.textures.push_back(std::move(t));
-  c.textures[key] = out;
-  return true;
-}
-
-bool convertMaterials(Ctx& c, std::string& err) {
-  for (size_t i = 0; i < c.model.materials.size(); ++i) {
-    const tinygltf::Material& g = c.model.materials[i];
-    const auto& pbr = g.pbrMetallicRoughness;
-    const std::string where = label("material", static_cast<int>(i), g.name);
-    Material m;
-    m.name = g.name;
-    if (pbr.baseColorFactor.size() == 4 && finiteAll(pbr.baseColorFactor))
-      m.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
-                                    pbr.baseColorFactor[3]);
-    auto factor = [](double v, float fallback) { return std::isfinite(v) ? static_cast<float>(v) : fallback; };
-    m.metallicFactor = glm::clamp(factor(pbr.metallicFactor, 1.0f), 0.0f, 1.0f);
-    m.roughnessFactor = glm::clamp(factor(pbr.roughnessFactor, 1.0f), 0.0f, 1.0f);
-    m.normalScale = factor(g.normalTexture.scale, 1.0f);
-    m.doubleSided = g.doubleSided;
-    if (!convertTexture(c, pbr.baseColorTexture.index, true, where + " baseColorTexture", m.baseColorTexture, err) ||
-        !convertTexture(c, pbr.metallicRoughnessTexture.index, false, where + " metallicRoughnessTexture",
-                        m.metallicRoughnessTexture, err) ||
-        !convertTexture(c, g.normalTexture.index, false, where + " normalTexture", m.normalTexture, err))
-      return false;
-    if (pbr.baseColorTexture.texCoord != 0 || pbr.metallicRoughnessTexture.texCoord != 0 ||
-        g.normalTexture.texCoord != 0)
-      c.warnOnce("texcoord", where + ": textures on TEXCOORD_1+ are read with TEXCOORD_0");
-    c.scene.materials.push_back(std::move(m));
-  }
-  return true;
-}
-
 // Reads an optional attribute of `components` floats with the vertex count `n`.
+// Non-finite values are let through for the caller to repair (real exporters write NaN
+// normals for degenerate faces; sample-building has some).
 bool attribute(const tinygltf::Primitive& p, const char* name, int components, size_t n, const Ctx& c,
                std::vector<float>& out, bool& present, std::string& err) {
   const auto it = p.attributes.find(name);
   present = it != p.attributes.end();
   if (!present) return true;
-  if (!readFloats(c.model, it->second, components, out, err)) return false;
+  if (!readFloats(c.model, it->second, components, out, err, true)) {
+    err = std::string(name) + ": " + err;
+    return false;
+  }
   if (out.size() != n * static_cast<size_t>(components)) {
-    err = "accessor " + std::to_string(it->second) + " has " + std::to_string(out.size() / components) +
-          " elements, POSITION has " + std::to_string(n);
+    err = std::string(name) + ": accessor " + std::to_string(it->second) + " has " +
+          std::to_string(out.size() / components) + " elements, POSITION has " + std::to_string(n);
     return false;
   }
   return true;
+}
+
+bool finiteVec(const float* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// Vertices whose normal was missing or broken get the area-weighted normal of their faces.
+size_t repairNormals(Mesh& mesh, const std::vector<bool>& bad) {
+  std::vector<glm::vec3> acc(mesh.vertices.size(), glm::vec3(0.0f));
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+    const glm::vec3 g = glm::cross(mesh.vertices[i[1]].position - mesh.vertices[i[0]].position,
+                                   mesh.vertices[i[2]].position - mesh.vertices[i[0]].position);
+    for (uint32_t k : i)
+      if (bad[k]) acc[k] += g;
+  }
+  size_t n = 0;
+  for (size_t v = 0; v < bad.size(); ++v) {
+    if (!bad[v]) continue;
+    const float len = glm::length(acc[v]);
+    mesh.vertices[v].normal = len > 0.0f ? acc[v] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    ++n;
+  }
+  return n;
 }
 
 // One primitive -> one Mesh. skipped = true for primitives that are not triangle lists.
@@ -192,7 +130,7 @@ bool convertPrimitive(Ctx& c, const tinygltf::Primitive& p, const std::string& w
   const size_t n = pos.size() / 3;
   if (!attribute(p, "NORMAL", 3, n, c, nrm, hasN, e) || !attribute(p, "TANGENT", 4, n, c, tan, hasT, e) ||
       !attribute(p, "TEXCOORD_0", 2, n, c, uv, hasUv, e)) {
-    err = where + " attribute: " + e;
+    err = where + " " + e;
     return false;
   }
   if (p.indices >= 0) {
@@ -221,20 +159,36 @@ bool convertPrimitive(Ctx& c, const tinygltf::Primitive& p, const std::string& w
     return false;
   }
   mesh.vertices.resize(n);
+  std::vector<bool> badNormal(hasN ? n : 0, false);
+  bool badTangent = false;
+  size_t badUv = 0;
   for (size_t v = 0; v < n; ++v) {
     Vertex& x = mesh.vertices[v];
     x.position = glm::make_vec3(&pos[v * 3]);
     if (hasN) {
       const glm::vec3 nn = glm::make_vec3(&nrm[v * 3]);
       const float len = glm::length(nn);
-      x.normal = len > 1e-12f ? nn / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      badNormal[v] = !finiteVec(&nrm[v * 3], 3) || !(len > 1e-12f);
+      if (!badNormal[v]) x.normal = nn / len;
     }
-    if (hasT) x.tangent = glm::make_vec4(&tan[v * 4]);
-    if (hasUv) x.uv = glm::make_vec2(&uv[v * 2]);
+    if (hasT) {
+      const glm::vec3 t = glm::make_vec3(&tan[v * 4]);
+      const float len = glm::length(t);
+      badTangent = badTangent || !finiteVec(&tan[v * 4], 4) || !(len > 1e-12f);
+      x.tangent = glm::vec4(t / len, tan[v * 4 + 3] < 0.0f ? -1.0f : 1.0f);
+    }
+    if (hasUv && finiteVec(&uv[v * 2], 2)) x.uv = glm::make_vec2(&uv[v * 2]);
+    else if (hasUv) ++badUv;
   }
+  if (hasN) {
+    if (const size_t fixed = repairNormals(mesh, badNormal); fixed > 0)
+      c.warn(where + ": " + std::to_string(fixed) + " zero or non-finite normals replaced by face normals");
+  }
+  if (badTangent) c.warn(where + ": non-finite tangents; all tangents regenerated");
+  if (badUv) c.warn(where + ": " + std::to_string(badUv) + " non-finite TEXCOORD_0 values set to 0");
   mesh.material = p.material;
   if (!hasN) generateFlatNormals(mesh);
-  if (!hasT) generateTangents(mesh);
+  if (!hasT || badTangent) generateTangents(mesh);
   computeMeshBounds(mesh);
   return true;
 }
@@ -448,11 +402,11 @@ bool loadImpl(const std::string& path, Scene& out, std::string& error, std::vect
     return fail(std::to_string(model.nodes.size()) + " nodes, over the limit of " +
                 std::to_string(GltfLimits::kMaxNodes));
 
-  Ctx c{model, out, warnings, {}, {}, {}, {}, {}, 0, 0};
+  Ctx c{model, out, warnings, {}, {}, {}, {}, 0, 0};
   c.meshPrims.resize(model.meshes.size());
   c.meshDone.assign(model.meshes.size(), false);
   c.nodeSeen.assign(model.nodes.size(), false);
-  if (!convertMaterials(c, e)) return fail(e);
+  if (!convertMaterials(model, out, warnings, e)) return fail(e);
 
   std::vector<int> roots;
   if (model.defaultScene >= static_cast<int>(model.scenes.size()))

@@ -144,6 +144,15 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 
   const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  // ALL_COMMANDS: each stamp waits for the work before it, so differences are per-pass times.
+  auto stamp = [&](uint32_t i) {
+    if (d.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, d.timestamps, d.firstTimestamp + i);
+  };
+  stamp(0);
+  if (copyFloor) {
+    stamp(1);
+    stamp(2);
+  }
   if (!copyFloor) {
     Push p;
     p.sampled(LUSTER_BIND_PREPARE_DEPTH, d.depth.view, d.depthLayout);
@@ -160,6 +169,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     vkCmdDispatch(cmd, tilesX, tilesY, 1);
     bufferBarrier(cmd, {c->buffer, debugBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw);
+    stamp(1);
 
     if (micro || debug) {
       Push w;
@@ -182,6 +192,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     vkCmdDispatch(cmd, groups(tilesX * tilesY, LUSTER_TILE_PASS_WG), 1, 1);
     bufferBarrier(cmd, {c->buffer, debugBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw);
+    stamp(2);
   }
 
   Push p;
@@ -204,6 +215,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
   vkCmdDispatch(cmd, groups(wo, LUSTER_TILE), groups(ho, LUSTER_TILE), 1);
+  stamp(3);
 
   bufferBarrier(cmd, {c->statsBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

@@ -251,12 +251,14 @@ TEST_F(EngineGBuffer, ShadingMatchesCpuBrdf) {
     ASSERT_TRUE(renderAndRead(*dev, *pass, targets, v, g[e]));
   }
   const glm::mat3 viewToWorld(cam.world);
-  // Tolerance: B10G11R11 rounds to 6 (R, G) / 5 (B) mantissa bits, i.e. <= 0.8 % / 1.6 % relative;
-  // the GPU shades the interpolated normal and position, the CPU the decoded 16-bit octahedral
-  // normal and the position rebuilt from 32-bit depth (~1e-4 rad, ~1e-6 relative), which moves a
-  // roughness-0.35 highlight by well under 1 %. 3 % relative + 2e-3 absolute (B10G11R11 near 0).
+  // Tolerance: B10G11R11 keeps 6 (R, G) / 5 (B) mantissa bits: one ulp is 1.6 % / 3.1 % relative,
+  // the worst case when the conversion truncates instead of rounding. On top, the GPU shades the
+  // interpolated normal and position, the CPU the decoded 16-bit octahedral normal and the position
+  // rebuilt from 32-bit depth (~1e-4 rad, ~1e-6 relative): well under 1 % on a roughness-0.35
+  // highlight. So one ulp + 1 % per channel, plus 2e-3 absolute for values near zero.
+  const float kRelTol[3] = {0.026f, 0.026f, 0.042f};
   int compared = 0;
-  float maxRel[2] = {0.0f, 0.0f};
+  float maxRel[2][3] = {};
   for (int e = 0; e < 2; ++e)
     for (uint32_t y = 1; y < kH; y += 3)
       for (uint32_t x = 1; x < kW; x += 3) {
@@ -273,16 +275,18 @@ TEST_F(EngineGBuffer, ShadingMatchesCpuBrdf) {
         const ShadingResult ref = shadeCpu(in, scene.lights, scene.ambient);
         const glm::vec3 gd = rgb(g[e].diffuse, x, y), gs = rgb(g[e].specular, x, y);
         for (int c = 0; c < 3; ++c) {
-          EXPECT_NEAR(gd[c], ref.diffuse[c], 0.03f * ref.diffuse[c] + 2e-3f) << "diffuse " << x << "," << y;
-          EXPECT_NEAR(gs[c], ref.specular[c], 0.03f * ref.specular[c] + 2e-3f) << "specular " << x << "," << y;
-          maxRel[0] = std::max(maxRel[0], std::abs(gd[c] - ref.diffuse[c]) / (ref.diffuse[c] + 1e-2f));
-          maxRel[1] = std::max(maxRel[1], std::abs(gs[c] - ref.specular[c]) / (ref.specular[c] + 1e-2f));
+          const float rel = kRelTol[c];
+          EXPECT_NEAR(gd[c], ref.diffuse[c], rel * ref.diffuse[c] + 2e-3f) << "diffuse " << x << "," << y << " c" << c;
+          EXPECT_NEAR(gs[c], ref.specular[c], rel * ref.specular[c] + 2e-3f) << "specular " << x << "," << y << " c" << c;
+          maxRel[0][c] = std::max(maxRel[0][c], std::abs(gd[c] - ref.diffuse[c]) / (ref.diffuse[c] + 1e-2f));
+          maxRel[1][c] = std::max(maxRel[1][c], std::abs(gs[c] - ref.specular[c]) / (ref.specular[c] + 1e-2f));
         }
         ++compared;
       }
   EXPECT_GT(compared, 1000);
-  std::printf("compared %d samples: max relative error diffuse %.4f specular %.4f\n", compared,
-              double(maxRel[0]), double(maxRel[1]));
+  std::printf("compared %d samples: max relative error (r g b) diffuse %.4f %.4f %.4f specular %.4f %.4f %.4f\n",
+              compared, double(maxRel[0][0]), double(maxRel[0][1]), double(maxRel[0][2]), double(maxRel[1][0]),
+              double(maxRel[1][1]), double(maxRel[1][2]));
 
   // Moving the shading eye changes the specular layer and nothing else.
   double specDiff = 0.0, specSum = 0.0;
@@ -321,7 +325,8 @@ TEST_F(EngineGBuffer, MirroredInstanceRendersItsFrontFaces) {
 }
 
 TEST_F(EngineGBuffer, DoubleSidedFacesCameraFromBelow) {
-  const TestCamera below = makeCamera({0.5f, -2.0f, 3.0f}, {0.0f, 0.0f, 0.0f});
+  // Aimed at a point of the plane away from the sphere, which sits on the plane at the origin.
+  const TestCamera below = makeCamera({0.5f, -2.0f, 3.0f}, {2.0f, 0.0f, -2.0f});
   GBufferImages single;
   ASSERT_TRUE(renderAndRead(*dev, *pass, targets, below.params(), single));
   Scene s = scene;

@@ -10,3 +10,24 @@ if(LUSTER_BUILD_ENGINE)
     LIBS luster_pass_test_support
     LABELS gpu passes)
 endif()
+
+# CPU reference behaviour (no GPU, no engine): the paper's section-3 properties on the executable spec.
+luster_add_test(passes_reference_tests
+  SOURCES test_reference_behaviour.cpp synthetic.cpp
+  LIBS luster::reference
+  LABELS passes)
+
+if(LUSTER_BUILD_ENGINE)
+  luster_add_test(passes_gpu_behaviour_tests
+    SOURCES test_gpu_behaviour.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
+  luster_add_test(passes_hard_case_tests
+    SOURCES test_hard_cases.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
+  luster_add_test(passes_validation_tests
+    SOURCES test_validation.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
+endif()

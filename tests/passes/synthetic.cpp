@@ -143,3 +143,102 @@ double psnrSrgb(const std::vector<cpu::Vec4>& a, const std::vector<cpu::Vec4>& b
 double psnrUnit(const std::vector<cpu::Vec4>& a, const std::vector<cpu::Vec4>& b) { return psnrOf(a, b, false); }
 
 }  // namespace luster::test
+
+// ---- Helpers added for the behaviour / hard-case tests -------------------------------------------
+namespace luster::test {
+
+std::vector<int> objectIds(const SyntheticScene& sc, uint32_t W, uint32_t H, const float m[16]) {
+  std::vector<int> ids(size_t(W) * H, kSkyId);
+  const float sx = m[0], sy = -m[5];
+  for (uint32_t y = 0; y < H; ++y) {
+    for (uint32_t x = 0; x < W; ++x) {
+      const float nx = (float(x) + 0.5f) / float(W) * 2.0f - 1.0f;
+      const float ny = (float(y) + 0.5f) / float(H) * 2.0f - 1.0f;
+      const float dir[3] = {nx / sx, -ny / sy, -1.0f};
+      float best = std::numeric_limits<float>::infinity();
+      int id = kSkyId;
+      for (size_t k = 0; k < sc.spheres.size(); ++k) {
+        const Sphere& s = sc.spheres[k];
+        const float oc[3] = {-s.cx, -s.cy, -s.cz};
+        const float a = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
+        const float b = 2.0f * (oc[0] * dir[0] + oc[1] * dir[1] + oc[2] * dir[2]);
+        const float c = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - s.r * s.r;
+        const float disc = b * b - 4 * a * c;
+        if (disc < 0) continue;
+        const float t = (-b - std::sqrt(disc)) / (2 * a);
+        if (t > 0 && t < best) {
+          best = t;
+          id = int(k);
+        }
+      }
+      if (sc.floor && dir[1] < 0) {
+        const float t = sc.floorY / dir[1];
+        if (t > 0 && t < best) {
+          best = t;
+          id = kFloorId;
+        }
+      }
+      if (sc.backWall) {
+        const float t = sc.wallZ / dir[2];
+        if (t > 0 && t < best) {
+          best = t;
+          id = kWallId;
+        }
+      }
+      ids[size_t(y) * W + x] = id;
+    }
+  }
+  return ids;
+}
+
+SyntheticScene scaledScene(const SyntheticScene& s, float k) {
+  SyntheticScene o = s;
+  for (Sphere& sp : o.spheres) {
+    sp.cx *= k;
+    sp.cy *= k;
+    sp.cz *= k;
+    sp.r *= k;
+  }
+  o.floorY *= k;
+  o.wallZ *= k;
+  for (float& l : o.light) l *= k;
+  return o;
+}
+
+cpu::Frame planarFrame(uint32_t W, uint32_t H, float z) {
+  cpu::Frame f;
+  f.width = W;
+  f.height = H;
+  const size_t n = size_t(W) * H;
+  f.depth.assign(n, 0.1f / z);  // projection(): reversed-Z infinite, near 0.1
+  f.normal.assign(n, {0.0f, 0.0f, 1.0f});
+  f.diffuse.resize(n);
+  f.specular.resize(n);
+  for (uint32_t y = 0; y < H; ++y) {
+    for (uint32_t x = 0; x < W; ++x) {
+      const size_t i = size_t(y) * W + x;
+      // Integer hash -> values in [0.05, 1]: no two neighbours alike, so shifts are visible.
+      uint32_t h = x * 73856093u ^ y * 19349663u;
+      h ^= h >> 13;
+      h *= 0x5bd1e995u;
+      h ^= h >> 15;
+      const float r = 0.05f + 0.95f * float(h & 1023u) / 1023.0f;
+      const float g = 0.05f + 0.95f * float((h >> 10) & 1023u) / 1023.0f;
+      f.diffuse[i] = {r, g, 0.5f, 1.0f};
+      f.specular[i] = {g, 0.05f + 0.95f * float((h >> 20) & 1023u) / 1023.0f, r, 1.0f};
+    }
+  }
+  return f;
+}
+
+float maxRadiance(const std::vector<cpu::Vec4>& layer) {
+  float m = 0.0f;
+  for (const cpu::Vec4& c : layer) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::isfinite(c[size_t(k)])) m = std::max(m, c[size_t(k)]);
+    }
+  }
+  return m;
+}
+
+}  // namespace luster::test

@@ -41,3 +41,26 @@ double psnrSrgb(const std::vector<cpu::Vec4>& a, const std::vector<cpu::Vec4>& b
 double psnrUnit(const std::vector<cpu::Vec4>& a, const std::vector<cpu::Vec4>& b);
 
 }  // namespace luster::test
+
+// ---- Helpers added for the behaviour / hard-case tests -------------------------------------------
+namespace luster::test {
+
+/// Object id per pixel of `scene` as `render` sees it: sphere index (0..), then
+/// kFloorId for the floor, kWallId for the back wall, kSkyId where nothing is hit.
+constexpr int kSkyId = -1;
+constexpr int kFloorId = 1000;
+constexpr int kWallId = 1001;
+std::vector<int> objectIds(const SyntheticScene& scene, uint32_t width, uint32_t height, const float proj[16]);
+
+/// The same scene scaled about the camera by `k` (sphere centres and radii, plane offsets, light).
+SyntheticScene scaledScene(const SyntheticScene& scene, float k);
+
+/// A fronto-parallel plane at view distance z filling the whole image (normal (0,0,1), reversed-Z
+/// infinite depth znear / z for the projection of `projection()`), with deterministic, non-trivial
+/// diffuse and specular patterns (values in [0.05, 1]), alpha 1.
+cpu::Frame planarFrame(uint32_t width, uint32_t height, float z);
+
+/// Largest finite RGB value of an image layer (0 if none).
+float maxRadiance(const std::vector<cpu::Vec4>& layer);
+
+}  // namespace luster::test

@@ -30,7 +30,7 @@ Scene expectLoads(const fs::path& file, std::vector<std::string>* warnings = nul
 
 }  // namespace
 
-TEST(GltfGenerated, ValidTriangleLoadsWithFlatNormals) {
+TEST(SceneGltfGenerated, ValidTriangleLoadsWithFlatNormals) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   const Scene s = expectLoads(g.writeGltf(dir, "tri"));
@@ -46,7 +46,7 @@ TEST(GltfGenerated, ValidTriangleLoadsWithFlatNormals) {
   EXPECT_EQ(s.boundsMax, glm::vec3(1, 1, 0));
 }
 
-TEST(GltfGenerated, GlbLoadsAndNonIndexedGetsIndices) {
+TEST(SceneGltfGenerated, GlbLoadsAndNonIndexedGetsIndices) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["meshes"][0]["primitives"][0].erase("indices");
@@ -57,7 +57,7 @@ TEST(GltfGenerated, GlbLoadsAndNonIndexedGetsIndices) {
   EXPECT_EQ(s.meshes[0].indices.size(), 3u);
 }
 
-TEST(GltfGenerated, TransformsLightsAndCameras) {
+TEST(SceneGltfGenerated, TransformsLightsAndCameras) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -88,7 +88,7 @@ TEST(GltfGenerated, TransformsLightsAndCameras) {
   EXPECT_EQ(glm::vec3(sc.cameras[0].world[3]), glm::vec3(4, 5, 6));
 }
 
-TEST(GltfGenerated, NonTrianglePrimitivesAreSkippedWithAWarning) {
+TEST(SceneGltfGenerated, NonTrianglePrimitivesAreSkippedWithAWarning) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["meshes"][0]["primitives"][0]["mode"] = 1;  // LINES
@@ -99,7 +99,7 @@ TEST(GltfGenerated, NonTrianglePrimitivesAreSkippedWithAWarning) {
   EXPECT_NE(warnings[0].find("not TRIANGLES"), std::string::npos) << warnings[0];
 }
 
-TEST(GltfGenerated, SparseAccessorOverridesBaseValues) {
+TEST(SceneGltfGenerated, SparseAccessorOverridesBaseValues) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   // Sparse: vertex 2 becomes (0, 3, 0). Indices (uint8) and values appended to the buffer.
@@ -118,13 +118,32 @@ TEST(GltfGenerated, SparseAccessorOverridesBaseValues) {
   EXPECT_FLOAT_EQ(s.meshes[0].boundsMax.y, 3.0f);
 }
 
-TEST(GltfMalformed, BadJson) {
+TEST(SceneGltfGenerated, BrokenNormalsAreRepairedWithAWarning) {
+  const fs::path dir = luster::test::freshDir();
+  TinyGltf g;
+  // NORMAL accessor appended: vertex 1 NaN (as exporters write for degenerate faces).
+  const float n[9] = {0, 0, 1, std::numeric_limits<float>::quiet_NaN(), 0, 1, 0, 0, 1};
+  const size_t at = g.bin.size();
+  g.bin.insert(g.bin.end(), reinterpret_cast<const uint8_t*>(n), reinterpret_cast<const uint8_t*>(n) + sizeof(n));
+  g.json["buffers"][0]["byteLength"] = g.bin.size();
+  g.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", sizeof(n)}});
+  g.json["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+  g.json["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
+  std::vector<std::string> warnings;
+  const Scene s = expectLoads(g.writeGltf(dir, "nannormal"), &warnings);
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_NEAR(s.meshes[0].vertices[1].normal.z, 1.0f, 1e-6f);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("normals replaced"), std::string::npos) << warnings[0];
+}
+
+TEST(SceneGltfMalformed, BadJson) {
   const fs::path dir = luster::test::freshDir();
   luster::test::writeText(dir / "bad.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [ {");
   expectRefused(dir / "bad.gltf", {"bad JSON"});
 }
 
-TEST(GltfMalformed, TruncatedGlbAtManyLengths) {
+TEST(SceneGltfMalformed, TruncatedGlbAtManyLengths) {
   const fs::path dir = luster::test::freshDir();
   const auto glb = TinyGltf().glb();
   for (size_t cut : {size_t(0), size_t(3), size_t(11), size_t(12), size_t(19), size_t(20), size_t(40),
@@ -137,7 +156,7 @@ TEST(GltfMalformed, TruncatedGlbAtManyLengths) {
   expectRefused(dir / "cutlast.glb", {"truncated"});
 }
 
-TEST(GltfMalformed, TruncatedRealGlb) {
+TEST(SceneGltfMalformed, TruncatedRealGlb) {
   LUSTER_REQUIRE_ASSETS(assets);
   const auto real = luster::test::readBytes(fs::path(assets) / "specular-test" / "SpecularTest.glb");
   ASSERT_GT(real.size(), 1000u);
@@ -149,34 +168,34 @@ TEST(GltfMalformed, TruncatedRealGlb) {
   }
 }
 
-TEST(GltfMalformed, AccessorOverrunsItsBufferView) {
+TEST(SceneGltfMalformed, AccessorOverrunsItsBufferView) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["accessors"][0]["count"] = 4;
   expectRefused(g.writeGltf(dir, "overrun"), {"mesh 0 'tri' primitive 0", "POSITION", "accessor 0", "overrun"});
 }
 
-TEST(GltfMalformed, BufferViewOverrunsBuffer) {
+TEST(SceneGltfMalformed, BufferViewOverrunsBuffer) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["bufferViews"][1]["byteOffset"] = 40;  // 40 + 6 > 44 bytes
   expectRefused(g.writeGltf(dir, "bvoverrun"), {"indices", "bufferView 1", "overruns buffer 0"});
 }
 
-TEST(GltfMalformed, IndexBeyondVertexCount) {
+TEST(SceneGltfMalformed, IndexBeyondVertexCount) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.setIndex(2, 3);
   expectRefused(g.writeGltf(dir, "badindex"), {"mesh 0 'tri' primitive 0", "index 2 = 3 >= vertex count 3"});
 }
 
-TEST(GltfMalformed, MissingBin) {
+TEST(SceneGltfMalformed, MissingBin) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   expectRefused(g.writeGltf(dir, "nobin", false), {"nobin.bin"});
 }
 
-TEST(GltfMalformed, UriLeavingTheFolder) {
+TEST(SceneGltfMalformed, UriLeavingTheFolder) {
   const fs::path dir = luster::test::freshDir();
   fs::create_directories(dir / "scene");
   TinyGltf g;
@@ -188,14 +207,14 @@ TEST(GltfMalformed, UriLeavingTheFolder) {
   expectRefused(a.writeGltf(dir / "scene", "absolute", false), {"absolute"});
 }
 
-TEST(GltfMalformed, NanPosition) {
+TEST(SceneGltfMalformed, NanPosition) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.setFloat(4, std::numeric_limits<float>::quiet_NaN());
   expectRefused(g.writeGltf(dir, "nan"), {"POSITION", "accessor 0", "not finite"});
 }
 
-TEST(GltfMalformed, UnsupportedRequiredExtension) {
+TEST(SceneGltfMalformed, UnsupportedRequiredExtension) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["extensionsUsed"] = {"EXT_made_up"};
@@ -203,7 +222,7 @@ TEST(GltfMalformed, UnsupportedRequiredExtension) {
   expectRefused(g.writeGltf(dir, "ext"), {"required extension EXT_made_up is not supported"});
 }
 
-TEST(GltfMalformed, MaterialAndTextureIndicesOutOfRange) {
+TEST(SceneGltfMalformed, MaterialAndTextureIndicesOutOfRange) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["meshes"][0]["primitives"][0]["material"] = 3;
@@ -213,7 +232,7 @@ TEST(GltfMalformed, MaterialAndTextureIndicesOutOfRange) {
   expectRefused(t.writeGltf(dir, "tex"), {"material 0 baseColorTexture", "texture 7 does not exist"});
 }
 
-TEST(GltfMalformed, NodeCycleAndDepthLimit) {
+TEST(SceneGltfMalformed, NodeCycleAndDepthLimit) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
   g.json["nodes"] = {{{"children", {1}}}, {{"children", {0}}, {"mesh", 0}}};
@@ -225,7 +244,7 @@ TEST(GltfMalformed, NodeCycleAndDepthLimit) {
   expectRefused(d.writeGltf(dir, "deep"), {"deeper than 256"});
 }
 
-TEST(GltfMalformed, MissingFileAndWrongAttributeType) {
+TEST(SceneGltfMalformed, MissingFileAndWrongAttributeType) {
   const fs::path dir = luster::test::freshDir();
   expectRefused(dir / "does-not-exist.gltf", {"cannot open"});
   TinyGltf g;

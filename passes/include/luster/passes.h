@@ -191,7 +191,16 @@ struct DispatchDesc {
   /// rules as the outputs.
   VkBuffer debugMaps = VK_NULL_HANDLE;
   VkDeviceSize debugMapsOffset = 0;
+  /// Optional: a timestamp query pool with kTimestampCount queries from firstTimestamp, reset by
+  /// the application. The library writes: [0] start, [1] after prepare, [2] after warpmap + tiles,
+  /// [3] after reproject (CopyFloor: [1] = [2] = [0]). Differences times timestampPeriod give the
+  /// per-pass GPU times.
+  VkQueryPool timestamps = VK_NULL_HANDLE;
+  uint32_t firstTimestamp = 0;
 };
+
+/// Number of timestamps a dispatch writes when DispatchDesc::timestamps is set.
+constexpr uint32_t kTimestampCount = 4;
 
 /// Bytes a debug-map buffer needs for a W_in x H_in input.
 inline VkDeviceSize debugMapsSize(uint32_t inputWidth, uint32_t inputHeight) {

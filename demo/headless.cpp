@@ -1,0 +1,235 @@
+// luster-demo --headless: the walkthrough, offscreen, through engine::StereoRenderer.
+#include "options.h"
+
+#include "io/image_io.h"
+#include "scene/scene_description.h"
+
+#include <luster/reference.h>
+
+#include "luster_shared.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace luster::demo {
+namespace {
+
+using engine::FloatImage;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = p * double(v.size() - 1);
+  const size_t lo = size_t(pos), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
+}
+
+bool writeTextAtomic(const fs::path& path, const std::string& text, std::string& error) {
+  const std::string tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  std::ofstream f(tmp);
+  f << text;
+  f.close();
+  if (!f || std::rename(tmp.c_str(), path.string().c_str()) != 0) {
+    std::remove(tmp.c_str());
+    error = "could not write " + path.string() + ".";
+    return false;
+  }
+  return true;
+}
+
+/// Composite L = D + S and R likewise from the four RGBA layers.
+void composite(const std::vector<float> layers[4], uint32_t w, uint32_t h, FloatImage& left, FloatImage& right) {
+  left = {w, h, 4, std::vector<float>(size_t(w) * h * 4)};
+  right = left;
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      left.pixels[i * 4 + size_t(c)] = layers[0][i * 4 + size_t(c)] + layers[2][i * 4 + size_t(c)];
+      right.pixels[i * 4 + size_t(c)] = layers[1][i * 4 + size_t(c)] + layers[3][i * 4 + size_t(c)];
+    }
+    left.pixels[i * 4 + 3] = layers[0][i * 4 + 3];
+    right.pixels[i * 4 + 3] = layers[1][i * 4 + 3];
+  }
+}
+
+FloatImage sideBySide(const FloatImage& l, const FloatImage& r) {
+  FloatImage o{l.width * 2, l.height, 4, std::vector<float>(size_t(l.width) * 2 * l.height * 4)};
+  for (uint32_t y = 0; y < l.height; ++y) {
+    std::copy_n(&l.pixels[size_t(y) * l.width * 4], l.width * 4, &o.pixels[size_t(y) * o.width * 4]);
+    std::copy_n(&r.pixels[size_t(y) * r.width * 4], r.width * 4, &o.pixels[(size_t(y) * o.width + l.width) * 4]);
+  }
+  return o;
+}
+
+/// Dubois red-cyan of the tonemapped eyes, display-referred (for writePngDirect).
+FloatImage anaglyph(const FloatImage& l, const FloatImage& r, float exposure) {
+  FloatImage o{l.width, l.height, 3, std::vector<float>(size_t(l.width) * l.height * 3)};
+  using shader::luster_srgb_encode;
+  using shader::luster_tonemap;
+  for (size_t i = 0; i < size_t(l.width) * l.height; ++i) {
+    cpu::Vec3 a, b;
+    for (int c = 0; c < 3; ++c) {
+      a[size_t(c)] = luster_tonemap(l.pixels[i * 4 + size_t(c)] * exposure);
+      b[size_t(c)] = luster_tonemap(r.pixels[i * 4 + size_t(c)] * exposure);
+    }
+    const cpu::Vec3 m = cpu::anaglyphDubois(a, b);
+    for (int c = 0; c < 3; ++c) o.pixels[i * 3 + size_t(c)] = std::min(luster_srgb_encode(m[size_t(c)]), 1.0f);
+  }
+  return o;
+}
+
+bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options& o, const engine::Buffer& debug,
+                   std::string& error) {
+  const fs::path dir = o.dump;
+  engine::GBufferTargets& t = r.cyclopean(o.stereo.supersample);
+  const uint32_t w = t.width, h = t.height;
+  const char* targetNames[4] = {"depth", "normal", "diffuse", "specular"};
+  const engine::Image* images[4] = {&t.depth, &t.normal, &t.diffuse, &t.specular};
+  for (int i = 0; i < 4; ++i) {
+    std::vector<uint8_t> bytes;
+    FloatImage img;
+    if (!readbackImage(dev, *images[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) ||
+        !decodeToRgba(images[i]->format, w, h, bytes, img, error)) {
+      if (error.empty()) error = "reading back the G-buffer failed.";
+      return false;
+    }
+    if (i == 0) {
+      std::vector<float> d(size_t(w) * h);
+      for (size_t k = 0; k < d.size(); ++k) d[k] = img.pixels[k * 4];
+      if (!engine::writeExrMap((dir / "depth.exr").string(), w, h, d, error)) return false;
+    } else {
+      FloatImage rgb{w, h, 3, {}};
+      for (size_t k = 0; k < size_t(w) * h; ++k)
+        for (int c = 0; c < 3; ++c) rgb.pixels.push_back(img.pixels[k * 4 + size_t(c)]);
+      if (!writeExr((dir / (std::string(targetNames[i]) + ".exr")).string(), rgb, error)) return false;
+    }
+  }
+  if (!debug.mapped) return true;  // the maps exist for the performance path only
+  const char* planes[8] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
+  const float* base = static_cast<const float*>(debug.mapped);
+  for (int p = 0; p < 8; ++p) {
+    std::vector<float> v(base + size_t(p) * w * h, base + size_t(p + 1) * w * h);
+    if (!engine::writeExrMap((dir / (std::string(planes[p]) + ".exr")).string(), w, h, v, error)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int runHeadless(const Options& o) {
+  std::string error;
+  engine::Scene scene;
+  engine::CameraPath path;
+  if (!engine::loadAnyScene(o.scene, scene, path, error)) {  // before anything is written
+    std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+    return 1;
+  }
+  engine::DeviceOptions dopt;
+  dopt.preference = o.device;
+  auto dev = engine::Device::create(dopt, error);
+  if (!dev) {
+    std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+    return 1;
+  }
+  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error);
+  if (!renderer) {
+    std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+    return 1;
+  }
+  std::error_code ec;
+  for (const std::string& dir : {o.out, o.dump}) {
+    if (!dir.empty() && (fs::create_directories(dir, ec), ec)) {
+      std::fprintf(stderr, "luster-demo: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
+      return 1;
+    }
+  }
+  std::printf("luster-demo: %s (%zu triangles) on %s, %ux%u per eye, %d frames -> %s\n", scene.name.c_str(),
+              scene.triangleCount(), dev->name().c_str(), o.width, o.height, o.frames, o.out.c_str());
+
+  engine::Buffer debug{};
+  const bool perf = o.method == engine::Method::Performance;
+  if (!o.dump.empty() && perf) {
+    const uint32_t ss = o.stereo.supersample;
+    debug = engine::createBuffer(*dev, debugMapsSize(o.width * ss, o.height * ss), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                 true);
+  }
+  std::vector<double> frameMs, passMs;
+  int status = 0;
+  for (int f = 0; f < o.frames && status == 0; ++f) {
+    const bool last = f == o.frames - 1;
+    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
+    const glm::mat4 world = path.at(t).world();
+    engine::StereoSettings s = o.stereo;
+    s.debugMaps = last ? debug.buffer : VK_NULL_HANDLE;
+    bool recorded = true;
+    const double wall = dev->submitAndWait(
+        [&](VkCommandBuffer cmd) { recorded = renderer->record(cmd, o.method, world, path.yfov, s, error); });
+    if (!recorded || wall < 0.0) {
+      if (error.empty()) error = "the frame's submit failed.";
+      status = 1;
+      break;
+    }
+    frameMs.push_back(wall);
+    engine::PassTimes pt;
+    if (renderer->passTimes(pt)) passMs.push_back(pt.total);
+    if (!(last || f % o.pngEvery == 0)) continue;
+
+    std::vector<float> layers[4];
+    if (!renderer->readLayers(layers)) {
+      error = "reading back the stereo layers failed.";
+      status = 1;
+      break;
+    }
+    FloatImage left, right;
+    composite(layers, o.width, o.height, left, right);
+    char stem[64];
+    std::snprintf(stem, sizeof(stem), "frame_%04d_", f);
+    const std::string base = (fs::path(o.out) / stem).string();
+    bool ok = engine::writePngDirect(base + "anaglyph.png", anaglyph(left, right, o.exposure), error) &&
+              engine::writePngTonemapped(base + "sbs.png", sideBySide(left, right), o.exposure, error);
+    if (ok && last) {
+      const std::string dir = fs::path(o.out).string() + "/";
+      ok = engine::writePngTonemapped(dir + "left.png", left, o.exposure, error) &&
+           engine::writePngTonemapped(dir + "right.png", right, o.exposure, error) &&
+           engine::writeExr(dir + "left.exr", left, error) && engine::writeExr(dir + "right.exr", right, error);
+      if (ok && !o.dump.empty()) ok = dumpLastFrame(*dev, *renderer, o, debug, error);
+    }
+    if (!ok) status = 1;
+    std::printf("\r  frame %d/%d  %.1f ms", f + 1, o.frames, wall);
+    std::fflush(stdout);
+  }
+  std::printf("\n");
+  if (status == 0) {
+    char summary[640];
+    std::snprintf(summary, sizeof(summary),
+                  "%s on %s, %ux%u per eye, %zu frames: frame wall ms (G-buffer + stereo passes, submit+wait) "
+                  "median %.2f p10 %.2f p90 %.2f; luster::passes GPU ms median %.2f\n",
+                  scene.name.c_str(), dev->name().c_str(), o.width, o.height, frameMs.size(), percentile(frameMs, 0.5),
+                  percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5));
+    std::string json = "{\n  \"device\": \"" + dev->name() + "\",\n  \"scene\": \"" + scene.name + "\",\n";
+    json += "  \"width\": " + std::to_string(o.width) + ",\n  \"height\": " + std::to_string(o.height) + ",\n";
+    json += "  \"frames\": " + std::to_string(frameMs.size()) + ",\n  \"frame_ms\": {\"median\": " +
+            std::to_string(percentile(frameMs, 0.5)) + ", \"p10\": " + std::to_string(percentile(frameMs, 0.1)) +
+            ", \"p90\": " + std::to_string(percentile(frameMs, 0.9)) + "},\n  \"passes_ms_median\": " +
+            std::to_string(percentile(passMs, 0.5)) + "\n}\n";
+    std::fputs(summary, stdout);
+    if (!writeTextAtomic(fs::path(o.out) / "frametimes.json", json, error) ||
+        !writeTextAtomic(fs::path(o.out) / "summary.txt", summary, error)) {
+      status = 1;
+    }
+  }
+  if (debug.buffer) engine::destroyBuffer(*dev, debug);
+  if (status != 0) std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+  if (dev->validationErrorCount() > 0) {
+    std::fprintf(stderr, "luster-demo: %u validation errors\n", dev->validationErrorCount());
+    status = status ? status : 3;
+  }
+  return status;
+}
+
+}  // namespace luster::demo

@@ -1,0 +1,244 @@
+#include "stereo/stereo_renderer.h"
+
+#include "io/image_io.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <cstring>
+
+namespace luster::engine {
+namespace {
+
+constexpr VkFormat kLayerFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr uint32_t kQueries = 2 * kTimestampCount;
+
+void layerBarrier(VkCommandBuffer cmd, const Image& img, VkImageLayout from, VkPipelineStageFlags2 srcStage,
+                  VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  imageBarrier(cmd, img, from, VK_IMAGE_LAYOUT_GENERAL, srcStage, srcAccess, dstStage, dstAccess);
+}
+
+ImageRef ref(const Image& img) { return {img.view, img.format, img.width, img.height}; }
+
+}  // namespace
+
+struct StereoRenderer::Impl {
+  Device* device = nullptr;
+  uint32_t width = 0, height = 0;
+  std::unique_ptr<GBufferPass> gbuffer;
+  GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
+  GBufferTargets eyes[2];
+  Image layers[4];
+  Image scratch[2];  // outputs a reference dispatch must have but does not keep
+  bool layersReady = false;
+  luster::Context* passes = nullptr;
+  VkQueryPool queries = VK_NULL_HANDLE;
+  uint32_t lastStampSets = 0;  // how many timestamp sets the last frame wrote
+  std::string message;
+
+  static void onMessage(Result, const char* text, void* user) { static_cast<Impl*>(user)->message = text; }
+
+  GBufferTargets& centreTargets(uint32_t ss) {
+    GBufferTargets& t = cyclopean[ss == 2 ? 1 : 0];
+    if (!t.width) t = gbuffer->createTargets(width * ss, height * ss);
+    return t;
+  }
+
+  DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t) const {
+    DispatchDesc d;
+    d.commandBuffer = cmd;
+    d.depth = ref(t.depth);
+    d.normal = ref(t.normal);
+    d.diffuse = ref(t.diffuse);
+    d.specular = ref(t.specular);
+    d.form = OutputForm::Layers;
+    return d;
+  }
+};
+
+std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Scene& scene, uint32_t width,
+                                                       uint32_t height, std::string& error) {
+  std::unique_ptr<StereoRenderer> r(new StereoRenderer());
+  r->impl_ = std::make_unique<Impl>();
+  Impl& m = *r->impl_;
+  m.device = &device;
+  m.width = width;
+  m.height = height;
+  m.gbuffer = GBufferPass::create(device, scene, error);
+  if (!m.gbuffer) return nullptr;
+  for (int e = 0; e < 2; ++e) m.eyes[e] = m.gbuffer->createTargets(width, height);
+  const VkImageUsageFlags usage =
+      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  for (Image& l : m.layers) l = createImage(device, width, height, kLayerFormat, usage);
+  for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
+
+  ContextDesc cd;
+  cd.physicalDevice = device.physicalDevice();
+  cd.device = device.device();
+  cd.maxInputWidth = 2 * width;
+  cd.maxInputHeight = 2 * height;
+  cd.depthFormat = GBufferPass::kDepthFormat;
+  cd.normalFormat = GBufferPass::kNormalFormat;
+  cd.normalEncoding = NormalEncoding::Octahedral;
+  cd.colorFormat = m.gbuffer->radianceFormat();
+  cd.outputFormat = kLayerFormat;
+  cd.onMessage = &Impl::onMessage;
+  cd.messageUser = &m;
+  const Result res = createContext(cd, &m.passes);
+  if (res != Result::Success) {
+    error = std::string("luster::createContext: ") + toString(res) + ": " + m.message;
+    return nullptr;
+  }
+  VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qi.queryCount = kQueries;
+  if (vkCreateQueryPool(device.device(), &qi, nullptr, &m.queries) != VK_SUCCESS) {
+    error = "creating the timestamp query pool failed";
+    return nullptr;
+  }
+  return r;
+}
+
+StereoRenderer::~StereoRenderer() {
+  if (!impl_) return;
+  Impl& m = *impl_;
+  vkDeviceWaitIdle(m.device->device());
+  destroyContext(m.passes);
+  if (m.queries) vkDestroyQueryPool(m.device->device(), m.queries, nullptr);
+  for (Image& l : m.layers) destroyImage(*m.device, l);
+  for (Image& s : m.scratch) destroyImage(*m.device, s);
+  if (m.gbuffer) {
+    for (GBufferTargets& t : m.cyclopean) {
+      if (t.width) m.gbuffer->destroyTargets(t);
+    }
+    for (GBufferTargets& t : m.eyes) m.gbuffer->destroyTargets(t);
+  }
+}
+
+bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4& cameraWorld, float yfov,
+                            const StereoSettings& s, std::string& error) {
+  Impl& m = *impl_;
+  const glm::mat4 view = glm::inverse(cameraWorld);
+  const glm::mat4 proj = perspectiveReversedZ(yfov, float(m.width) / float(m.height), 0.05f);
+  const glm::vec3 centreEye = glm::vec3(cameraWorld[3]);
+
+  // The layers: first use from UNDEFINED, later frames after the previous frame's readers.
+  const VkAccessFlags2 anyRead = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+  for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1]}) {
+    layerBarrier(cmd, *img, m.layersReady ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_UNDEFINED,
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT : 0,
+                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  }
+  m.layersReady = true;
+  vkCmdResetQueryPool(cmd, m.queries, 0, kQueries);
+  m.lastStampSets = 0;
+
+  auto dispatch = [&](DispatchDesc& d) {
+    m.message.clear();
+    const Result r = recordDispatch(m.passes, d);
+    if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + m.message;
+    return r == Result::Success;
+  };
+
+  if (method == Method::Performance) {
+    const uint32_t ss = s.supersample == 2 ? 2 : 1;
+    GBufferTargets& t = m.centreTargets(ss);
+    m.gbuffer->record(cmd, t, {view, proj, centreEye});
+    DispatchDesc d = m.baseDesc(cmd, t);
+    d.supersample = ss;
+    for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
+    std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
+    d.interaxial = s.rig.interaxial;
+    d.zeroParallaxDistance = s.rig.zeroParallaxDistance;
+    d.microdisparity = s.microdisparity;
+    d.mode = s.mode;
+    d.searchSteps = s.searchSteps;
+    d.specularMode = s.specular;
+    d.timestamps = m.queries;
+    d.debugMaps = s.debugMaps;
+    m.lastStampSets = 1;
+    if (!dispatch(d)) return false;
+  } else {
+    for (int e = 0; e < 2; ++e) {
+      const float eye = e == 0 ? -1.0f : 1.0f;
+      const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
+      const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
+      m.gbuffer->record(cmd, m.eyes[e], {ev, ep, shading});
+      // The eye's own layers, through the library with b = 0: CopyFloor for plain copies; for the
+      // microdisparity reference an Exact dispatch whose only effect is the eye's own w-bar warp.
+      DispatchDesc d = m.baseDesc(cmd, m.eyes[e]);
+      std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
+      d.interaxial = 0.0f;
+      d.zeroParallaxDistance = s.rig.zeroParallaxDistance;
+      d.microdisparity = s.microdisparity;
+      const bool micro = method == Method::TwoViewMicrodisparity;
+      d.mode = micro ? DibrMode::Exact : DibrMode::CopyFloor;
+      d.specularMode = micro ? SpecularMode::Microdisparity : SpecularMode::OnSurface;
+      d.outputs[0] = ref(e == 0 ? m.layers[0] : m.scratch[0]);
+      d.outputs[1] = ref(e == 0 ? m.scratch[0] : m.layers[1]);
+      d.outputs[2] = ref(e == 0 ? m.layers[2] : m.scratch[1]);
+      d.outputs[3] = ref(e == 0 ? m.scratch[1] : m.layers[3]);
+      if (micro) {
+        d.timestamps = m.queries;
+        d.firstTimestamp = uint32_t(e) * kTimestampCount;
+        m.lastStampSets = uint32_t(e) + 1;
+      }
+      if (!dispatch(d)) return false;
+      // Both dispatches write the scratch images: order the second after the first (WAW).
+      for (Image& sc : m.scratch) {
+        layerBarrier(cmd, sc, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      }
+    }
+  }
+  for (Image& l : m.layers) {
+    layerBarrier(cmd, l, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                 anyRead);
+  }
+  return true;
+}
+
+bool StereoRenderer::readLayers(std::vector<float> out[4]) {
+  Impl& m = *impl_;
+  for (int i = 0; i < 4; ++i) {
+    std::vector<uint8_t> bytes;
+    if (!readbackImage(*m.device, m.layers[i], VK_IMAGE_LAYOUT_GENERAL, bytes)) return false;
+    const size_t n = size_t(m.width) * m.height * 4;
+    out[i].resize(n);
+    const uint16_t* h = reinterpret_cast<const uint16_t*>(bytes.data());
+    for (size_t k = 0; k < n; ++k) out[i][k] = halfToFloat(h[k]);
+  }
+  return true;
+}
+
+bool StereoRenderer::passTimes(PassTimes& out) const {
+  const Impl& m = *impl_;
+  out = {};
+  if (m.lastStampSets == 0) return false;
+  uint64_t t[kQueries] = {};
+  const uint32_t n = m.lastStampSets * kTimestampCount;
+  if (vkGetQueryPoolResults(m.device->device(), m.queries, 0, n, sizeof(t), t, sizeof(uint64_t),
+                            VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS) {
+    return false;
+  }
+  const double period = double(m.device->properties().limits.timestampPeriod) * 1e-6;  // ms per tick
+  for (uint32_t s = 0; s < m.lastStampSets; ++s) {
+    const uint64_t* q = t + s * kTimestampCount;
+    out.prepare += double(q[1] - q[0]) * period;
+    out.warpTiles += double(q[2] - q[1]) * period;
+    out.reproject += double(q[3] - q[2]) * period;
+    out.total += double(q[3] - q[0]) * period;
+  }
+  return true;
+}
+
+const Image& StereoRenderer::layer(int i) const { return impl_->layers[i]; }
+GBufferTargets& StereoRenderer::cyclopean(uint32_t supersample) { return impl_->centreTargets(supersample); }
+luster::Context* StereoRenderer::passes() const { return impl_->passes; }
+uint32_t StereoRenderer::width() const { return impl_->width; }
+uint32_t StereoRenderer::height() const { return impl_->height; }
+
+}  // namespace luster::engine

@@ -1,0 +1,81 @@
+// Luster engine: one stereo frame of a scene, by the performance path or by a two-view reference.
+//
+// Performance path (what an engine embedding luster::passes does): one cyclopean G-buffer, then
+// recordDispatch reprojects it to both eyes. References (the paper's "full rendering" case):
+// each eye gets its own G-buffer with its off-axis camera (engine/stereo.h):
+//   TwoViewPhysical      specular shaded from each eye;
+//   TwoViewOnSurface     specular shaded from the cyclopean eye;
+//   TwoViewMicrodisparity as OnSurface, plus each eye's warp computed from that eye's own G-buffer
+//                        with the library's weights (a b = 0 dispatch: no reprojection, only w-bar).
+// Every method writes the same four RGBA16F layer images (diffuse L/R, specular L/R, W x H, alpha
+// = 1 - hole) so that metrics compare like with like.
+#pragma once
+
+#include "gbuffer/gbuffer.h"
+#include "stereo.h"
+#include "vk/device.h"
+
+#include <luster/passes.h>
+
+#include <memory>
+#include <string>
+
+namespace luster::engine {
+
+enum class Method {
+  Performance,
+  TwoViewPhysical,
+  TwoViewOnSurface,
+  TwoViewMicrodisparity,
+};
+
+/// The knobs of one stereo frame.
+struct StereoSettings {
+  StereoRig rig;
+  DibrMode mode = DibrMode::Exact;
+  uint32_t searchSteps = 8;
+  SpecularMode specular = SpecularMode::Microdisparity;
+  uint32_t supersample = 1;  ///< performance path only: the G-buffer is rendered at s*W x s*H
+  MicrodisparitySettings microdisparity;  ///< constraints pointer must outlive record()
+  /// Optional debug-map buffer for the performance path (see DispatchDesc::debugMaps): its planes
+  /// are at the cyclopean input size s*W x s*H.
+  VkBuffer debugMaps = VK_NULL_HANDLE;
+};
+
+/// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.
+struct PassTimes {
+  double prepare = 0, warpTiles = 0, reproject = 0, total = 0;
+};
+
+class StereoRenderer {
+ public:
+  /// Output size W x H; the cyclopean G-buffer is made for up to 2W x 2H.
+  static std::unique_ptr<StereoRenderer> create(Device& device, const Scene& scene, uint32_t width,
+                                                uint32_t height, std::string& error);
+  ~StereoRenderer();
+
+  /// Records one frame of `method` for the centre camera `cameraWorld` (camera-to-world) with
+  /// vertical field of view `yfov`. Leaves the layers in GENERAL, written by compute or transfer,
+  /// with a barrier making them visible to transfer reads and compute/fragment reads.
+  bool record(VkCommandBuffer cmd, Method method, const glm::mat4& cameraWorld, float yfov,
+              const StereoSettings& settings, std::string& error);
+
+  /// The four layer images: 0 diffuse L, 1 diffuse R, 2 specular L, 3 specular R.
+  const Image& layer(int i) const;
+  /// The cyclopean G-buffer of the last performance-path frame (for dumps).
+  GBufferTargets& cyclopean(uint32_t supersample);
+  /// Reads back the four layers as RGBA float (after the command buffer completed).
+  bool readLayers(std::vector<float> out[4]);
+  /// Reads the per-pass timestamps of the last frame that dispatched the library.
+  bool passTimes(PassTimes& out) const;
+  luster::Context* passes() const;
+  uint32_t width() const;
+  uint32_t height() const;
+
+ private:
+  StereoRenderer() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace luster::engine

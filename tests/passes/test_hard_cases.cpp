@@ -1,0 +1,481 @@
+// Hard inputs, on the GPU and the CPU reference: each asserts finite, bounded output (every output
+// value finite and within [0, max input radiance of its layer]; alpha in [0, 1]), the documented
+// handling, and GPU ~= CPU.
+//
+// Tolerances:
+//   * bounds: + 1e-5 relative slack (a linear filter's weights sum to 1 only to within rounding).
+//   * GPU vs CPU: weight and warp planes within 1e-4 (as test_gpu_vs_cpu), images >= 50 dB PSNR
+//     on tonemapped sRGB (as test_gpu_vs_cpu), statistics exactly (integer counters of the same
+//     per-pixel decisions).
+//   * exact equality where the arithmetic is exact: sign flips (IEEE negation is exact and
+//     (-a)/(-b) == a/b), power-of-two scalings of normals, w = 0 -> u = source.
+#include "gpu_fixture.h"
+#include "synthetic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace luster::test {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr uint32_t kWc = 0, kWe = 1, kWa = 2, kW = 3, kWbarL = 4, kWbarR = 5;
+
+struct Both {
+  cpu::Maps maps;
+  cpu::StereoResult ref;
+  engine::GpuFrameResult gpu;
+  Result result = Result::Success;
+  std::string error;
+  const float* plane(uint32_t p) const { return gpu.debug.data() + size_t(p) * maps.w.size(); }
+};
+
+const std::vector<float>& cpuPlane(const cpu::Maps& m, uint32_t p) {
+  const std::vector<float>* planes[6] = {&m.wc, &m.we, &m.wa, &m.w, &m.wbarLeft, &m.wbarRight};
+  return *planes[p];
+}
+
+const char* kPlaneNames[6] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R"};
+
+void expectBounded(const std::vector<cpu::Vec4>& img, float maxValue, const std::string& what) {
+  const float hi = maxValue * (1.0f + 1e-5f) + 1e-6f;
+  for (size_t i = 0; i < img.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = img[i][size_t(c)];
+      ASSERT_TRUE(std::isfinite(v)) << what << ": non-finite at " << i << " channel " << c;
+      ASSERT_GE(v, 0.0f) << what << " at " << i;
+      ASSERT_LE(v, hi) << what << " at " << i;
+    }
+    ASSERT_TRUE(img[i][3] >= 0.0f && img[i][3] <= 1.0f) << what << ": alpha " << img[i][3] << " at " << i;
+  }
+}
+
+class HardCases : public GpuTest {
+ protected:
+  // Runs both implementations (Layers form, debug maps) and checks boundedness and agreement.
+  Both runBoth(const cpu::Frame& f, const cpu::Settings& s, engine::FrameRunner* r = nullptr) {
+    Both b;
+    const char* why = nullptr;
+    EXPECT_TRUE(cpu::run(f, s, b.maps, b.ref, &why)) << (why ? why : "");
+    b.result = (r ? *r : runner()).run(f, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, b.gpu, b.error);
+    EXPECT_EQ(b.result, Result::Success) << b.error;
+    if (b.result != Result::Success) return b;
+    const float maxD = maxRadiance(f.diffuse), maxS = maxRadiance(f.specular);
+    const std::vector<cpu::Vec4>* cpuImg[4] = {&b.ref.diffuseLeft, &b.ref.diffuseRight, &b.ref.specularLeft,
+                                               &b.ref.specularRight};
+    for (int i = 0; i < 4; ++i) {
+      const float m = i < 2 ? maxD : maxS;
+      expectBounded(*cpuImg[i], m, "cpu output " + std::to_string(i));
+      expectBounded(b.gpu.outputs[size_t(i)], m, "gpu output " + std::to_string(i));
+      const double db = psnrSrgb(b.gpu.outputs[size_t(i)], *cpuImg[i]);
+      EXPECT_GE(db, 50.0) << "output " << i << " GPU vs CPU PSNR " << db << " dB";
+    }
+    const size_t n = b.maps.w.size();
+    for (uint32_t p = 0; p < 6; ++p) {
+      const std::vector<float>& c = cpuPlane(b.maps, p);
+      float worst = 0.0f;
+      size_t at = 0;
+      for (size_t i = 0; i < n; ++i) {
+        // w_a is 2^s, up to 65536: compare it relatively.
+        const float scale = p == kWa ? std::max(1.0f, std::fabs(c[i])) : 1.0f;
+        const float d = std::fabs(b.plane(p)[i] - c[i]) / scale;
+        if (!(d <= worst)) worst = d, at = i;
+      }
+      EXPECT_LE(worst, 1e-4f) << kPlaneNames[p] << " GPU vs CPU at " << at << ": gpu " << b.plane(p)[at] << " cpu "
+                              << c[at];
+    }
+    EXPECT_EQ(b.gpu.statistics.nonFinite, b.maps.nonFinite);
+    EXPECT_EQ(b.gpu.statistics.clampedDisparity, b.maps.clamped);
+    return b;
+  }
+
+  static cpu::Settings settingsFor(uint32_t W, uint32_t H, float proj[16]) {
+    projection(0.9f, float(W) / float(H), proj);
+    cpu::Settings s = defaultSettings(proj);
+    s.interaxial = 0.3f;
+    return s;
+  }
+
+  void sceneFrame(uint32_t W, uint32_t H, cpu::Frame& f, cpu::Settings& s) {
+    s = settingsFor(W, H, proj_);
+    f = render(defaultScene(), W, H, proj_);
+  }
+  float proj_[16];
+};
+
+const DibrMode kModes[] = {DibrMode::Fast, DibrMode::Search, DibrMode::Exact};
+
+TEST_F(HardCases, ZeroNzIsGrazingAndGetsNoMicrodisparity) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  for (auto& n : f.normal) n = {n[0], n[1], 0.0f};
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    const Both b = runBoth(f, s);
+    for (size_t i = 0; i < b.maps.w.size(); ++i) {
+      ASSERT_EQ(b.maps.wc[i], 0.0f) << i;
+      ASSERT_EQ(b.plane(kWc)[i], 0.0f) << i;
+      ASSERT_EQ(b.plane(kW)[i], 0.0f) << i;
+    }
+  }
+}
+
+TEST_F(HardCases, FlippedNormalsGiveTheSameWeights) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  const Both base = runBoth(f, s);
+  cpu::Frame all = f, zOnly = f;
+  for (auto& n : all.normal) n = {-n[0], -n[1], -n[2]};
+  for (auto& n : zOnly.normal) n = {n[0], n[1], -n[2]};  // "wrong sign" n_z (back-facing convention)
+  for (const cpu::Frame* g : {&all, &zOnly}) {
+    const Both b = runBoth(*g, s);
+    for (uint32_t p = 0; p < 6; ++p) {
+      for (size_t i = 0; i < b.maps.w.size(); ++i) {
+        ASSERT_EQ(cpuPlane(b.maps, p)[i], cpuPlane(base.maps, p)[i]) << kPlaneNames[p] << " cpu at " << i;
+        ASSERT_EQ(b.plane(p)[i], base.plane(p)[i]) << kPlaneNames[p] << " gpu at " << i;
+      }
+    }
+  }
+}
+
+TEST_F(HardCases, ZeroNormalsGetNoMicrodisparity) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  for (auto& n : f.normal) n = {0.0f, 0.0f, 0.0f};
+  const Both b = runBoth(f, s);
+  cpu::Settings onSurface = s;
+  onSurface.specular = SpecularMode::OnSurface;
+  engine::GpuFrameResult flat;
+  std::string error;
+  ASSERT_EQ(runner().run(f, onSurface, OutputForm::Layers, OutputEncoding::Linear, 1.0f, false, flat, error),
+            Result::Success);
+  for (size_t i = 0; i < b.maps.w.size(); ++i) {
+    ASSERT_EQ(b.maps.w[i], 0.0f);
+    ASSERT_EQ(b.plane(kW)[i], 0.0f);
+    ASSERT_EQ(b.plane(kWbarL)[i], 0.0f);
+    ASSERT_EQ(b.plane(kWbarR)[i], 0.0f);
+  }
+  for (size_t i = 0; i < flat.outputs[2].size(); ++i) {
+    ASSERT_EQ(b.gpu.outputs[2][i], flat.outputs[2][i]) << "w = 0: microdisparity == on-surface at " << i;
+    ASSERT_EQ(b.gpu.outputs[3][i], flat.outputs[3][i]) << i;
+  }
+}
+
+TEST_F(HardCases, UnnormalisedNormalsGiveTheSameWeights) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  const Both base = runBoth(f, s);
+  for (float k : {4.0f, 0.0625f, 0.37f, 5.3f}) {
+    cpu::Frame g = f;
+    for (auto& n : g.normal) n = {n[0] * k, n[1] * k, n[2] * k};
+    const Both b = runBoth(g, s);
+    // Powers of two scale exactly; others round n_x and n_z independently (1 ulp each), which
+    // |h| / c_max amplifies to ~1e-4 at slopes ~10 (and w_c clamps to 0 beyond): 1e-3 px on w.
+    const bool exact = k == 4.0f || k == 0.0625f;
+    for (size_t i = 0; i < b.maps.w.size(); ++i) {
+      if (exact) {
+        ASSERT_EQ(b.maps.w[i], base.maps.w[i]) << "k " << k << " at " << i;
+        ASSERT_EQ(b.plane(kW)[i], base.plane(kW)[i]) << "k " << k << " at " << i;
+      } else {
+        ASSERT_NEAR(b.maps.w[i], base.maps.w[i], 1e-3f) << "k " << k << " at " << i;
+        ASSERT_NEAR(b.plane(kW)[i], base.plane(kW)[i], 1e-3f) << "k " << k << " at " << i;
+      }
+    }
+  }
+}
+
+TEST_F(HardCases, NonFiniteDepthIsCountedAndTreatedAsFarPlane) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  std::vector<size_t> bad;
+  for (size_t i = 7; i < f.depth.size(); i += 97) bad.push_back(i);
+  for (size_t k = 0; k < bad.size(); ++k) f.depth[bad[k]] = k % 3 == 0 ? kNaN : k % 3 == 1 ? kInf : -kInf;
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    const Both b = runBoth(f, s);
+    EXPECT_EQ(b.maps.nonFinite, bad.size());
+    EXPECT_EQ(b.gpu.statistics.nonFinite, bad.size());
+    cpu::FrameConstants k;
+    const char* why = nullptr;
+    ASSERT_TRUE(cpu::deriveConstants(s, f.width, k, &why));
+    const float farD = k.dispScale * (k.qFar - k.qZeroParallax);
+    for (size_t i : bad) EXPECT_FLOAT_EQ(b.maps.disparity[i], farD) << "non-finite depth at " << i << " is far";
+  }
+}
+
+TEST_F(HardCases, DepthOutsideUnitRangeIsClamped) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  cpu::Frame g = f;
+  for (size_t i = 0; i < g.depth.size(); i += 5) g.depth[i] = g.depth[i] == 0.0f ? -0.5f : g.depth[i];
+  for (size_t i = 0; i < 96; ++i) f.depth[i] = 1.0f, g.depth[i] = 1.5f;  // top row at the near plane
+  const Both a = runBoth(f, s), b = runBoth(g, s);
+  for (size_t i = 0; i < a.maps.w.size(); ++i) {
+    ASSERT_EQ(a.maps.disparity[i], b.maps.disparity[i]) << i;
+    ASSERT_EQ(a.plane(kW)[i], b.plane(kW)[i]) << i;
+  }
+  EXPECT_EQ(b.maps.nonFinite, 0u);
+}
+
+TEST_F(HardCases, NonFiniteNormalsZeroTheCurvatureWeightAround) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  const uint32_t W = f.width;
+  std::vector<size_t> bad;
+  for (size_t i = 3 * W + 5; i < f.normal.size(); i += 101) bad.push_back(i);
+  for (size_t k = 0; k < bad.size(); ++k) {
+    f.normal[bad[k]] = k % 2 ? cpu::Vec3{kNaN, 0.0f, 1.0f} : cpu::Vec3{0.0f, kInf, 1.0f};
+  }
+  const Both b = runBoth(f, s);
+  EXPECT_EQ(b.maps.nonFinite, 0u) << "non-finite normals are not counted (only depth is)";
+  for (size_t i : bad) {
+    // h at x-1 and x+1 uses this pixel's slope: infinite curvature there.
+    for (size_t j : {i - 1, i + 1}) {
+      EXPECT_EQ(b.maps.wc[j], 0.0f) << j;
+      EXPECT_EQ(b.plane(kWc)[j], 0.0f) << j;
+    }
+  }
+}
+
+TEST_F(HardCases, InvalidNormalPixelItselfGetsNoMicrodisparity) {
+  // Contract (passes.h, "Normals"): "Zero, non-finite or grazing normals ... mean 'infinite
+  // curvature' and get no microdisparity." A pixel whose own normal is NaN / zero / grazing must
+  // therefore get w = 0. The central difference h(x) = (g(x+1) - g(x-1)) / 2 never reads g(x),
+  // so an isolated bad normal inside a flat region keeps w = w_b.
+  const uint32_t W = 64, H = 16;
+  float proj[16];
+  cpu::Settings s = settingsFor(W, H, proj);
+  cpu::Frame f = planarFrame(W, H, 3.0f);
+  const size_t bad[3] = {size_t(5) * W + 20, size_t(8) * W + 30, size_t(11) * W + 40};
+  f.normal[bad[0]] = {kNaN, kNaN, kNaN};
+  f.normal[bad[1]] = {0.0f, 0.0f, 0.0f};
+  f.normal[bad[2]] = {1.0f, 0.0f, 0.0f};  // n_z = 0: grazing
+  const Both b = runBoth(f, s);
+  for (size_t i : bad) {
+    EXPECT_EQ(b.maps.w[i], 0.0f) << "CPU reference: pixel " << i << " with an invalid normal has w_c "
+                                 << b.maps.wc[i];
+    EXPECT_EQ(b.plane(kW)[i], 0.0f) << "GPU: pixel " << i << " with an invalid normal has w_c " << b.plane(kWc)[i];
+  }
+}
+
+TEST_F(HardCases, NonFiniteColourGivesZeroNeverNaN) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  std::vector<size_t> bad;
+  for (size_t i = 11; i < f.diffuse.size(); i += 89) bad.push_back(i);
+  for (size_t k = 0; k < bad.size(); ++k) {
+    const float v = k % 2 ? kNaN : kInf;
+    f.diffuse[bad[k]][k % 3] = v;
+    f.specular[bad[(k + 7) % bad.size()]][(k + 1) % 3] = -v;
+  }
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    runBoth(f, s);  // finite and bounded, GPU ~= CPU
+  }
+  // With the identity rig (b = 0, w_b = 0) the sample sits exactly on the bad texel: output 0.
+  s.interaxial = 0.0f;
+  s.wb = 0.0f;
+  s.mode = DibrMode::Exact;
+  const Both b = runBoth(f, s);
+  for (size_t i : bad) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(b.ref.diffuseLeft[i][size_t(c)], 0.0f) << i;
+      EXPECT_EQ(b.gpu.outputs[0][i][size_t(c)], 0.0f) << i;
+      EXPECT_EQ(b.gpu.outputs[1][i][size_t(c)], 0.0f) << i;
+    }
+  }
+}
+
+TEST_F(HardCases, CopyFloorSanitisesNonFiniteInputsToo) {
+  // CopyFloor "reads the same inputs, writes the same outputs"; the contract's "non-finite colour
+  // values are replaced by 0 in the output" and "NaN/Inf depth ... treated as the far plane" hold
+  // for every mode. The CPU reference's CopyFloor sanitises; the shader must as well.
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(64, 48, f, s);
+  f.diffuse[100][0] = kNaN;
+  f.specular[200][1] = kInf;
+  f.depth[300] = kNaN;
+  f.depth[400] = kInf;
+  f.normal[500] = {kNaN, 0.0f, 1.0f};
+  s.mode = DibrMode::CopyFloor;
+  const Both b = runBoth(f, s);
+  for (size_t i : {size_t(100), size_t(200), size_t(300), size_t(400), size_t(500)}) {
+    for (int o = 0; o < 4; ++o) {
+      EXPECT_TRUE(std::isfinite(b.gpu.outputs[size_t(o)][i][0]) && std::isfinite(b.gpu.outputs[size_t(o)][i][1]))
+          << "GPU CopyFloor output " << o << " at " << i << " is not finite";
+    }
+  }
+}
+
+TEST_F(HardCases, SkyAtTheFarPlane) {
+  const uint32_t W = 96, H = 64;
+  float proj[16];
+  cpu::Settings s = settingsFor(W, H, proj);
+  SyntheticScene sc = defaultScene();
+  sc.backWall = false;  // the upper part of the image is sky: depth 0 (reversed-Z far), normal 0
+  const cpu::Frame f = render(sc, W, H, proj);
+  const std::vector<int> ids = objectIds(sc, W, H, proj);
+  ASSERT_GT(std::count(ids.begin(), ids.end(), kSkyId), 500);
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    const Both b = runBoth(f, s);
+    const float farD = -float(double(proj[0]) * W / 2.0 * s.interaxial / 2.0 / s.zeroParallaxDistance);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] != kSkyId) continue;
+      ASSERT_NEAR(b.maps.disparity[i], farD, 1e-4f) << i;
+      ASSERT_EQ(b.plane(kW)[i], 0.0f) << "sky (normal 0) gets no microdisparity";
+    }
+    EXPECT_EQ(b.maps.clamped, 0u);
+  }
+}
+
+TEST_F(HardCases, NearGeometryBeyondSearchRangeIsClampedAndCounted) {
+  for (uint32_t ss : {1u, 2u}) {
+    const uint32_t W = 96 * ss, H = 64 * ss;
+    float proj[16];
+    cpu::Settings s = settingsFor(W, H, proj);
+    s.supersample = ss;
+    s.interaxial = 1.0f;
+    cpu::Frame f = render(defaultScene(), W, H, proj);
+    // A block at the near plane (z = 0.1): d = f_px * b / 2 * (10 - 1/3) ~ 230 * ss px > 128 * ss.
+    uint32_t count = 0;
+    for (uint32_t y = 10 * ss; y < 30 * ss; ++y) {
+      for (uint32_t x = 30 * ss; x < 60 * ss; ++x) {
+        f.depth[size_t(y) * W + x] = 1.0f;
+        f.normal[size_t(y) * W + x] = {0.0f, 0.0f, 1.0f};
+        ++count;
+      }
+    }
+    cpu::FrameConstants k;
+    const char* why = nullptr;
+    ASSERT_TRUE(cpu::deriveConstants(s, W, k, &why));
+    ASSERT_GT(k.dispScale * (10.0f - k.qZeroParallax), 128.0f * float(ss)) << "the block must exceed the range";
+    for (DibrMode m : kModes) {
+      s.mode = m;
+      const Both b = runBoth(f, s);
+      EXPECT_EQ(b.maps.clamped, count) << "ss " << ss;
+      EXPECT_EQ(b.gpu.statistics.clampedDisparity, count) << "ss " << ss;
+      EXPECT_FLOAT_EQ(*std::max_element(b.maps.disparity.begin(), b.maps.disparity.end()), 128.0f * float(ss));
+    }
+  }
+}
+
+TEST_F(HardCases, DepthStepAtTheImageBorder) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  const uint32_t W = f.width, H = f.height;
+  for (uint32_t y = 0; y < H; ++y) {
+    for (uint32_t x : {0u, 1u, W - 2, W - 1}) f.depth[size_t(y) * W + x] = 0.1f / 0.8f;  // near columns
+  }
+  for (uint32_t x = 0; x < W; ++x) f.depth[size_t(H - 1) * W + x] = 0.1f / 0.8f;  // near bottom row
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    const Both b = runBoth(f, s);
+    EXPECT_EQ(b.maps.we[size_t(10) * W + 1], 0.0f) << "the step next to the border is an edge";
+  }
+}
+
+TEST_F(HardCases, TinyAndOddSizes) {
+  struct Size {
+    uint32_t w, h, ss;
+  };
+  for (const Size sz : {Size{1, 1, 1}, Size{3, 5, 1}, Size{17, 9, 1}, Size{2, 2, 2}, Size{6, 10, 2}, Size{34, 18, 2}}) {
+    float proj[16];
+    cpu::Settings s = settingsFor(sz.w, sz.h, proj);
+    s.supersample = sz.ss;
+    const cpu::Frame f = render(defaultScene(), sz.w, sz.h, proj);
+    for (DibrMode m : kModes) {
+      s.mode = m;
+      SCOPED_TRACE(std::to_string(sz.w) + "x" + std::to_string(sz.h) + " ss" + std::to_string(sz.ss) + " mode " +
+                   std::to_string(int(m)));
+      const Both b = runBoth(f, s);
+      EXPECT_EQ(b.gpu.width, sz.w / sz.ss);
+      EXPECT_EQ(b.gpu.height, sz.h / sz.ss);
+    }
+  }
+}
+
+TEST_F(HardCases, Width8192) {
+  std::string error;
+  auto wide = engine::FrameRunner::create(*device_, 8192, 16, 128.0f, error);
+  ASSERT_TRUE(wide) << error;
+  const uint32_t W = 8192, H = 8;
+  float proj[16];
+  cpu::Settings s = settingsFor(W, H, proj);
+  const cpu::Frame f = render(defaultScene(), W, H, proj);
+  const Both b = runBoth(f, s, wide.get());
+  EXPECT_EQ(b.gpu.width, W);
+}
+
+TEST_F(HardCases, ZeroWbShiftsNothing) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  s.wb = 0.0f;
+  s.constraints = {{30.0f, 20.0f, 16.0f, 1e-3f}};  // 0 * 2^16 is still 0
+  cpu::Settings onSurface = s;
+  onSurface.specular = SpecularMode::OnSurface;
+  for (DibrMode m : kModes) {
+    s.mode = onSurface.mode = m;
+    const Both b = runBoth(f, s);
+    engine::GpuFrameResult flat;
+    std::string error;
+    ASSERT_EQ(runner().run(f, onSurface, OutputForm::Layers, OutputEncoding::Linear, 1.0f, false, flat, error),
+              Result::Success);
+    cpu::Maps maps;
+    cpu::StereoResult refFlat;
+    const char* why = nullptr;
+    ASSERT_TRUE(cpu::run(f, onSurface, maps, refFlat, &why));
+    for (size_t i = 0; i < b.maps.w.size(); ++i) {
+      ASSERT_EQ(b.plane(kWbarL)[i], 0.0f);
+      ASSERT_EQ(b.plane(kWbarR)[i], 0.0f);
+      ASSERT_EQ(b.maps.wbarLeft[i], 0.0f);
+    }
+    for (size_t i = 0; i < flat.outputs[2].size(); ++i) {
+      ASSERT_EQ(b.gpu.outputs[2][i], flat.outputs[2][i]) << i;
+      ASSERT_EQ(b.gpu.outputs[3][i], flat.outputs[3][i]) << i;
+      ASSERT_EQ(b.ref.specularLeft[i], refFlat.specularLeft[i]) << i;
+      ASSERT_EQ(b.ref.specularRight[i], refFlat.specularRight[i]) << i;
+    }
+  }
+}
+
+TEST_F(HardCases, ManyConstraints) {
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  for (uint32_t count : {64u, 200u, kMaxConstraints}) {
+    s.constraints.clear();
+    for (uint32_t i = 0; i < count; ++i) {
+      s.constraints.push_back({float(i * 37 % 96) + 0.5f, float(i * 53 % 64) + 0.5f,
+                               (i % 2 ? 1.0f : -1.0f) * (0.1f + 0.02f * float(i % 7)), 0.002f + 0.001f * float(i % 5)});
+    }
+    SCOPED_TRACE(count);
+    const Both b = runBoth(f, s);
+    // The last constraint really is used (not truncated at 64 or any block size).
+    cpu::Settings less = s;
+    less.constraints.pop_back();
+    cpu::Maps m2;
+    cpu::StereoResult r2;
+    const char* why = nullptr;
+    ASSERT_TRUE(cpu::run(f, less, m2, r2, &why));
+    const Constraint& last = s.constraints.back();
+    const size_t at = size_t(last.y) * 96 + size_t(last.x);
+    EXPECT_NE(b.plane(kWa)[at], m2.wa[at]) << "the GPU ignores constraint " << count - 1;
+  }
+}
+
+}  // namespace
+}  // namespace luster::test

@@ -1,0 +1,96 @@
+#include "example.h"
+
+#include "png16.h"
+
+#include <io/image_io.h>
+#include "luster_shared.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+namespace luster::convert {
+
+namespace {
+
+struct V {
+  double x, y, z;
+};
+V operator+(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V operator-(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V operator*(V a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double dot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V norm(V a) { return a * (1.0 / std::sqrt(dot(a, a))); }
+
+}  // namespace
+
+bool writeExample(const std::string& dir, std::string& error) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    error = "Could not create " + dir + ": " + ec.message();
+    return false;
+  }
+  const uint32_t W = 192, H = 128;
+  const double nearZ = 1.0, farZ = 8.0, wallZ = 6.0;
+  const double tx = std::tan(0.5 * 60.0 * 3.14159265358979323846 / 180.0), ty = tx * H / W;
+  struct Sphere {
+    V c;
+    double r;
+    V albedo;
+  } spheres[2] = {{{-0.35, -0.05, -3.2}, 0.9, {0.75, 0.18, 0.12}}, {{1.25, -0.35, -2.5}, 0.4, {0.15, 0.35, 0.8}}};
+  const V light{2.0, 3.0, 1.0};
+  std::vector<float> diffuse(size_t(W) * H * 3), specular(size_t(W) * H * 3), normals(size_t(W) * H * 3);
+  std::vector<uint16_t> depth(size_t(W) * H);
+  for (uint32_t y = 0; y < H; ++y)
+    for (uint32_t x = 0; x < W; ++x) {
+      const V d{((x + 0.5) / W * 2.0 - 1.0) * tx, (1.0 - (y + 0.5) / H * 2.0) * ty, -1.0};  // z_view = -1 per unit t
+      double t = wallZ;  // the wall at distance 6 (planar depth t since d.z = -1)
+      V n{0, 0, 1}, albedo{0.6, 0.6, 0.55};
+      double shin = 40.0, ks = 0.15;
+      const V p0 = d * t;
+      if ((int(std::floor(p0.x * 2.0)) + int(std::floor(p0.y * 2.0))) & 1) albedo = {0.35, 0.38, 0.42};
+      for (const Sphere& s : spheres) {
+        const double b = dot(d, s.c), c = dot(s.c, s.c) - s.r * s.r, a = dot(d, d);
+        const double disc = b * b - a * c;
+        if (disc < 0) continue;
+        const double ts = (b - std::sqrt(disc)) / a;
+        if (ts > 0 && ts < t) {
+          t = ts;
+          n = norm(d * ts - s.c);
+          albedo = s.albedo;
+          shin = 250.0;
+          ks = 1.6;
+        }
+      }
+      const V p = d * t;
+      const V l = norm(light - p), v = norm(p * -1.0), h = norm(l + v);
+      const double ndl = std::max(0.0, dot(n, l));
+      const size_t i = size_t(y) * W + x;
+      const double spec = ndl > 0 ? ks * std::pow(std::max(0.0, dot(n, h)), shin) : 0.0;
+      const double dr[3] = {albedo.x, albedo.y, albedo.z};
+      for (int c = 0; c < 3; ++c) {
+        diffuse[i * 3 + size_t(c)] = shader::luster_srgb_encode(float(dr[c] * (0.85 * ndl + 0.12)));
+        specular[i * 3 + size_t(c)] = float(spec);
+      }
+      normals[i * 3 + 0] = float(n.x * 0.5 + 0.5);
+      normals[i * 3 + 1] = float(n.y * 0.5 + 0.5);
+      normals[i * 3 + 2] = float(n.z * 0.5 + 0.5);
+      depth[i] = uint16_t(std::lround(std::clamp((t - nearZ) / (farZ - nearZ), 0.0, 1.0) * 65535.0));
+    }
+  const std::string base = (std::filesystem::path(dir) / "").string();
+  engine::FloatImage im;
+  im.width = W;
+  im.height = H;
+  im.channels = 3;
+  im.pixels = diffuse;
+  if (!engine::writePngDirect(base + "diffuse.png", im, error)) return false;
+  im.pixels = specular;
+  if (!engine::writeExr(base + "specular.exr", im, error)) return false;
+  im.pixels = normals;
+  if (!engine::writePngDirect(base + "normals.png", im, error)) return false;
+  return writePng16(base + "depth.png", W, H, 1, depth, error);
+}
+
+}  // namespace luster::convert
