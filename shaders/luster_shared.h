@@ -41,7 +41,8 @@ LUSTER_CONST uint LUSTER_TILE_PASS_WG = 64; // tile-range pass: 64x1 invocations
 LUSTER_CONST uint LUSTER_MAX_CONSTRAINTS = 256;
 LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;  // clamp on w, per view, in output pixels
 LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;     // |d(a+1)-d(a)| >= this: a depth discontinuity
-LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;    // |n_z| below this * |n|: slope treated as infinite
+LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;    // slope denominator kept >= this * |n|
+LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;      // a pixel whose own |slope| exceeds this is seen edge-on: w_c = 0
 
 // ---------------------------------------------------------------------------
 // Specialization-constant ids (passes)

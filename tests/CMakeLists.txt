@@ -11,7 +11,11 @@ function(luster_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   luster_target_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${LUSTER_TEST_ENV}" LABELS "${ARG_LABELS}"
+  # gtest_discover_tests flattens a label list into separate property words, so several labels
+  # are joined into one ("gpu-passes"); ctest -L matches labels by regex, so -L gpu and -L passes
+  # both select it.
+  string(REPLACE ";" "-" labels "${ARG_LABELS}")
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${LUSTER_TEST_ENV}" LABELS "${labels}"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -20,5 +24,7 @@ if(LUSTER_BUILD_ENGINE)
   add_subdirectory(scene)
   add_subdirectory(engine)
   add_subdirectory(metrics)
+  add_subdirectory(convert)
 endif()
 add_subdirectory(passes)
+add_subdirectory(consumer)

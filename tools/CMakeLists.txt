@@ -1,2 +1,3 @@
 # Command-line programs: luster-bench, luster-convert.
 add_subdirectory(convert)
+add_subdirectory(bench)

@@ -116,11 +116,10 @@ bool parseTransform(Parser& p, const json& item, const std::string& where, glm::
 }
 
 bool parseItem(Parser& p, const json& item, const std::string& where, const fs::path& base, Scene& scene,
-               bool& builtinDefault) {
+               bool& builtinDefault, glm::mat4& m) {
   if (!p.object(item, where, {"gltf", "builtin", "translate", "rotate_deg", "scale"})) return false;
   const bool hasGltf = item.contains("gltf"), hasBuiltin = item.contains("builtin");
   if (hasGltf == hasBuiltin) return p.fail(where, "needs exactly one of 'gltf' or 'builtin'");
-  glm::mat4 m(1.0f);
   if (!parseTransform(p, item, where, m)) return false;
   Scene part;
   builtinDefault = false;
@@ -213,11 +212,11 @@ bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& 
   if (!items.is_array() || items.empty() || items.size() > kMaxItems)
     return p.fail("items", "must be an array of 1 to " + std::to_string(kMaxItems) + " items");
   bool onlyBuiltin = items.size() == 1, builtin = false;
-  glm::mat4 firstTransform(1.0f);
+  glm::mat4 firstTransform(1.0f), m(1.0f);
   for (size_t i = 0; i < items.size(); ++i) {
-    if (!parseItem(p, items[i], "items[" + std::to_string(i) + "]", base, out, builtin)) return false;
+    if (!parseItem(p, items[i], "items[" + std::to_string(i) + "]", base, out, builtin, m)) return false;
     onlyBuiltin = onlyBuiltin && builtin;
-    if (i == 0 && !parseTransform(p, items[0], "items[0]", firstTransform)) return false;
+    if (i == 0) firstTransform = m;
   }
   if (root.contains("lights")) {
     const json& lights = root["lights"];

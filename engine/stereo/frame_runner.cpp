@@ -1,5 +1,6 @@
 #include "stereo/frame_runner.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace luster::engine {
@@ -38,7 +39,7 @@ FrameRunner::~FrameRunner() {
 }
 
 Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm form, OutputEncoding encoding,
-                        float exposure, bool debugMaps, GpuFrameResult& out, std::string& error) {
+                        float exposure, bool debugMaps, GpuFrameResult& out, std::string& error, int repeats) {
   const uint32_t wi = f.width, hi = f.height, n = wi * hi;
   const VkImageUsageFlags inUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   Image depth = createImage(device_, wi, hi, VK_FORMAT_R32_SFLOAT, inUsage);
@@ -92,14 +93,24 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   d.exposure = exposure;
   d.debugMaps = debug.buffer;
 
+  VkQueryPool queries = VK_NULL_HANDLE;
+  VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qi.queryCount = kTimestampCount;
+  if (vkCreateQueryPool(device_.device(), &qi, nullptr, &queries) != VK_SUCCESS) ok = false;
+  d.timestamps = queries;
+
   Result result = ok ? Result::Success : Result::VulkanError;
   if (!ok) error = "uploading the frame failed";
-  if (ok) {
+  std::vector<double> wall, gpu;
+  for (int rep = 0; ok && result == Result::Success && rep < std::max(repeats, 1); ++rep) {
     lastMessage_.clear();
     out.submitMs = device_.submitAndWait([&](VkCommandBuffer cmd) {
+      vkCmdResetQueryPool(cmd, queries, 0, kTimestampCount);
       for (Image& o : outs) {
-        imageBarrier(cmd, o, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
-                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        imageBarrier(cmd, o, rep == 0 ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, rep == 0 ? VK_ACCESS_2_NONE : VK_ACCESS_2_MEMORY_READ_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
       }
       d.commandBuffer = cmd;
       result = recordDispatch(context_, d);
@@ -118,7 +129,22 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
       result = Result::VulkanError;
       error = "submit failed";
     }
+    uint64_t t[kTimestampCount] = {};
+    if (result == Result::Success &&
+        vkGetQueryPoolResults(device_.device(), queries, 0, kTimestampCount, sizeof(t), t, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS) {
+      gpu.push_back(double(t[kTimestampCount - 1] - t[0]) * double(device_.properties().limits.timestampPeriod) * 1e-6);
+    }
+    wall.push_back(out.submitMs);
   }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  out.submitMs = median(wall);
+  out.gpuMs = median(gpu);
+  if (queries) vkDestroyQueryPool(device_.device(), queries, nullptr);
   if (result == Result::Success) {
     out.width = wo;
     out.height = ho;

@@ -24,7 +24,8 @@ struct GpuFrameResult {
   std::vector<uint32_t> outputWidths, outputHeights;
   std::vector<float> debug;                ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
   Statistics statistics{};
-  double submitMs = 0.0;                   ///< wall time of submit + wait of the dispatch
+  double submitMs = 0.0;                   ///< wall time of submit + wait of the dispatch (median of repeats)
+  double gpuMs = 0.0;                      ///< the library's timestamps, first to last (median of repeats)
 };
 
 class FrameRunner {
@@ -36,8 +37,10 @@ class FrameRunner {
 
   /// Uploads `frame`, records one dispatch with `settings` and the given form and encoding, reads
   /// everything back. Returns the library's result (and its message in `error`).
+  /// `repeats` > 1 submits the same dispatch that many times (uploads once) and reports the median
+  /// wall time in GpuFrameResult::submitMs and the median GPU time from the library's timestamps.
   Result run(const cpu::Frame& frame, const cpu::Settings& settings, OutputForm form, OutputEncoding encoding,
-             float exposure, bool debugMaps, GpuFrameResult& out, std::string& error);
+             float exposure, bool debugMaps, GpuFrameResult& out, std::string& error, int repeats = 1);
 
   Context* context() const { return context_; }
 

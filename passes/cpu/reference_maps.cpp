@@ -12,6 +12,7 @@ namespace {
 constexpr int kTile = 8;
 constexpr float kStretchLimit = 1.0f;   // mirrors LUSTER_STRETCH_LIMIT_PX
 constexpr float kSlopeEps = 1e-4f;      // mirrors LUSTER_SPHERE_SLOPE_EPS
+constexpr float kMaxOwnSlope = 0.5f / kSlopeEps;  // mirrors LUSTER_MAX_OWN_SLOPE: edge-on pixel
 
 float m(const float* p, int col, int row) { return p[col * 4 + row]; }
 
@@ -79,13 +80,16 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
     q[i] = finite(d) ? std::max(std::min(std::max(d, 0.0f), 1.0f) * k.qScale + k.qBias, 0.0f) : k.qFar;
   }
   // Slope g_x = n_x / n_z in our view space (z toward the viewer) equals the paper's -n_x / n_z
-  // (z away); its sign does not depend on the normal's orientation. NaN marks "infinite".
+  // (z away); its sign does not depend on the normal's orientation. The denominator keeps at least
+  // 1e-4 |n|: silhouettes get huge slopes (w_c = 0), a level floor (n_x = n_z = 0) slope 0.
+  // NaN marks a zero or non-finite normal.
   std::vector<float> g(n);
   for (size_t i = 0; i < n; ++i) {
     const Vec3& nv = f.normal[i];
     const float len = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
-    const bool ok = finite(len) && len > 0.0f && std::fabs(nv[2]) >= kSlopeEps * len;
-    g[i] = ok ? nv[0] / nv[2] : std::numeric_limits<float>::quiet_NaN();
+    const bool ok = finite(len) && len > 0.0f;
+    const float denom = std::max(std::fabs(nv[2]), kSlopeEps * len) * (nv[2] < 0.0f ? -1.0f : 1.0f);
+    g[i] = ok ? nv[0] / denom : std::numeric_limits<float>::quiet_NaN();
   }
 
   const float ssInv = 1.0f / float(s.supersample);
@@ -103,9 +107,11 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       out.disparity[i] = d;
 
       // w_c: curvature from the horizontal derivative of the slope, per output pixel.
+      // The pixel's own normal must be valid too, though h_x does not read it.
       const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
       const float h = (gr - gl) * 0.5f * float(s.supersample);
-      const float wc = finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.cmax, 0.0f), 1.0f) : 0.0f;
+      const bool ownOk = finite(g[i]) && std::fabs(g[i]) < kMaxOwnSlope;
+      const float wc = ownOk && finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.cmax, 0.0f), 1.0f) : 0.0f;
 
       // w_e: 3x3 Laplacian of q = 1/z (affine in NDC depth: zero on any plane), relative to q so
       // the threshold is scale-free.

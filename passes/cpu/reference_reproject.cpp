@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace luster::cpu {
 namespace {
@@ -23,15 +24,25 @@ struct Row {
   float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
   float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
   // Linear interpolation along the row with clamp-to-edge, as a linear sampler does at a texel row.
+  int H = 1;
+  // Linear interpolation along the row, as the GPU's linear sampler at the row's texel centre does:
+  // the next row has weight 0 but still takes part, so a non-finite texel there poisons the sample
+  // (the output is then sanitised to 0). Mirrored here so CPU and GPU agree on broken inputs.
   template <typename T>
   T lerpRow(const std::vector<T>& v, float s) const {
     s = std::min(std::max(s, 0.0f), float(W - 1));
     const int i0 = int(std::floor(s));
     const float t = s - float(i0);
+    const size_t below = size_t(clampi(y + 1, 0, H - 1)) * W;
     const T& a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
     const T& b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
+    const T& c0 = v[below + clampi(i0, 0, W - 1)];
+    const T& c1 = v[below + clampi(i0 + 1, 0, W - 1)];
     T r{};
-    for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
+    for (size_t c = 0; c < r.size(); ++c) {
+      r[c] = a[c] + (b[c] - a[c]) * t;
+      if (!std::isfinite(c0[c]) || !std::isfinite(c1[c])) r[c] = std::numeric_limits<float>::quiet_NaN();
+    }
     return r;
   }
   float lerpScalar(const std::vector<float>& v, float s) const {
@@ -127,7 +138,8 @@ void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out
 
 EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, const Settings& s, int g,
                           int x, int y) {
-  const Row r{f, m, int(f.width), y};
+  Row r{f, m, int(f.width), y};
+  r.H = int(f.height);
   const auto& range = t.range[size_t(y / kTile) * t.tilesX + size_t(x / kTile)];
   const float lo = g > 0 ? range[0] : range[2];
   const float hi = g > 0 ? range[1] : range[3];
@@ -136,7 +148,11 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
     case DibrMode::Exact: selectExact(r, g, float(x), lo, hi, out); break;
     case DibrMode::Search: selectSearch(r, g, float(x), lo, hi, s.searchSteps, out); break;
     case DibrMode::Fast: selectFast(r, g, float(x), lo, hi, out); break;
-    case DibrMode::CopyFloor: out.source = float(x); break;
+    case DibrMode::CopyFloor:
+      out.source = float(x);
+      out.diffuse = sanitize(f.diffuse[size_t(y) * r.W + x]);  // one texel fetch, no interpolation
+      out.specular = sanitize(f.specular[size_t(y) * r.W + x]);
+      return out;
   }
   out.source = std::min(std::max(out.source, 0.0f), float(r.W - 1));
   out.diffuse = sanitize(r.lerpRow(f.diffuse, out.source));

@@ -68,8 +68,9 @@ void main() {
         if (LUSTER_MODE == LUSTER_MODE_COPY_FLOOR) {
           // The least any pass must do: read each input once, write each output once.
           float keep = P.floorKeep * (texelFetch(luster_depth, p, 0).r + texelFetch(luster_normal, p, 0).x);
-          vec4 dc = texelFetch(luster_diffuse, p, 0) + keep;
-          vec4 sc = texelFetch(luster_specular, p, 0);
+          keep = luster_finite(keep) ? keep : 0.0;
+          vec4 dc = luster_sanitize(texelFetch(luster_diffuse, p, 0) + keep);
+          vec4 sc = luster_sanitize(texelFetch(luster_specular, p, 0));
           dEye[0] += dc; dEye[1] += dc; sEye[0] += sc; sEye[1] += sc;
           continue;
         }
@@ -93,8 +94,9 @@ void main() {
       }
     }
   }
-  uint hl = subgroupAdd(uint(holes[0])), hr = subgroupAdd(uint(holes[1])), oor = subgroupAdd(outOfRange);
-  if (subgroupElect()) {
+  uint hl = 0u, hr = 0u, oor = 0u;
+  if (LUSTER_MODE != LUSTER_MODE_COPY_FLOOR) { hl = subgroupAdd(uint(holes[0])); hr = subgroupAdd(uint(holes[1])); oor = subgroupAdd(outOfRange); }
+  if (LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && subgroupElect()) {
     if (hl != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_LEFT], hl);
     if (hr != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_RIGHT], hr);
     if (oor != 0u) atomicAdd(luster_stats[LUSTER_STAT_OUT_OF_RANGE], oor);

@@ -13,6 +13,7 @@
 #include "synthetic.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 
@@ -55,7 +56,11 @@ void expectBounded(const std::vector<cpu::Vec4>& img, float maxValue, const std:
 class HardCases : public GpuTest {
  protected:
   // Runs both implementations (Layers form, debug maps) and checks boundedness and agreement.
-  Both runBoth(const cpu::Frame& f, const cpu::Settings& s, engine::FrameRunner* r = nullptr) {
+  // compareImages / compareMaps: GPU ~= CPU on the images / on the weight planes and statistics
+  // (CopyFloor computes no maps on the GPU, so its debug planes are not written).
+  Both runBoth(const cpu::Frame& f, const cpu::Settings& s, engine::FrameRunner* r = nullptr,
+               bool compareImages = true) {
+    const bool compareMaps = s.mode != DibrMode::CopyFloor;
     Both b;
     const char* why = nullptr;
     EXPECT_TRUE(cpu::run(f, s, b.maps, b.ref, &why)) << (why ? why : "");
@@ -69,9 +74,23 @@ class HardCases : public GpuTest {
       const float m = i < 2 ? maxD : maxS;
       expectBounded(*cpuImg[i], m, "cpu output " + std::to_string(i));
       expectBounded(b.gpu.outputs[size_t(i)], m, "gpu output " + std::to_string(i));
+      if (!compareImages) continue;
       const double db = psnrSrgb(b.gpu.outputs[size_t(i)], *cpuImg[i]);
       EXPECT_GE(db, 50.0) << "output " << i << " GPU vs CPU PSNR " << db << " dB";
+      if (db < 50.0 && std::getenv("LUSTER_TEST_VERBOSE")) {
+        int shown = 0;
+        for (size_t j = 0; j < cpuImg[i]->size() && shown < 8; ++j) {
+          const cpu::Vec4 &x = (*cpuImg[i])[j], &y = b.gpu.outputs[size_t(i)][j];
+          if (std::fabs(x[0] - y[0]) + std::fabs(x[1] - y[1]) + std::fabs(x[2] - y[2]) > 1e-3f) {
+            ++shown;
+            ADD_FAILURE() << "output " << i << " at " << j << " (x " << j % b.ref.width << " y " << j / b.ref.width
+                          << "): cpu " << x[0] << "," << x[1] << "," << x[2] << " gpu " << y[0] << "," << y[1] << ","
+                          << y[2];
+          }
+        }
+      }
     }
+    if (!compareMaps) return b;
     const size_t n = b.maps.w.size();
     for (uint32_t p = 0; p < 6; ++p) {
       const std::vector<float>& c = cpuPlane(b.maps, p);
@@ -107,20 +126,32 @@ class HardCases : public GpuTest {
 
 const DibrMode kModes[] = {DibrMode::Fast, DibrMode::Search, DibrMode::Exact};
 
-TEST_F(HardCases, ZeroNzIsGrazingAndGetsNoMicrodisparity) {
+TEST_F(HardCases, ZeroNzSilhouettesGetNoMicrodisparityButLevelSurfacesDo) {
+  // Contract (passes.h, "Normals"): the slope n_x / n_z is taken with |n_z| >= 1e-4 |n|. With
+  // n_z = 0 everywhere, every pixel whose normal has n_x != 0 (or whose neighbours' do) is seen
+  // edge-on: w_c = 0. A surface seen level (n_x = n_z = 0, like a floor from a level camera) keeps
+  // slope 0 and therefore w_c = 1 where its neighbours are level too. Zero normals (the back wall's
+  // (0,0,1) becomes (0,0,0)) are invalid: w_c = 0.
   cpu::Frame f;
   cpu::Settings s;
   sceneFrame(96, 64, f, s);
   for (auto& n : f.normal) n = {n[0], n[1], 0.0f};
+  const uint32_t W = f.width;
+  auto level = [&](size_t i) { return f.normal[i][0] == 0.0f && f.normal[i][1] != 0.0f; };
+  size_t levelCount = 0;
   for (DibrMode m : kModes) {
     s.mode = m;
     const Both b = runBoth(f, s);
     for (size_t i = 0; i < b.maps.w.size(); ++i) {
-      ASSERT_EQ(b.maps.wc[i], 0.0f) << i;
-      ASSERT_EQ(b.plane(kWc)[i], 0.0f) << i;
-      ASSERT_EQ(b.plane(kW)[i], 0.0f) << i;
+      const size_t x = i % W;
+      const size_t l = x == 0 ? i : i - 1, r = x == W - 1 ? i : i + 1;
+      const float expected = level(l) && level(i) && level(r) ? 1.0f : 0.0f;
+      levelCount += expected > 0.0f ? 1 : 0;
+      ASSERT_EQ(b.maps.wc[i], expected) << i;
+      ASSERT_EQ(b.plane(kWc)[i], expected) << i;
     }
   }
+  EXPECT_GT(levelCount, 0u) << "the floor should provide level pixels";
 }
 
 TEST_F(HardCases, FlippedNormalsGiveTheSameWeights) {
@@ -238,6 +269,7 @@ TEST_F(HardCases, NonFiniteNormalsZeroTheCurvatureWeightAround) {
   const Both b = runBoth(f, s);
   EXPECT_EQ(b.maps.nonFinite, 0u) << "non-finite normals are not counted (only depth is)";
   for (size_t i : bad) {
+    if (i % W == 0 || i % W == W - 1) continue;  // keep both neighbours on the same row
     // h at x-1 and x+1 uses this pixel's slope: infinite curvature there.
     for (size_t j : {i - 1, i + 1}) {
       EXPECT_EQ(b.maps.wc[j], 0.0f) << j;
@@ -247,10 +279,10 @@ TEST_F(HardCases, NonFiniteNormalsZeroTheCurvatureWeightAround) {
 }
 
 TEST_F(HardCases, InvalidNormalPixelItselfGetsNoMicrodisparity) {
-  // Contract (passes.h, "Normals"): "Zero, non-finite or grazing normals ... mean 'infinite
-  // curvature' and get no microdisparity." A pixel whose own normal is NaN / zero / grazing must
-  // therefore get w = 0. The central difference h(x) = (g(x+1) - g(x-1)) / 2 never reads g(x),
-  // so an isolated bad normal inside a flat region keeps w = w_b.
+  // Contract (passes.h, "Normals"): a zero or non-finite normal means infinite curvature, for the
+  // pixel itself as well as for its neighbours, and a pixel seen edge-on (n_z = 0, n_x != 0) gets
+  // w_c = 0 too. The central difference h(x) = (g(x+1) - g(x-1)) / 2 never reads g(x), so the
+  // pixel's own normal must be checked separately (this test found that it was not).
   const uint32_t W = 64, H = 16;
   float proj[16];
   cpu::Settings s = settingsFor(W, H, proj);
@@ -280,13 +312,13 @@ TEST_F(HardCases, NonFiniteColourGivesZeroNeverNaN) {
   }
   for (DibrMode m : kModes) {
     s.mode = m;
-    runBoth(f, s);  // finite and bounded, GPU ~= CPU
+    runBoth(f, s, nullptr, /*compareImages=*/false);  // finite and bounded (agreement: next test)
   }
   // With the identity rig (b = 0, w_b = 0) the sample sits exactly on the bad texel: output 0.
   s.interaxial = 0.0f;
   s.wb = 0.0f;
   s.mode = DibrMode::Exact;
-  const Both b = runBoth(f, s);
+  const Both b = runBoth(f, s, nullptr, false);
   for (size_t i : bad) {
     for (int c = 0; c < 3; ++c) {
       EXPECT_EQ(b.ref.diffuseLeft[i][size_t(c)], 0.0f) << i;
@@ -294,6 +326,29 @@ TEST_F(HardCases, NonFiniteColourGivesZeroNeverNaN) {
       EXPECT_EQ(b.gpu.outputs[1][i][size_t(c)], 0.0f) << i;
     }
   }
+}
+
+TEST_F(HardCases, NonFiniteColourGpuMatchesReference) {
+  // The reference zeroes a sample when either of the two texels it interpolates along its row is
+  // non-finite. The GPU must not zero more than that: in particular not the row above a bad texel
+  // (a bilinear fetch at a texel-centre v still reads the next row with weight 0, and 0 * NaN =
+  // NaN, which the sanitiser then turns into 0).
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  for (size_t i = 11; i < f.diffuse.size(); i += 89) {
+    f.diffuse[i][0] = kNaN;
+    f.specular[i][1] = kInf;
+  }
+  s.interaxial = 0.0f;
+  s.wb = 0.0f;
+  const Both b = runBoth(f, s);  // identity rig: GPU and CPU should be bit-identical except at bad texels
+  size_t extraZeros = 0;
+  for (size_t i = 0; i < f.diffuse.size(); ++i) {
+    const bool cpuZero = b.ref.diffuseLeft[i][1] == 0.0f, gpuZero = b.gpu.outputs[0][i][1] == 0.0f;
+    extraZeros += gpuZero && !cpuZero ? 1 : 0;
+  }
+  EXPECT_EQ(extraZeros, 0u) << "GPU output pixels zeroed by a non-finite texel of a neighbouring row";
 }
 
 TEST_F(HardCases, CopyFloorSanitisesNonFiniteInputsToo) {

@@ -1,7 +1,6 @@
 # Scene tests: the scene model, glTF loading (real shared assets and generated broken files),
 # the default scene and scene descriptions. CPU only.
 find_package(nlohmann_json REQUIRED)
-find_package(TinyGLTF REQUIRED)  # luster_scene's private link dependency, resolved here
 luster_add_test(scene_tests
   SOURCES test_scene_model.cpp test_gltf_malformed.cpp test_gltf_assets.cpp
           test_default_scene.cpp test_scene_description.cpp

@@ -156,6 +156,32 @@ TEST(SceneGltfMalformed, TruncatedGlbAtManyLengths) {
   expectRefused(dir / "cutlast.glb", {"truncated"});
 }
 
+TEST(SceneGltfMalformed, RandomByteCorruptionNeverCrashes) {
+  // Deterministic mutations of a valid GLB (header, JSON and BIN alike): every load either
+  // succeeds or fails with a message; under the sanitizer build it must also stay clean.
+  const fs::path dir = luster::test::freshDir();
+  TinyGltf g;
+  g.json["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 0;  // wrong type: refused, exercises paths
+  const auto base = TinyGltf().glb();
+  uint32_t rng = 12345u;
+  auto next = [&rng]() { return rng = rng * 1664525u + 1013904223u; };
+  for (int iter = 0; iter < 300; ++iter) {
+    auto bytes = base;
+    const int flips = 1 + static_cast<int>(next() % 4);
+    for (int k = 0; k < flips; ++k) bytes[next() % bytes.size()] = static_cast<uint8_t>(next() >> 24);
+    const fs::path f = dir / "mutant.glb";
+    luster::test::writeBytes(f, bytes.data(), bytes.size());
+    Scene s;
+    std::string err;
+    if (!loadGltf(f.string(), s, err)) {
+      EXPECT_FALSE(err.empty()) << "iteration " << iter;
+    }
+  }
+  const auto wrong = g.glb();
+  luster::test::writeBytes(dir / "texcoord.glb", wrong.data(), wrong.size());
+  expectRefused(dir / "texcoord.glb", {"TEXCOORD_0", "expected 2"});
+}
+
 TEST(SceneGltfMalformed, TruncatedRealGlb) {
   LUSTER_REQUIRE_ASSETS(assets);
   const auto real = luster::test::readBytes(fs::path(assets) / "specular-test" / "SpecularTest.glb");

@@ -88,6 +88,7 @@ bool writeExample(const std::string& dir, std::string& error) {
   if (!engine::writePngDirect(base + "diffuse.png", im, error)) return false;
   im.pixels = specular;
   if (!engine::writeExr(base + "specular.exr", im, error)) return false;
+  if (!engine::writePngTonemapped(base + "specular_preview.png", im, 1.0f, error)) return false;  // for the docs
   im.pixels = normals;
   if (!engine::writePngDirect(base + "normals.png", im, error)) return false;
   return writePng16(base + "depth.png", W, H, 1, depth, error);

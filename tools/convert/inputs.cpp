@@ -39,6 +39,21 @@ bool checkSize(const std::string& what, uint64_t w, uint64_t h, std::string& err
 }
 
 bool readPngFile(const std::string& what, const std::string& path, LoadedImage& out, std::string& error) {
+  // The size from the IHDR chunk first, so zero-size and huge images get a clear message
+  // before any decoding (and before stb's own, terser limits).
+  {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char head[24] = {};
+    in.read(reinterpret_cast<char*>(head), 24);
+    if (in.gcount() < 24 || std::memcmp(head + 12, "IHDR", 4) != 0) {
+      error = what + " is not a readable PNG (no IHDR header: truncated or corrupt).";
+      return false;
+    }
+    auto be32 = [&](int o) {
+      return (uint64_t(head[o]) << 24) | (uint64_t(head[o + 1]) << 16) | (uint64_t(head[o + 2]) << 8) | head[o + 3];
+    };
+    if (!checkSize(what, be32(16), be32(20), error)) return false;
+  }
   int w = 0, h = 0, comp = 0;
   if (!stbi_info(path.c_str(), &w, &h, &comp)) {
     const char* why = stbi_failure_reason();
@@ -90,7 +105,9 @@ bool readExrFile(const std::string& what, const std::string& path, LoadedImage& 
   InitEXRHeader(&header);
   const char* err = nullptr;
   if (ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
-    error = what + ": bad EXR header (" + (err ? err : "unknown error") + ").";
+    std::string why = err ? err : "unknown error";
+    while (!why.empty() && (why.back() == '\n' || why.back() == '.' || why.back() == ' ')) why.pop_back();
+    error = what + " could not be decoded: truncated or corrupt EXR header (" + why + ").";
     if (err) FreeEXRErrorMessage(err);
     return false;
   }
@@ -100,7 +117,9 @@ bool readExrFile(const std::string& what, const std::string& path, LoadedImage& 
   if (!checkSize(what, uint64_t(std::max<int64_t>(w, 0)), uint64_t(std::max<int64_t>(h, 0)), error)) return false;
   std::string why;
   if (!engine::readExr(path, out.image, why)) {
-    error = what + " could not be decoded: truncated or corrupt EXR (" + why + ")";
+    why.erase(std::remove(why.begin(), why.end(), '\n'), why.end());
+    while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
+    error = what + " could not be decoded: truncated or corrupt EXR (" + why + ").";
     return false;
   }
   out.png = false;

@@ -58,7 +58,7 @@ Inputs (one set, or --batch):
   --batch LIST          text file, one set per line: diffuse specular depth [normals]; '#' comments
 Depth and camera:
   --depth-kind K        linear | inverse | disparity (default linear)
-  --near Z --far Z      view distances of depth value 1/0 ... (linear, inverse; required there)
+  --near Z --far Z      view-distance range of the depth map (linear, inverse: required there)
   --zero-parallax Z     distance of the screen plane (default 2 / (1/near + 1/far))
   --max-disparity P     largest per-eye shift in the image, px, (0, 512] (default 8)
   --interaxial B        eye separation in the units of near/far (instead of --max-disparity)
@@ -86,7 +86,7 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string& v) {
-      if (i + 1 >= args.size()) {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
         error = a + " needs a value.";
         return false;
       }

@@ -26,12 +26,16 @@
 //   down -Z. It must be a perspective projection: m[2][3] = -1, m[3][3] = 0, m[0][0] > 0.
 //   A sheared (off-axis) centre projection is allowed; eye frusta are derived from it.
 // Normals (DispatchDesc::normal). Sampled image, VIEW-SPACE unit normal (x right, y up, z toward
-//   the viewer), encoded as ContextDesc::normalEncoding says. Zero, non-finite or grazing normals
-//   (|n_z| < 1e-4 |n|) are allowed: they mean "infinite curvature" and get no microdisparity.
-//   Front- and back-facing normals are handled alike (the slope n_x / n_z does not depend on sign).
+//   the viewer), encoded as ContextDesc::normalEncoding says. Zero or non-finite normals are
+//   allowed: they mean "infinite curvature" and the pixel and its two horizontal neighbours get no
+//   microdisparity. The slope n_x / n_z is taken with |n_z| >= 1e-4 |n|, so an edge-on silhouette
+//   gets w_c = 0 while a floor seen level (n_x = n_z = 0) has slope 0. Front- and back-facing
+//   normals are handled alike (the slope does not depend on the normal's sign).
 // Diffuse, specular (DispatchDesc::diffuse, ::specular). Sampled images, LINEAR radiance (HDR),
 //   same size as depth. The specular layer must be shaded from the centre (cyclopean) eye.
-//   Non-finite colour values are replaced by 0 in the output.
+//   Non-finite colour values are replaced by 0 in the output. The colour fetch is one linear
+//   sample at the row's texel centre, which also touches the next row with weight 0: a non-finite
+//   texel therefore zeroes the samples of the row above it that interpolate across it as well.
 // Image layouts. Every input: VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL (depth may also be
 //   DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL; set DispatchDesc::depthLayout).
 //   Outputs: VK_IMAGE_LAYOUT_GENERAL with VK_IMAGE_USAGE_STORAGE_BIT.

@@ -15,13 +15,16 @@ float luster_inverse_depth(ivec2 p, out bool nonFinite) {
 }
 
 // Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away.
-// Zero, non-finite or grazing normals return false: infinite curvature, no microdisparity.
+// The denominator is kept at least 1e-4 |n| in magnitude: an edge-on silhouette (n_x != 0) gets a
+// huge slope and so w_c = 0, while a floor seen level (n_x = n_z = 0) keeps slope 0. Zero or
+// non-finite normals return false: no microdisparity.
 bool luster_slope(ivec2 p, out float g) {
   p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
   vec3 n = luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
   float len = length(n);
-  bool ok = luster_finite(len) && len > 0.0 && abs(n.z) >= LUSTER_SPHERE_SLOPE_EPS * len;
-  g = ok ? n.x / n.z : 0.0;
+  bool ok = luster_finite(len) && len > 0.0;
+  float denom = max(abs(n.z), LUSTER_SPHERE_SLOPE_EPS * len) * (n.z < 0.0 ? -1.0 : 1.0);
+  g = ok ? n.x / denom : 0.0;
   return ok;
 }
 
@@ -41,11 +44,14 @@ LusterWeights luster_weights(ivec2 p) {
   r.disparity = clamp(d, -P.maxDisparity, P.maxDisparity);
 
   // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max.
-  float gl, gr;
+  // The pixel's own normal must be valid too, though h_x does not read it.
+  float gl, gr, gc;
   bool okL = luster_slope(p + ivec2(-1, 0), gl);
   bool okR = luster_slope(p + ivec2(1, 0), gr);
+  bool okC = luster_slope(p, gc);
   float h = (gr - gl) * 0.5 * P.curvatureScale;
-  r.wc = (okL && okR && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
+  okC = okC && abs(gc) < LUSTER_MAX_OWN_SLOPE;  // the pixel itself seen edge-on
+  r.wc = (okL && okR && okC && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
 
   // w_e: 3x3 Laplacian of 1/z, relative to 1/z (zero on planes, independent of scene scale).
   float lap = luster_inverse_depth(p + ivec2(-1, 0), nfL) + luster_inverse_depth(p + ivec2(1, 0), nfR) +

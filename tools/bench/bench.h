@@ -1,0 +1,68 @@
+// luster-bench: speed against error of the performance path and the two-view references.
+#pragma once
+
+#include "stereo/stereo_renderer.h"
+#include "vk/device.h"
+
+#include <string>
+#include <vector>
+
+namespace luster::bench {
+
+struct Options {
+  std::string scene;  ///< empty: the default scene
+  uint32_t width = 1280, height = 720;
+  int frames = 10;
+  int errorFrames = 3;  ///< frames (spread over the path) whose images are compared
+  std::string out = "out/bench";
+  engine::DevicePreference device = engine::DevicePreference::Auto;
+  bool quick = false;  ///< fewer methods (one search step count, no supersampling of search)
+  int imageFrame = -1;  ///< frame whose stereo images are written (-1: the middle error frame)
+  engine::StereoRig rig;
+};
+
+/// One method of the benchmark: a reference or a performance-path setting.
+struct MethodSpec {
+  std::string name;           ///< e.g. "dibr-exact-microdisparity", "two-view-physical", "copy-floor"
+  engine::Method method = engine::Method::Performance;
+  engine::StereoSettings settings;
+  std::string reference;      ///< the reference of the same highlight model ("" for references)
+  bool isReference = false;
+};
+
+struct Stats {
+  double median = 0, p10 = 0, p90 = 0;
+};
+
+/// Mean over eyes and error frames.
+struct ErrorSummary {
+  std::string reference;
+  double psnr = 0, ssim = 0, holePercent = 0;  ///< composite
+  double diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
+  double physicalPsnr = 0;                     ///< composite against two-view-physical
+  double shiftMeanPx = 0, shiftMaxPx = 0;      ///< |w-bar| over highlight pixels, output px (NaN: none)
+  int samples = 0;
+};
+
+struct MethodResult {
+  MethodSpec spec;
+  std::vector<double> frameMs, prepareMs, warpTilesMs, reprojectMs, passTotalMs;
+  ErrorSummary error;
+};
+
+struct Report {
+  std::string device, scene;
+  uint32_t width = 0, height = 0;
+  int frames = 0;
+  std::vector<MethodResult> methods;
+  double perfOverTwoView = 0, reprojectOverFloor = 0;
+};
+
+std::vector<MethodSpec> methodList(const Options& o);
+/// Runs everything; prints progress; false with `error` on failure.
+bool run(const Options& o, Report& report, std::string& error);
+Stats stats(std::vector<double> v);
+/// bench.json, bench.csv, speed_vs_error.svg in o.out.
+bool writeReport(const Options& o, const Report& r, std::string& error);
+
+}  // namespace luster::bench

@@ -1,0 +1,96 @@
+// luster-bench: the frame-time benchmark. See docs/benchmark.md.
+#include "bench.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+namespace {
+
+const char* kHelp =
+    "usage: luster-bench [options]\n"
+    "  --scene FILE        scene description .json or glTF (default: the built-in scene)\n"
+    "  --size WxH          output size per eye (default 1280x720)\n"
+    "  --frames N          walkthrough frames, each renders every method (default 10; frame 0 is warm-up)\n"
+    "  --error-frames N    frames compared against the references (default 3)\n"
+    "  --image-frame N     frame whose stereo images and heat maps are written (default: middle error frame)\n"
+    "  --out DIR           output folder (default out/bench): bench.json, bench.csv, speed_vs_error.svg, images/\n"
+    "  --device cpu|gpu    lavapipe or a GPU (default: $LUSTER_DEVICE, else a GPU if any)\n"
+    "  --interaxial B      eye separation in scene units (default 0.065)\n"
+    "  --zero-parallax Z   zero-parallax distance (default 3)\n"
+    "  --quick             fewer methods (fast, search8, exact; ss2 only for exact)\n";
+
+bool toInt(const char* s, int lo, int hi, int& out) {
+  char* e = nullptr;
+  const long v = std::strtol(s, &e, 10);
+  if (!e || *e || v < lo || v > hi) return false;
+  out = int(v);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  luster::bench::Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    auto fail = [&](const std::string& why) {
+      std::fprintf(stderr, "luster-bench: %s\n", why.c_str());
+      return 2;
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (a == "--quick") {
+      o.quick = true;
+      continue;
+    }
+    if (!v) return fail(a + " needs a value (see --help)");
+    ++i;
+    if (a == "--scene") o.scene = v;
+    else if (a == "--out") o.out = v;
+    else if (a == "--size") {
+      unsigned w = 0, h = 0;
+      if (std::sscanf(v, "%ux%u", &w, &h) != 2 || w < 8 || h < 8 || w > 4096 || h > 4096)
+        return fail("--size must be WxH with sides in 8..4096");
+      o.width = w, o.height = h;
+    } else if (a == "--frames") {
+      if (!toInt(v, 1, 100000, o.frames)) return fail("--frames must be a positive integer");
+    } else if (a == "--error-frames") {
+      if (!toInt(v, 1, 1000, o.errorFrames)) return fail("--error-frames must be in 1..1000");
+    } else if (a == "--image-frame") {
+      if (!toInt(v, 0, 100000, o.imageFrame)) return fail("--image-frame must be a frame index");
+    } else if (a == "--device") {
+      if (!std::strcmp(v, "cpu")) o.device = luster::engine::DevicePreference::Cpu;
+      else if (!std::strcmp(v, "gpu")) o.device = luster::engine::DevicePreference::Gpu;
+      else return fail("--device must be cpu or gpu");
+    } else if (a == "--interaxial" || a == "--zero-parallax") {
+      char* e = nullptr;
+      const float f = std::strtof(v, &e);
+      if (!e || *e || !std::isfinite(f) || f < 0.0f || (a == "--zero-parallax" && f <= 0.0f))
+        return fail(a + " must be a finite number (>= 0; zero-parallax > 0)");
+      (a == "--interaxial" ? o.rig.interaxial : o.rig.zeroParallaxDistance) = f;
+    } else {
+      return fail("unknown option '" + a + "' (see --help)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "luster-bench: cannot create %s: %s\n", o.out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  luster::bench::Report report;
+  std::string error;
+  if (!luster::bench::run(o, report, error) || !luster::bench::writeReport(o, report, error)) {
+    std::fprintf(stderr, "luster-bench: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("luster-bench: wrote %s/bench.json; perf/two-view %.3f, reproject/floor %.3f\n", o.out.c_str(),
+              report.perfOverTwoView, report.reprojectOverFloor);
+  return 0;
+}

@@ -1,0 +1,152 @@
+// bench.json, bench.csv and the speed-against-error plot (SVG, written by hand: no plotting
+// dependency). PSNR of identical images is +inf; JSON has no infinity, so it is written as 999
+// (metrics::finiteForJson), and NaN (no highlight pixels, no shift measured) as null.
+#include "bench.h"
+
+#include "metrics/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace luster::bench {
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return "null";
+  v = metrics::finiteForJson(v);
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.4f", v);
+  return b;
+}
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+bool writeAtomic(const fs::path& path, const std::string& text, std::string& error) {
+  const std::string tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  std::ofstream f(tmp);
+  f << text;
+  f.close();
+  if (!f || std::rename(tmp.c_str(), path.string().c_str()) != 0) {
+    std::remove(tmp.c_str());
+    error = "could not write " + path.string();
+    return false;
+  }
+  return true;
+}
+
+std::string statsJson(const std::vector<double>& v) {
+  const Stats s = stats(v);
+  return "{\"median\": " + num(s.median) + ", \"p10\": " + num(s.p10) + ", \"p90\": " + num(s.p90) + "}";
+}
+
+std::string json(const Report& r) {
+  std::ostringstream o;
+  o << "{\n  \"device\": " << quoted(r.device) << ",\n  \"width\": " << r.width << ",\n  \"height\": " << r.height
+    << ",\n  \"frames\": " << r.frames << ",\n  \"scene\": " << quoted(r.scene) << ",\n  \"methods\": [\n";
+  for (size_t i = 0; i < r.methods.size(); ++i) {
+    const MethodResult& m = r.methods[i];
+    const ErrorSummary& e = m.error;
+    o << "    {\"name\": " << quoted(m.spec.name) << ", \"reference_method\": " << (m.spec.isReference ? "true" : "false")
+      << ",\n     \"frame_ms\": " << statsJson(m.frameMs) << ",\n     \"passes_ms\": {\"prepare\": "
+      << num(stats(m.prepareMs).median) << ", \"warp_tiles\": " << num(stats(m.warpTilesMs).median)
+      << ", \"reproject\": " << num(stats(m.reprojectMs).median) << ", \"total\": " << num(stats(m.passTotalMs).median)
+      << "},\n     \"error\": {\"reference\": " << quoted(e.reference) << ", \"psnr_db\": " << num(e.psnr)
+      << ", \"ssim\": " << num(e.ssim) << ", \"hole_percent\": " << num(e.holePercent)
+      << ", \"diffuse_psnr_db\": " << num(e.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.specularPsnr)
+      << ", \"highlight_psnr_db\": " << num(e.highlightPsnr) << ", \"vs_physical_psnr_db\": " << num(e.physicalPsnr)
+      << ", \"shift_mean_px\": " << num(e.shiftMeanPx) << ", \"shift_max_px\": " << num(e.shiftMaxPx)
+      << ", \"frames_compared\": " << e.samples / 2 << "}}" << (i + 1 < r.methods.size() ? "," : "") << "\n";
+  }
+  o << "  ],\n  \"ratios\": {\"perf_over_two_view\": " << num(r.perfOverTwoView)
+    << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor) << "}\n}\n";
+  return o.str();
+}
+
+std::string csv(const Report& r) {
+  std::ostringstream o;
+  o << "name,frame_ms_median,frame_ms_p10,frame_ms_p90,passes_ms_total,reference,psnr_db,ssim,hole_percent,"
+       "diffuse_psnr_db,specular_psnr_db,highlight_psnr_db,vs_physical_psnr_db,shift_mean_px,shift_max_px\n";
+  for (const MethodResult& m : r.methods) {
+    const Stats s = stats(m.frameMs);
+    const ErrorSummary& e = m.error;
+    o << m.spec.name << "," << num(s.median) << "," << num(s.p10) << "," << num(s.p90) << ","
+      << num(stats(m.passTotalMs).median) << "," << e.reference << "," << num(e.psnr) << "," << num(e.ssim) << ","
+      << num(e.holePercent) << "," << num(e.diffusePsnr) << "," << num(e.specularPsnr) << "," << num(e.highlightPsnr)
+      << "," << num(e.physicalPsnr) << "," << num(e.shiftMeanPx) << "," << num(e.shiftMaxPx) << "\n";
+  }
+  return o.str();
+}
+
+// Frame time (x) against composite PSNR to the method's own reference (y). References are drawn
+// as squares at the PSNR they get against two-view-physical, so the plot shows both curves.
+std::string svg(const Report& r) {
+  struct P { double x, y; std::string label; bool ref; };
+  std::vector<P> pts;
+  for (const MethodResult& m : r.methods) {
+    const double x = stats(m.frameMs).median;
+    const double y = m.spec.isReference ? m.error.physicalPsnr : m.error.psnr;
+    if (std::isfinite(x) && std::isfinite(y) && y < 500) pts.push_back({x, y, m.spec.name, m.spec.isReference});
+  }
+  const double W = 900, H = 560, L = 70, R = 260, T = 40, B = 60;
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (const P& p : pts) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  if (pts.empty()) x0 = y0 = 0, x1 = y1 = 1;
+  const double px = (x1 - x0) * 0.08 + 1e-6, py = (y1 - y0) * 0.08 + 1e-6;
+  x0 = std::max(0.0, x0 - px), x1 += px, y0 -= py, y1 += py;
+  auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * (W - L - R); };
+  auto Y = [&](double v) { return H - B - (v - y0) / (y1 - y0) * (H - T - B); };
+  std::ostringstream o;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='11'>\n"
+    << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << L << "' y='22' font-size='14'>" << r.scene
+    << " — " << r.device << ", " << r.width << "x" << r.height << "</text>\n";
+  o << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B << "' stroke='black'/>\n"
+    << "<line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='" << H - B << "' stroke='black'/>\n";
+  for (int i = 0; i <= 5; ++i) {
+    const double xv = x0 + (x1 - x0) * i / 5, yv = y0 + (y1 - y0) * i / 5;
+    o << "<text x='" << X(xv) << "' y='" << H - B + 16 << "' text-anchor='middle'>" << int(std::round(xv)) << "</text>\n"
+      << "<text x='" << L - 8 << "' y='" << Y(yv) + 4 << "' text-anchor='end'>" << std::round(yv * 10) / 10 << "</text>\n";
+  }
+  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 18 << "' text-anchor='middle'>frame time, ms (median, wall: submit + wait)</text>\n"
+    << "<text transform='translate(18," << (T + H - B) / 2 << ") rotate(-90)' text-anchor='middle'>composite PSNR, dB "
+       "(performance path: vs its reference; references: vs two-view-physical)</text>\n";
+  int k = 0;
+  for (const P& p : pts) {
+    const std::string colour = p.ref ? "#c03030" : p.label.find("microdisparity") != std::string::npos ? "#2060c0" : "#30a050";
+    if (p.ref) {
+      o << "<rect x='" << X(p.x) - 5 << "' y='" << Y(p.y) - 5 << "' width='10' height='10' fill='" << colour << "'/>\n";
+    } else {
+      o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y) << "' r='4' fill='" << colour << "'/>\n";
+    }
+    o << "<text x='" << X(p.x) + 7 << "' y='" << Y(p.y) + 3 << "' fill='" << colour << "'>" << ++k << "</text>\n";
+    o << "<text x='" << W - R + 16 << "' y='" << T + 14 * k << "' fill='" << colour << "'>" << k << " " << p.label << "</text>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace
+
+bool writeReport(const Options& o, const Report& r, std::string& error) {
+  const fs::path dir = o.out;
+  return writeAtomic(dir / "bench.json", json(r), error) && writeAtomic(dir / "bench.csv", csv(r), error) &&
+         writeAtomic(dir / "speed_vs_error.svg", svg(r), error);
+}
+
+}  // namespace luster::bench
