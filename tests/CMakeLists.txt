@@ -25,6 +25,14 @@ if(LUSTER_BUILD_ENGINE)
   add_subdirectory(engine)
   add_subdirectory(metrics)
   add_subdirectory(convert)
+  add_subdirectory(bench)
 endif()
 add_subdirectory(passes)
 add_subdirectory(consumer)
+
+# Robustness (issue #7): Vulkan failure paths and input limits (tests/robustness), and the fuzz
+# targets' regression replays (tests/fuzz; the libFuzzer binaries only with -DLUSTER_FUZZ=ON).
+if(LUSTER_BUILD_ENGINE)
+  add_subdirectory(robustness)
+  add_subdirectory(fuzz)
+endif()

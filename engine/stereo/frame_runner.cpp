@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <ctime>
 
 namespace luster::engine {
 
@@ -102,9 +103,15 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
 
   Result result = ok ? Result::Success : Result::VulkanError;
   if (!ok) error = "uploading the frame failed";
-  std::vector<double> wall, gpu;
+  std::vector<double> wall, gpu, pass[3], cpuTime;
+  auto processCpuMs = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+  };
   for (int rep = 0; ok && result == Result::Success && rep < std::max(repeats, 1); ++rep) {
     lastMessage_.clear();
+    const double cpu0 = processCpuMs();
     out.submitMs = device_.submitAndWait([&](VkCommandBuffer cmd) {
       vkCmdResetQueryPool(cmd, queries, 0, kTimestampCount);
       for (Image& o : outs) {
@@ -133,9 +140,12 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
     if (result == Result::Success &&
         vkGetQueryPoolResults(device_.device(), queries, 0, kTimestampCount, sizeof(t), t, sizeof(uint64_t),
                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS) {
-      gpu.push_back(double(t[kTimestampCount - 1] - t[0]) * double(device_.properties().limits.timestampPeriod) * 1e-6);
+      const double tick = double(device_.properties().limits.timestampPeriod) * 1e-6;
+      gpu.push_back(double(t[kTimestampCount - 1] - t[0]) * tick);
+      for (int i = 0; i < 3; ++i) pass[i].push_back(double(t[i + 1] - t[i]) * tick);
     }
     wall.push_back(out.submitMs);
+    cpuTime.push_back(processCpuMs() - cpu0);
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -144,6 +154,8 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   };
   out.submitMs = median(wall);
   out.gpuMs = median(gpu);
+  out.cpuMs = median(cpuTime);
+  for (int i = 0; i < 3; ++i) out.gpuPassMs[i] = median(pass[i]);
   if (queries) vkDestroyQueryPool(device_.device(), queries, nullptr);
   if (result == Result::Success) {
     out.width = wo;

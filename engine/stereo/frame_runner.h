@@ -26,6 +26,9 @@ struct GpuFrameResult {
   Statistics statistics{};
   double submitMs = 0.0;                   ///< wall time of submit + wait of the dispatch (median of repeats)
   double gpuMs = 0.0;                      ///< the library's timestamps, first to last (median of repeats)
+  double gpuPassMs[3] = {};                ///< prepare, warpmap + tiles, reproject (medians)
+  double cpuMs = 0.0;                      ///< process CPU time during submit + wait (median): on lavapipe
+                                           ///< the work itself, much less sensitive to a busy machine
 };
 
 class FrameRunner {

@@ -43,14 +43,14 @@ struct StereoRenderer::Impl {
     return t;
   }
 
-  DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t) const {
+  DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t, OutputForm form) const {
     DispatchDesc d;
     d.commandBuffer = cmd;
     d.depth = ref(t.depth);
     d.normal = ref(t.normal);
     d.diffuse = ref(t.diffuse);
     d.specular = ref(t.specular);
-    d.form = OutputForm::Layers;
+    d.form = form == OutputForm::StereoPair ? OutputForm::StereoPair : OutputForm::Layers;
     return d;
   }
 };
@@ -143,7 +143,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     const uint32_t ss = s.supersample == 2 ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
     m.gbuffer->record(cmd, t, {view, proj, centreEye});
-    DispatchDesc d = m.baseDesc(cmd, t);
+    DispatchDesc d = m.baseDesc(cmd, t, s.form);
     d.supersample = ss;
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
     std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
@@ -163,16 +163,18 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
       m.gbuffer->record(cmd, m.eyes[e], {ev, ep, shading});
-      // The eye's own layers, through the library with b = 0: CopyFloor for plain copies; for the
-      // microdisparity reference an Exact dispatch whose only effect is the eye's own w-bar warp.
-      DispatchDesc d = m.baseDesc(cmd, m.eyes[e]);
+      // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
+      // identity through the same colour fetch as the performance path, so b = 0 compares equal);
+      // for the microdisparity reference its only other effect is the eye's own w-bar warp.
+      DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form);
       std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
       d.interaxial = 0.0f;
       d.zeroParallaxDistance = s.rig.zeroParallaxDistance;
       d.microdisparity = s.microdisparity;
       const bool micro = method == Method::TwoViewMicrodisparity;
-      d.mode = micro ? DibrMode::Exact : DibrMode::CopyFloor;
+      d.mode = DibrMode::Exact;
       d.specularMode = micro ? SpecularMode::Microdisparity : SpecularMode::OnSurface;
+      // The eye's own slots: left eye -> outputs 0 (and 2), right eye -> outputs 1 (and 3).
       d.outputs[0] = ref(e == 0 ? m.layers[0] : m.scratch[0]);
       d.outputs[1] = ref(e == 0 ? m.scratch[0] : m.layers[1]);
       d.outputs[2] = ref(e == 0 ? m.layers[2] : m.scratch[1]);

@@ -37,6 +37,9 @@ struct StereoSettings {
   SpecularMode specular = SpecularMode::Microdisparity;
   uint32_t supersample = 1;  ///< performance path only: the G-buffer is rendered at s*W x s*H
   MicrodisparitySettings microdisparity;  ///< constraints pointer must outlive record()
+  /// Layers: the four layer images (diffuse L/R, specular L/R). StereoPair: layer(0) and layer(1)
+  /// hold the composites L and R, what an engine would present (half the output stores).
+  OutputForm form = OutputForm::Layers;
   /// Optional debug-map buffer for the performance path (see DispatchDesc::debugMaps): its planes
   /// are at the cyclopean input size s*W x s*H.
   VkBuffer debugMaps = VK_NULL_HANDLE;
@@ -60,7 +63,8 @@ class StereoRenderer {
   bool record(VkCommandBuffer cmd, Method method, const glm::mat4& cameraWorld, float yfov,
               const StereoSettings& settings, std::string& error);
 
-  /// The four layer images: 0 diffuse L, 1 diffuse R, 2 specular L, 3 specular R.
+  /// The four layer images: 0 diffuse L, 1 diffuse R, 2 specular L, 3 specular R (Layers form),
+  /// or 0 = L, 1 = R composites (StereoPair form).
   const Image& layer(int i) const;
   /// The cyclopean G-buffer of the last performance-path frame (for dumps).
   GBufferTargets& cyclopean(uint32_t supersample);

@@ -158,9 +158,12 @@ bool run(const Options& o, Report& report, std::string& error) {
   std::printf("luster-bench: %s (%zu triangles) on %s, %ux%u, %d frames x %zu methods\n", report.scene.c_str(),
               scene.triangleCount(), report.device.c_str(), o.width, o.height, o.frames, n);
 
-  auto render = [&](MethodResult& m, const glm::mat4& world, VkBuffer debug) {
+  // Timing renders the composites (StereoPair: what an engine presents); error frames render the
+  // four layers so that diffuse and specular can be compared separately.
+  auto render = [&](MethodResult& m, const glm::mat4& world, VkBuffer debug, bool layers) {
     engine::StereoSettings s = m.spec.settings;
     s.debugMaps = debug;
+    s.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
     bool ok = true;
     const double wall = dev->submitAndWait(
         [&](VkCommandBuffer cmd) { ok = renderer->record(cmd, m.spec.method, world, path.yfov, s, error); });
@@ -173,7 +176,7 @@ bool run(const Options& o, Report& report, std::string& error) {
     const glm::mat4 world = path.at(t).world();
     for (size_t k = 0; k < n; ++k) {
       MethodResult& m = report.methods[(k + size_t(f)) % n];
-      const double wall = render(m, world, VK_NULL_HANDLE);
+      const double wall = render(m, world, VK_NULL_HANDLE, false);
       if (wall < 0.0) return false;
       if (f == 0 && o.frames > 1) continue;  // the first frame compiles pipelines: not timed
       m.frameMs.push_back(wall);
@@ -209,7 +212,7 @@ bool run(const Options& o, Report& report, std::string& error) {
     };
     for (MethodResult& m : report.methods) {
       if (!m.spec.isReference) continue;
-      if (render(m, world, VK_NULL_HANDLE) < 0.0 || !readInto(refs[m.spec.name])) return false;
+      if (render(m, world, VK_NULL_HANDLE, true) < 0.0 || !readInto(refs[m.spec.name])) return false;
     }
     for (MethodResult& m : report.methods) {
       std::printf("\r  errors frame %d  %-36s", f, m.spec.name.c_str());
@@ -220,7 +223,7 @@ bool run(const Options& o, Report& report, std::string& error) {
       if (m.spec.isReference) {
         l = &refs[m.spec.name];  // compared with itself: the metrics' identity check
       } else {
-        if (render(m, world, micro ? debug.buffer : VK_NULL_HANDLE) < 0.0 || !readInto(own)) return false;
+        if (render(m, world, micro ? debug.buffer : VK_NULL_HANDLE, true) < 0.0 || !readInto(own)) return false;
         l = &own;
       }
       const Layers& r = refs[m.spec.isReference ? m.spec.name : m.spec.reference];

@@ -1,0 +1,428 @@
+#include "window/window.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+namespace luster::engine {
+
+struct Window::Impl {
+  Device* device = nullptr;
+  GLFWwindow* window = nullptr;
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  VkSurfaceFormatKHR surfaceFormat{};
+  VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
+  VkSwapchainKHR swapchain = VK_NULL_HANDLE;
+  VkExtent2D extent{};
+  uint32_t minImages = 2;
+  bool transferSrc = false;
+  std::vector<VkImage> images;
+  std::vector<VkImageView> views;
+  std::vector<VkFramebuffer> framebuffers;
+  // One "render finished" semaphore per swapchain image: the present of image i waits on it, and
+  // it is only signalled again after image i was re-acquired, so it is never reused too early.
+  std::vector<VkSemaphore> renderDone;
+  VkSemaphore acquired = VK_NULL_HANDLE;  // one frame in flight: reusable after each fence wait
+  VkRenderPass renderPass = VK_NULL_HANDLE;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  uint32_t imageIndex = 0;
+  bool resized = false;
+  uint32_t recreations = 0;
+  Buffer shot{};
+  VkExtent2D shotExtent{};
+  bool shotRecorded = false;
+
+  void destroySwapchainObjects() {
+    VkDevice d = device->device();
+    for (VkFramebuffer f : framebuffers) vkDestroyFramebuffer(d, f, nullptr);
+    for (VkImageView v : views) vkDestroyImageView(d, v, nullptr);
+    for (VkSemaphore s : renderDone) vkDestroySemaphore(d, s, nullptr);
+    framebuffers.clear();
+    views.clear();
+    renderDone.clear();
+  }
+};
+
+namespace {
+void onFramebufferSize(GLFWwindow* w, int, int) {
+  if (auto* self = static_cast<Window*>(glfwGetWindowUserPointer(w))) self->markResized();
+}
+void onGlfwError(int code, const char* text) { std::fprintf(stderr, "luster-demo: GLFW error %d: %s\n", code, text); }
+}  // namespace
+
+bool Window::initGlfw(std::string& error) {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    error = "GLFW could not initialise (no display? set DISPLAY, run under xvfb-run, or pass --headless).";
+    return false;
+  }
+  if (!glfwVulkanSupported()) {
+    glfwTerminate();
+    error = "GLFW found no Vulkan loader with surface support.";
+    return false;
+  }
+  return true;
+}
+
+std::vector<const char*> Window::requiredInstanceExtensions() {
+  uint32_t n = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&n);
+  return std::vector<const char*>(names, names + n);
+}
+
+void Window::terminateGlfw() { glfwTerminate(); }
+
+std::unique_ptr<Window> Window::create(Device& device, const WindowDesc& desc, std::string& error) {
+  std::unique_ptr<Window> w(new Window());
+  w->impl_ = std::make_unique<Impl>();
+  Impl& m = *w->impl_;
+  m.device = &device;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  m.window = glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
+  if (!m.window) {
+    error = "glfwCreateWindow failed.";
+    return nullptr;
+  }
+  glfwSetWindowUserPointer(m.window, w.get());
+  glfwSetFramebufferSizeCallback(m.window, onFramebufferSize);
+  if (glfwCreateWindowSurface(device.instance(), m.window, nullptr, &m.surface) != VK_SUCCESS) {
+    error = "glfwCreateWindowSurface failed (was the device created with the GLFW instance extensions?).";
+    return nullptr;
+  }
+  VkBool32 supported = VK_FALSE;
+  vkGetPhysicalDeviceSurfaceSupportKHR(device.physicalDevice(), device.queueFamily(), m.surface, &supported);
+  if (!supported) {
+    error = "the device's queue cannot present to this window.";
+    return nullptr;
+  }
+  // A UNORM format: the display pass writes sRGB-encoded values itself, exactly the bytes the
+  // headless PNGs hold, so a screenshot compares with them directly.
+  uint32_t n = 0;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(device.physicalDevice(), m.surface, &n, nullptr);
+  std::vector<VkSurfaceFormatKHR> formats(n);
+  vkGetPhysicalDeviceSurfaceFormatsKHR(device.physicalDevice(), m.surface, &n, formats.data());
+  if (formats.empty()) {
+    error = "the surface offers no formats.";
+    return nullptr;
+  }
+  m.surfaceFormat = formats[0];
+  for (const VkSurfaceFormatKHR& f : formats) {
+    if ((f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) &&
+        f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) {
+      m.surfaceFormat = f;
+      break;
+    }
+  }
+  if (m.surfaceFormat.format != VK_FORMAT_B8G8R8A8_UNORM && m.surfaceFormat.format != VK_FORMAT_R8G8B8A8_UNORM) {
+    error = "the surface offers no B8G8R8A8_UNORM or R8G8B8A8_UNORM format.";
+    return nullptr;
+  }
+  if (!desc.vsync) {
+    vkGetPhysicalDeviceSurfacePresentModesKHR(device.physicalDevice(), m.surface, &n, nullptr);
+    std::vector<VkPresentModeKHR> modes(n);
+    vkGetPhysicalDeviceSurfacePresentModesKHR(device.physicalDevice(), m.surface, &n, modes.data());
+    for (VkPresentModeKHR want : {VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR}) {
+      if (std::find(modes.begin(), modes.end(), want) != modes.end()) {
+        m.presentMode = want;
+        break;
+      }
+    }
+  }
+
+  VkDevice d = device.device();
+  VkAttachmentDescription att{};
+  att.format = m.surfaceFormat.format;
+  att.samples = VK_SAMPLE_COUNT_1_BIT;
+  att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  att.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &colorRef;
+  // The acquire semaphore is waited on at COLOR_ATTACHMENT_OUTPUT; the layout transition must
+  // come after it, and after last frame's screenshot copy of the same image.
+  VkSubpassDependency dep{};
+  dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+  dep.dstSubpass = 0;
+  dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
+  dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
+  VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rp.attachmentCount = 1;
+  rp.pAttachments = &att;
+  rp.subpassCount = 1;
+  rp.pSubpasses = &sub;
+  rp.dependencyCount = 1;
+  rp.pDependencies = &dep;
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pi.queueFamilyIndex = device.queueFamily();
+  VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  if (vkCreateRenderPass(d, &rp, nullptr, &m.renderPass) != VK_SUCCESS ||
+      vkCreateCommandPool(d, &pi, nullptr, &m.pool) != VK_SUCCESS ||
+      vkCreateSemaphore(d, &si, nullptr, &m.acquired) != VK_SUCCESS ||
+      vkCreateFence(d, &fi, nullptr, &m.fence) != VK_SUCCESS) {
+    error = "creating the window's render pass, command pool or sync objects failed.";
+    return nullptr;
+  }
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = m.pool;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  if (vkAllocateCommandBuffers(d, &ai, &m.cmd) != VK_SUCCESS || !w->recreate(error)) {
+    if (error.empty()) error = "allocating the window's command buffer failed.";
+    return nullptr;
+  }
+  m.recreations = 0;
+  return w;
+}
+
+Window::~Window() {
+  if (!impl_) return;
+  Impl& m = *impl_;
+  VkDevice d = m.device->device();
+  vkDeviceWaitIdle(d);
+  m.destroySwapchainObjects();
+  if (m.shot.buffer) destroyBuffer(*m.device, m.shot);
+  if (m.swapchain) vkDestroySwapchainKHR(d, m.swapchain, nullptr);
+  if (m.surface) vkDestroySurfaceKHR(m.device->instance(), m.surface, nullptr);
+  if (m.fence) vkDestroyFence(d, m.fence, nullptr);
+  if (m.acquired) vkDestroySemaphore(d, m.acquired, nullptr);
+  if (m.pool) vkDestroyCommandPool(d, m.pool, nullptr);
+  if (m.renderPass) vkDestroyRenderPass(d, m.renderPass, nullptr);
+  if (m.window) glfwDestroyWindow(m.window);
+}
+
+bool Window::recreate(std::string& error) {
+  Impl& m = *impl_;
+  VkDevice d = m.device->device();
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(m.window, &fw, &fh);
+  while ((fw == 0 || fh == 0) && !glfwWindowShouldClose(m.window)) {  // minimised: nothing to present to
+    glfwWaitEvents();
+    glfwGetFramebufferSize(m.window, &fw, &fh);
+  }
+  vkDeviceWaitIdle(d);  // the old images' last present and the semaphores are done with
+  VkSurfaceCapabilitiesKHR caps{};
+  vkGetPhysicalDeviceSurfaceCapabilitiesKHR(m.device->physicalDevice(), m.surface, &caps);
+  VkExtent2D ext = caps.currentExtent;
+  if (ext.width == 0xFFFFFFFFu) {
+    ext.width = std::clamp(uint32_t(std::max(fw, 1)), caps.minImageExtent.width, caps.maxImageExtent.width);
+    ext.height = std::clamp(uint32_t(std::max(fh, 1)), caps.minImageExtent.height, caps.maxImageExtent.height);
+  }
+  if (ext.width == 0 || ext.height == 0) return true;  // closing while minimised
+  m.minImages = std::max(2u, caps.minImageCount);
+  uint32_t count = caps.minImageCount + 1;
+  if (caps.maxImageCount) count = std::min(count, caps.maxImageCount);
+  m.transferSrc = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+  VkSwapchainCreateInfoKHR ci{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+  ci.surface = m.surface;
+  ci.minImageCount = count;
+  ci.imageFormat = m.surfaceFormat.format;
+  ci.imageColorSpace = m.surfaceFormat.colorSpace;
+  ci.imageExtent = ext;
+  ci.imageArrayLayers = 1;
+  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (m.transferSrc ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0u);
+  ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  ci.preTransform = caps.currentTransform;
+  ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+                          ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+                          : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+  ci.presentMode = m.presentMode;
+  ci.clipped = VK_TRUE;
+  ci.oldSwapchain = m.swapchain;
+  VkSwapchainKHR fresh = VK_NULL_HANDLE;
+  if (vkCreateSwapchainKHR(d, &ci, nullptr, &fresh) != VK_SUCCESS) {
+    error = "vkCreateSwapchainKHR failed.";
+    return false;
+  }
+  m.destroySwapchainObjects();
+  if (m.swapchain) vkDestroySwapchainKHR(d, m.swapchain, nullptr);
+  m.swapchain = fresh;
+  m.extent = ext;
+  vkGetSwapchainImagesKHR(d, m.swapchain, &count, nullptr);
+  m.images.resize(count);
+  vkGetSwapchainImagesKHR(d, m.swapchain, &count, m.images.data());
+  for (VkImage img : m.images) {
+    VkImageViewCreateInfo vi{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vi.image = img;
+    vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vi.format = m.surfaceFormat.format;
+    vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    VkFramebuffer fb = VK_NULL_HANDLE;
+    VkSemaphore sem = VK_NULL_HANDLE;
+    VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    if (vkCreateImageView(d, &vi, nullptr, &view) != VK_SUCCESS) return error = "vkCreateImageView failed.", false;
+    m.views.push_back(view);
+    VkFramebufferCreateInfo fi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    fi.renderPass = m.renderPass;
+    fi.attachmentCount = 1;
+    fi.pAttachments = &view;
+    fi.width = ext.width;
+    fi.height = ext.height;
+    fi.layers = 1;
+    if (vkCreateFramebuffer(d, &fi, nullptr, &fb) != VK_SUCCESS) return error = "vkCreateFramebuffer failed.", false;
+    m.framebuffers.push_back(fb);
+    if (vkCreateSemaphore(d, &si, nullptr, &sem) != VK_SUCCESS) return error = "vkCreateSemaphore failed.", false;
+    m.renderDone.push_back(sem);
+  }
+  m.resized = false;
+  ++m.recreations;
+  return true;
+}
+
+bool Window::beginFrame(VkCommandBuffer& cmd, std::string& error) {
+  Impl& m = *impl_;
+  if (m.resized && !recreate(error)) return false;
+  const VkResult r = vkAcquireNextImageKHR(m.device->device(), m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE,
+                                           &m.imageIndex);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR) {  // nothing was signalled: rebuild and skip this frame
+    recreate(error);
+    return false;
+  }
+  if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR) {  // SUBOPTIMAL: present this one, rebuild after
+    error = "vkAcquireNextImageKHR failed (" + std::to_string(int(r)) + ").";
+    return false;
+  }
+  if (r == VK_SUBOPTIMAL_KHR) m.resized = true;
+  vkResetCommandBuffer(m.cmd, 0);
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkBeginCommandBuffer(m.cmd, &bi);
+  m.shotRecorded = false;
+  cmd = m.cmd;
+  return true;
+}
+
+void Window::beginRenderPass(VkCommandBuffer cmd, VkClearColorValue clear) {
+  Impl& m = *impl_;
+  VkClearValue cv{};
+  cv.color = clear;
+  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  bi.renderPass = m.renderPass;
+  bi.framebuffer = m.framebuffers[m.imageIndex];
+  bi.renderArea = {{0, 0}, m.extent};
+  bi.clearValueCount = 1;
+  bi.pClearValues = &cv;
+  vkCmdBeginRenderPass(cmd, &bi, VK_SUBPASS_CONTENTS_INLINE);
+}
+
+void Window::recordScreenshotCopy(VkCommandBuffer cmd) {
+  Impl& m = *impl_;
+  if (!m.transferSrc) return;
+  const VkDeviceSize bytes = VkDeviceSize(m.extent.width) * m.extent.height * 4;
+  if (m.shot.size < bytes) {
+    if (m.shot.buffer) destroyBuffer(*m.device, m.shot);
+    m.shot = createBuffer(*m.device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  }
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+  b.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+  b.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = m.images[m.imageIndex];
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  di.imageMemoryBarrierCount = 1;
+  di.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &di);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {m.extent.width, m.extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, b.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m.shot.buffer, 1, &region);
+  b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  b.srcAccessMask = VK_ACCESS_2_NONE;
+  b.dstStageMask = VK_PIPELINE_STAGE_2_NONE;  // present waits on the semaphore, not on a stage
+  b.dstAccessMask = VK_ACCESS_2_NONE;
+  b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  di.memoryBarrierCount = 1;
+  di.pMemoryBarriers = &host;
+  vkCmdPipelineBarrier2(cmd, &di);
+  m.shotExtent = m.extent;
+  m.shotRecorded = true;
+}
+
+double Window::endFrame(std::string& error) {
+  Impl& m = *impl_;
+  VkDevice d = m.device->device();
+  vkEndCommandBuffer(m.cmd);
+  const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.waitSemaphoreCount = 1;
+  si.pWaitSemaphores = &m.acquired;
+  si.pWaitDstStageMask = &waitStage;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &m.cmd;
+  si.signalSemaphoreCount = 1;
+  si.pSignalSemaphores = &m.renderDone[m.imageIndex];
+  const auto t0 = std::chrono::steady_clock::now();
+  if (vkQueueSubmit(m.device->queue(), 1, &si, m.fence) != VK_SUCCESS ||
+      vkWaitForFences(d, 1, &m.fence, VK_TRUE, UINT64_MAX) != VK_SUCCESS) {
+    error = "the frame's submit failed.";
+    return -1.0;
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  vkResetFences(d, 1, &m.fence);
+  VkPresentInfoKHR pi{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  pi.waitSemaphoreCount = 1;
+  pi.pWaitSemaphores = &m.renderDone[m.imageIndex];
+  pi.swapchainCount = 1;
+  pi.pSwapchains = &m.swapchain;
+  pi.pImageIndices = &m.imageIndex;
+  const VkResult r = vkQueuePresentKHR(m.device->queue(), &pi);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) {
+    m.resized = true;  // rebuilt at the next beginFrame
+  } else if (r != VK_SUCCESS) {
+    error = "vkQueuePresentKHR failed (" + std::to_string(int(r)) + ").";
+    return -1.0;
+  }
+  return ms;
+}
+
+bool Window::screenshot(std::vector<uint8_t>& rgba, uint32_t& width, uint32_t& height) const {
+  const Impl& m = *impl_;
+  if (!m.shotRecorded || !m.shot.mapped) return false;
+  width = m.shotExtent.width;
+  height = m.shotExtent.height;
+  const size_t n = size_t(width) * height;
+  rgba.resize(n * 4);
+  std::memcpy(rgba.data(), m.shot.mapped, n * 4);
+  if (m.surfaceFormat.format == VK_FORMAT_B8G8R8A8_UNORM) {
+    for (size_t i = 0; i < n; ++i) std::swap(rgba[i * 4], rgba[i * 4 + 2]);
+  }
+  return true;
+}
+
+GLFWwindow* Window::glfw() const { return impl_->window; }
+VkRenderPass Window::renderPass() const { return impl_->renderPass; }
+VkExtent2D Window::extent() const { return impl_->extent; }
+VkFormat Window::format() const { return impl_->surfaceFormat.format; }
+uint32_t Window::imageCount() const { return uint32_t(impl_->images.size()); }
+uint32_t Window::minImageCount() const { return impl_->minImages; }
+bool Window::canScreenshot() const { return impl_->transferSrc; }
+void Window::markResized() { impl_->resized = true; }
+uint32_t Window::recreations() const { return impl_->recreations; }
+
+}  // namespace luster::engine
