@@ -117,7 +117,14 @@ bool parseTransform(Parser& p, const json& item, const std::string& where, glm::
 
 bool parseItem(Parser& p, const json& item, const std::string& where, const fs::path& base, Scene& scene,
                bool& builtinDefault, glm::mat4& m) {
-  if (!p.object(item, where, {"gltf", "builtin", "translate", "rotate_deg", "scale"})) return false;
+  if (!p.object(item, where, {"gltf", "builtin", "translate", "rotate_deg", "scale", "lights"})) return false;
+  // "lights": false drops the item's own lights (e.g. a 6830-lux exported sun) so that the
+  // description's lights alone light the composition.
+  bool keepLights = true;
+  if (item.contains("lights")) {
+    if (!item["lights"].is_boolean()) return p.fail(where + ".lights", "must be true or false");
+    keepLights = item["lights"].get<bool>();
+  }
   const bool hasGltf = item.contains("gltf"), hasBuiltin = item.contains("builtin");
   if (hasGltf == hasBuiltin) return p.fail(where, "needs exactly one of 'gltf' or 'builtin'");
   if (!parseTransform(p, item, where, m)) return false;
@@ -135,6 +142,7 @@ bool parseItem(Parser& p, const json& item, const std::string& where, const fs::
       return false;
     if (!loadGltf(resolved, part, err)) return p.fail(where + ".gltf", err);
   }
+  if (!keepLights) part.lights.clear();
   appendScene(scene, part, m);
   return true;
 }
