@@ -1,5 +1,17 @@
-# luster-demo: the stereo walkthrough (headless for now).
-add_executable(luster-demo main.cpp headless.cpp)
-target_link_libraries(luster-demo PRIVATE luster_stereo luster_scene)
+# luster-demo: the stereo walkthrough, headless (--headless) or in the interactive viewer.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's static libimgui.a with the GLFW + Vulkan backends
+find_package(nlohmann_json 3 REQUIRED)
+find_package(glm REQUIRED)
+
+# The constraint model and its JSON file (no Vulkan objects): shared with tests/demo.
+add_library(luster_demo_constraints STATIC constraints.cpp)
+target_include_directories(luster_demo_constraints PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(luster_demo_constraints PUBLIC luster::passes glm::glm PRIVATE nlohmann_json::nlohmann_json)
+luster_target_warnings(luster_demo_constraints)
+
+add_executable(luster-demo main.cpp headless.cpp viewer.cpp viewer_ui.cpp)
+target_link_libraries(luster-demo PRIVATE luster_stereo luster_scene luster_window luster_demo_constraints
+                      PkgConfig::IMGUI)
 luster_target_warnings(luster-demo)
 target_include_directories(luster-demo PRIVATE ${PROJECT_SOURCE_DIR}/shaders)

@@ -90,24 +90,41 @@ bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options
   const uint32_t w = t.width, h = t.height;
   const char* targetNames[4] = {"depth", "normal", "diffuse", "specular"};
   const engine::Image* images[4] = {&t.depth, &t.normal, &t.diffuse, &t.specular};
+  FloatImage decoded[4];
   for (int i = 0; i < 4; ++i) {
     std::vector<uint8_t> bytes;
-    FloatImage img;
     if (!readbackImage(dev, *images[i], VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) ||
-        !decodeToRgba(images[i]->format, w, h, bytes, img, error)) {
+        !decodeToRgba(images[i]->format, w, h, bytes, decoded[i], error)) {
       if (error.empty()) error = "reading back the G-buffer failed.";
       return false;
     }
-    if (i == 0) {
-      std::vector<float> d(size_t(w) * h);
-      for (size_t k = 0; k < d.size(); ++k) d[k] = img.pixels[k * 4];
-      if (!engine::writeExrMap((dir / "depth.exr").string(), w, h, d, error)) return false;
-    } else {
-      FloatImage rgb{w, h, 3, {}};
-      for (size_t k = 0; k < size_t(w) * h; ++k)
-        for (int c = 0; c < 3; ++c) rgb.pixels.push_back(img.pixels[k * 4 + size_t(c)]);
-      if (!writeExr((dir / (std::string(targetNames[i]) + ".exr")).string(), rgb, error)) return false;
-    }
+  }
+  // Float EXRs of every target, plus display previews: depth scaled by its maximum (near = white,
+  // sky = black), normals as n * 0.5 + 0.5 (sky black), the layers tonemapped, and their sum.
+  std::vector<float> depth(size_t(w) * h);
+  for (size_t k = 0; k < depth.size(); ++k) depth[k] = decoded[0].pixels[k * 4];
+  const float dmax = std::max(1e-9f, *std::max_element(depth.begin(), depth.end()));
+  FloatImage depthPreview{w, h, 1, depth}, normalPreview{w, h, 3, {}}, rgb[4], composite{w, h, 3, {}};
+  for (size_t k = 0; k < depth.size(); ++k) depthPreview.pixels[k] = depth[k] / dmax;
+  for (int i = 1; i < 4; ++i) {
+    rgb[i] = {w, h, 3, {}};
+    for (size_t k = 0; k < depth.size(); ++k)
+      for (int c = 0; c < 3; ++c) rgb[i].pixels.push_back(decoded[i].pixels[k * 4 + size_t(c)]);
+  }
+  for (size_t k = 0; k < rgb[1].pixels.size(); ++k) {
+    normalPreview.pixels.push_back(depth[k / 3] == 0.0f ? 0.0f : rgb[1].pixels[k] * 0.5f + 0.5f);
+    composite.pixels.push_back(rgb[2].pixels[k] + rgb[3].pixels[k]);
+  }
+  if (!engine::writeExrMap((dir / "depth.exr").string(), w, h, depth, error)) return false;
+  for (int i = 1; i < 4; ++i) {
+    if (!writeExr((dir / (std::string(targetNames[i]) + ".exr")).string(), rgb[i], error)) return false;
+  }
+  if (!writePngDirect((dir / "depth_preview.png").string(), depthPreview, error) ||
+      !writePngDirect((dir / "normal_preview.png").string(), normalPreview, error) ||
+      !writePngTonemapped((dir / "diffuse_preview.png").string(), rgb[2], o.exposure, error) ||
+      !writePngTonemapped((dir / "specular_preview.png").string(), rgb[3], o.exposure, error) ||
+      !writePngTonemapped((dir / "composite_preview.png").string(), composite, o.exposure, error)) {
+    return false;
   }
   if (!debug.mapped) return true;  // the maps exist for the performance path only
   const char* planes[8] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};

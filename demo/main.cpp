@@ -1,5 +1,6 @@
-// luster-demo: walks through a scene in stereo. Headless for now (--headless): renders the
-// walkthrough offscreen with luster::passes and writes the stereo images and frame times.
+// luster-demo: walks through a scene in stereo. With a display: the interactive viewer
+// (demo/viewer.cpp). With --headless: renders the walkthrough offscreen with luster::passes and
+// writes the stereo images and frame times.
 #include "options.h"
 
 #include <cstdio>
@@ -9,9 +10,9 @@
 namespace luster::demo {
 
 const char* kHelp =
-    "usage: luster-demo --headless [options]\n"
-    "  --headless              render without a window (the interactive viewer is not built yet)\n"
-    "  --frames N              frames along the walkthrough (default 60)\n"
+    "usage: luster-demo [--headless] [options]\n"
+    "  --headless              render without a window (default: the interactive viewer)\n"
+    "  --frames N              frames along the walkthrough (default 60; the viewer loops over them)\n"
     "  --out DIR               output folder (default luster-out): per frame anaglyph + side-by-side PNG,\n"
     "                          last frame left/right PNG + EXR, frametimes.json, summary.txt\n"
     "  --scene FILE            .gltf, .glb or scene description .json (default: the built-in scene)\n"
@@ -30,7 +31,28 @@ const char* kHelp =
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
     "  --help                  this text\n"
-    "Environment: LUSTER_VALIDATION=1 enables the Khronos validation layer.\n";
+    "Viewer options:\n"
+    "  --view V                anaglyph (default) | sbs | tb | left | right | w_c | w_e | w_a | w | wbar_L | wbar_R\n"
+    "                          | hole_L | hole_R (maps: performance path only)\n"
+    "  --constraints FILE      artistic constraints (default <scene>.constraints.json beside the scene)\n"
+    "  --free                  start walking freely       --pause   start paused\n"
+    "  --no-ui                 hide the control panel     --no-vsync  MAILBOX/IMMEDIATE if offered\n"
+    "  --quit-after N          exit after N presented frames (automation)\n"
+    "  --screenshot FILE       PNG of the last presented frame, read back from the swapchain\n"
+    "  --view-cycle N          next view mode every N presented frames (automation)\n"
+    "  --resize-at K WxH       resize the window after presented frame K (automation)\n"
+    "  --click-at K X,Y        left click on output pixel (X, Y) during frame K (automation)\n"
+    "  --save-at-exit          save the constraints file when the viewer exits (automation)\n"
+    "Viewer keys:\n"
+    "  1-6 anaglyph / side-by-side / top-bottom / left / right / map;  M next map (w_c w_e w_a w wbar_L wbar_R hole_L hole_R)\n"
+    "  G highlight: physical / on-surface / microdisparity;  T two-view reference <-> performance path\n"
+    "  B DIBR fast / search / exact;  X supersampling 1 <-> 2;  H panel;  P screenshot;  Esc quit\n"
+    "  F free walk <-> walkthrough;  W A S D Q E move (Shift faster), right mouse button held: look\n"
+    "  Space pause;  N step one frame\n"
+    "  Left click a surface: place a constraint (or select one near the cursor);  Tab select next\n"
+    "  Mouse wheel: h of the selected constraint;  [ ] its eps;  Delete remove;  Ctrl+Z undo\n"
+    "  Ctrl+S save constraints;  Ctrl+L load them again\n"
+    "Environment: LUSTER_VALIDATION=1 enables the Khronos validation layer (exit code 3 on errors).\n";
 
 namespace {
 
@@ -125,14 +147,46 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (!number(o.stereo.microdisparity.edgeThreshold, 1e-6f, 1e6f)) return false;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
+    } else if (a == "--view") {
+      if (!value()) return false;
+      static const char* const kViews[] = {"anaglyph", "sbs", "tb", "left", "right"};
+      static const char* const kMaps[] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
+      bool found = false;
+      for (int k = 0; k < 5 && !found; ++k) found = std::strcmp(v, kViews[k]) == 0 && ((o.view = k), true);
+      for (int k = 0; k < 8 && !found; ++k) found = std::strcmp(v, kMaps[k]) == 0 && ((o.view = 5), (o.mapPlane = k), true);
+      if (!found) return error = "--view must be anaglyph, sbs, tb, left, right or a map name, not '" + std::string(v) + "'.", false;
+    } else if (a == "--quit-after" || a == "--view-cycle") {
+      if (!number(f, 1, 1e7f)) return false;
+      (a == "--quit-after" ? o.quitAfter : o.viewCycle) = int(f);
+    } else if (a == "--resize-at") {
+      if (!number(f, 0, 1e7f) || !value()) return false;
+      o.resizeAt = int(f);
+      if (std::sscanf(v, "%ux%u", &o.resizeWidth, &o.resizeHeight) != 2 || o.resizeWidth < 1 || o.resizeHeight < 1 ||
+          o.resizeWidth > 8192 || o.resizeHeight > 8192) {
+        return error = "--resize-at K WxH needs a size like 640x360, not '" + std::string(v) + "'.", false;
+      }
+    } else if (a == "--click-at") {
+      if (!number(f, 0, 1e7f) || !value()) return false;
+      o.clickAt = int(f);
+      if (std::sscanf(v, "%f,%f", &o.clickX, &o.clickY) != 2 || !(o.clickX >= 0) || !(o.clickY >= 0))
+        return error = "--click-at K X,Y needs output pixel coordinates like 40,30, not '" + std::string(v) + "'.", false;
+    } else if (a == "--save-at-exit") {
+      o.saveAtExit = true;
+    } else if (a == "--screenshot" || a == "--constraints") {
+      if (!value()) return false;
+      (a == "--screenshot" ? o.screenshot : o.constraints) = v;
+    } else if (a == "--no-ui") {
+      o.ui = false;
+    } else if (a == "--no-vsync") {
+      o.vsync = false;
+    } else if (a == "--free") {
+      o.freeWalk = true;
+    } else if (a == "--pause") {
+      o.paused = true;
     } else {
       error = "unknown option '" + a + "' (see --help).";
       return false;
     }
-  }
-  if (!o.headless) {
-    error = "the interactive viewer is not available yet: pass --headless.";
-    return false;
   }
   return true;
 }
@@ -150,5 +204,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 2;
   }
-  return luster::demo::runHeadless(o);
+  return o.headless ? luster::demo::runHeadless(o) : luster::demo::runViewer(o);
 }

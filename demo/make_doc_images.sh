@@ -1,9 +1,9 @@
 #!/bin/sh
 # Regenerates docs/images/gbuffer_*.png: the default scene's last walkthrough frame (8 frames)
 # and one real scene (webxr-garage), 640x360 on lavapipe. The demo's --dump writes the float
-# EXRs and the depth/normal previews used here. Usage: demo/make_doc_images.sh BUILD_DIR
+# EXRs and the previews used here. Usage: demo/make_doc_images.sh BUILD_DIR
 set -eu
-build=${1:-build/eng}
+build=${1:-build/release}
 assets=${LUSTER_ASSETS_DIR:-../shared/assets}
 demo="$build/demo/luster-demo"
 tmp=$(mktemp -d)
@@ -12,10 +12,8 @@ tmp=$(mktemp -d)
         --scene "$assets/webxr-garage/garage.gltf"
 mkdir -p docs/images
 for s in default garage; do
-  last=$(ls "$tmp/$s"/frame_*_composite.png | tail -1)
-  stem=${last%_composite.png}
-  for layer in diffuse specular composite; do cp "${stem}_$layer.png" "docs/images/gbuffer_${s}_$layer.png"; done
-  cp "$tmp/$s/dump/depth_preview.png" "docs/images/gbuffer_${s}_depth.png"
-  cp "$tmp/$s/dump/normal_preview.png" "docs/images/gbuffer_${s}_normal.png"
+  for target in depth normal diffuse specular composite; do
+    cp "$tmp/$s/dump/${target}_preview.png" "docs/images/gbuffer_${s}_$target.png"
+  done
 done
 rm -rf "$tmp"

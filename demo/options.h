@@ -20,12 +20,32 @@ struct Options {
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;
   int pngEvery = 1;   ///< write the per-frame PNGs every N frames (the last frame always)
+
+  // The interactive viewer (demo/viewer.cpp); ignored by --headless.
+  int view = 0;              ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map
+  int mapPlane = 0;          ///< LUSTER_DEBUG_* plane shown by view 5
+  int quitAfter = 0;         ///< exit after presenting N frames (0: run until closed)
+  std::string screenshot;    ///< PNG of the last presented frame (read back from the swapchain)
+  int viewCycle = 0;         ///< automation: switch to the next view mode every N presented frames
+  int resizeAt = -1;         ///< automation: resize the window after this presented frame
+  uint32_t resizeWidth = 0, resizeHeight = 0;
+  bool ui = true;            ///< the Dear ImGui panel (H toggles it)
+  bool vsync = true;
+  bool freeWalk = false;     ///< start walking freely instead of following the walkthrough
+  bool paused = false;
+  std::string constraints;   ///< empty: <scene>.constraints.json beside the scene
+  int clickAt = -1;          ///< automation: a left click on output pixel (clickX, clickY) at this frame
+  float clickX = 0, clickY = 0;
+  bool saveAtExit = false;   ///< automation: write the constraints file when the viewer exits
 };
 
 extern const char* kHelp;
 
 /// Parses argv; false with `error` set (error empty: --help was asked for).
 bool parseOptions(int argc, char** argv, Options& o, std::string& error);
+
+/// Opens the window and runs the interactive viewer. Returns the exit code (3: validation errors).
+int runViewer(const Options& o);
 
 /// Renders the walkthrough offscreen and writes images and frame times. Returns the exit code.
 int runHeadless(const Options& o);

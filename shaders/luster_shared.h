@@ -151,6 +151,10 @@ struct LusterPrepareParams {
   float edgeThreshold;   // on |laplacian(q)| / q
   float wMax;            // input px
   float outputPerInput;  // 1 / supersample (constraint positions are in output px)
+  float invInputWidth;   // 1 / inputWidth (texture coordinates of the depth gathers)
+  float invInputHeight;
+  float _pad0;
+  float _pad1;
 };
 
 struct LusterWarpParams {

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace luster::engine::gltf_detail {
 
@@ -157,11 +158,22 @@ bool checkGlbContainer(const std::vector<unsigned char>& b, size_t& jsonOffset, 
 }
 
 bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err) {
+  // tinygltf converts "extras"/"extensions" values recursively: deep nesting would overflow the
+  // stack there (found by tests/robustness and the fuzzers), so it is refused here first.
+  constexpr int kMaxJsonDepth = 256;
+  bool tooDeep = false;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(json, json + size);
+    j = nlohmann::json::parse(json, json + size, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > kMaxJsonDepth) {
+        tooDeep = true;
+        throw std::runtime_error("too deep");
+      }
+      return true;
+    });
   } catch (const std::exception& e) {
-    err = std::string("bad JSON: ") + e.what();
+    err = tooDeep ? "bad JSON: nesting is deeper than " + std::to_string(kMaxJsonDepth) + " levels (limit)"
+                  : std::string("bad JSON: ") + e.what();
     return false;
   }
   if (!j.is_object()) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 
 namespace luster::engine {
@@ -234,7 +235,7 @@ bool Window::recreate(std::string& error) {
   ci.imageColorSpace = m.surfaceFormat.colorSpace;
   ci.imageExtent = ext;
   ci.imageArrayLayers = 1;
-  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (m.transferSrc ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0u);
+  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (m.transferSrc ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u);
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
   ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)

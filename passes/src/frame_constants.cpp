@@ -47,6 +47,8 @@ bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::Luste
   p.edgeThreshold = d.microdisparity.edgeThreshold;
   p.wMax = kMaxShiftPx * fss;
   p.outputPerInput = 1.0f / fss;
+  p.invInputWidth = 1.0f / float(d.depth.width);
+  p.invInputHeight = 1.0f / float(d.depth.height);
   return true;
 }
 

@@ -7,9 +7,10 @@
 
 namespace luster::shader {
 
-static_assert(sizeof(LusterPrepareParams) == 64, "LusterPrepareParams: 16 scalars");
+static_assert(sizeof(LusterPrepareParams) == 80, "LusterPrepareParams: 20 scalars");
 static_assert(offsetof(LusterPrepareParams, qScale) == 16, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, outputPerInput) == 60, "LusterPrepareParams layout");
+static_assert(offsetof(LusterPrepareParams, invInputWidth) == 64, "LusterPrepareParams layout");
 static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
 static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
 static_assert(sizeof(LusterReprojectParams) == 32, "LusterReprojectParams layout");

@@ -2,3 +2,8 @@
 luster_embed_shaders(TARGET luster_engine_shaders
   SOURCES gbuffer.vert gbuffer.frag
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine_shared.h)
+
+# The interactive viewer's display pass (engine/window/present_pass.cpp): luster_window_shaders.
+luster_embed_shaders(TARGET luster_window_shaders
+  SOURCES present.vert present.frag
+  DEPENDS ${PROJECT_SOURCE_DIR}/shaders/luster_shared.h)

@@ -39,3 +39,7 @@ if(LUSTER_BUILD_ENGINE)
     LIBS luster_pass_test_support
     LABELS gpu passes)
 endif()
+if(TARGET passes_rendered_tests)
+  # The real scene's description (engine/scene/descriptions/garage-and-spheres.json) is read from the source tree.
+  target_compile_definitions(passes_rendered_tests PRIVATE LUSTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

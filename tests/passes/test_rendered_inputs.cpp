@@ -1,5 +1,6 @@
 // GPU against the CPU reference on RENDERED inputs: the cyclopean G-buffer of the default scene
-// (and of webxr-garage from LUSTER_ASSETS_DIR when present) as the engine renders it, in the
+// (and of engine/scene/descriptions/garage-and-spheres.json, webxr-garage + SpecularTest from
+// LUSTER_ASSETS_DIR, when present) as the engine renders it, in the
 // engine's own formats (D32 reversed-Z depth, R16G16_SNORM octahedral normals, B10G11R11 colour),
 // dispatched directly on the G-buffer images. test_gpu_vs_cpu.cpp covers synthetic float inputs;
 // this one covers what a real embedding feeds the library: triangle silhouettes, mesh-faceted
@@ -110,13 +111,19 @@ const LoadedScene& loadScene(SceneId id) {
   if (id == SceneId::Default) {
     s.ok = engine::loadAnyScene("", s.scene, s.walk, s.why);
   } else {
-    const std::filesystem::path p = std::filesystem::path(engine::assetsDir()) / "webxr-garage" / "garage.gltf";
-    if (!std::filesystem::exists(p)) {
-      s.why = "shared assets not found (" + p.string() + "); set LUSTER_ASSETS_DIR to the shared/assets folder";
-    } else {
-      s.ok = engine::loadAnyScene(p.string(), s.scene, s.walk, s.why);
-      if (!s.ok) s.why = "loading " + p.string() + " failed: " + s.why;
+    // engine/scene/descriptions/garage-and-spheres.json: webxr-garage with SpecularTest's spheres,
+    // which needs both glTF files from the shared assets.
+    const std::filesystem::path assets(engine::assetsDir());
+    for (const char* rel : {"webxr-garage/garage.gltf", "specular-test/SpecularTest.glb"}) {
+      if (!std::filesystem::exists(assets / rel)) {
+        s.why = "shared assets not found (" + (assets / rel).string() +
+                "); set LUSTER_ASSETS_DIR to the shared/assets folder";
+        return s;
+      }
     }
+    const std::string desc = std::string(LUSTER_SOURCE_DIR) + "/engine/scene/descriptions/garage-and-spheres.json";
+    s.ok = engine::loadAnyScene(desc, s.scene, s.walk, s.why);
+    if (!s.ok) s.why = "loading " + desc + " failed: " + s.why;
   }
   return s;
 }
@@ -344,8 +351,9 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
     partialWc += maps.wc[i] > 0.0f && maps.wc[i] < 1.0f ? 1 : 0;
     edges += maps.we[i] == 0.0f ? 1 : 0;
   }
-  EXPECT_GT(partialWc, n / 1000) << "no curved surfaces in view";
-  EXPECT_GT(edges, n / 1000) << "no depth edges in view";
+  const size_t outputPixels = size_t(kW) * kH;
+  EXPECT_GT(partialWc, outputPixels / 1000) << "no curved surfaces in view";
+  EXPECT_GT(edges, outputPixels / 1000) << "no depth edges in view";
 
   auto plane = [&](uint32_t k) { return gpu.debug.data() + size_t(k) * n; };
   const std::vector<float>* cpuPlanes[6] = {&maps.wc, &maps.we, &maps.wa, &maps.w, &maps.wbarLeft, &maps.wbarRight};
@@ -362,6 +370,7 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
       }
     }
     const cpu::Vec3& nv = in.frame.normal[at];
+    RecordProperty(std::string(names[k]) + "_max_abs_diff", std::to_string(worst));
     EXPECT_LE(worst, 1e-4f) << names[k] << " differs on " << over << " of " << n << " pixels; worst at x=" << at % W
                             << " y=" << at / W << " gpu=" << plane(k)[at] << " cpu=" << (*cpuPlanes[k])[at]
                             << " (depth " << in.frame.depth[at] << ", decoded normal " << nv[0] << "," << nv[1] << ","
@@ -376,6 +385,7 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
       same += ok ? 1 : 0;
       if (!ok && firstAt == n) firstAt = i;
     }
+    RecordProperty(std::string(e == 0 ? "left" : "right") + "_source_agree", std::to_string(double(same) / double(n)));
     EXPECT_GE(double(same) / double(n), 0.999)
         << (e == 0 ? "left" : "right") << " source choice agrees on " << same << " of " << n << "; first difference at x="
         << firstAt % W << " y=" << firstAt / W << " gpu=" << (firstAt < n ? g[firstAt] : 0.0f)
@@ -386,6 +396,7 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
   for (int i = 0; i < 4; ++i) {
     const double db = psnrSrgb(gpu.outputs[size_t(i)], *cpuImages[i]);
     EXPECT_GE(db, 50.0) << outNames[i] << " PSNR " << db << " dB";
+    RecordProperty("psnr_output" + std::to_string(i), std::to_string(db));
   }
   EXPECT_EQ(gpu.statistics.clampedDisparity, maps.clamped);
   EXPECT_EQ(gpu.statistics.nonFinite, maps.nonFinite);
@@ -398,7 +409,7 @@ std::vector<Case> allCases() {
   const struct {
     SceneId id;
     float t;
-  } shots[] = {{SceneId::Default, 0.30f}, {SceneId::Default, 0.65f}, {SceneId::Garage, 0.50f}};
+  } shots[] = {{SceneId::Default, 0.30f}, {SceneId::Default, 0.65f}, {SceneId::Garage, 0.10f}, {SceneId::Garage, 0.70f}};
   for (const auto& shot : shots) {
     for (SpecularMode sp : {SpecularMode::OnSurface, SpecularMode::Microdisparity}) {
       v.push_back({shot.id, shot.t, DibrMode::Fast, 1, sp, 1});

@@ -6,12 +6,9 @@
 
 #include "core/common.glsl"
 
-// q = 1/z of a pixel (clamped to the image); non-finite depth is the far plane.
-float luster_inverse_depth(ivec2 p, out bool nonFinite) {
-  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
-  float d = texelFetch(luster_depth, p, 0).r;
-  nonFinite = !luster_finite(d);
-  return nonFinite ? P.qFar : max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0);
+// q = 1/z of one depth value; non-finite depth is the far plane.
+float luster_q(float d) {
+  return luster_finite(d) ? max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0) : P.qFar;
 }
 
 // Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away.
@@ -37,8 +34,13 @@ struct LusterWeights {
 
 LusterWeights luster_weights(ivec2 p) {
   LusterWeights r;
-  bool nfC, nfL, nfR, nfU, nfD;
-  float q = luster_inverse_depth(p, nfC);
+  // The 3x3 cross of depth in two gathers (clamp-to-edge sampler = the image border rule):
+  //   g0 at the corner (x, y):     x = (x-1, y), y = (x, y),   z = (x, y-1)
+  //   g1 at the corner (x+1, y+1): x = (x, y+1), z = (x+1, y)
+  vec4 g0 = textureGather(luster_depth, vec2(p) * vec2(P.invInputWidth, P.invInputHeight));
+  vec4 g1 = textureGather(luster_depth, (vec2(p) + 1.0) * vec2(P.invInputWidth, P.invInputHeight));
+  bool nfC = !luster_finite(g0.y);
+  float q = luster_q(g0.y);
   float d = P.dispScale * (q - P.qZeroParallax);
   r.clamped = abs(d) > P.maxDisparity;
   r.disparity = clamp(d, -P.maxDisparity, P.maxDisparity);
@@ -54,8 +56,7 @@ LusterWeights luster_weights(ivec2 p) {
   r.wc = (okL && okR && okC && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
 
   // w_e: 3x3 Laplacian of 1/z, relative to 1/z (zero on planes, independent of scene scale).
-  float lap = luster_inverse_depth(p + ivec2(-1, 0), nfL) + luster_inverse_depth(p + ivec2(1, 0), nfR) +
-              luster_inverse_depth(p + ivec2(0, -1), nfU) + luster_inverse_depth(p + ivec2(0, 1), nfD) - 4.0 * q;
+  float lap = luster_q(g0.x) + luster_q(g1.z) + luster_q(g0.z) + luster_q(g1.x) - 4.0 * q;
   r.we = abs(lap) > P.edgeThreshold * q ? 0.0 : 1.0;
 
   // w_a = 2^s with s the sum of Gaussian RBF constraints, positions in output pixels.

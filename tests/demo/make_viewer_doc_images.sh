@@ -1,0 +1,24 @@
+#!/bin/sh
+# Regenerates docs/images/demo/*.png from the viewer's swapchain screenshots under Xvfb.
+# usage: tests/demo/make_viewer_doc_images.sh BUILD_DIR   (e.g. build/h7); run from the repo root.
+set -eu
+demo="$1/demo/luster-demo"
+out=docs/images/demo
+tmp=$(mktemp -d)
+mkdir -p "$out"
+shot() {  # name, then viewer flags; frame 0 of the walkthrough, paused
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 320x180 --frames 60 --pause --quit-after 2 \
+    --constraints "$tmp/none.json" "$@" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+}
+for v in anaglyph sbs tb left right w_c w_e w_a w wbar_L wbar_R hole_L; do name=$v; shot --no-ui --view "$v"; done
+# Artistic control: one click on the gold sphere places an anchor (h = 1), saved beside; raise h to 3.
+xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 320x180 --frames 60 --pause --quit-after 2 \
+  --click-at 0 112,95 --constraints "$tmp/c.json" --save-at-exit > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+sed -i 's/"strength": 1.0/"strength": 3.0/' "$tmp/c.json"
+for v in w_a w wbar_L; do name=constraint_$v; shot --no-ui --view "$v" --constraints "$tmp/c.json"; done
+name=constraint_panel
+xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 960x540 --frames 60 --pause --quit-after 8 \
+  --constraints "$tmp/c.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+cp "$tmp/c.json" "$out/example.constraints.json"
+rm -rf "$tmp"
+ls -l "$out"

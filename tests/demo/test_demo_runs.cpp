@@ -1,0 +1,186 @@
+// luster-demo end to end: the headless walkthrough is deterministic, and the viewer under Xvfb
+// opens, presents every view mode, survives a resize, and its swapchain screenshot matches the
+// headless render of the same frame, all with zero validation errors (LUSTER_VALIDATION=1: the
+// demo exits 3 when the layer reported an error).
+#include "constraints.h"
+#include "io/image_io.h"
+#include "scene/scene_description.h"
+#include "stereo.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDemo = LUSTER_DEMO_BIN;
+// Small frames keep lavapipe fast; the size is not a multiple of the 8x8 tiles on purpose.
+const std::string kCommon = " --size 148x92 --frames 3 --device cpu";
+
+fs::path outDir(const std::string& name) {
+  const fs::path d = fs::path(LUSTER_TEST_OUT) / "out" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// Runs `args` in `dir` with validation on; returns the exit code, output in `log`.
+int run(const fs::path& dir, const std::string& args, std::string& log, bool xvfb = false) {
+  const std::string wrap = xvfb ? "xvfb-run -a -s '-screen 0 1280x1024x24' " : "";
+  const std::string cmd = "cd '" + dir.string() + "' && LUSTER_VALIDATION=1 timeout 300 " + wrap + "'" + kDemo + "' " +
+                          args + " > run.log 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream f(dir / "run.log");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  log = ss.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1 && command -v Xvfb > /dev/null 2>&1") == 0; }
+
+#define REQUIRE_XVFB()                                                                             \
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped"
+
+/// Max and >1-LSB share of |a - b| over RGB bytes; false when sizes differ.
+bool compare(const fs::path& a, const fs::path& b, int& maxDiff, double& over1, std::string& error) {
+  luster::engine::FloatImage x, y;
+  if (!luster::engine::readPng(a.string(), x, error) || !luster::engine::readPng(b.string(), y, error)) return false;
+  if (x.width != y.width || x.height != y.height) return error = "sizes differ", false;
+  maxDiff = 0;
+  size_t n1 = 0, n = size_t(x.width) * x.height * 3;
+  for (size_t i = 0; i < size_t(x.width) * x.height; ++i)
+    for (uint32_t c = 0; c < 3; ++c) {
+      const int d = std::abs(int(std::lround(x.pixels[i * x.channels + c] * 255.0f)) -
+                             int(std::lround(y.pixels[i * y.channels + c] * 255.0f)));
+      maxDiff = std::max(maxDiff, d);
+      n1 += d > 1;
+    }
+  over1 = double(n1) / double(n);
+  return true;
+}
+
+/// Not blank: the RGB values spread (a cleared or black frame has none).
+double spread(const fs::path& p) {
+  luster::engine::FloatImage x;
+  std::string error;
+  if (!luster::engine::readPng(p.string(), x, error)) return 0.0;
+  double s = 0, s2 = 0;
+  const size_t n = x.pixels.size();
+  for (float v : x.pixels) s += v, s2 += double(v) * v;
+  return std::sqrt(std::max(0.0, s2 / double(n) - (s / double(n)) * (s / double(n))));
+}
+
+TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
+  const fs::path a = outDir("headless_a"), b = outDir("headless_b");
+  std::string log;
+  ASSERT_EQ(run(a, "--headless" + kCommon + " --out .", log), 0) << log;
+  ASSERT_EQ(run(b, "--headless" + kCommon + " --out .", log), 0) << log;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".png" && e.path().extension() != ".exr") continue;
+    ++files;
+    EXPECT_EQ(bytes(e.path()), bytes(b / name)) << name << " differs between two runs";
+  }
+  EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
+}
+
+TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
+  REQUIRE_XVFB();
+  const fs::path h = outDir("viewer_headless");
+  std::string log;
+  ASSERT_EQ(run(h, "--headless" + kCommon + " --out .", log), 0) << log;
+  // Frame 2 of 3 (the last) in each view that has a headless counterpart; window = canvas size,
+  // so window pixels are output pixels (no scaling) and --no-ui leaves the panel out.
+  const std::vector<std::pair<std::string, std::string>> views = {
+      {"anaglyph", "frame_0002_anaglyph.png"}, {"sbs", "frame_0002_sbs.png"}, {"left", "left.png"}, {"right", "right.png"}};
+  for (const auto& [view, ref] : views) {
+    const fs::path d = outDir("viewer_" + view);
+    ASSERT_EQ(run(d, "--view " + view + kCommon + " --quit-after 3 --no-ui --screenshot shot.png", log, true), 0) << log;
+    EXPECT_NE(log.find("presented 3 frames"), std::string::npos) << log;
+    int maxDiff = 0;
+    double over1 = 0;
+    std::string error;
+    ASSERT_TRUE(compare(d / "shot.png", h / ref, maxDiff, over1, error)) << view << ": " << error;
+    // Same layers (the renderer is deterministic, see above); only the display transform differs:
+    // the shader's fp32 tonemap/pow vs the CPU's, then UNORM rounding vs lround. That moves a byte
+    // by at most 1 where a value sits near a rounding boundary; allow 2 and a 0.1 % tail over 1.
+    std::printf("%s: screenshot vs headless: max |diff| %d LSB, %.3f %% of bytes over 1 LSB\n", view.c_str(), maxDiff,
+                100.0 * over1);
+    EXPECT_LE(maxDiff, 2) << view;
+    EXPECT_LE(over1, 0.001) << view;
+    EXPECT_GT(spread(d / "shot.png"), 0.03) << view << " screenshot looks blank";
+  }
+}
+
+TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
+  REQUIRE_XVFB();
+  const fs::path d = outDir("viewer_cycle");
+  std::string log;
+  // 13 views (5 images + 8 maps) x 3 frames on the performance path, the panel on, a resize
+  // after frame 5.
+  const int rc = run(d, "--view-cycle 3 --quit-after 42 --resize-at 5 300x200" + kCommon + " --screenshot shot.png", log, true);
+  ASSERT_EQ(rc, 0) << (rc == 3 ? "validation errors:\n" : "") << log;
+  EXPECT_NE(log.find("presented 42 frames"), std::string::npos) << log;
+  EXPECT_NE(log.find("final window 300x200"), std::string::npos) << log;
+  EXPECT_EQ(log.find(" 0 swapchain recreations"), std::string::npos) << "the resize rebuilt nothing:\n" << log;
+  EXPECT_GT(spread(d / "shot.png"), 0.03);
+  // The two-view references (no maps: the view shows its "performance path only" colour).
+  for (const char* method : {"two-view-physical", "two-view-microdisparity"}) {
+    ASSERT_EQ(run(d, std::string("--method ") + method + " --view-cycle 2 --quit-after 12" + kCommon, log, true), 0) << log;
+  }
+}
+
+TEST(DemoViewer, ConstraintFilesLoadOrAreRefused) {
+  REQUIRE_XVFB();
+  const fs::path d = outDir("viewer_constraints");
+  std::ofstream(d / "good.json") << R"({"version": 1, "constraints": [
+      {"position": [0, 1, 0], "strength": 4, "falloff": 0.002}, {"position": [1, 0.5, -1], "strength": -2, "falloff": 0.01}]})";
+  std::ofstream(d / "bad.json") << R"({"version": 1, "constraints": [{"position": [0, 1, 0], "strength": 40, "falloff": 0.002}]})";
+  std::string log;
+  ASSERT_EQ(run(d, "--constraints good.json --quit-after 3" + kCommon + " --screenshot shot.png", log, true), 0) << log;
+  EXPECT_NE(log.find("loaded 2 constraints"), std::string::npos) << log;
+  EXPECT_EQ(run(d, "--constraints bad.json --quit-after 3" + kCommon, log, true), 1) << log;
+  EXPECT_NE(log.find("refused"), std::string::npos) << log;
+  EXPECT_NE(log.find("strength"), std::string::npos) << log;
+}
+
+TEST(DemoViewer, AClickPlacesAnAnchorOnTheSurfaceUnderIt) {
+  REQUIRE_XVFB();
+  const fs::path d = outDir("viewer_click");
+  std::string log;
+  // Frame 1 of 3 follows the walkthrough at t = 0.5; the click reads that frame's cyclopean depth.
+  ASSERT_EQ(run(d, "--click-at 1 70,50 --constraints placed.json --save-at-exit --quit-after 3" + kCommon, log, true), 0)
+      << log;
+  std::vector<luster::demo::Anchor> anchors;
+  std::string error;
+  ASSERT_TRUE(luster::demo::loadConstraints((d / "placed.json").string(), anchors, error)) << error << log;
+  ASSERT_EQ(anchors.size(), 1u) << log;
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
+  const glm::mat4 proj = luster::engine::perspectiveReversedZ(path.yfov, 148.0f / 92.0f, 0.05f);
+  const auto p = luster::demo::projectAnchor(anchors[0].position, path.at(0.5f).world(), proj, 148, 92);
+  ASSERT_TRUE(p.onScreen);
+  EXPECT_NEAR(p.x, 70.5f, 0.05f);  // the clicked pixel's centre, back through the same camera
+  EXPECT_NEAR(p.y, 50.5f, 0.05f);
+}
+
+}  // namespace
