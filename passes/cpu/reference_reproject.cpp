@@ -66,7 +66,9 @@ Vec4 sanitize(Vec4 c) {
 // for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
 void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
   const float s0 = x - float(g) * hi, s1 = x - float(g) * lo;
-  const int aLo = int(std::floor(std::min(s0, s1))) - 1, aHi = int(std::floor(std::max(s0, s1))) + 1;
+  // A segment [a, a+1] can cover x only for a <= floor(max) (beyond it both ends map past x); the
+  // -1 below the minimum reaches the stretched segment whose far end lies on the range's edge.
+  const int aLo = int(std::floor(std::min(s0, s1))) - 1, aHi = int(std::floor(std::max(s0, s1)));
   const int aMin = clampi(aLo, -1, r.W - 1), aMax = clampi(aHi, -1, r.W - 1);
   // Sources beyond the image border: an uncovered sample there is a screen-edge disocclusion.
   const bool pastBorder = aLo < -1 || aHi > r.W - 1;

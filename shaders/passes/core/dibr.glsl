@@ -24,7 +24,9 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   LusterSource r;
   float fg = float(g);
   float s0 = x - fg * hi, s1 = x - fg * lo;
-  int aLo = int(floor(min(s0, s1))) - 1, aHi = int(floor(max(s0, s1))) + 1;
+  // A segment [a, a+1] can cover x only for a <= floor(max) (beyond it both ends map past x); the
+  // -1 below the minimum reaches the stretched segment whose far end lies on the range's edge.
+  int aLo = int(floor(min(s0, s1))) - 1, aHi = int(floor(max(s0, s1)));
   int aMin = clamp(aLo, -1, P.inputWidth - 1), aMax = clamp(aHi, -1, P.inputWidth - 1);
   // Sources beyond the image border: an uncovered sample there is a screen-edge disocclusion.
   bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
