@@ -85,10 +85,25 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         out.hole = out.source < 0.0f || out.source > float(r.W - 1);
         return;
       }
-    } else if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
-      // A disocclusion: fill from the background (the farther end, smaller d).
-      haveFallback = true;
-      fallback = float(clampi(d0 < d1 ? a : a + 1, 0, r.W - 1));
+    } else {
+      // Across a depth discontinuity each end keeps the half pixel of its own footprint, at its own
+      // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1]. (Without this a
+      // one-pixel rod would vanish and every silhouette would lose half a pixel.) Front-most first:
+      // ascending sigma for g > 0 means pixel a's half first.
+      for (int half = 0; half < 2; ++half) {
+        const bool isA = (half == 0) == (g > 0);
+        const float lo0 = isA ? f0 : f1 - 0.5f, hi0 = isA ? f0 + 0.5f : f1;
+        if (lo0 <= x && x <= hi0) {
+          out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
+          out.hole = out.source < 0.0f || out.source > float(r.W - 1);
+          return;
+        }
+      }
+      if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
+        // A disocclusion: fill from the background (the farther end, smaller d).
+        haveFallback = true;
+        fallback = float(clampi(d0 < d1 ? a : a + 1, 0, r.W - 1));
+      }
     }
   }
   out.hole = true;
