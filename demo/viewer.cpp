@@ -281,7 +281,8 @@ int runViewer(const Options& o) {
     if (s.ui) {
       drawPanel(s, stats, dev->name());
       ImDrawList* dl = ImGui::GetForegroundDrawList();
-      for (const auto& [i, p] : probes) {
+      for (const auto& [i, probe] : probes) {
+        const auto& p = probe;  // a structured binding cannot be captured by a lambda in C++17
         const bool on = std::any_of(active.begin(), active.end(), [&](const Constraint& c) { return c.x == p.x && c.y == p.y; });
         const ImU32 col = i == s.constraints.selected() ? IM_COL32(255, 220, 0, 255) : on ? IM_COL32(255, 255, 255, 220) : IM_COL32(120, 120, 120, 200);
         const float radius = 1.0f / std::sqrt(anchors[size_t(i)].falloff) * pp.scale * (s.view == engine::DisplayView::Map ? float(ss) : 1.0f);

@@ -173,6 +173,7 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
   if (ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
     error = "Could not read the EXR header of " + path + ": " + (err ? err : "unknown error") + ".";
     if (err) FreeEXRErrorMessage(err);
+    FreeEXRHeader(&header);  // a failed parse may leave custom attributes allocated (found by fuzz_images)
     return false;
   }
   for (int c = 0; c < header.num_channels; ++c) header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;

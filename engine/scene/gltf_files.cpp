@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 
 namespace luster::engine::gltf_detail {
 
@@ -159,21 +158,32 @@ bool checkGlbContainer(const std::vector<unsigned char>& b, size_t& jsonOffset, 
 
 bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err) {
   // tinygltf converts "extras"/"extensions" values recursively: deep nesting would overflow the
-  // stack there (found by tests/robustness and the fuzzers), so it is refused here first.
+  // stack there (found by tests/robustness), so it is refused first. A text scan (strings
+  // skipped) is used because nlohmann's parser callback is quadratic on long arrays.
   constexpr int kMaxJsonDepth = 256;
-  bool tooDeep = false;
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < size; ++i) {
+    const char ch = json[i];
+    if (inString) {
+      if (ch == '\\') ++i;
+      else if (ch == '"') inString = false;
+    } else if (ch == '"') {
+      inString = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxJsonDepth) {
+        err = "bad JSON: nesting is deeper than " + std::to_string(kMaxJsonDepth) + " levels (limit)";
+        return false;
+      }
+    } else if (ch == ']' || ch == '}') {
+      --depth;
+    }
+  }
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(json, json + size, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-      if (depth > kMaxJsonDepth) {
-        tooDeep = true;
-        throw std::runtime_error("too deep");
-      }
-      return true;
-    });
+    j = nlohmann::json::parse(json, json + size);
   } catch (const std::exception& e) {
-    err = tooDeep ? "bad JSON: nesting is deeper than " + std::to_string(kMaxJsonDepth) + " levels (limit)"
-                  : std::string("bad JSON: ") + e.what();
+    err = std::string("bad JSON: ") + e.what();
     return false;
   }
   if (!j.is_object()) {

@@ -90,8 +90,8 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1]. (Without this a
       // one-pixel rod would vanish and every silhouette would lose half a pixel.) Front-most first:
       // ascending sigma for g > 0 means pixel a's half first.
-      for (int half = 0; half < 2; ++half) {
-        const bool isA = (half == 0) == (g > 0);
+      for (int side = 0; side < 2; ++side) {
+        const bool isA = (side == 0) == (g > 0);
         const float lo0 = isA ? f0 : f1 - 0.5f, hi0 = isA ? f0 + 0.5f : f1;
         if (lo0 <= x && x <= hi0) {
           out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);

@@ -49,6 +49,15 @@ bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::Luste
   p.outputPerInput = 1.0f / fss;
   p.invInputWidth = 1.0f / float(d.depth.width);
   p.invInputHeight = 1.0f / float(d.depth.height);
+  // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
+  // rather than hand the shaders an inf or a NaN.
+  const float derived[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity, p.wb, p.wMax};
+  for (float v : derived) {
+    if (!std::isfinite(v)) {
+      error = "projection, interaxial or zeroParallaxDistance give a non-finite derived constant (overflow)";
+      return false;
+    }
+  }
   return true;
 }
 

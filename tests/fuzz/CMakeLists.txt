@@ -51,3 +51,6 @@ target_include_directories(fuzz_replay_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/sh
 if(LUSTER_FUZZ)
   target_include_directories(fuzz_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
 endif()
+# tinyexr's own leak on a failed LoadEXRImageFromMemory is suppressed by name in
+# tests/sanitizers/lsan.supp, which needs full (slow) unwinding to see that frame.
+set_tests_properties(fuzz_replay.images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")

@@ -34,7 +34,12 @@ inline uint64_t& refusedCount() {
   static uint64_t n = 0;
   return n;
 }
-inline void countResult(bool ok) { ++(ok ? acceptedCount() : refusedCount()); }
+/// Counts the outcome; with LUSTER_FUZZ_VERBOSE=1 also prints why an input was refused.
+inline void countResult(bool ok, const std::string& why = {}) {
+  ++(ok ? acceptedCount() : refusedCount());
+  static const bool verbose = std::getenv("LUSTER_FUZZ_VERBOSE") != nullptr;
+  if (verbose && !ok) std::fprintf(stderr, "refused: %s\n", why.c_str());
+}
 
 /// A fresh folder <tmp>/luster-fuzz-<name>-XXXXXX, removed at exit (left behind on a crash).
 class TempDir {

@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<luster::Constraint> out;
   std::string error;
   const bool ok = luster::convert::loadConstraints(path, out, error);
-  luster::fuzz::countResult(ok);
+  luster::fuzz::countResult(ok, error);
   if (ok) {
     LUSTER_FUZZ_CHECK(out.size() <= luster::kMaxConstraints);
     for (const luster::Constraint& k : out) {

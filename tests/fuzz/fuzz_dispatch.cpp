@@ -136,7 +136,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       img.height = (h / ss) * (d.form == OutputForm::TopBottom ? 2 : 1);
     }
   }
-  d.depthLayout = static_cast<VkImageLayout>(in.byte() < 200 ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : in.u32());
+  // Any value VkImageLayout can hold (C++: its range is 0..0x7FFFFFFF, set by VK_IMAGE_LAYOUT_MAX_ENUM;
+  // a larger one would be UB in the harness itself, which UBSan's -fsanitize=enum reported once).
+  d.depthLayout = static_cast<VkImageLayout>(in.byte() < 200 ? uint32_t(VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
+                                                             : in.u32() & 0x7fffffffu);
   // A valid perspective projection (reversed or standard Z) with fuzzed elements on top.
   const float fy = 1.0f + float(in.byte()) / 16.0f, n = 0.01f + float(in.byte()) / 64.0f;
   d.depthConvention = static_cast<DepthConvention>((flags & 32) ? in.u32() : (in.byte() & 1));
@@ -189,7 +192,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   s.messages = Messages{};
   const Result r = validateDispatch(s.ctx[which], d);
-  fuzz::countResult(r == Result::Success);
+  fuzz::countResult(r == Result::Success, s.messages.last);
   if (r != Result::Success) {
     LUSTER_FUZZ_CHECK(s.messages.count == 1);
     LUSTER_FUZZ_CHECK(s.messages.last.find("DispatchDesc") != std::string::npos ||
@@ -209,6 +212,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   LUSTER_FUZZ_CHECK(deriveFrameConstants(d, *s.ctx[which], p, why));
   const float constants[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity,
                              p.wb, p.cmax, p.curvatureScale, p.edgeThreshold, p.wMax, p.outputPerInput};
-  for (float c : constants) LUSTER_FUZZ_CHECK(std::isfinite(c));
+  for (float c : constants) {
+    if (!std::isfinite(c)) {
+      std::fprintf(stderr, "accepted description with non-finite frame constants: qScale %g qBias %g qFar %g "
+                   "dispScale %g qZeroParallax %g (interaxial %g, z_c %g, m[0] %g, m[14] %g)\n", p.qScale, p.qBias,
+                   p.qFar, p.dispScale, p.qZeroParallax, d.interaxial, d.zeroParallaxDistance, m[0], m[14]);
+      fuzz::invariantFailed("std::isfinite(frame constant)");
+    }
+  }
   return 0;
 }

@@ -1,6 +1,6 @@
 // Fuzz target: the glTF loading path (luster::engine::loadGltf) on bytes written to a file in a
 // private temporary folder. Inputs starting with the GLB magic "glTF" are written as x.glb,
-// everything else as x.gltf (JSON). The folder also holds b.bin (64 bytes) and t.png (a 2x2 PNG)
+// everything else as x.gltf (JSON). The folder also holds b.bin (44 bytes: a triangle) and t.png (a 2x2 PNG)
 // so that .gltf inputs can reach external buffers and images; any other URI misses.
 // A successful load must satisfy the scene invariants (fuzz_common.h: checkScene).
 #include "fuzz_common.h"
@@ -19,10 +19,10 @@ luster::fuzz::TempDir& dir() {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  // b.bin: three float positions (a triangle) then three uint16 indices, padded to 64 bytes.
+  // b.bin: three float positions (a triangle) then three uint16 indices, 44 bytes in all.
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const uint16_t idx[4] = {0, 1, 2, 0};
-  std::vector<uint8_t> bin(64, 0);
+  std::vector<uint8_t> bin(44, 0);
   std::memcpy(bin.data(), pos, sizeof(pos));
   std::memcpy(bin.data() + sizeof(pos), idx, sizeof(idx));
   luster::fuzz::writeFile(dir().file("b.bin"), bin.data(), bin.size());
@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string error;
   std::vector<std::string> warnings;
   const bool ok = luster::engine::loadGltf(path, scene, error, &warnings);
-  luster::fuzz::countResult(ok);
+  luster::fuzz::countResult(ok, error);
   if (ok) {
     luster::fuzz::checkScene(scene);
   } else {

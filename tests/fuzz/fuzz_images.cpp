@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   luster::convert::LoadedImage im;
   std::string error;
   const bool ok = luster::convert::readImageFile("fuzz", path, im, error);
-  luster::fuzz::countResult(ok);
+  luster::fuzz::countResult(ok, error);
   if (ok) {
     const auto& i = im.image;
     LUSTER_FUZZ_CHECK(i.width >= 1 && i.height >= 1);

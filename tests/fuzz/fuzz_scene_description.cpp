@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   luster::engine::CameraPath walk;
   std::string error;
   const bool ok = luster::engine::loadSceneDescription(path, scene, &walk, error);
-  luster::fuzz::countResult(ok);
+  luster::fuzz::countResult(ok, error);
   if (ok) {
     luster::fuzz::checkScene(scene);
     for (const auto& k : walk.keys) LUSTER_FUZZ_CHECK(luster::fuzz::finite3(k.position) && luster::fuzz::finite3(k.target));

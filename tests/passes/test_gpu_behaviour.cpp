@@ -32,7 +32,7 @@ class GpuBehaviour : public GpuTest {
   }
 };
 
-constexpr uint32_t kWc = 0, kWe = 1, kWa = 2, kW = 3, kWbarL = 4, kWbarR = 5, kSourceL = 8, kSourceR = 9;
+constexpr uint32_t kW = 3, kWbarL = 4, kWbarR = 5, kSourceL = 8, kSourceR = 9;  // debug planes
 
 cpu::Settings settingsFor(uint32_t W, uint32_t H, float proj[16]) {
   projection(0.9f, float(W) / float(H), proj);

@@ -22,7 +22,7 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr uint32_t kWc = 0, kWe = 1, kWa = 2, kW = 3, kWbarL = 4, kWbarR = 5;
+constexpr uint32_t kWc = 0, kWa = 2, kW = 3, kWbarL = 4, kWbarR = 5;  // debug planes
 
 struct Both {
   cpu::Maps maps;

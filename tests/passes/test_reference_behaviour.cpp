@@ -453,17 +453,27 @@ std::vector<float> forwardSplatSourcesLeft(const cpu::Maps& m) {
   for (int y = 0; y < H; ++y) {
     for (int a = 0; a + 1 < W; ++a) {
       const float d0 = m.disparity[size_t(y) * W + a], d1 = m.disparity[size_t(y) * W + a + 1];
-      if (std::fabs(d1 - d0) >= 1.0f) continue;  // a discontinuity, not a surface
       const float f0 = float(a) + d0, f1 = float(a + 1) + d1;
-      for (int x = int(std::ceil(f0)); x <= int(std::floor(f1)); ++x) {
-        if (x < 0 || x >= W) continue;
-        const float t = (float(x) - f0) / (f1 - f0);
-        const float dd = d0 + (d1 - d0) * t;
-        float& b = best[size_t(y) * W + x];
-        if (dd > b) {
-          b = dd;
-          src[size_t(y) * W + x] = float(a) + t;
+      // Splat a span [e0, e1] of eye positions whose source runs linearly from s0 to s1 with
+      // disparity from dd0 to dd1; the nearest (largest d) wins.
+      auto splat = [&](float e0, float e1, float s0, float s1, float dd0, float dd1) {
+        for (int x = int(std::ceil(e0)); x <= int(std::floor(e1)); ++x) {
+          if (x < 0 || x >= W) continue;
+          const float t = e1 > e0 ? (float(x) - e0) / (e1 - e0) : 0.0f;
+          const float dd = dd0 + (dd1 - dd0) * t;
+          float& b = best[size_t(y) * W + x];
+          if (dd > b) {
+            b = dd;
+            src[size_t(y) * W + x] = s0 + (s1 - s0) * t;
+          }
         }
+      };
+      if (std::fabs(d1 - d0) < 1.0f) {
+        splat(f0, f1, float(a), float(a + 1), d0, d1);  // a surface between the two samples
+      } else {
+        // A discontinuity: each sample keeps the half pixel of its own footprint at its own d.
+        splat(f0, f0 + 0.5f, float(a), float(a) + 0.5f, d0, d0);
+        splat(f1 - 0.5f, f1, float(a + 1) - 0.5f, float(a + 1), d1, d1);
       }
     }
   }

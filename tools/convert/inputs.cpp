@@ -109,6 +109,7 @@ bool readExrFile(const std::string& what, const std::string& path, LoadedImage& 
     while (!why.empty() && (why.back() == '\n' || why.back() == '.' || why.back() == ' ')) why.pop_back();
     error = what + " could not be decoded: truncated or corrupt EXR header (" + why + ").";
     if (err) FreeEXRErrorMessage(err);
+    FreeEXRHeader(&header);  // a failed parse may leave custom attributes allocated (found by fuzz_images)
     return false;
   }
   const int64_t w = int64_t(header.data_window.max_x) - header.data_window.min_x + 1;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace luster::convert {
@@ -305,7 +306,12 @@ bool loadConstraints(const std::string& path, std::vector<Constraint>& out, std:
         error = where + ": \"" + key + "\" must be a finite number.";
         return false;
       }
-      dst = float(c[key].get<double>());
+      const double v = c[key].get<double>();
+      if (std::fabs(v) > double(std::numeric_limits<float>::max())) {  // would become +-Inf as a float
+        error = where + ": \"" + key + "\" must be a finite number within float range.";
+        return false;
+      }
+      dst = float(v);
       return true;
     };
     if (!get("x", k.x, true) || !get("y", k.y, true) || !get("h", k.strength, true) || !get("eps", k.falloff, false))

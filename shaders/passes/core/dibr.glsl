@@ -59,8 +59,8 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       // Across a depth discontinuity each end keeps the half pixel of its own footprint at its own
       // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1] (thin objects
       // keep their width). Front-most first: pixel a's half first for g > 0.
-      for (int half = 0; half < 2; ++half) {
-        bool isA = (half == 0) == (g > 0);
+      for (int side = 0; side < 2; ++side) {
+        bool isA = (side == 0) == (g > 0);
         float lo0 = isA ? f0 : f1 - 0.5, hi0 = isA ? f0 + 0.5 : f1;
         if (lo0 <= x && x <= hi0) {
           r.sigma = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);

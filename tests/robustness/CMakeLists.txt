@@ -1,0 +1,11 @@
+# Robustness (issue #7). Vulkan failure paths (need lavapipe: gpu label) and input limits with
+find_package(nlohmann_json REQUIRED)
+# clear errors (CPU only). docs/robustness.md summarises what each covers.
+luster_add_test(robustness_vulkan_tests
+  SOURCES test_vulkan_failures.cpp
+  LIBS luster_engine luster::passes
+  LABELS gpu robustness)
+luster_add_test(robustness_limit_tests
+  SOURCES test_limits.cpp
+  LIBS luster_scene luster_convert_lib nlohmann_json::nlohmann_json
+  LABELS robustness)

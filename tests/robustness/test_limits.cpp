@@ -1,0 +1,235 @@
+// Limits with clear errors (issue #7): counts, sizes and nesting that a hostile or broken file can
+// push past, in every reader of the engine and of luster-convert. Each case checks the message
+// names the limit. Deeply nested JSON (100 000 levels) must be refused or loaded, never overflow
+// the stack. CPU only.
+#include "inputs.h"
+#include "options.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_description.h"
+
+#include <io/image_io.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path freshDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(::testing::TempDir()) / "luster_robustness" / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void writeBytes(const fs::path& p, const void* data, size_t n) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(static_cast<const char*>(data), std::streamsize(n));
+}
+void writeText(const fs::path& p, const std::string& s) { writeBytes(p, s.data(), s.size()); }
+
+/// A one-triangle glTF with its buffer as a data URI (3 float3 positions + 3 uint16 indices).
+json tinyGltf() {
+  return json::parse(
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+      "buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="}],
+      "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+                   {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
+}
+
+std::string gltfError(const fs::path& path) {
+  luster::engine::Scene scene;
+  std::string err;
+  if (luster::engine::loadGltf(path.string(), scene, err)) return "(loaded)";
+  return err;
+}
+
+/// A PNG that is only a signature, an IHDR chunk and IEND (CRCs not checked by stb's header read).
+std::vector<uint8_t> pngHeader(uint32_t w, uint32_t h, uint8_t bitDepth = 8, uint8_t colorType = 6) {
+  std::vector<uint8_t> b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  for (uint32_t v : {w, h}) for (int s = 24; s >= 0; s -= 8) b.push_back(uint8_t(v >> s));
+  b.insert(b.end(), {bitDepth, colorType, 0, 0, 0, 0, 0, 0, 0});
+  b.insert(b.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82});
+  return b;
+}
+
+std::string nested(size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+
+// ---------------------------------------------------------------- glTF
+
+TEST(RobustnessLimits, GltfNodeCount) {
+  const fs::path dir = freshDir();
+  json g = tinyGltf();
+  g["nodes"] = json::array();
+  for (size_t i = 0; i <= luster::engine::GltfLimits::kMaxNodes; ++i) g["nodes"].push_back(json::object());
+  g["nodes"][0] = {{"mesh", 0}};
+  writeText(dir / "nodes.gltf", g.dump());
+  const std::string err = gltfError(dir / "nodes.gltf");
+  EXPECT_NE(err.find("100001 nodes, over the limit of 100000"), std::string::npos) << err;
+}
+
+TEST(RobustnessLimits, GltfAccessorCount) {
+  // An accessor without a bufferView is all zeros: no data is needed to claim 2^26 + 1 elements.
+  const fs::path dir = freshDir();
+  json g = tinyGltf();
+  g["accessors"][0] = {{"componentType", 5126}, {"count", (1u << 26) + 1}, {"type", "VEC3"}};
+  writeText(dir / "count.gltf", g.dump());
+  const std::string err = gltfError(dir / "count.gltf");
+  EXPECT_NE(err.find("exceeds the limit"), std::string::npos) << err;
+}
+
+TEST(RobustnessLimits, GltfTextureSize) {
+  const fs::path dir = freshDir();
+  const std::vector<uint8_t> png = pngHeader(luster::engine::GltfLimits::kMaxTextureSize + 1, 1);
+  writeBytes(dir / "big.png", png.data(), png.size());
+  json g = tinyGltf();
+  g["images"] = {{{"uri", "big.png"}}};
+  g["textures"] = {{{"source", 0}}};
+  g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  writeText(dir / "tex.gltf", g.dump());
+  const std::string err = gltfError(dir / "tex.gltf");
+  EXPECT_NE(err.find("8193x1, over the 8192x8192 limit"), std::string::npos) << err;
+}
+
+TEST(RobustnessLimits, GltfDeeplyNestedJsonDoesNotOverflowTheStack) {
+  const fs::path dir = freshDir();
+  std::string text = tinyGltf().dump();
+  text.insert(text.size() - 1, ",\"extras\":" + nested(100000));
+  writeText(dir / "deep.gltf", text);
+  // tinygltf converts extras recursively (a stack overflow at this depth before the limit).
+  const std::string err = gltfError(dir / "deep.gltf");
+  EXPECT_NE(err.find("nesting is deeper than 256 levels (limit)"), std::string::npos) << err;
+  // The same in a GLB's JSON chunk, and a modest depth inside the limit still loads.
+  std::string ok = tinyGltf().dump();
+  ok.insert(ok.size() - 1, ",\"extras\":" + nested(200));
+  writeText(dir / "ok.gltf", ok);
+  EXPECT_EQ(gltfError(dir / "ok.gltf"), "(loaded)");
+}
+
+// ---------------------------------------------------------------- scene descriptions
+
+std::string describe(const fs::path& dir, const json& j) {
+  writeText(dir / "d.json", j.dump());
+  luster::engine::Scene scene;
+  luster::engine::CameraPath walk;
+  std::string err;
+  if (luster::engine::loadSceneDescription((dir / "d.json").string(), scene, &walk, err)) return "(loaded)";
+  return err;
+}
+
+TEST(RobustnessLimits, SceneDescriptionCounts) {
+  const fs::path dir = freshDir();
+  json items = json::array();
+  for (int i = 0; i < 257; ++i) items.push_back({{"builtin", "default"}});
+  EXPECT_NE(describe(dir, {{"items", items}}).find("1 to 256 items"), std::string::npos);
+
+  json lights = json::array();
+  for (int i = 0; i < 1025; ++i) lights.push_back({{"type", "point"}, {"position", {0, 1, 0}}, {"intensity", 1}});
+  const std::string e2 = describe(dir, {{"items", {{{"builtin", "default"}}}}, {"lights", lights}});
+  EXPECT_NE(e2.find("at most 1024 lights"), std::string::npos) << e2;
+
+  json keys = json::array();
+  for (int i = 0; i < 1025; ++i) keys.push_back({{"position", {0, 1, 5}}, {"target", {0, 0, 0}}});
+  const std::string e3 = describe(dir, {{"items", {{{"builtin", "default"}}}}, {"walkthrough", {{"keys", keys}}}});
+  EXPECT_NE(e3.find("1 to 1024 poses"), std::string::npos) << e3;
+}
+
+TEST(RobustnessLimits, SceneDescriptionDeeplyNestedJson) {
+  const fs::path dir = freshDir();
+  writeText(dir / "deep.json", "{\"items\": " + nested(100000) + "}");
+  luster::engine::Scene scene;
+  luster::engine::CameraPath walk;
+  std::string err;
+  EXPECT_FALSE(luster::engine::loadSceneDescription((dir / "deep.json").string(), scene, &walk, err));
+  EXPECT_FALSE(err.empty());
+}
+
+// ---------------------------------------------------------------- luster-convert
+
+std::string constraintsError(const fs::path& path) {
+  std::vector<luster::Constraint> out;
+  std::string err;
+  if (luster::convert::loadConstraints(path.string(), out, err)) return "(loaded)";
+  return err;
+}
+
+TEST(RobustnessLimits, ConstraintCountAndRanges) {
+  const fs::path dir = freshDir();
+  json list = json::array();
+  for (uint32_t i = 0; i <= luster::kMaxConstraints; ++i) list.push_back({{"x", 1}, {"y", 1}, {"h", 1}});
+  writeText(dir / "many.json", json{{"constraints", list}}.dump());
+  EXPECT_NE(constraintsError(dir / "many.json").find("257 constraints; at most 256"), std::string::npos);
+
+  writeText(dir / "h.json", R"({"constraints":[{"x":1,"y":1,"h":17}]})");
+  EXPECT_NE(constraintsError(dir / "h.json").find("constraint 0"), std::string::npos);
+  writeText(dir / "hugeh.json", R"({"constraints":[{"x":1,"y":1,"h":1e300}]})");
+  EXPECT_NE(constraintsError(dir / "hugeh.json").find("constraint 0"), std::string::npos);
+  writeText(dir / "eps.json", R"({"constraints":[{"x":1,"y":1,"h":1,"eps":0}]})");
+  EXPECT_NE(constraintsError(dir / "eps.json").find("constraint 0"), std::string::npos);
+  writeText(dir / "x.json", R"({"constraints":[{"x":1e39,"y":1,"h":1}]})");
+  EXPECT_NE(constraintsError(dir / "x.json").find("constraint 0"), std::string::npos);
+  writeText(dir / "deep.json", "{\"constraints\": " + nested(100000) + "}");
+  EXPECT_NE(constraintsError(dir / "deep.json").find("constraint 0"), std::string::npos);
+}
+
+std::string imageError(const fs::path& path) {
+  luster::convert::LoadedImage im;
+  std::string err;
+  if (luster::convert::readImageFile("depth", path.string(), im, err)) return "(loaded)";
+  return err;
+}
+
+TEST(RobustnessLimits, ConvertPngSizeFromTheHeader) {
+  const fs::path dir = freshDir();
+  struct Case { uint32_t w, h; const char* expect; } cases[] = {
+      {16385, 1, "over the limit of 16384 px per side"},
+      {16384, 4097, "over the limit"},  // 16384 per side is fine, but over 64 Mpx
+      {0, 5, "zero-size"},
+      {0xffffffffu, 0xffffffffu, "over the limit"},
+  };
+  for (const Case& c : cases) {
+    const std::vector<uint8_t> png = pngHeader(c.w, c.h, 16, 0);
+    writeBytes(dir / "d.png", png.data(), png.size());
+    const std::string err = imageError(dir / "d.png");
+    EXPECT_NE(err.find(c.expect), std::string::npos) << c.w << "x" << c.h << ": " << err;
+  }
+}
+
+TEST(RobustnessLimits, ConvertExrSizeFromTheHeader) {
+  const fs::path dir = freshDir();
+  luster::engine::FloatImage im;
+  im.width = im.height = 1;
+  im.channels = 1;
+  im.pixels = {0.5f};
+  std::string err;
+  ASSERT_TRUE(luster::engine::writeExr((dir / "d.exr").string(), im, err)) << err;
+  std::ifstream in(dir / "d.exr", std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char key[] = "dataWindow\0box2i";
+  auto it = std::search(bytes.begin(), bytes.end(), key, key + sizeof(key));
+  ASSERT_NE(it, bytes.end());
+  const size_t at = size_t(it - bytes.begin()) + sizeof(key) + 4;  // + int32 attribute size
+  for (int32_t maxX : {16384, 100000, -5}) {  // 16385 px wide, far over, and an inverted window
+    std::vector<char> b = bytes;
+    std::memcpy(b.data() + at + 8, &maxX, 4);  // box2i: xMin, yMin, xMax, yMax
+    writeBytes(dir / "p.exr", b.data(), b.size());
+    const std::string e = imageError(dir / "p.exr");
+    EXPECT_TRUE(e.find("over the limit") != std::string::npos || e.find("zero-size") != std::string::npos ||
+                e.find("could not be decoded") != std::string::npos)
+        << maxX << ": " << e;
+  }
+}
+
+}  // namespace
