@@ -15,7 +15,9 @@ namespace luster::engine::gltf_detail {
 
 /// Largest element count accepted for one accessor (also bounds zero-filled accessors
 /// that have no buffer view, whose size the file alone decides).
-constexpr size_t kMaxAccessorCount = size_t(1) << 26;
+/// 2^24 = 16 M elements: the triangle limit's worth of vertices, so that a few bytes of JSON
+/// cannot make the loader allocate gigabytes before the triangle limit is checked.
+constexpr size_t kMaxAccessorCount = size_t(1) << 24;
 
 /// Reads accessor `index` as `components` floats per element into out (count * components).
 /// The accessor's type must have exactly `components` components. Integer components are

@@ -187,6 +187,20 @@ Result createObjects(Context& c) {
   place(c.tileMinMax, (tilesX * tilesY + tilesY) * 2 * 4);
   place(c.tileRange, tilesX * tilesY * 16);
   place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
+  // Every binding must fit the device's storage-buffer range (the largest is w-bar, 8 bytes per
+  // input pixel), and the one allocation its allocation limit: refuse clearly instead of letting
+  // a dispatch fail later.
+  VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  p2.pNext = &m3;
+  vkGetPhysicalDeviceProperties2(c.desc.physicalDevice, &p2);
+  if (c.wbar.size > c.properties.limits.maxStorageBufferRange || at > m3.maxMemoryAllocationSize) {
+    c.message(Result::InvalidArgument,
+              "ContextDesc.maxInputWidth x maxInputHeight needs intermediates of " + std::to_string(at) +
+                  " bytes (one binding of " + std::to_string(c.wbar.size) + "), beyond this device's maxStorageBufferRange (" +
+                  std::to_string(c.properties.limits.maxStorageBufferRange) + ") or maxMemoryAllocationSize");
+    return Result::InvalidArgument;
+  }
   r = makeBuffer(c, at,
                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);

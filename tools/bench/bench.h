@@ -62,7 +62,7 @@ std::vector<MethodSpec> methodList(const Options& o);
 /// Runs everything; prints progress; false with `error` on failure.
 bool run(const Options& o, Report& report, std::string& error);
 Stats stats(std::vector<double> v);
-/// bench.json, bench.csv, speed_vs_error.svg in o.out.
+/// bench.json, bench.csv, bench.md, speed_vs_error.svg in o.out.
 bool writeReport(const Options& o, const Report& r, std::string& error);
 
 }  // namespace luster::bench

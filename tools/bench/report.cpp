@@ -1,4 +1,4 @@
-// bench.json, bench.csv and the speed-against-error plot (SVG, written by hand: no plotting
+// bench.json, bench.csv, bench.md (the tables of docs/benchmark.md) and the speed-against-error plot (SVG, written by hand: no plotting
 // dependency). PSNR of identical images is +inf; JSON has no infinity, so it is written as 999
 // (metrics::finiteForJson), and NaN (no highlight pixels, no shift measured) as null.
 #include "bench.h"
@@ -141,12 +141,45 @@ std::string svg(const Report& r) {
   return o.str();
 }
 
+// The tables of docs/benchmark.md: one row per method.
+std::string markdown(const Report& r) {
+  std::ostringstream o;
+  auto f = [](double v, int digits) {
+    if (std::isnan(v)) return std::string("–");
+    if (v >= 998.0) return std::string("∞");
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.*f", digits, v);
+    return std::string(b);
+  };
+  o << "Device: " << r.device << ". Scene: `" << r.scene << "`, " << r.width << "x" << r.height << " per eye, "
+    << r.frames << " frames (frame 0 warm-up). perf_over_two_view = " << f(r.perfOverTwoView, 3)
+    << ", reproject_over_floor = " << f(r.reprojectOverFloor, 2) << ".\n\n";
+  o << "| method | frame ms median (p10–p90) | passes ms: prepare / warp+tiles / reproject | PSNR dB | SSIM | holes % "
+       "| diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const MethodResult& m : r.methods) {
+    const Stats s = stats(m.frameMs);
+    const ErrorSummary& e = m.error;
+    o << "| `" << m.spec.name << "` | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–" << f(s.p90, 1) << ") | ";
+    if (m.passTotalMs.empty()) {
+      o << "– | ";
+    } else {
+      o << f(stats(m.prepareMs).median, 1) << " / " << f(stats(m.warpTilesMs).median, 1) << " / "
+        << f(stats(m.reprojectMs).median, 1) << " | ";
+    }
+    o << f(e.psnr, 2) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | " << f(e.diffusePsnr, 2) << " | "
+      << f(e.specularPsnr, 2) << " | " << f(e.highlightPsnr, 2) << " | " << f(e.physicalPsnr, 2) << " | "
+      << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
+  }
+  return o.str();
+}
+
 }  // namespace
 
 bool writeReport(const Options& o, const Report& r, std::string& error) {
   const fs::path dir = o.out;
   return writeAtomic(dir / "bench.json", json(r), error) && writeAtomic(dir / "bench.csv", csv(r), error) &&
-         writeAtomic(dir / "speed_vs_error.svg", svg(r), error);
+         writeAtomic(dir / "speed_vs_error.svg", svg(r), error) && writeAtomic(dir / "bench.md", markdown(r), error);
 }
 
 }  // namespace luster::bench

@@ -63,18 +63,23 @@ bool readPngFile(const std::string& what, const std::string& path, LoadedImage& 
   if (!checkSize(what, uint64_t(std::max(w, 0)), uint64_t(std::max(h, 0)), error)) return false;
   const bool is16 = stbi_is_16_bit(path.c_str()) != 0;
   const size_t n = size_t(w) * size_t(h) * size_t(comp);
-  out.image.pixels.resize(n);
+  // The float pixels are sized only after stb decoded the file, so that a tiny truncated PNG
+  // claiming a huge size does not allocate for it first.
   int w2 = 0, h2 = 0, c2 = 0;
   if (is16) {
     stbi_us* data = stbi_load_16(path.c_str(), &w2, &h2, &c2, 0);
-    if (data)
+    if (data && w2 == w && h2 == h && c2 == comp) {
+      out.image.pixels.resize(n);
       for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 65535.0f;
+    }
     stbi_image_free(data);
     if (!data) w2 = 0;
   } else {
     stbi_uc* data = stbi_load(path.c_str(), &w2, &h2, &c2, 0);
-    if (data)
+    if (data && w2 == w && h2 == h && c2 == comp) {
+      out.image.pixels.resize(n);
       for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 255.0f;
+    }
     stbi_image_free(data);
     if (!data) w2 = 0;
   }
