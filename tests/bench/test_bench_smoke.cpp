@@ -57,6 +57,12 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
       EXPECT_TRUE(std::isfinite(double(e[k]))) << name << " " << k;
     }
     EXPECT_TRUE(e["reference"].is_string()) << name;
+    for (const char* eye : {"left", "right"}) {
+      for (const char* k : {"composite_psnr_db", "composite_ssim", "diffuse_psnr_db", "diffuse_ssim", "specular_psnr_db",
+                            "specular_ssim", "hole_percent"}) {
+        ASSERT_TRUE(e["per_eye"][eye][k].is_number()) << name << " per_eye." << eye << "." << k;
+      }
+    }
     if (m["reference_method"] == true) {
       EXPECT_EQ(double(e["psnr_db"]), 999.0) << name << " against itself must be identical";
       EXPECT_EQ(double(e["ssim"]), 1.0) << name;

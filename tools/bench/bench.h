@@ -42,6 +42,9 @@ struct ErrorSummary {
   double physicalPsnr = 0;                     ///< composite against two-view-physical
   double shiftMeanPx = 0, shiftMaxPx = 0;      ///< |w-bar| over highlight pixels, output px (NaN: none)
   int samples = 0;
+  /// Per eye (index 0 left, 1 right), mean over the error frames: metric name -> value
+  /// (composite/diffuse/specular PSNR and SSIM, highlight PSNR, holes, shift mean/max).
+  std::vector<std::pair<std::string, double>> perEye[2];
 };
 
 struct MethodResult {

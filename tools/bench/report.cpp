@@ -70,7 +70,15 @@ std::string json(const Report& r) {
       << ", \"diffuse_psnr_db\": " << num(e.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.specularPsnr)
       << ", \"highlight_psnr_db\": " << num(e.highlightPsnr) << ", \"vs_physical_psnr_db\": " << num(e.physicalPsnr)
       << ", \"shift_mean_px\": " << num(e.shiftMeanPx) << ", \"shift_max_px\": " << num(e.shiftMaxPx)
-      << ", \"frames_compared\": " << e.samples / 2 << "}}" << (i + 1 < r.methods.size() ? "," : "") << "\n";
+      << ", \"frames_compared\": " << e.samples / 2 << ",\n       \"per_eye\": {";
+    for (int eye = 0; eye < 2; ++eye) {
+      o << (eye ? ", " : "") << (eye ? "\"right\": {" : "\"left\": {");
+      for (size_t k = 0; k < e.perEye[eye].size(); ++k) {
+        o << (k ? ", " : "") << quoted(e.perEye[eye][k].first) << ": " << num(e.perEye[eye][k].second);
+      }
+      o << "}";
+    }
+    o << "}}}" << (i + 1 < r.methods.size() ? "," : "") << "\n";
   }
   o << "  ],\n  \"ratios\": {\"perf_over_two_view\": " << num(r.perfOverTwoView)
     << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor) << "}\n}\n";

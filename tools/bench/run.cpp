@@ -238,6 +238,16 @@ bool run(const Options& o, Report& report, std::string& error) {
         const metrics::Mask mask = metrics::highlightMask(r.view(2 + e));
         smp["highlight"].push_back(metrics::psnrSrgbMasked(l->view(2 + e), r.view(2 + e), mask));
         smp["physical"].push_back(metrics::psnrSrgb(l->comp(e), phys.comp(e)));
+        // Per eye and per layer, as the issue asks (the headline numbers above are eye means).
+        const std::string eye = e == 0 ? "left." : "right.";
+        smp[eye + "composite_psnr_db"].push_back(smp["psnr"].back());
+        smp[eye + "composite_ssim"].push_back(smp["ssim"].back());
+        smp[eye + "diffuse_psnr_db"].push_back(smp["diffuse"].back());
+        smp[eye + "diffuse_ssim"].push_back(metrics::ssim(l->view(e), r.view(e)));
+        smp[eye + "specular_psnr_db"].push_back(smp["specular"].back());
+        smp[eye + "specular_ssim"].push_back(metrics::ssim(l->view(2 + e), r.view(2 + e)));
+        smp[eye + "highlight_psnr_db"].push_back(smp["highlight"].back());
+        smp[eye + "hole_percent"].push_back(smp["hole"].back());
       }
       if (micro) {
         // Shift each eye actually gets over the highlight pixels of the cyclopean specular layer.
@@ -257,6 +267,8 @@ bool run(const Options& o, Report& report, std::string& error) {
                                                                 1.0 / double(m.spec.settings.supersample));
           smp["shift_mean"].push_back(st.meanAbs);
           smp["shift_max"].push_back(st.maxAbs);
+          smp[std::string(e == 0 ? "left." : "right.") + "shift_mean_px"].push_back(st.meanAbs);
+          smp[std::string(e == 0 ? "left." : "right.") + "shift_max_px"].push_back(st.maxAbs);
         }
       }
       if (f == imageFrame) {
@@ -296,6 +308,18 @@ bool run(const Options& o, Report& report, std::string& error) {
     for (double v : smp["shift_max"]) mx = std::isnan(mx) ? v : std::max(mx, v);
     e.shiftMaxPx = mx;
     e.samples = int(smp["psnr"].size());
+    for (int eye = 0; eye < 2; ++eye) {
+      const std::string prefix = eye == 0 ? "left." : "right.";
+      for (const auto& [key, values] : smp) {
+        if (key.rfind(prefix, 0) != 0) continue;
+        double v = mean(values);
+        if (key.find("shift_max") != std::string::npos) {
+          v = std::numeric_limits<double>::quiet_NaN();
+          for (double x : values) v = std::isnan(v) ? x : std::max(v, x);
+        }
+        e.perEye[eye].emplace_back(key.substr(prefix.size()), v);
+      }
+    }
   }
   auto find = [&](const std::string& name) -> const MethodResult* {
     for (const MethodResult& m : report.methods) {
