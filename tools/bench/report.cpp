@@ -152,9 +152,10 @@ std::string svg(const Report& r) {
 // The tables of docs/benchmark.md: one row per method.
 std::string markdown(const Report& r) {
   std::ostringstream o;
-  auto f = [](double v, int digits) {
+  // PSNR of identical images is +inf (999 in the JSON); times and other values are printed as is.
+  auto f = [](double v, int digits, bool psnr = false) {
     if (std::isnan(v)) return std::string("–");
-    if (v >= 998.0) return std::string("∞");
+    if (psnr && v >= 998.0) return std::string("∞");
     char b[32];
     std::snprintf(b, sizeof(b), "%.*f", digits, v);
     return std::string(b);
@@ -175,8 +176,8 @@ std::string markdown(const Report& r) {
       o << f(stats(m.prepareMs).median, 1) << " / " << f(stats(m.warpTilesMs).median, 1) << " / "
         << f(stats(m.reprojectMs).median, 1) << " | ";
     }
-    o << f(e.psnr, 2) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | " << f(e.diffusePsnr, 2) << " | "
-      << f(e.specularPsnr, 2) << " | " << f(e.highlightPsnr, 2) << " | " << f(e.physicalPsnr, 2) << " | "
+    o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | " << f(e.diffusePsnr, 2, true)
+      << " | " << f(e.specularPsnr, 2, true) << " | " << f(e.highlightPsnr, 2, true) << " | " << f(e.physicalPsnr, 2, true) << " | "
       << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
   }
   return o.str();
