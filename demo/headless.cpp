@@ -11,9 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -28,19 +26,6 @@ double percentile(std::vector<double> v, double p) {
   const double pos = p * double(v.size() - 1);
   const size_t lo = size_t(pos), hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
-}
-
-bool writeTextAtomic(const fs::path& path, const std::string& text, std::string& error) {
-  const std::string tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f || std::rename(tmp.c_str(), path.string().c_str()) != 0) {
-    std::remove(tmp.c_str());
-    error = "could not write " + path.string() + ".";
-    return false;
-  }
-  return true;
 }
 
 /// Composite L = D + S and R likewise from the four RGBA layers.
@@ -235,8 +220,8 @@ int runHeadless(const Options& o) {
             ", \"p90\": " + std::to_string(percentile(frameMs, 0.9)) + "},\n  \"passes_ms_median\": " +
             std::to_string(percentile(passMs, 0.5)) + "\n}\n";
     std::fputs(summary, stdout);
-    if (!writeTextAtomic(fs::path(o.out) / "frametimes.json", json, error) ||
-        !writeTextAtomic(fs::path(o.out) / "summary.txt", summary, error)) {
+    if (!engine::writeTextAtomic((fs::path(o.out) / "frametimes.json").string(), json, error) ||
+        !engine::writeTextAtomic((fs::path(o.out) / "summary.txt").string(), summary, error)) {
       status = 1;
     }
   }

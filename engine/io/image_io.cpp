@@ -68,6 +68,22 @@ float unpackUfloat(uint32_t bits, uint32_t mantissaBits) {
 
 }  // namespace
 
+bool writeTextAtomic(const std::string& path, const std::string& text, std::string& error) {
+  const std::string tmp = tempPath(path);
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) {
+    error = "Could not write " + tmp + ": " + std::strerror(errno) + ".";
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) {
+    error = "Could not write " + tmp + ".";
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return commit(tmp, path, error);
+}
+
 float halfToFloat(uint16_t h) {
   const uint32_t sign = h >> 15, exponent = (h >> 10) & 31u, mantissa = h & 1023u;
   float v;

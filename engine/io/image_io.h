@@ -31,6 +31,9 @@ bool writeExr(const std::string& path, const FloatImage& image, std::string& err
 bool writeExrMap(const std::string& path, uint32_t width, uint32_t height, const std::vector<float>& values,
                  std::string& error);
 
+/// Writes a text file (a report, a summary) atomically: temporary file, then rename.
+bool writeTextAtomic(const std::string& path, const std::string& text, std::string& error);
+
 /// Reads an EXR (any of the layouts writeExr makes; channels as stored: Y / RG / RGB / RGBA).
 bool readExr(const std::string& path, FloatImage& image, std::string& error);
 /// Reads a PNG as floats in [0,1] (encoded values, no sRGB decoding), 1 to 4 channels as stored.

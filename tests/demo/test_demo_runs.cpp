@@ -35,14 +35,22 @@ fs::path outDir(const std::string& name) {
 
 /// Runs `args` in `dir` with validation on; returns the exit code, output in `log`.
 int run(const fs::path& dir, const std::string& args, std::string& log, bool xvfb = false) {
-  const std::string wrap = xvfb ? "xvfb-run -a -s '-screen 0 1280x1024x24' " : "";
-  const std::string cmd = "cd '" + dir.string() + "' && LUSTER_VALIDATION=1 timeout 300 " + wrap + "'" + kDemo + "' " +
-                          args + " > run.log 2>&1";
+  // Under xvfb-run the demo's own exit code is written to run.rc: xvfb-run sometimes fails its
+  // own clean-up when several servers start at once (-j2) and then exits 5 whatever the demo did.
+  const std::string demo = "'" + kDemo + "' " + args;
+  const std::string body = xvfb ? "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c \"" + demo + "; echo \\$? > run.rc\"" : demo;
+  const std::string cmd = "cd '" + dir.string() + "' && rm -f run.rc && LUSTER_VALIDATION=1 timeout 300 " + body +
+                          " > run.log 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream f(dir / "run.log");
   std::stringstream ss;
   ss << f.rdbuf();
   log = ss.str();
+  if (xvfb) {
+    std::ifstream rc(dir / "run.rc");
+    int code = -1;
+    if (rc >> code) return code;
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -3,16 +3,15 @@
 // (metrics::finiteForJson), and NaN (no highlight pixels, no shift measured) as null.
 #include "bench.h"
 
+#include "io/image_io.h"
 #include "metrics/metrics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -37,16 +36,7 @@ std::string quoted(const std::string& s) {
 }
 
 bool writeAtomic(const fs::path& path, const std::string& text, std::string& error) {
-  const std::string tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  std::ofstream f(tmp);
-  f << text;
-  f.close();
-  if (!f || std::rename(tmp.c_str(), path.string().c_str()) != 0) {
-    std::remove(tmp.c_str());
-    error = "could not write " + path.string();
-    return false;
-  }
-  return true;
+  return engine::writeTextAtomic(path.string(), text, error);
 }
 
 std::string statsJson(const std::vector<double>& v) {
