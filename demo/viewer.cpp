@@ -32,21 +32,6 @@ void onKey(GLFWwindow*, int key, int, int action, int mods) {
 }
 void onScroll(GLFWwindow*, double, double dy) { gScroll += dy; }
 
-void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  b.srcStageMask = srcStage;
-  b.srcAccessMask = srcAccess;
-  b.dstStageMask = dstStage;
-  b.dstAccessMask = dstAccess;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.buffer = buffer;
-  b.size = VK_WHOLE_SIZE;
-  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  di.bufferMemoryBarrierCount = 1;
-  di.pBufferMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &di);
-}
 
 /// Window cursor to output pixel of the cyclopean view (eye views are taken as cyclopean: the
 /// click lands within the disparity of the intended point, which the depth read-back absorbs).
@@ -305,10 +290,10 @@ int runViewer(const Options& o) {
     }
     const bool lastFrame = o.quitAfter > 0 && presented + 1 >= uint32_t(o.quitAfter);
     const bool shot = (s.screenshotKey || (lastFrame && !o.screenshot.empty())) && window->canScreenshot();
-    if (res.maps.buffer) bufferBarrier(cmd, res.maps.buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+    if (res.maps.buffer) engine::bufferBarrier(cmd, res.maps.buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
                                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     if (!renderer->record(cmd, s.method(), cameraWorld, path.yfov, st, error)) status = 1;
-    if (res.maps.buffer) bufferBarrier(cmd, res.maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    if (res.maps.buffer) engine::bufferBarrier(cmd, res.maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     // Depth probes at the anchors' pixels (performance path: the cyclopean depth of this frame).
     const bool doProbe = perf && !probes.empty();
@@ -330,7 +315,7 @@ int runViewer(const Options& o) {
       engine::imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
-      bufferBarrier(cmd, res.probes.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+      engine::bufferBarrier(cmd, res.probes.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     }
     window->beginRenderPass(cmd, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});

@@ -91,6 +91,10 @@ void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayo
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
+/// One synchronization2 barrier over a whole buffer.
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 /// Uploads tightly packed texel data into mip 0 of `image` (final layout SHADER_READ_ONLY_OPTIMAL),
 /// generating the other mips with blits when image.mipLevels > 1.
 bool uploadImage(Device& device, Image& image, const void* data, size_t bytes);
