@@ -144,8 +144,7 @@ void destroyImage(Device& device, Image& image) {
   image = Image{};
 }
 
-namespace {
-void barrierRange(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount,
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount,
                   VkImageLayout oldLayout, VkImageLayout newLayout, VkPipelineStageFlags2 srcStage,
                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
@@ -164,12 +163,10 @@ void barrierRange(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
   dep.pImageMemoryBarriers = &b;
   vkCmdPipelineBarrier2(cmd, &dep);
 }
-}  // namespace
-
 void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  barrierRange(cmd, image.image, image.aspect, 0, image.mipLevels, oldLayout, newLayout, srcStage, srcAccess,
+  imageBarrier(cmd, image.image, image.aspect, 0, image.mipLevels, oldLayout, newLayout, srcStage, srcAccess,
                dstStage, dstAccess);
 }
 
@@ -240,7 +237,7 @@ bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
     // Each mip i is blitted from mip i-1: move i-1 to TRANSFER_SRC once it is complete.
     int32_t w = int32_t(image.width), h = int32_t(image.height);
     for (uint32_t mip = 1; mip < image.mipLevels; ++mip) {
-      barrierRange(cmd, image.image, image.aspect, mip - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+      imageBarrier(cmd, image.image, image.aspect, mip - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                    VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
       const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
@@ -257,11 +254,11 @@ bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
     // Mips 0..n-2 are TRANSFER_SRC now, the last one TRANSFER_DST.
     const uint32_t last = image.mipLevels - 1;
     if (last > 0)
-      barrierRange(cmd, image.image, image.aspect, 0, last, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+      imageBarrier(cmd, image.image, image.aspect, 0, last, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                    VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    barrierRange(cmd, image.image, image.aspect, last, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    imageBarrier(cmd, image.image, image.aspect, last, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -278,14 +275,14 @@ bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std
   if (!staging.buffer.mapped) return false;
   const double ms = device.submitAndWait([&](VkCommandBuffer cmd) {
     // Whatever wrote the image before (a render pass, a compute pass) must finish first.
-    barrierRange(cmd, image.image, image.aspect, 0, 1, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(cmd, image.image, image.aspect, 0, 1, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {image.aspect, 0, 0, 1};
     region.imageExtent = {image.width, image.height, 1};
     vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer.buffer, 1, &region);
-    barrierRange(cmd, image.image, image.aspect, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+    imageBarrier(cmd, image.image, image.aspect, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};

@@ -329,35 +329,24 @@ void Window::recordScreenshotCopy(VkCommandBuffer cmd) {
     if (m.shot.buffer) destroyBuffer(*m.device, m.shot);
     m.shot = createBuffer(*m.device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
   }
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  b.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-  b.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = m.images[m.imageIndex];
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  di.imageMemoryBarrierCount = 1;
-  di.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &di);
+  imageBarrier(cmd, m.images[m.imageIndex], VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {m.extent.width, m.extent.height, 1};
-  vkCmdCopyImageToBuffer(cmd, b.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m.shot.buffer, 1, &region);
-  b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  b.srcAccessMask = VK_ACCESS_2_NONE;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_NONE;  // present waits on the semaphore, not on a stage
-  b.dstAccessMask = VK_ACCESS_2_NONE;
-  b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-  b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  vkCmdCopyImageToBuffer(cmd, m.images[m.imageIndex], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m.shot.buffer, 1, &region);
+  // Back to PRESENT_SRC (present waits on the semaphore, not on a stage), and the copy made
+  // visible to the host.
+  imageBarrier(cmd, m.images[m.imageIndex], VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
   VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
   host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
   host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
   host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   di.memoryBarrierCount = 1;
   di.pMemoryBarriers = &host;
   vkCmdPipelineBarrier2(cmd, &di);
