@@ -1,0 +1,173 @@
+// luster-passes-bench: the pass library alone on a rendered cyclopean G-buffer.
+//
+// Renders the cyclopean G-buffer of a walkthrough frame once, then times each library variant's
+// dispatch (compute timestamps, DispatchDesc::timestamps) in rotation within one process, several
+// repeats per frame, and reports medians, spread and the ratio to the copy floor. No raster work is
+// inside the timed interval, so the per-pass split is reliable on lavapipe.
+#include "scene/scene_description.h"
+#include "stereo/stereo_renderer.h"
+#include "vk/device.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace luster;
+using namespace luster::engine;
+
+namespace {
+
+struct Variant {
+  std::string name;
+  DibrMode mode;
+  uint32_t steps;
+  SpecularMode specular;
+  uint32_t ss;
+  float interaxial;  // < 0: the rig's
+  std::vector<double> total, pass[3];
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+double pct(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[size_t(p * double(v.size() - 1) + 0.5)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenePath, filter;
+  uint32_t width = 1280, height = 720;
+  int frames = 3, repeats = 3;
+  DevicePreference pref = DevicePreference::Auto;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--scene") scenePath = v;
+    else if (a == "--size") std::sscanf(v.c_str(), "%ux%u", &width, &height);
+    else if (a == "--frames") frames = std::atoi(v.c_str());
+    else if (a == "--repeats") repeats = std::atoi(v.c_str());
+    else if (a == "--only") filter = v;
+    else if (a == "--device") pref = v == "cpu" ? DevicePreference::Cpu : DevicePreference::Gpu;
+    else {
+      std::fprintf(stderr, "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] [--device cpu|gpu]\n");
+      return 2;
+    }
+  }
+  std::string error;
+  Scene scene;
+  CameraPath path;
+  if (!loadAnyScene(scenePath, scene, path, error)) {
+    std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
+    return 1;
+  }
+  DeviceOptions dopt;
+  dopt.preference = pref;
+  auto dev = Device::create(dopt, error);
+  if (!dev) {
+    std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
+    return 1;
+  }
+  auto renderer = StereoRenderer::create(*dev, scene, width, height, error);
+  if (!renderer) {
+    std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
+    return 1;
+  }
+  std::vector<Variant> vs = {
+      {"copy-floor", DibrMode::CopyFloor, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
+      {"fast-on-surface", DibrMode::Fast, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
+      {"fast-microdisparity", DibrMode::Fast, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
+      {"search8-microdisparity", DibrMode::Search, 8, SpecularMode::Microdisparity, 1, -1, {}, {}},
+      {"exact-on-surface", DibrMode::Exact, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
+      {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
+      {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, {}, {}},
+  };
+  if (!filter.empty()) {
+    std::vector<Variant> keep;
+    for (auto& v : vs)
+      if (v.name == "copy-floor" || v.name.find(filter) != std::string::npos) keep.push_back(v);
+    vs = keep;
+  }
+  VkQueryPool pool = VK_NULL_HANDLE;
+  VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qi.queryCount = kTimestampCount;
+  vkCreateQueryPool(dev->device(), &qi, nullptr, &pool);
+  const double period = double(dev->properties().limits.timestampPeriod) * 1e-6;
+  const StereoRig rig;
+  std::printf("luster-passes-bench: %s, %ux%u, %d frames x %d repeats, device %s\n",
+              scenePath.empty() ? "default" : scenePath.c_str(), width, height, frames, repeats, dev->name().c_str());
+  for (int f = 0; f < frames; ++f) {
+    const float t = frames == 1 ? 0.0f : float(f) / float(frames - 1);
+    const glm::mat4 world = path.at(t).world();
+    const glm::mat4 proj = perspectiveReversedZ(path.yfov, float(width) / float(height), 0.05f);
+    for (uint32_t ss : {1u, 2u}) {
+      bool need = false;
+      for (auto& v : vs) need |= v.ss == ss;
+      if (!need) continue;
+      StereoSettings s;
+      s.rig = rig;
+      s.supersample = ss;
+      s.form = OutputForm::StereoPair;
+      dev->submitAndWait([&](VkCommandBuffer cmd) { renderer->record(cmd, Method::Performance, world, path.yfov, s, error); });
+    }
+    for (int r = 0; r < repeats + 1; ++r) {
+      for (size_t k = 0; k < vs.size(); ++k) {
+        Variant& v = vs[(k + size_t(f * 7 + r)) % vs.size()];
+        GBufferTargets& g = renderer->cyclopean(v.ss);
+        DispatchDesc d;
+        d.depth = {g.depth.view, g.depth.format, g.width, g.height};
+        d.normal = {g.normal.view, g.normal.format, g.width, g.height};
+        d.diffuse = {g.diffuse.view, g.diffuse.format, g.width, g.height};
+        d.specular = {g.specular.view, g.specular.format, g.width, g.height};
+        d.supersample = v.ss;
+        for (int i = 0; i < 2; ++i) {
+          const Image& l = renderer->layer(i);
+          d.outputs[i] = {l.view, l.format, l.width, l.height};
+        }
+        d.form = OutputForm::StereoPair;
+        std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
+        d.interaxial = v.interaxial < 0 ? rig.interaxial : v.interaxial;
+        d.zeroParallaxDistance = rig.zeroParallaxDistance;
+        d.mode = v.mode;
+        d.searchSteps = v.steps;
+        d.specularMode = v.specular;
+        d.timestamps = pool;
+        bool ok = true;
+        dev->submitAndWait([&](VkCommandBuffer cmd) {
+          vkCmdResetQueryPool(cmd, pool, 0, kTimestampCount);
+          d.commandBuffer = cmd;
+          ok = recordDispatch(renderer->passes(), d) == Result::Success;
+        });
+        if (!ok) {
+          std::fprintf(stderr, "luster-passes-bench: recordDispatch failed for %s\n", v.name.c_str());
+          return 1;
+        }
+        uint64_t q[kTimestampCount] = {};
+        vkGetQueryPoolResults(dev->device(), pool, 0, kTimestampCount, sizeof(q), q, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        if (r == 0) continue;  // first round compiles/warms
+        v.total.push_back(double(q[kTimestampCount - 1] - q[0]) * period);
+        for (int p = 0; p < 3; ++p) v.pass[p].push_back(double(q[p + 1] - q[p]) * period);
+      }
+    }
+  }
+  const double floorMs = median(vs[0].total);
+  std::printf("%-28s %9s %9s %9s | %7s %7s %7s %7s  (floor units)\n", "variant", "median", "p10", "p90", "total",
+              "pass1", "pass2", "pass3");
+  for (auto& v : vs) {
+    std::printf("%-28s %9.2f %9.2f %9.2f | %7.2f %7.2f %7.2f %7.2f\n", v.name.c_str(), median(v.total),
+                pct(v.total, 0.1), pct(v.total, 0.9), median(v.total) / floorMs, median(v.pass[0]) / floorMs,
+                median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs);
+  }
+  vkDestroyQueryPool(dev->device(), pool, nullptr);
+  return 0;
+}
