@@ -55,11 +55,14 @@ LUSTER_CONST uint LUSTER_SPEC_ENCODING = 4;       // LUSTER_ENCODING_*
 LUSTER_CONST uint LUSTER_SPEC_MICRODISPARITY = 5; // 0 on-surface, 1 microdisparity
 LUSTER_CONST uint LUSTER_SPEC_NORMAL_ENCODING = 6;// LUSTER_NORMALS_*
 LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;          // 1: write the debug maps
+LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;        // prepare: 1 computes w (microdisparity or debug maps)
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
 LUSTER_CONST uint LUSTER_MODE_EXACT = 2;
 LUSTER_CONST uint LUSTER_MODE_COPY_FLOOR = 3;
+LUSTER_CONST uint LUSTER_MODE_IDENTITY = 4;    // b = 0: every eye sample's source is its own pixel
+
 
 LUSTER_CONST uint LUSTER_FORM_LAYERS = 0;      // 4 images: diffuse L/R, specular L/R
 LUSTER_CONST uint LUSTER_FORM_STEREO_PAIR = 1; // 2 images: composite L, R
@@ -181,6 +184,9 @@ struct LusterReprojectParams {
   float floorKeep;       // copy floor: 0 at run time, keeps the reads alive
   int _pad0;
 };
+
+// Tile min/max buffer: [0, n) ordered min per tile then per tile row, [n, 2n) ordered max.
+LUSTER_INLINE uint luster_minmax_half(uint tilesX, uint tilesY) { return tilesX * tilesY + tilesY; }
 
 // ---------------------------------------------------------------------------
 // Shared scalar functions (identical in GLSL and C++: display transforms only;

@@ -16,6 +16,13 @@ constexpr float kStretchLimit = 1.0f;  // LUSTER_STRETCH_LIMIT_PX
 
 int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
 
+Vec4 sanitize(Vec4 c) {
+  for (float& v : c) {
+    if (!std::isfinite(v)) return Vec4{0, 0, 0, 0};
+  }
+  return c;
+}
+
 struct Row {
   const Frame& f;
   const Maps& m;
@@ -23,26 +30,17 @@ struct Row {
   int y;
   float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
   float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
-  // Linear interpolation along the row with clamp-to-edge, as a linear sampler does at a texel row.
   int H = 1;
-  // Linear interpolation along the row, as the GPU's linear sampler at the row's texel centre does:
-  // the next row has weight 0 but still takes part, so a non-finite texel there poisons the sample
-  // (the output is then sanitised to 0). Mirrored here so CPU and GPU agree on broken inputs.
-  template <typename T>
-  T lerpRow(const std::vector<T>& v, float s) const {
+  // Linear interpolation along the row from its two texels (clamp-to-edge), each sanitised before
+  // the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
+  Vec4 lerpRow(const std::vector<Vec4>& v, float s) const {
     s = std::min(std::max(s, 0.0f), float(W - 1));
     const int i0 = int(std::floor(s));
     const float t = s - float(i0);
-    const size_t below = size_t(clampi(y + 1, 0, H - 1)) * W;
-    const T& a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
-    const T& b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
-    const T& c0 = v[below + clampi(i0, 0, W - 1)];
-    const T& c1 = v[below + clampi(i0 + 1, 0, W - 1)];
-    T r{};
-    for (size_t c = 0; c < r.size(); ++c) {
-      r[c] = a[c] + (b[c] - a[c]) * t;
-      if (!std::isfinite(c0[c]) || !std::isfinite(c1[c])) r[c] = std::numeric_limits<float>::quiet_NaN();
-    }
+    const Vec4 a = sanitize(v[size_t(y) * W + clampi(i0, 0, W - 1)]);
+    const Vec4 b = sanitize(v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)]);
+    Vec4 r{};
+    for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
     return r;
   }
   float lerpScalar(const std::vector<float>& v, float s) const {
@@ -54,13 +52,6 @@ struct Row {
     return a + (b - a) * t;
   }
 };
-
-Vec4 sanitize(Vec4 c) {
-  for (float& v : c) {
-    if (!std::isfinite(v)) return Vec4{0, 0, 0, 0};
-  }
-  return c;
-}
 
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
 // for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
@@ -172,12 +163,12 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
       return out;
   }
   out.source = std::min(std::max(out.source, 0.0f), float(r.W - 1));
-  out.diffuse = sanitize(r.lerpRow(f.diffuse, out.source));
+  out.diffuse = r.lerpRow(f.diffuse, out.source);
   float u = out.source;
   if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
     u += r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source);
   }
-  out.specular = sanitize(r.lerpRow(f.specular, u));
+  out.specular = r.lerpRow(f.specular, u);
   return out;
 }
 

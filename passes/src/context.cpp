@@ -162,10 +162,14 @@ Result createObjects(Context& c) {
 
   const uint32_t enc = uint32_t(c.desc.normalEncoding);
   for (uint32_t dbg = 0; dbg < 2; ++dbg) {
-    c.prepare[dbg] = makePipeline(c, c.prepareModule, c.preparePipeLayout,
-                                  {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}});
+    for (uint32_t weights = 0; weights < 2; ++weights) {
+      c.prepare[weights][dbg] = makePipeline(
+          c, c.prepareModule, c.preparePipeLayout,
+          {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}, {LUSTER_SPEC_WEIGHTS, weights}});
+      if (!c.prepare[weights][dbg]) return Result::VulkanError;
+    }
     c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
-    if (!c.prepare[dbg] || !c.warp[dbg]) return Result::VulkanError;
+    if (!c.warp[dbg]) return Result::VulkanError;
   }
   c.tiles = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {});
   if (!c.tiles) return Result::VulkanError;
@@ -218,6 +222,8 @@ Result createObjects(Context& c) {
 }
 
 }  // namespace
+
+uint32_t version() { return LUSTER_VERSION_MAJOR * 10000u + LUSTER_VERSION_MINOR * 100u + LUSTER_VERSION_PATCH; }
 
 const char* toString(Result r) {
   switch (r) {
@@ -282,7 +288,9 @@ void destroyContext(Context* c) {
   const VkDevice dev = c->desc.device;
   const VkAllocationCallbacks* a = c->desc.allocator;
   for (auto& [key, pipe] : c->reproject) vkDestroyPipeline(dev, pipe, a);
-  for (VkPipeline p : {c->prepare[0], c->prepare[1], c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
+  for (VkPipeline p : {c->prepare[0][0], c->prepare[0][1], c->prepare[1][0], c->prepare[1][1], c->warp[0], c->warp[1],
+                       c->tiles})
+    vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);
   for (VkPipelineLayout l : {c->preparePipeLayout, c->warpPipeLayout, c->tilesPipeLayout, c->reprojectPipeLayout})

@@ -12,6 +12,7 @@
 namespace luster {
 
 /// The pipeline variants a reproject dispatch can need (specialization constants).
+/// mode is a LUSTER_MODE_* value (IDENTITY for b = 0).
 struct ReprojectKey {
   uint32_t mode, steps, supersample, form, encoding, micro, debug;
   bool operator==(const ReprojectKey& o) const {
@@ -37,7 +38,7 @@ struct Context {
                    tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
   VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
                  reprojectModule = VK_NULL_HANDLE;
-  VkPipeline prepare[2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;  // [debug]
+  VkPipeline prepare[2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;  // prepare[weights][debug], warp[debug]
   std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
 
   VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates
@@ -57,7 +58,9 @@ bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::Luste
                           std::string& error);
 
 Result validateContextDesc(const ContextDesc& desc, std::string& error);
-Result validateDispatchDesc(const Context& c, const DispatchDesc& d, std::string& error);
+/// Checks every field; on success `constants` holds the frame's derived constants (derived once).
+Result validateDispatchDesc(const Context& c, const DispatchDesc& d, shader::LusterPrepareParams& constants,
+                            std::string& error);
 
 /// Creates (or finds) the reproject pipeline of a key. VK_NULL_HANDLE on failure.
 VkPipeline reprojectPipeline(Context& c, const ReprojectKey& key);

@@ -1,10 +1,12 @@
 // recordDispatch: the barriers and dispatches of one frame, recorded into the app's command buffer.
 //
 //   fill/update (tile ranges, stats, constraints)
-//   prepare   (input px)  disparity d, weight w, tile min/max          [skipped by CopyFloor]
+//   prepare   (input px)  disparity d, weight w (microdisparity only), tile min/max and flags
 //   warpmap   (input px)  wbar_L, wbar_R                 [only with Microdisparity or debug maps]
-//   tiles     (tiles)     per-tile search ranges                       [skipped by CopyFloor]
+//   tiles     (tiles)     per-tile search ranges
 //   reproject (output px) both eyes, supersample filter, output form
+// What a frame does not need is not run: CopyFloor runs reproject alone; b = 0 (Identity) skips
+// the ranges and tiles, and prepare too unless microdisparity or debug maps need w.
 #include "internal.h"
 
 #include <cmath>
@@ -78,27 +80,92 @@ struct Push {
 Result validateDispatch(const Context* c, const DispatchDesc& d) {
   if (!c) return Result::InvalidArgument;
   std::string error;
-  Result r = validateDispatchDesc(*c, d, error);
+  LusterPrepareParams constants{};
+  Result r = validateDispatchDesc(*c, d, constants, error);
   if (r != Result::Success) c->message(r, error);
   return r;
 }
 
+namespace {
+
+/// What one frame runs, decided once from the description.
+struct FramePlan {
+  uint32_t wi = 0, hi = 0, wo = 0, ho = 0;
+  uint32_t tilesX = 0, tilesY = 0, outTilesX = 0, outTilesY = 0;
+  bool copyFloor = false, identity = false, micro = false, weights = false;
+  bool runPrepare = false, runWarp = false, runTiles = false;
+  uint32_t debug = 0;
+  uint32_t mode = 0;  // LUSTER_MODE_*
+};
+
+FramePlan planFrame(const DispatchDesc& d) {
+  FramePlan f;
+  f.wi = d.depth.width;
+  f.hi = d.depth.height;
+  f.wo = f.wi / d.supersample;
+  f.ho = f.hi / d.supersample;
+  f.tilesX = groups(f.wi, LUSTER_TILE);
+  f.tilesY = groups(f.hi, LUSTER_TILE);
+  f.outTilesX = groups(f.wo, LUSTER_TILE);
+  f.outTilesY = groups(f.ho, LUSTER_TILE);
+  f.debug = d.debugMaps != VK_NULL_HANDLE ? 1u : 0u;
+  f.copyFloor = d.mode == DibrMode::CopyFloor;
+  f.identity = !f.copyFloor && d.interaxial == 0.0f;
+  f.micro = d.specularMode == SpecularMode::Microdisparity && !f.copyFloor;
+  f.weights = f.micro || f.debug;
+  f.runPrepare = !f.copyFloor && (!f.identity || f.weights);
+  f.runWarp = f.runPrepare && f.weights;
+  f.runTiles = !f.copyFloor && !f.identity;
+  f.mode = f.identity ? LUSTER_MODE_IDENTITY : uint32_t(d.mode);
+  return f;
+}
+
+/// Fills, constraint upload and the barrier that orders them (and the previous frame) before compute.
+void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
+  const VkCommandBuffer cmd = d.commandBuffer;
+  // Order this frame after the previous frame's use of the intermediates (WAR/WAW) and the host's
+  // reads of the statistics.
+  bufferBarrier(cmd, {c.buffer, c.statsBuffer},
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT,
+                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdFillBuffer(cmd, c.statsBuffer, 0, VK_WHOLE_SIZE, 0u);
+  if (f.runPrepare) {
+    const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
+    vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
+    vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
+  }
+  if (f.runPrepare && d.microdisparity.constraintCount > 0) {
+    float packed[kMaxConstraints * 4];
+    for (uint32_t i = 0; i < d.microdisparity.constraintCount; ++i) {
+      const Constraint& k = d.microdisparity.constraints[i];
+      packed[i * 4 + 0] = k.x;
+      packed[i * 4 + 1] = k.y;
+      packed[i * 4 + 2] = k.strength;
+      packed[i * 4 + 3] = k.falloff;
+    }
+    vkCmdUpdateBuffer(cmd, c.buffer, c.constraints.offset, d.microdisparity.constraintCount * 16, packed);
+  }
+  bufferBarrier(cmd, {c.buffer, c.statsBuffer}, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+}  // namespace
+
 Result recordDispatch(Context* c, const DispatchDesc& d) {
   if (!c) return Result::InvalidArgument;
   std::string error;
-  Result r = validateDispatchDesc(*c, d, error);
+  LusterPrepareParams pp{};
+  Result r = validateDispatchDesc(*c, d, pp, error);
   if (r != Result::Success) {
     c->message(r, error);
     return r;
   }
-  LusterPrepareParams pp{};
-  deriveFrameConstants(d, *c, pp, error);  // validated above
-
-  const bool copyFloor = d.mode == DibrMode::CopyFloor;
-  const bool micro = d.specularMode == SpecularMode::Microdisparity && !copyFloor;
-  const uint32_t debug = d.debugMaps != VK_NULL_HANDLE ? 1u : 0u;
-  const ReprojectKey key{uint32_t(d.mode), d.mode == DibrMode::Search ? d.searchSteps : 1u, d.supersample,
-                         uint32_t(d.form), uint32_t(d.encoding), micro ? 1u : 0u, debug};
+  const FramePlan f = planFrame(d);
+  const ReprojectKey key{f.mode, d.mode == DibrMode::Search ? d.searchSteps : 1u, d.supersample, uint32_t(d.form),
+                         uint32_t(d.encoding), f.micro ? 1u : 0u, f.debug};
   VkPipeline reproject = reprojectPipeline(*c, key);
   if (!reproject) {
     c->message(Result::VulkanError, "creating the reproject pipeline variant failed");
@@ -106,54 +173,25 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   }
 
   const VkCommandBuffer cmd = d.commandBuffer;
-  const uint32_t wi = d.depth.width, hi = d.depth.height;
-  const uint32_t wo = wi / d.supersample, ho = hi / d.supersample;
-  const uint32_t tilesX = groups(wi, LUSTER_TILE), tilesY = groups(hi, LUSTER_TILE);
-  const VkDeviceSize minMaxHalf = VkDeviceSize(tilesX * tilesY + tilesY) * 4;
-  const VkDeviceSize debugBytes = debugMapsSize(wi, hi);
-  const VkBuffer debugBuffer = debug ? d.debugMaps : c->buffer;
+  const VkDeviceSize debugBytes = debugMapsSize(f.wi, f.hi);
+  const VkBuffer debugBuffer = f.debug ? d.debugMaps : c->buffer;
   // Without debug maps the debug binding points at the constraints range; DEBUG = 0 never writes it.
-  const VkDeviceSize debugOffset = debug ? d.debugMapsOffset : c->constraints.offset;
-  const VkDeviceSize debugSize = debug ? debugBytes : c->constraints.size;
+  const VkDeviceSize debugOffset = f.debug ? d.debugMapsOffset : c->constraints.offset;
+  const VkDeviceSize debugSize = f.debug ? debugBytes : c->constraints.size;
 
-  // Order this frame after the previous frame's use of the intermediates (WAR/WAW) and the host's
-  // reads of the statistics.
-  bufferBarrier(cmd, {c->buffer, c->statsBuffer},
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT,
-                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdFillBuffer(cmd, c->statsBuffer, 0, VK_WHOLE_SIZE, 0u);
-  if (!copyFloor) {
-    vkCmdFillBuffer(cmd, c->buffer, c->tileMinMax.offset, minMaxHalf, 0xFFFFFFFFu);  // ordered +max
-    vkCmdFillBuffer(cmd, c->buffer, c->tileMinMax.offset + minMaxHalf, minMaxHalf, 0u);  // ordered -max
-    if (d.microdisparity.constraintCount > 0) {
-      float packed[LUSTER_MAX_CONSTRAINTS * 4];
-      for (uint32_t i = 0; i < d.microdisparity.constraintCount; ++i) {
-        const Constraint& k = d.microdisparity.constraints[i];
-        packed[i * 4 + 0] = k.x;
-        packed[i * 4 + 1] = k.y;
-        packed[i * 4 + 2] = k.strength;
-        packed[i * 4 + 3] = k.falloff;
-      }
-      vkCmdUpdateBuffer(cmd, c->buffer, c->constraints.offset, d.microdisparity.constraintCount * 16, packed);
-    }
-  }
-  bufferBarrier(cmd, {c->buffer, c->statsBuffer}, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  recordClears(*c, d, f);
 
   const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  auto computeBarrier = [&]() {
+    bufferBarrier(cmd, {c->buffer, debugBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw);
+  };
   // ALL_COMMANDS: each stamp waits for the work before it, so differences are per-pass times.
   auto stamp = [&](uint32_t i) {
     if (d.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, d.timestamps, d.firstTimestamp + i);
   };
   stamp(0);
-  if (copyFloor) {
-    stamp(1);
-    stamp(2);
-  }
-  if (!copyFloor) {
+  if (f.runPrepare) {
     Push p;
     p.sampled(LUSTER_BIND_PREPARE_DEPTH, d.depth.view, d.depthLayout);
     p.sampled(LUSTER_BIND_PREPARE_NORMAL, d.normal.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -163,37 +201,36 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, 0, VK_WHOLE_SIZE);
     p.buffer(LUSTER_BIND_PREPARE_CONSTRAINTS, c->buffer, c->constraints);
     p.buffer(LUSTER_BIND_PREPARE_DEBUG, debugBuffer, debugOffset, debugSize);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[debug]);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[f.weights ? 1 : 0][f.debug]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
-    vkCmdDispatch(cmd, tilesX, tilesY, 1);
-    bufferBarrier(cmd, {c->buffer, debugBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw);
-    stamp(1);
-
-    if (micro || debug) {
-      Push w;
-      w.buffer(LUSTER_BIND_WARP_WEIGHT, c->buffer, c->weight);
-      w.buffer(LUSTER_BIND_WARP_WBAR, c->buffer, c->wbar);
-      w.buffer(LUSTER_BIND_WARP_DEBUG, debugBuffer, debugOffset, debugSize);
-      const LusterWarpParams wp{int(wi), int(hi), int(std::ceil(pp.wMax)), 0};
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->warp[debug]);
-      w.record(*c, cmd, c->warpPipeLayout);
-      vkCmdPushConstants(cmd, c->warpPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(wp), &wp);
-      vkCmdDispatch(cmd, tilesX, tilesY, 1);
-    }
+    vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);
+    computeBarrier();
+  }
+  stamp(1);
+  if (f.runWarp) {
+    Push w;
+    w.buffer(LUSTER_BIND_WARP_WEIGHT, c->buffer, c->weight);
+    w.buffer(LUSTER_BIND_WARP_WBAR, c->buffer, c->wbar);
+    w.buffer(LUSTER_BIND_WARP_DEBUG, debugBuffer, debugOffset, debugSize);
+    const LusterWarpParams wp{int(f.wi), int(f.hi), int(std::ceil(pp.wMax)), 0};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->warp[f.debug]);
+    w.record(*c, cmd, c->warpPipeLayout);
+    vkCmdPushConstants(cmd, c->warpPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(wp), &wp);
+    vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);
+  }
+  if (f.runTiles) {
     Push t;
     t.buffer(LUSTER_BIND_TILES_MINMAX, c->buffer, c->tileMinMax);
     t.buffer(LUSTER_BIND_TILES_RANGE, c->buffer, c->tileRange);
-    const LusterTilesParams tp{int(tilesX), int(tilesY), int(wi), 0};
+    const LusterTilesParams tp{int(f.tilesX), int(f.tilesY), int(f.wi), 0};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->tiles);
     t.record(*c, cmd, c->tilesPipeLayout);
     vkCmdPushConstants(cmd, c->tilesPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(tp), &tp);
-    vkCmdDispatch(cmd, groups(tilesX * tilesY, LUSTER_TILE_PASS_WG), 1, 1);
-    bufferBarrier(cmd, {c->buffer, debugBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, rw);
-    stamp(2);
+    vkCmdDispatch(cmd, groups(f.tilesX * f.tilesY, LUSTER_TILE_PASS_WG), 1, 1);
   }
+  if (f.runWarp || f.runTiles) computeBarrier();
+  stamp(2);
 
   Push p;
   p.sampled(LUSTER_BIND_REPRO_DEPTH, d.depth.view, d.depthLayout);
@@ -207,14 +244,14 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   // Slots a form does not use repeat outputs[0]: the shader never writes them.
   const uint32_t outBindings[4] = {LUSTER_BIND_REPRO_OUT0, LUSTER_BIND_REPRO_OUT1, LUSTER_BIND_REPRO_OUT2,
                                    LUSTER_BIND_REPRO_OUT3};
-  const uint32_t used = d.form == OutputForm::Layers ? 4u : d.form == OutputForm::StereoPair ? 2u : 1u;
+  const uint32_t used = outputCount(d.form);
   for (uint32_t i = 0; i < 4; ++i) p.storage(outBindings[i], d.outputs[i < used ? i : 0].view);
   p.buffer(LUSTER_BIND_REPRO_DEBUG, debugBuffer, debugOffset, debugSize);
-  const LusterReprojectParams rp{int(wo), int(ho), int(wi), int(hi), int(tilesX), d.exposure, 0.0f, 0};
+  const LusterReprojectParams rp{int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, 0};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
-  vkCmdDispatch(cmd, groups(wo, LUSTER_TILE), groups(ho, LUSTER_TILE), 1);
+  vkCmdDispatch(cmd, f.outTilesX, f.outTilesY, 1);
   stamp(3);
 
   bufferBarrier(cmd, {c->statsBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

@@ -3,6 +3,8 @@
 // and within the 128 bytes every Vulkan device guarantees.
 #include "luster_shared.h"
 
+#include <luster/passes.h>
+
 #include <cstddef>
 
 namespace luster::shader {
@@ -20,5 +22,15 @@ static_assert(sizeof(LusterPrepareParams) <= 128 && sizeof(LusterReprojectParams
 static_assert(LUSTER_TILE == 8, "tile size is baked into the tile-range layout");
 static_assert(LUSTER_STAT_COUNT >= 5, "statistics counters");
 static_assert(LUSTER_DEBUG_PLANES == 10, "debugMapsSize() assumes 10 planes");
+// The public limits restate the shader header's: tie them so neither can drift.
+static_assert(kMaxConstraints == LUSTER_MAX_CONSTRAINTS, "kMaxConstraints");
+static_assert(kMaxShiftPx == LUSTER_MAX_SHIFT_OUTPUT_PX, "kMaxShiftPx");
+static_assert(uint32_t(OutputForm::Layers) == LUSTER_FORM_LAYERS && uint32_t(OutputForm::StereoPair) == LUSTER_FORM_STEREO_PAIR &&
+                  uint32_t(OutputForm::SideBySide) == LUSTER_FORM_SIDE_BY_SIDE &&
+                  uint32_t(OutputForm::TopBottom) == LUSTER_FORM_TOP_BOTTOM && uint32_t(OutputForm::Anaglyph) == LUSTER_FORM_ANAGLYPH,
+              "OutputForm values are the shader's LUSTER_FORM_*");
+static_assert(uint32_t(DibrMode::Fast) == LUSTER_MODE_FAST && uint32_t(DibrMode::Search) == LUSTER_MODE_SEARCH &&
+                  uint32_t(DibrMode::Exact) == LUSTER_MODE_EXACT && uint32_t(DibrMode::CopyFloor) == LUSTER_MODE_COPY_FLOOR,
+              "DibrMode values are the shader's LUSTER_MODE_*");
 
 }  // namespace luster::shader

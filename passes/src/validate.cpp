@@ -110,7 +110,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
   return c.result;
 }
 
-Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, std::string& error) {
+Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::LusterPrepareParams& p,
+                            std::string& error) {
   Checker c{error};
   const ContextDesc& cd = ctx.desc;
   c.require(d.commandBuffer != VK_NULL_HANDLE, "DispatchDesc.commandBuffer is null");
@@ -136,15 +137,12 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, std::stri
   if (c.result != Result::Success) return c.result;
 
   const uint32_t w = wi / d.supersample, h = hi / d.supersample;
-  uint32_t outCount = 0, ow = w, oh = h;
-  switch (d.form) {
-    case OutputForm::Layers: outCount = 4; break;
-    case OutputForm::StereoPair: outCount = 2; break;
-    case OutputForm::SideBySide: outCount = 1; ow = 2 * w; break;
-    case OutputForm::TopBottom: outCount = 1; oh = 2 * h; break;
-    case OutputForm::Anaglyph: outCount = 1; break;
-    default: return c.fail(Result::InvalidArgument, "DispatchDesc.form is not an OutputForm value"), c.result;
+  if (uint32_t(d.form) > uint32_t(OutputForm::Anaglyph)) {
+    return c.fail(Result::InvalidArgument, "DispatchDesc.form is not an OutputForm value"), c.result;
   }
+  const uint32_t outCount = outputCount(d.form);
+  uint32_t ow = 0, oh = 0;
+  outputExtent(d.form, w, h, ow, oh);
   for (uint32_t i = 0; i < outCount; ++i) {
     const std::string name = "DispatchDesc.outputs[" + std::to_string(i) + "] (" + formName(d.form) + ")";
     checkImage(c, d.outputs[i], name.c_str(), cd.outputFormat, ow, oh);
@@ -187,7 +185,6 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, std::stri
   c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
   if (c.result != Result::Success) return c.result;
 
-  shader::LusterPrepareParams p{};
   std::string why;
   if (!deriveFrameConstants(d, ctx, p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
   return c.result;

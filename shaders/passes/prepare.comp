@@ -1,5 +1,6 @@
 #version 460
-// Pass 1 of 3: per centre pixel, disparity and microdisparity weight; per tile, the disparity range.
+// Pass 1 of 3: per centre pixel, disparity and (microdisparity frames only) the weight w; per tile,
+// the disparity range.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -9,6 +10,7 @@
 layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
@@ -29,10 +31,10 @@ void main() {
   float d = 0.0;
   uint clamped = 0u, nonFinite = 0u;
   if (inside) {
-    LusterWeights r = luster_weights(p);
+    LusterWeights r = LUSTER_WEIGHTS != 0u ? luster_weights(p) : luster_disparity_only(p);
     uint i = uint(p.y * P.inputWidth + p.x);
     luster_disp[i] = r.disparity;
-    luster_weight[i] = r.w;
+    if (LUSTER_WEIGHTS != 0u) luster_weight[i] = r.w;
     d = r.disparity;
     clamped = r.clamped ? 1u : 0u;
     nonFinite = r.nonFinite ? 1u : 0u;
@@ -51,7 +53,7 @@ void main() {
   uint nNonFinite = subgroupAdd(nonFinite);
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
-    uint n = uint(P.tilesX) * tilesY + tilesY;
+    uint n = luster_minmax_half(uint(P.tilesX), tilesY);
     uint tile = gl_WorkGroupID.y * uint(P.tilesX) + gl_WorkGroupID.x;
     uint row = uint(P.tilesX) * tilesY + gl_WorkGroupID.y;
     if (lo <= hi) {

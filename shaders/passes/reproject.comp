@@ -37,11 +37,15 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debu
 #include "core/dibr.glsl"
 #include "core/present.glsl"
 
-// Linear interpolation along the row at continuous x = s (texel centres at integers): a linear
-// sampler exactly on the row's texel centre filters horizontally only.
+// Linear interpolation along the row at continuous x = s (texel centres at integers) from the two
+// texels of the row, each sanitised before the blend: a non-finite texel darkens only the samples
+// whose footprint it is in, never a neighbouring row (a hardware linear sample would touch it).
 vec4 luster_fetch_row(sampler2D t, float s, int y) {
-  vec2 uv = vec2((s + 0.5) / float(P.inputWidth), (float(y) + 0.5) / float(P.inputHeight));
-  return luster_sanitize(textureLod(t, uv, 0.0));
+  int i0 = int(floor(s));
+  float f = s - float(i0);
+  vec4 a = luster_sanitize(texelFetch(t, ivec2(clamp(i0, 0, P.inputWidth - 1), y), 0));
+  vec4 b = luster_sanitize(texelFetch(t, ivec2(clamp(i0 + 1, 0, P.inputWidth - 1), y), 0));
+  return a + (b - a) * f;
 }
 
 float luster_wbar_at(int g, float s) {
@@ -51,6 +55,25 @@ float luster_wbar_at(int g, float s) {
   vec2 b = luster_wbar[luster_row + clamp(i0 + 1, 0, P.inputWidth - 1)];
   vec2 v = a + (b - a) * t;
   return g > 0 ? v.x : v.y;
+}
+
+// One eye sample (input pixel p) of eye g: source selection, diffuse at the source, specular at the
+// source plus the warp map; accumulated for the supersample filter.
+void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 sAcc, inout float holeAcc,
+                       inout uint outOfRange) {
+  LusterSource src = luster_select(g, p.x, range.x, range.y);
+  dAcc += luster_fetch_row(luster_diffuse, src.sigma, p.y);
+  float u = src.sigma;
+  if (LUSTER_MICRO != 0u) u = clamp(u + luster_wbar_at(g, src.sigma), 0.0, float(P.inputWidth - 1));
+  sAcc += luster_fetch_row(luster_specular, u, p.y);
+  holeAcc += src.hole ? 1.0 : 0.0;
+  outOfRange += src.outOfRange ? 1u : 0u;
+  if (LUSTER_DEBUG != 0u) {
+    uint plane = uint(P.inputWidth * P.inputHeight);
+    uint at = uint(luster_row + p.x);
+    luster_debug[(g > 0 ? LUSTER_DEBUG_HOLE_L : LUSTER_DEBUG_HOLE_R) * plane + at] = src.hole ? 1.0 : 0.0;
+    luster_debug[(g > 0 ? LUSTER_DEBUG_SOURCE_L : LUSTER_DEBUG_SOURCE_R) * plane + at] = src.sigma;
+  }
 }
 
 void main() {
@@ -74,29 +97,42 @@ void main() {
           dEye[0] += dc; dEye[1] += dc; sEye[0] += sc; sEye[1] += sc;
           continue;
         }
-        vec4 range = luster_range[(p.y / int(LUSTER_TILE)) * P.tilesX + p.x / int(LUSTER_TILE)];
-        for (int e = 0; e < 2; ++e) {
-          int g = e == 0 ? 1 : -1;
-          LusterSource src = luster_select(g, p.x, e == 0 ? range.x : range.z, e == 0 ? range.y : range.w);
-          dEye[e] += luster_fetch_row(luster_diffuse, src.sigma, p.y);
-          float u = src.sigma;
-          if (LUSTER_MICRO != 0u) u = clamp(u + luster_wbar_at(g, src.sigma), 0.0, float(P.inputWidth - 1));
-          sEye[e] += luster_fetch_row(luster_specular, u, p.y);
-          holes[e] += src.hole ? 1.0 : 0.0;
-          outOfRange += src.outOfRange ? 1u : 0u;
+        if (LUSTER_MODE == LUSTER_MODE_IDENTITY) {
+          // b = 0: no reprojection. One fetch per layer serves both eyes; only the specular warp
+          // differs between them.
+          vec4 dc = luster_sanitize(texelFetch(luster_diffuse, p, 0));
+          dEye[0] += dc; dEye[1] += dc;
+          if (LUSTER_MICRO != 0u) {
+            vec2 wb = luster_wbar[luster_row + p.x];
+            float xs = float(p.x), last = float(P.inputWidth - 1);
+            sEye[0] += luster_fetch_row(luster_specular, clamp(xs + wb.x, 0.0, last), p.y);
+            sEye[1] += luster_fetch_row(luster_specular, clamp(xs + wb.y, 0.0, last), p.y);
+          } else {
+            vec4 sc = luster_sanitize(texelFetch(luster_specular, p, 0));
+            sEye[0] += sc; sEye[1] += sc;
+          }
           if (LUSTER_DEBUG != 0u) {
             uint plane = uint(P.inputWidth * P.inputHeight);
             uint at = uint(luster_row + p.x);
-            luster_debug[(e == 0 ? LUSTER_DEBUG_HOLE_L : LUSTER_DEBUG_HOLE_R) * plane + at] = src.hole ? 1.0 : 0.0;
-            luster_debug[(e == 0 ? LUSTER_DEBUG_SOURCE_L : LUSTER_DEBUG_SOURCE_R) * plane + at] = src.sigma;
+            luster_debug[LUSTER_DEBUG_HOLE_L * plane + at] = 0.0;
+            luster_debug[LUSTER_DEBUG_HOLE_R * plane + at] = 0.0;
+            luster_debug[LUSTER_DEBUG_SOURCE_L * plane + at] = float(p.x);
+            luster_debug[LUSTER_DEBUG_SOURCE_R * plane + at] = float(p.x);
           }
+          continue;
         }
+        vec4 range = luster_range[(p.y / int(LUSTER_TILE)) * P.tilesX + p.x / int(LUSTER_TILE)];
+        // One call per eye with a literal sign: after inlining g is a constant, so no lane runs the
+        // other eye's branches (an eye loop would not be unrolled around the scan's loop).
+        luster_eye_sample(1, p, range.xy, dEye[0], sEye[0], holes[0], outOfRange);
+        luster_eye_sample(-1, p, range.zw, dEye[1], sEye[1], holes[1], outOfRange);
       }
     }
   }
   uint hl = 0u, hr = 0u, oor = 0u;
-  if (LUSTER_MODE != LUSTER_MODE_COPY_FLOOR) { hl = subgroupAdd(uint(holes[0])); hr = subgroupAdd(uint(holes[1])); oor = subgroupAdd(outOfRange); }
-  if (LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && subgroupElect()) {
+  const bool counts = LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && LUSTER_MODE != LUSTER_MODE_IDENTITY;
+  if (counts) { hl = subgroupAdd(uint(holes[0])); hr = subgroupAdd(uint(holes[1])); oor = subgroupAdd(outOfRange); }
+  if (counts && subgroupElect()) {
     if (hl != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_LEFT], hl);
     if (hr != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_RIGHT], hr);
     if (oor != 0u) atomicAdd(luster_stats[LUSTER_STAT_OUT_OF_RANGE], oor);

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,16 @@ struct Variant {
   SpecularMode specular;
   uint32_t ss;
   float interaxial;  // < 0: the rig's
-  std::vector<double> total, pass[3];
+  std::vector<double> total, pass[3], cpu;
 };
+
+// Process CPU time in ms: on lavapipe the passes run on this process's threads, so this is the work
+// itself and barely moves when other processes load the machine (wall time and timestamps do).
+double cpuNowMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -142,11 +151,13 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         d.timestamps = pool;
         bool ok = true;
+        const double cpu0 = cpuNowMs();
         dev->submitAndWait([&](VkCommandBuffer cmd) {
           vkCmdResetQueryPool(cmd, pool, 0, kTimestampCount);
           d.commandBuffer = cmd;
           ok = recordDispatch(renderer->passes(), d) == Result::Success;
         });
+        const double cpuMs = cpuNowMs() - cpu0;
         if (!ok) {
           std::fprintf(stderr, "luster-passes-bench: recordDispatch failed for %s\n", v.name.c_str());
           return 1;
@@ -156,17 +167,18 @@ int main(int argc, char** argv) {
                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
         if (r == 0) continue;  // first round compiles/warms
         v.total.push_back(double(q[kTimestampCount - 1] - q[0]) * period);
+        v.cpu.push_back(cpuMs);
         for (int p = 0; p < 3; ++p) v.pass[p].push_back(double(q[p + 1] - q[p]) * period);
       }
     }
   }
-  const double floorMs = median(vs[0].total);
-  std::printf("%-28s %9s %9s %9s | %7s %7s %7s %7s  (floor units)\n", "variant", "median", "p10", "p90", "total",
-              "pass1", "pass2", "pass3");
+  const double floorMs = median(vs[0].total), floorCpu = median(vs[0].cpu);
+  std::printf("%-26s %8s %8s %8s | %6s %6s %6s %6s | %8s %6s\n", "variant", "gpu ms", "p10", "p90", "total",
+              "prep", "warp+t", "repro", "cpu ms", "cpu/fl");
   for (auto& v : vs) {
-    std::printf("%-28s %9.2f %9.2f %9.2f | %7.2f %7.2f %7.2f %7.2f\n", v.name.c_str(), median(v.total),
+    std::printf("%-26s %8.2f %8.2f %8.2f | %6.2f %6.2f %6.2f %6.2f | %8.2f %6.2f\n", v.name.c_str(), median(v.total),
                 pct(v.total, 0.1), pct(v.total, 0.9), median(v.total) / floorMs, median(v.pass[0]) / floorMs,
-                median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs);
+                median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
   return 0;

@@ -33,9 +33,8 @@
 //   normals are handled alike (the slope does not depend on the normal's sign).
 // Diffuse, specular (DispatchDesc::diffuse, ::specular). Sampled images, LINEAR radiance (HDR),
 //   same size as depth. The specular layer must be shaded from the centre (cyclopean) eye.
-//   Non-finite colour values are replaced by 0 in the output. The colour fetch is one linear
-//   sample at the row's texel centre, which also touches the next row with weight 0: a non-finite
-//   texel therefore zeroes the samples of the row above it that interpolate across it as well.
+//   A non-finite colour texel is read as 0: it darkens only the eye samples that interpolate it
+//   (the colour fetch blends the two texels of the source row, each sanitised first).
 // Image layouts. Every input: VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL (depth may also be
 //   DEPTH_STENCIL_READ_ONLY_OPTIMAL or DEPTH_READ_ONLY_OPTIMAL; set DispatchDesc::depthLayout).
 //   Outputs: VK_IMAGE_LAYOUT_GENERAL with VK_IMAGE_USAGE_STORAGE_BIT.
@@ -60,7 +59,16 @@
 
 #include <cstdint>
 
+/// Library version (semantic versioning: the major changes when this header breaks source compatibility).
+#define LUSTER_VERSION_MAJOR 0
+#define LUSTER_VERSION_MINOR 2
+#define LUSTER_VERSION_PATCH 0
+
 namespace luster {
+
+/// The version the library was built as: LUSTER_VERSION_MAJOR * 10000 + MINOR * 100 + PATCH.
+/// Compare with the same expression of the macros to detect a header/library mismatch.
+uint32_t version();
 
 /// Result of every call. Nothing is recorded or created when the result is not Success.
 enum class Result : int32_t {
@@ -109,6 +117,16 @@ enum class OutputForm : uint32_t {
   TopBottom = 3,   ///< outputs[0] = L over R (W x 2H)
   Anaglyph = 4,    ///< outputs[0] = red-cyan anaglyph, Dubois least-squares matrices (W x H)
 };
+
+/// Number of output images a form writes (DispatchDesc::outputs[0..n)).
+constexpr uint32_t outputCount(OutputForm form) {
+  return form == OutputForm::Layers ? 4u : form == OutputForm::StereoPair ? 2u : 1u;
+}
+/// Size of each output image of a form for W x H eyes (SideBySide doubles the width, TopBottom the height).
+constexpr void outputExtent(OutputForm form, uint32_t eyeWidth, uint32_t eyeHeight, uint32_t& width, uint32_t& height) {
+  width = form == OutputForm::SideBySide ? 2u * eyeWidth : eyeWidth;
+  height = form == OutputForm::TopBottom ? 2u * eyeHeight : eyeHeight;
+}
 
 enum class OutputEncoding : uint32_t {
   Linear = 0,          ///< linear radiance (use a float output format)

@@ -20,6 +20,9 @@ int luster_row;  // index of the current row's first element in luster_disp
 float luster_d(int x) { return luster_disp[luster_row + clamp(x, 0, P.inputWidth - 1)]; }
 float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
 
+// The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
+// every lane runs the loop body until the slowest lane is done, so the body is kept to one load and
+// a few compares: no division, no nested loop.)
 LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   LusterSource r;
   float fg = float(g);
@@ -33,6 +36,11 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   int count = aMax - aMin + 1;
   bool haveFallback = false;
   float fallback = 0.0;
+  // The winning segment: kind 0 = a continuous segment, 1 = pixel a's half footprint, 2 = pixel
+  // a+1's half footprint (across a depth discontinuity each end keeps the half pixel of its own
+  // footprint at its own disparity, so thin objects keep their width).
+  int kind = -1;
+  float f0 = 0.0, f1 = 0.0;
   // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
   int a = g > 0 ? aMin : aMax;
   float dNext = luster_d(a + (g > 0 ? 0 : 1));
@@ -47,34 +55,28 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       d0 = luster_d(a);
       dNext = d0;
     }
-    float f0 = float(a) + fg * d0, f1 = float(a + 1) + fg * d1;
-    if (abs(d1 - d0) < LUSTER_STRETCH_LIMIT_PX) {
-      if (f0 <= x && x <= f1) {
-        r.sigma = float(a) + (x - f0) / (f1 - f0);
-        r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
-        r.outOfRange = false;
-        return r;
-      }
-    } else {
-      // Across a depth discontinuity each end keeps the half pixel of its own footprint at its own
-      // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1] (thin objects
-      // keep their width). Front-most first: pixel a's half first for g > 0.
-      for (int side = 0; side < 2; ++side) {
-        bool isA = (side == 0) == (g > 0);
-        float lo0 = isA ? f0 : f1 - 0.5, hi0 = isA ? f0 + 0.5 : f1;
-        if (lo0 <= x && x <= hi0) {
-          r.sigma = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
-          r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
-          r.outOfRange = false;
-          return r;
-        }
-      }
-      if (!haveFallback && min(f0, f1) <= x && x <= max(f0, f1)) {
-        haveFallback = true;  // a disocclusion: fill from the background (smaller d)
-        fallback = float(clamp(d0 < d1 ? a : a + 1, 0, P.inputWidth - 1));
-      }
+    f0 = float(a) + fg * d0;
+    f1 = float(a + 1) + fg * d1;
+    bool cont = abs(d1 - d0) < LUSTER_STRETCH_LIMIT_PX;
+    bool inC = cont && f0 <= x && x <= f1;
+    bool inA = !cont && f0 <= x && x <= f0 + 0.5;
+    bool inB = !cont && f1 - 0.5 <= x && x <= f1;
+    if (inC || inA || inB) {
+      // Front-most first: pixel a's half before pixel a+1's for g > 0, the other way for g < 0.
+      kind = inC ? 0 : (g > 0 ? (inA ? 1 : 2) : (inB ? 2 : 1));
+      break;
+    }
+    if (!haveFallback && !cont && min(f0, f1) <= x && x <= max(f0, f1)) {
+      haveFallback = true;  // a disocclusion: fill from the background (smaller d)
+      fallback = float(clamp(d0 < d1 ? a : a + 1, 0, P.inputWidth - 1));
     }
     a += g;
+  }
+  if (kind >= 0) {
+    r.sigma = kind == 0 ? float(a) + (x - f0) / (f1 - f0) : (kind == 1 ? float(a) + (x - f0) : float(a + 1) - (f1 - x));
+    r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
+    r.outOfRange = false;
+    return r;
   }
   r.hole = true;
   r.outOfRange = !haveFallback && !pastBorder;

@@ -32,6 +32,23 @@ struct LusterWeights {
   float wc, we, wa, w;
 };
 
+// Disparity (left eye, input px) of one depth value, clamped to the search limit.
+float luster_disparity_of(float depth, out bool clamped) {
+  float d = P.dispScale * (luster_q(depth) - P.qZeroParallax);
+  clamped = abs(d) > P.maxDisparity;
+  return clamp(d, -P.maxDisparity, P.maxDisparity);
+}
+
+// Only the disparity: what on-surface frames need (no normals, no curvature, no w).
+LusterWeights luster_disparity_only(ivec2 p) {
+  LusterWeights r;
+  float depth = texelFetch(luster_depth, p, 0).r;
+  r.nonFinite = !luster_finite(depth);
+  r.disparity = luster_disparity_of(depth, r.clamped);
+  r.wc = r.we = r.wa = r.w = 0.0;
+  return r;
+}
+
 LusterWeights luster_weights(ivec2 p) {
   LusterWeights r;
   // The 3x3 cross of depth in two gathers (clamp-to-edge sampler = the image border rule):
@@ -41,9 +58,7 @@ LusterWeights luster_weights(ivec2 p) {
   vec4 g1 = textureGather(luster_depth, (vec2(p) + 1.0) * vec2(P.invInputWidth, P.invInputHeight));
   bool nfC = !luster_finite(g0.y);
   float q = luster_q(g0.y);
-  float d = P.dispScale * (q - P.qZeroParallax);
-  r.clamped = abs(d) > P.maxDisparity;
-  r.disparity = clamp(d, -P.maxDisparity, P.maxDisparity);
+  r.disparity = luster_disparity_of(g0.y, r.clamped);
 
   // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max.
   // The pixel's own normal must be valid too, though h_x does not read it.
