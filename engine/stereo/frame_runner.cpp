@@ -109,6 +109,14 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
   };
+  {
+    const VariantDesc v = variantOf(d);  // created before recording: recordDispatch never compiles
+    const Result vr = createVariants(context_, &v, 1);
+    if (ok && vr != Result::Success) {
+      result = vr;
+      error = lastMessage_;
+    }
+  }
   for (int rep = 0; ok && result == Result::Success && rep < std::max(repeats, 1); ++rep) {
     lastMessage_.clear();
     const double cpu0 = processCpuMs();

@@ -134,7 +134,10 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
 
   auto dispatch = [&](DispatchDesc& d) {
     m.message.clear();
-    const Result r = recordDispatch(m.passes, d);
+    // Variants are created on first use, outside recordDispatch (which never compiles).
+    const VariantDesc v = variantOf(d);
+    Result r = createVariants(m.passes, &v, 1);
+    if (r == Result::Success) r = recordDispatch(m.passes, d);
     if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + m.message;
     return r == Result::Success;
   };

@@ -11,6 +11,8 @@
 namespace luster {
 namespace {
 
+Result createVariantPipelines(Context& c, const VariantDesc* variants, uint32_t count);  // below
+
 VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
 
 Result fromVk(VkResult r) {
@@ -212,13 +214,19 @@ Result createObjects(Context& c) {
     c.message(fromVk(r), "allocating the intermediate buffer (" + std::to_string(at) + " bytes) failed");
     return fromVk(r);
   }
-  r = makeBuffer(c, LUSTER_STAT_COUNT * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  c.statsStride = alignUp(LUSTER_STAT_COUNT * 4, align);
+  r = makeBuffer(c, c.statsStride * c.desc.maxFramesInFlight,
+                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, c.statsBuffer,
                  c.statsMemory);
   if (r == VK_SUCCESS) r = vkMapMemory(dev, c.statsMemory, 0, VK_WHOLE_SIZE, 0, reinterpret_cast<void**>(&c.statsMapped));
   if (r != VK_SUCCESS) return fromVk(r);
-  for (uint32_t i = 0; i < LUSTER_STAT_COUNT; ++i) c.statsMapped[i] = 0;
-  return Result::Success;
+  for (VkDeviceSize i = 0; i < c.statsStride / 4 * c.desc.maxFramesInFlight; ++i) c.statsMapped[i] = 0;
+  if (c.desc.variantCount == 0) {
+    const VariantDesc defaults;
+    return createVariantPipelines(c, &defaults, 1);
+  }
+  return createVariantPipelines(c, c.desc.variants, c.desc.variantCount);
 }
 
 }  // namespace
@@ -237,10 +245,27 @@ const char* toString(Result r) {
   return "Unknown";
 }
 
-VkPipeline reprojectPipeline(Context& c, const ReprojectKey& k) {
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity) {
+  using namespace shader;
+  const bool floor = v.mode == DibrMode::CopyFloor;
+  const bool micro = v.specularMode == SpecularMode::Microdisparity && !floor;
+  // A copy floor ignores the rig; every other mode has an interaxial = 0 twin that copies.
+  const uint32_t mode = identity && !floor ? LUSTER_MODE_IDENTITY : uint32_t(v.mode);
+  const uint32_t steps = mode == LUSTER_MODE_SEARCH ? v.searchSteps : 1u;
+  return {mode, steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u, v.debugMaps ? 1u : 0u};
+}
+
+VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& k) {
   for (const auto& [key, pipe] : c.reproject) {
     if (key == k) return pipe;
   }
+  return VK_NULL_HANDLE;
+}
+
+namespace {
+
+Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
+  if (findReprojectPipeline(c, k)) return Result::Success;
   using namespace shader;
   VkPipeline p = makePipeline(c, c.reprojectModule, c.reprojectPipeLayout,
                               {{LUSTER_SPEC_MODE, k.mode},
@@ -251,8 +276,36 @@ VkPipeline reprojectPipeline(Context& c, const ReprojectKey& k) {
                                {LUSTER_SPEC_MICRODISPARITY, k.micro},
                                {LUSTER_SPEC_NORMAL_ENCODING, uint32_t(c.desc.normalEncoding)},
                                {LUSTER_SPEC_DEBUG, k.debug}});
-  if (p) c.reproject.emplace_back(k, p);
-  return p;
+  if (!p) {
+    c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
+    return Result::VulkanError;
+  }
+  c.reproject.emplace_back(k, p);
+  return Result::Success;
+}
+
+Result createVariantPipelines(Context& c, const VariantDesc* variants, uint32_t count) {
+  for (uint32_t i = 0; i < count; ++i) {
+    for (bool identity : {false, true}) {
+      const Result r = createReprojectPipeline(c, reprojectKey(variants[i], identity));
+      if (r != Result::Success) return r;
+    }
+  }
+  return Result::Success;
+}
+
+}  // namespace
+
+Result createVariants(Context* c, const VariantDesc* variants, uint32_t count) {
+  if (!c || (count > 0 && !variants)) return Result::InvalidArgument;
+  for (uint32_t i = 0; i < count; ++i) {
+    std::string why;
+    if (!validVariant(variants[i], why)) {
+      c->message(Result::InvalidArgument, "createVariants: variants[" + std::to_string(i) + "]" + why);
+      return Result::InvalidArgument;
+    }
+  }
+  return createVariantPipelines(*c, variants, count);
 }
 
 Result createContext(const ContextDesc& desc, Context** out) {
@@ -306,15 +359,18 @@ void destroyContext(Context* c) {
   delete c;
 }
 
-Result readStatistics(const Context* c, Statistics* out) {
-  if (!c || !out) return Result::InvalidArgument;
+Result readStatistics(const Context* c, uint32_t frameSlot, Statistics* out) {
+  if (!c || !out || frameSlot >= c->desc.maxFramesInFlight) return Result::InvalidArgument;
   using namespace shader;
-  out->clampedDisparity = c->statsMapped[LUSTER_STAT_CLAMPED];
-  out->nonFinite = c->statsMapped[LUSTER_STAT_NONFINITE];
-  out->holesLeft = c->statsMapped[LUSTER_STAT_HOLES_LEFT];
-  out->holesRight = c->statsMapped[LUSTER_STAT_HOLES_RIGHT];
-  out->outOfRange = c->statsMapped[LUSTER_STAT_OUT_OF_RANGE];
+  const uint32_t* s = c->statsMapped + frameSlot * (c->statsStride / 4);
+  out->clampedDisparity = s[LUSTER_STAT_CLAMPED];
+  out->nonFinite = s[LUSTER_STAT_NONFINITE];
+  out->holesLeft = s[LUSTER_STAT_HOLES_LEFT];
+  out->holesRight = s[LUSTER_STAT_HOLES_RIGHT];
+  out->outOfRange = s[LUSTER_STAT_OUT_OF_RANGE];
   return Result::Success;
 }
+
+Result readStatistics(const Context* c, Statistics* out) { return readStatistics(c, 0, out); }
 
 }  // namespace luster

@@ -44,7 +44,8 @@ struct Context {
   VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates
   VkDeviceMemory memory = VK_NULL_HANDLE;
   Range disp, weight, wbar, tileMinMax, tileRange, constraints;
-  VkBuffer statsBuffer = VK_NULL_HANDLE;  // host-visible counters
+  VkBuffer statsBuffer = VK_NULL_HANDLE;  // host-visible counters, one slot per frame in flight
+  VkDeviceSize statsStride = 0;           // bytes between slots (the storage-buffer offset alignment)
   VkDeviceMemory statsMemory = VK_NULL_HANDLE;
   uint32_t* statsMapped = nullptr;
 
@@ -62,7 +63,11 @@ Result validateContextDesc(const ContextDesc& desc, std::string& error);
 Result validateDispatchDesc(const Context& c, const DispatchDesc& d, shader::LusterPrepareParams& constants,
                             std::string& error);
 
-/// Creates (or finds) the reproject pipeline of a key. VK_NULL_HANDLE on failure.
-VkPipeline reprojectPipeline(Context& c, const ReprojectKey& key);
+/// The reproject pipeline of a variant; `identity` for its interaxial = 0 twin.
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity);
+/// The created pipeline of a key, VK_NULL_HANDLE if it was never created.
+VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& key);
+/// false with the reason in `why` (a suffix to the field name) when a variant is out of range.
+bool validVariant(const VariantDesc& v, std::string& why);
 
 }  // namespace luster

@@ -130,7 +130,7 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
                     VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT,
                 VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdFillBuffer(cmd, c.statsBuffer, 0, VK_WHOLE_SIZE, 0u);
+  vkCmdFillBuffer(cmd, c.statsBuffer, d.frameSlot * c.statsStride, c.statsStride, 0u);
   if (f.runPrepare) {
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
@@ -164,13 +164,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     return r;
   }
   const FramePlan f = planFrame(d);
-  const ReprojectKey key{f.mode, d.mode == DibrMode::Search ? d.searchSteps : 1u, d.supersample, uint32_t(d.form),
-                         uint32_t(d.encoding), f.micro ? 1u : 0u, f.debug};
-  VkPipeline reproject = reprojectPipeline(*c, key);
-  if (!reproject) {
-    c->message(Result::VulkanError, "creating the reproject pipeline variant failed");
-    return Result::VulkanError;
-  }
+  // Validation checked the variant was created; nothing is compiled here.
+  const VkPipeline reproject = findReprojectPipeline(*c, reprojectKey(variantOf(d), f.identity));
+  const VkDeviceSize statsOffset = d.frameSlot * c->statsStride;
 
   const VkCommandBuffer cmd = d.commandBuffer;
   const VkDeviceSize debugBytes = debugMapsSize(f.wi, f.hi);
@@ -198,7 +194,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     p.buffer(LUSTER_BIND_PREPARE_DISP, c->buffer, c->disp);
     p.buffer(LUSTER_BIND_PREPARE_WEIGHT, c->buffer, c->weight);
     p.buffer(LUSTER_BIND_PREPARE_TILES, c->buffer, c->tileMinMax);
-    p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, 0, VK_WHOLE_SIZE);
+    p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, statsOffset, c->statsStride);
     p.buffer(LUSTER_BIND_PREPARE_CONSTRAINTS, c->buffer, c->constraints);
     p.buffer(LUSTER_BIND_PREPARE_DEBUG, debugBuffer, debugOffset, debugSize);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[f.weights ? 1 : 0][f.debug]);
@@ -240,7 +236,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   p.buffer(LUSTER_BIND_REPRO_DISP, c->buffer, c->disp);
   p.buffer(LUSTER_BIND_REPRO_WBAR, c->buffer, c->wbar);
   p.buffer(LUSTER_BIND_REPRO_RANGE, c->buffer, c->tileRange);
-  p.buffer(LUSTER_BIND_REPRO_STATS, c->statsBuffer, 0, VK_WHOLE_SIZE);
+  p.buffer(LUSTER_BIND_REPRO_STATS, c->statsBuffer, statsOffset, c->statsStride);
   // Slots a form does not use repeat outputs[0]: the shader never writes them.
   const uint32_t outBindings[4] = {LUSTER_BIND_REPRO_OUT0, LUSTER_BIND_REPRO_OUT1, LUSTER_BIND_REPRO_OUT2,
                                    LUSTER_BIND_REPRO_OUT3};

@@ -51,6 +51,26 @@ void checkImage(Checker& c, const ImageRef& img, const char* name, VkFormat form
 
 }  // namespace
 
+bool validVariant(const VariantDesc& v, std::string& why) {
+  if (v.mode != DibrMode::Fast && v.mode != DibrMode::Search && v.mode != DibrMode::Exact &&
+      v.mode != DibrMode::CopyFloor) {
+    why = ".mode is not a DibrMode value";
+  } else if (v.mode == DibrMode::Search && (v.searchSteps < 1 || v.searchSteps > 64)) {
+    why = ".searchSteps must be in 1..64";
+  } else if (v.specularMode != SpecularMode::OnSurface && v.specularMode != SpecularMode::Microdisparity) {
+    why = ".specularMode is not a SpecularMode value";
+  } else if (uint32_t(v.form) > uint32_t(OutputForm::Anaglyph)) {
+    why = ".form is not an OutputForm value";
+  } else if (v.encoding != OutputEncoding::Linear && v.encoding != OutputEncoding::TonemappedSrgb) {
+    why = ".encoding is not an OutputEncoding value";
+  } else if (v.supersample != 1 && v.supersample != 2) {
+    why = ".supersample must be 1 or 2";
+  } else {
+    return true;
+  }
+  return false;
+}
+
 Result validateContextDesc(const ContextDesc& d, std::string& error) {
   Checker c{error};
   c.require(d.physicalDevice != VK_NULL_HANDLE, "ContextDesc.physicalDevice is null");
@@ -59,6 +79,14 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
   c.require(d.maxInputHeight >= 1 && d.maxInputHeight <= 16384, "ContextDesc.maxInputHeight must be in 1..16384");
   c.require(finite(d.maxDisparityPx) && d.maxDisparityPx >= 1.0f && d.maxDisparityPx <= 512.0f,
             "ContextDesc.maxDisparityPx must be finite and in [1, 512]");
+  c.require(d.maxFramesInFlight >= 1 && d.maxFramesInFlight <= 16, "ContextDesc.maxFramesInFlight must be in 1..16");
+  c.require(d.variantCount <= 256, "ContextDesc.variantCount must be <= 256");
+  c.require(d.variantCount == 0 || d.variants != nullptr, "ContextDesc.variants is null but variantCount > 0");
+  if (c.result != Result::Success) return c.result;
+  for (uint32_t i = 0; i < d.variantCount; ++i) {
+    std::string why;
+    if (!validVariant(d.variants[i], why)) c.fail(Result::InvalidArgument, "ContextDesc.variants[" + std::to_string(i) + "]" + why);
+  }
   if (c.result != Result::Success) return c.result;
 
   if (!oneOf(d.depthFormat, {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM, VK_FORMAT_X8_D24_UNORM_PACK32,
@@ -183,7 +211,14 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
             "DispatchDesc.encoding is not an OutputEncoding value");
   c.require(finite(d.exposure) && d.exposure > 0.0f, "DispatchDesc.exposure must be finite and > 0");
   c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
+  c.require(d.frameSlot < cd.maxFramesInFlight, "DispatchDesc.frameSlot must be < ContextDesc.maxFramesInFlight");
   if (c.result != Result::Success) return c.result;
+  if (!findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.interaxial == 0.0f))) {
+    return c.fail(Result::InvalidArgument,
+                  "the dispatch's variant (DispatchDesc mode, searchSteps, specularMode, form, encoding, supersample, "
+                  "debugMaps) is not declared in ContextDesc.variants; declare it or call createVariants first"),
+           c.result;
+  }
 
   std::string why;
   if (!deriveFrameConstants(d, ctx, p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);

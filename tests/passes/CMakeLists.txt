@@ -43,3 +43,11 @@ if(TARGET passes_rendered_tests)
   # The real scene's description (engine/scene/descriptions/garage-and-spheres.json) is read from the source tree.
   target_compile_definitions(passes_rendered_tests PRIVATE LUSTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Lifecycle: version, variants created up front, statistics per frame slot.
+if(LUSTER_BUILD_ENGINE)
+  luster_add_test(passes_lifecycle_tests
+    SOURCES test_lifecycle.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
+endif()

@@ -213,8 +213,10 @@ class RenderedInputs : public GpuTest {
     d.encoding = OutputEncoding::Linear;
     d.debugMaps = debug.buffer;
 
-    Result result = Result::Success;
     message_.clear();
+    const VariantDesc variant = variantOf(d);
+    Result result = createVariants(context_, &variant, 1);
+    ASSERT_EQ(result, Result::Success) << message_;
     const double ms = dev.submitAndWait([&](VkCommandBuffer cmd) {
       gp.record(cmd, targets, view);
       for (engine::Image& o : outs) {

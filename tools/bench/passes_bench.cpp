@@ -150,12 +150,13 @@ int main(int argc, char** argv) {
         d.searchSteps = v.steps;
         d.specularMode = v.specular;
         d.timestamps = pool;
-        bool ok = true;
+        const VariantDesc variant = variantOf(d);
+        bool ok = createVariants(renderer->passes(), &variant, 1) == Result::Success;
         const double cpu0 = cpuNowMs();
         dev->submitAndWait([&](VkCommandBuffer cmd) {
           vkCmdResetQueryPool(cmd, pool, 0, kTimestampCount);
           d.commandBuffer = cmd;
-          ok = recordDispatch(renderer->passes(), d) == Result::Success;
+          ok = ok && recordDispatch(renderer->passes(), d) == Result::Success;
         });
         const double cpuMs = cpuNowMs() - cpu0;
         if (!ok) {

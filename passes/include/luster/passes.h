@@ -133,6 +133,19 @@ enum class OutputEncoding : uint32_t {
   TonemappedSrgb = 1,  ///< exposure, ACES fit, sRGB-encoded values (use R8G8B8A8_UNORM or a float format)
 };
 
+/// One pipeline variant a context can record. createContext creates every declared variant (and
+/// its interaxial = 0 twin), so recordDispatch never compiles a pipeline and never fails on Vulkan;
+/// a dispatch whose variant was not declared is refused with InvalidArgument.
+struct VariantDesc {
+  DibrMode mode = DibrMode::Exact;
+  uint32_t searchSteps = 8;  ///< Search only, 1..64 (ignored by the other modes)
+  SpecularMode specularMode = SpecularMode::Microdisparity;
+  OutputForm form = OutputForm::StereoPair;
+  OutputEncoding encoding = OutputEncoding::Linear;
+  uint32_t supersample = 1;  ///< 1 or 2
+  bool debugMaps = false;    ///< the dispatch sets DispatchDesc::debugMaps
+};
+
 /// Created once. The supported formats:
 ///   depth:   D32_SFLOAT, D16_UNORM, X8_D24_UNORM_PACK32, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, R32_SFLOAT
 ///   normal:  Octahedral: R16G16_SNORM, R16G16_SFLOAT, R32G32_SFLOAT, R8G8_SNORM;
@@ -154,6 +167,12 @@ struct ContextDesc {
   /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
   /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
   float maxDisparityPx = 128.0f;
+  /// The variants dispatches will use (see VariantDesc). Empty: one variant, VariantDesc's defaults
+  /// (which are DispatchDesc's defaults). More can be added later with createVariants.
+  const VariantDesc* variants = nullptr;
+  uint32_t variantCount = 0;  ///< <= 256
+  /// Frames whose statistics are kept apart (DispatchDesc::frameSlot < this), 1..16.
+  uint32_t maxFramesInFlight = 2;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
   const VkAllocationCallbacks* allocator = nullptr;
@@ -219,7 +238,23 @@ struct DispatchDesc {
   /// per-pass GPU times.
   VkQueryPool timestamps = VK_NULL_HANDLE;
   uint32_t firstTimestamp = 0;
+  /// Which statistics slot this frame writes (< ContextDesc::maxFramesInFlight); e.g. the frame
+  /// number modulo the frames in flight. Read it back with readStatistics(context, frameSlot, ...).
+  uint32_t frameSlot = 0;
 };
+
+/// The variant a dispatch description needs (what ContextDesc::variants must contain).
+inline VariantDesc variantOf(const DispatchDesc& d) {
+  VariantDesc v;
+  v.mode = d.mode;
+  v.searchSteps = d.searchSteps;
+  v.specularMode = d.specularMode;
+  v.form = d.form;
+  v.encoding = d.encoding;
+  v.supersample = d.supersample;
+  v.debugMaps = d.debugMaps != VK_NULL_HANDLE;
+  return v;
+}
 
 /// Number of timestamps a dispatch writes when DispatchDesc::timestamps is set.
 constexpr uint32_t kTimestampCount = 4;
@@ -229,7 +264,7 @@ inline VkDeviceSize debugMapsSize(uint32_t inputWidth, uint32_t inputHeight) {
   return VkDeviceSize(inputWidth) * inputHeight * 10u * sizeof(float);
 }
 
-/// Counters from the most recent dispatch whose command buffer has completed.
+/// Counters of one frame slot's most recent dispatch, once its command buffer has completed.
 struct Statistics {
   uint32_t clampedDisparity = 0;  ///< input pixels whose |disparity| exceeded maxDisparityPx
   uint32_t nonFinite = 0;         ///< input pixels with a non-finite depth (treated as the far plane)
@@ -244,11 +279,25 @@ struct Context;  ///< opaque
 Result createContext(const ContextDesc& desc, Context** outContext);
 /// Destroys everything the context created. The caller ensures the GPU is done with it.
 void destroyContext(Context* context);
-/// Validates `desc` and, on success, records the frame into desc.commandBuffer.
+/// Creates the pipelines of more variants (e.g. after a quality setting changed). Not while another
+/// thread records with the same context. Declared variants are skipped.
+Result createVariants(Context* context, const VariantDesc* variants, uint32_t count);
+/// Validates `desc` and, on success, records the frame into desc.commandBuffer. Creates nothing and
+/// never returns VulkanError: every pipeline it binds was created by createContext/createVariants.
 Result recordDispatch(Context* context, const DispatchDesc& desc);
 /// Validates `desc` without recording anything (for tools and tests).
 Result validateDispatch(const Context* context, const DispatchDesc& desc);
-/// Reads the counters of the last recorded dispatch. Call only after its command buffer completed.
+/// Reads the counters of the last dispatch recorded with `frameSlot`. Call only after that
+/// dispatch's command buffer completed.
+Result readStatistics(const Context* context, uint32_t frameSlot, Statistics* outStatistics);
+/// readStatistics of frame slot 0.
 Result readStatistics(const Context* context, Statistics* outStatistics);
+
+// Threading. A Context is externally synchronised: calls on one context must not run concurrently
+// (record frames for one context from one thread at a time). Different contexts are independent.
+// Frames in flight. Any number of recorded frames may be in flight on ONE queue: each dispatch
+// orders itself after the previous dispatch's use of the library's intermediates by a barrier at
+// its start. Only the statistics are per frame (frameSlot). Using one context from two queues at
+// once is not supported.
 
 }  // namespace luster
