@@ -2,8 +2,7 @@
 #include "gbuffer/gbuffer.h"
 
 #include "engine/engine_shared.h"
-#include "gbuffer.frag.spv.h"
-#include "gbuffer.vert.spv.h"
+#include "gbuffer/gbuffer_pipeline.h"
 #include "stereo.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -65,6 +64,7 @@ struct GBufferPass::Impl {
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
+  VkPipeline forwardPipeline = VK_NULL_HANDLE;  // created on the first recordForward
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;
   LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
@@ -74,6 +74,7 @@ struct GBufferPass::Impl {
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
     if (pipeline) vkDestroyPipeline(d, pipeline, nullptr);
+    if (forwardPipeline) vkDestroyPipeline(d, forwardPipeline, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
     if (sampler) vkDestroySampler(d, sampler, nullptr);
@@ -88,6 +89,11 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
+  GBufferPipelineDesc pipelineDesc(bool forward) const {
+    return {device->device(), layout, forward, kNormalFormat, radiance, kForwardFormat, kDepthFormat};
+  }
+  void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
+  void drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width, uint32_t height) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;
@@ -256,90 +262,8 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
     return false;
   }
 
-  VkShaderModule modules[2] = {};
-  const uint32_t* code[2] = {luster_spv_gbuffer_vert, luster_spv_gbuffer_frag};
-  const size_t sizes[2] = {sizeof(luster_spv_gbuffer_vert), sizeof(luster_spv_gbuffer_frag)};
-  for (int i = 0; i < 2; ++i) {
-    VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    mci.codeSize = sizes[i];
-    mci.pCode = code[i];
-    if (vkCreateShaderModule(d, &mci, nullptr, &modules[i]) != VK_SUCCESS) {
-      error = "Could not create the G-buffer shader modules.";
-      return false;
-    }
-  }
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = modules[0];
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = modules[1];
-  stages[1].pName = "main";
-
-  VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription va[4] = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
-      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))},
-      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
-  };
-  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
-  vi.pVertexBindingDescriptions = &vb;
-  vi.vertexAttributeDescriptionCount = 4;
-  vi.pVertexAttributeDescriptions = va;
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  vp.viewportCount = 1;
-  vp.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.lineWidth = 1.0f;  // cull mode and front face are dynamic (doubleSided, flipWinding)
-  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = VK_TRUE;
-  ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
-  VkPipelineColorBlendAttachmentState cb[3] = {};
-  for (auto& a : cb) a.colorWriteMask = 0xF;
-  VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cbs.attachmentCount = 3;
-  cbs.pAttachments = cb;
-  VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-                           VK_DYNAMIC_STATE_FRONT_FACE};
-  VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dy.dynamicStateCount = 4;
-  dy.pDynamicStates = dyn;
-  const VkFormat colorFormats[3] = {kNormalFormat, radiance, radiance};
-  VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rci.colorAttachmentCount = 3;
-  rci.pColorAttachmentFormats = colorFormats;
-  rci.depthAttachmentFormat = kDepthFormat;
-
-  VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  pci.pNext = &rci;
-  pci.stageCount = 2;
-  pci.pStages = stages;
-  pci.pVertexInputState = &vi;
-  pci.pInputAssemblyState = &ia;
-  pci.pViewportState = &vp;
-  pci.pRasterizationState = &rs;
-  pci.pMultisampleState = &ms;
-  pci.pDepthStencilState = &ds;
-  pci.pColorBlendState = &cbs;
-  pci.pDynamicState = &dy;
-  pci.layout = layout;
-  const VkResult r = vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline);
-  vkDestroyShaderModule(d, modules[0], nullptr);
-  vkDestroyShaderModule(d, modules[1], nullptr);
-  if (r != VK_SUCCESS) {
-    error = "vkCreateGraphicsPipelines failed for the G-buffer pass (VkResult " + std::to_string(r) + ").";
-    return false;
-  }
-  return true;
+  pipeline = createGBufferPipeline(pipelineDesc(false), error);
+  return pipeline != VK_NULL_HANDLE;
 }
 
 std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
@@ -395,79 +319,74 @@ namespace {
 VkDescriptorImageInfo sampled(VkSampler s, const Image& img) {
   return {s, img.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
 }
+
+// Stages that may read the targets and the uniform buffer after a previous record.
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+constexpr VkAccessFlags2 kReadAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+constexpr VkAccessFlags2 kColorRW = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+constexpr VkPipelineStageFlags2 kDepthStages =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+
+VkRenderingAttachmentInfo clearedAttachment(const Image& img, VkImageLayout layout, VkClearValue clear) {
+  VkRenderingAttachmentInfo a{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  a.imageView = img.view;
+  a.imageLayout = layout;
+  a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  a.clearValue = clear;
+  return a;
+}
+
+// Depth: contents discarded (UNDEFINED, cleared), after earlier readers (WAR); after the draws
+// it is handed to sampled and transfer reads like every target.
+void depthToAttachment(VkCommandBuffer cmd, const Image& depth) {
+  imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders, VK_ACCESS_2_NONE,
+               kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+}
+void depthToReaders(VkCommandBuffer cmd, const Image& depth) {
+  imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+               kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kReaders, kReadAccess);
+}
+
 }  // namespace
 
-void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
-  Impl& p = *impl_;
-  // Stages that may read the targets and the uniform buffer after a previous record.
-  const VkPipelineStageFlags2 readers = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-                                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const {
   const VkPipelineStageFlags2 uniformReaders = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-
-  LusterEngView v = p.viewTemplate;
+  LusterEngView v = viewTemplate;
   v.view = params.view;
   v.viewProj = params.projection * params.view;
   v.shadingEye = glm::vec4(params.shadingEye, 1.0f);
-  bufferBarrier(cmd, t.viewParams.buffer, uniformReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+  bufferBarrier(cmd, buffer.buffer, uniformReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdUpdateBuffer(cmd, t.viewParams.buffer, 0, sizeof(v), &v);
-  bufferBarrier(cmd, t.viewParams.buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+  vkCmdUpdateBuffer(cmd, buffer.buffer, 0, sizeof(v), &v);
+  bufferBarrier(cmd, buffer.buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 uniformReaders, VK_ACCESS_2_UNIFORM_READ_BIT);
+}
 
-  // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
-  const VkAccessFlags2 colorRW = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
-  const VkPipelineStageFlags2 depthStages =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
-    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, readers,
-                 VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, colorRW);
-  imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, readers,
-               VK_ACCESS_2_NONE, depthStages,
-               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-
-  VkRenderingAttachmentInfo color[3] = {};
-  const Image* colorImages[3] = {&t.normal, &t.diffuse, &t.specular};
-  for (int i = 0; i < 3; ++i) {
-    color[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-    color[i].imageView = colorImages[i]->view;
-    color[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
-  }
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = t.depth.view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  depth.clearValue.depthStencil = {0.0f, 0};  // reversed-Z: 0 is infinitely far
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, {t.width, t.height}};
-  ri.layerCount = 1;
-  ri.colorAttachmentCount = 3;
-  ri.pColorAttachments = color;
-  ri.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &ri);
-
-  VkViewport viewport{0.0f, 0.0f, float(t.width), float(t.height), 0.0f, 1.0f};
-  VkRect2D scissor{{0, 0}, {t.width, t.height}};
+// Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
+// variants share the layout, the descriptors and the draw list.
+void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width,
+                                uint32_t height) const {
+  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
   VkDeviceSize zero = 0;
-  vkCmdBindVertexBuffers(cmd, 0, 1, &p.vertices.buffer, &zero);
-  vkCmdBindIndexBuffer(cmd, p.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &zero);
+  vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
 
-  VkDescriptorBufferInfo viewInfo{t.viewParams.buffer, 0, VK_WHOLE_SIZE};
-  VkDescriptorBufferInfo matInfo{p.materials.buffer, 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
   int currentMaterial = -1;
-  for (const DrawItem& d : p.draws) {
+  for (const DrawItem& d : draws) {
     if (d.material != currentMaterial) {
       // Push descriptors: the whole set per material run (5 writes, cheap, no pools to manage).
       const size_t m = size_t(d.material);
-      VkDescriptorImageInfo images[3] = {sampled(p.sampler, p.texture(p.baseTex[m], p.white)),
-                                         sampled(p.sampler, p.texture(p.mrTex[m], p.white)),
-                                         sampled(p.sampler, p.texture(p.normalTex[m], p.flatNormal))};
+      VkDescriptorImageInfo images[3] = {sampled(sampler, texture(baseTex[m], white)),
+                                         sampled(sampler, texture(mrTex[m], white)),
+                                         sampled(sampler, texture(normalTex[m], flatNormal))};
       VkWriteDescriptorSet w[5] = {};
       for (uint32_t i = 0; i < 5; ++i) {
         w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -482,26 +401,96 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
         w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         w[2 + i].pImageInfo = &images[i];
       }
-      p.pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 5, w);
+      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 5, w);
       currentMaterial = d.material;
     }
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
     vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     vkCmdSetFrontFace(cmd, d.flip ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(LusterEngDraw), &d.push);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
   }
+}
+
+void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
+  Impl& p = *impl_;
+  p.updateView(cmd, t.viewParams, params);
+  // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
+    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
+                 VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
+  depthToAttachment(cmd, t.depth);
+
+  VkClearValue black{};
+  black.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+  VkClearValue far{};
+  far.depthStencil = {0.0f, 0};  // reversed-Z: 0 is infinitely far
+  const VkImageLayout attachment = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  VkRenderingAttachmentInfo color[3] = {clearedAttachment(t.normal, attachment, black),
+                                        clearedAttachment(t.diffuse, attachment, black),
+                                        clearedAttachment(t.specular, attachment, black)};
+  VkRenderingAttachmentInfo depth = clearedAttachment(t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {t.width, t.height}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 3;
+  ri.pColorAttachments = color;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &ri);
+  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
-  const VkAccessFlags2 readAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
   for (Image* img : {&t.normal, &t.diffuse, &t.specular})
     imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, readers,
-                 readAccess);
-  imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-               depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, readers, readAccess);
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
+                 kReadAccess);
+  depthToReaders(cmd, t.depth);
+}
+
+bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Image& color, const ViewParams& params,
+                                std::string& error) {
+  Impl& p = *impl_;
+  if (color.format != kForwardFormat || color.width != t.width || color.height != t.height) {
+    error = "recordForward: the colour target must be " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+            " R16G16B16A16_SFLOAT, like the depth it is drawn with";
+    return false;
+  }
+  if (!p.forwardPipeline) {
+    p.forwardPipeline = createGBufferPipeline(p.pipelineDesc(true), error);
+    if (!p.forwardPipeline) return false;
+  }
+  p.updateView(cmd, t.viewParams, params);
+  // The colour target stays in GENERAL (an application's presentable image, also written by
+  // compute elsewhere): order the draws after any earlier access, cleared like the G-buffer.
+  const VkAccessFlags2 earlier = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                                 VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT | kColorRW;
+  imageBarrier(cmd, color, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+               earlier, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
+  depthToAttachment(cmd, t.depth);
+
+  VkClearValue sky{};
+  sky.color = {{0.0f, 0.0f, 0.0f, 1.0f}};  // alpha 1: sky is no hole, as in the passes' outputs
+  VkClearValue far{};
+  far.depthStencil = {0.0f, 0};
+  VkRenderingAttachmentInfo colorAttachment = clearedAttachment(color, VK_IMAGE_LAYOUT_GENERAL, sky);
+  VkRenderingAttachmentInfo depth = clearedAttachment(t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {t.width, t.height}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachments = &colorAttachment;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &ri);
+  p.drawAll(cmd, p.forwardPipeline, t.viewParams, t.width, t.height);
+  vkCmdEndRendering(cmd);
+
+  imageBarrier(cmd, color, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,
+               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
+               kReadAccess | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  depthToReaders(cmd, t.depth);
+  return true;
 }
 
 ViewParams cyclopeanView(const CameraPath& path, float t, uint32_t width, uint32_t height, float znear) {

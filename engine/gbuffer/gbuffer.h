@@ -10,6 +10,10 @@
 //   specular  B10G11R11_UFLOAT     linear HDR radiance shaded from ViewParams::shadingEye
 // After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
 // to compute and fragment sampled reads and to transfer reads.
+//
+// recordForward() is the same pass as an application renders each eye of a two-view stereo
+// frame: the same draws and the same fragment shader (its forward specialization), shading
+// diffuse + specular from ViewParams::shadingEye into one RGBA16F colour target, alpha 1.
 #pragma once
 
 #include "scene/scene.h"
@@ -52,9 +56,18 @@ class GBufferPass {
   /// ones) may go into one command buffer: each orders itself after the previous readers.
   void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params);
 
+  /// The forward variant: depth into `targets.depth` (its view buffer too; normal, diffuse and
+  /// specular are untouched), colour into `color` (kForwardFormat, the targets' size, usage
+  /// COLOR_ATTACHMENT, in GENERAL before and after). Orders itself after earlier accesses of both
+  /// and makes the colour visible to sampled, storage and transfer reads. The forward pipeline is
+  /// created on the first call; false with `error` if that fails or `color` does not fit.
+  bool recordForward(VkCommandBuffer cmd, GBufferTargets& targets, const Image& color, const ViewParams& params,
+                     std::string& error);
+
   VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
+  static constexpr VkFormat kForwardFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
  private:
   GBufferPass() = default;

@@ -35,6 +35,11 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
 
+// Specialization constant of gbuffer.frag: 0 = the G-buffer (normal, diffuse, specular targets),
+// 1 = its forward variant (one RGBA16F colour = diffuse + specular), the two-view-render baseline.
+// One shader for both keeps the shading of the baseline and of the G-buffer the same code.
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
+
 LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;      // lights past the 16th are ignored (logged)
 
 LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_POINT = 0;

@@ -2,6 +2,8 @@
 // Luster engine G-buffer pass, fragment stage: view-space normal (octahedral) and the
 // glTF metallic-roughness BRDF split into a view-independent diffuse layer and a
 // specular layer shaded from view.shadingEye (not necessarily the camera).
+// Forward variant (LUSTER_ENG_FORWARD): the same shading summed into one colour target, as an
+// application renders each eye of a two-view stereo frame.
 #extension GL_GOOGLE_include_directive : require
 #include "engine/engine_shared.h"
 
@@ -17,7 +19,11 @@ layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRou
 layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
-layout(location = 0) out vec2 outNormal;    // R16G16_SNORM
+layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
+
+// Location 0 is a vec4 so that both variants share it: the G-buffer's R16G16_SNORM normal keeps
+// .xy (a format drops the components it lacks), the forward variant's RGBA16F colour keeps all.
+layout(location = 0) out vec4 outColor0;
 layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
 layout(location = 2) out vec4 outSpecular;
 
@@ -81,9 +87,6 @@ void main() {
   float nv = dot(N, Vcam);
   if (nv < 0.01) N = normalize(N + (0.01 - nv) * Vcam);
 
-  vec3 Nview = normalize(mat3(view.view) * N);
-  outNormal = luster_eng_oct_encode(Nview);
-
   // BRDF, split: diffuse is view independent (it gets reprojected), specular uses shadingEye.
   vec3 V = normalize(view.shadingEye.xyz - inWorldPos);
   float NV = max(dot(N, V), 1e-4);
@@ -111,6 +114,15 @@ void main() {
     specular += D * Vis * F * NL * E;
   }
   // The radiance formats hold no NaN/negatives meaningfully; clamp to the B10G11R11 range.
-  outDiffuse = vec4(clamp(diffuse, vec3(0.0), vec3(64512.0)), 1.0);
-  outSpecular = vec4(clamp(specular, vec3(0.0), vec3(64512.0)), 1.0);
+  diffuse = clamp(diffuse, vec3(0.0), vec3(64512.0));
+  specular = clamp(specular, vec3(0.0), vec3(64512.0));
+  if (LUSTER_ENG_FORWARD) {
+    // The composite the performance path presents (L = D + S, alpha 1 = no hole); the sum is
+    // kept below the half-float maximum so it cannot become +inf.
+    outColor0 = vec4(min(diffuse + specular, vec3(65504.0)), 1.0);
+    return;
+  }
+  outColor0 = vec4(luster_eng_oct_encode(normalize(mat3(view.view) * N)), 0.0, 0.0);
+  outDiffuse = vec4(diffuse, 1.0);
+  outSpecular = vec4(specular, 1.0);
 }

@@ -1,0 +1,111 @@
+// Luster engine: the G-buffer pass's graphics pipelines (see gbuffer_pipeline.h).
+#include "gbuffer/gbuffer_pipeline.h"
+
+#include "engine/engine_shared.h"
+#include "gbuffer.frag.spv.h"
+#include "gbuffer.vert.spv.h"
+#include "scene/scene.h"
+
+#include <cstddef>
+
+namespace luster::engine {
+
+VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& error) {
+  VkDevice d = g.device;
+  VkShaderModule modules[2] = {};
+  const uint32_t* code[2] = {luster_spv_gbuffer_vert, luster_spv_gbuffer_frag};
+  const size_t sizes[2] = {sizeof(luster_spv_gbuffer_vert), sizeof(luster_spv_gbuffer_frag)};
+  for (int i = 0; i < 2; ++i) {
+    VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    mci.codeSize = sizes[i];
+    mci.pCode = code[i];
+    if (vkCreateShaderModule(d, &mci, nullptr, &modules[i]) != VK_SUCCESS) {
+      if (modules[0]) vkDestroyShaderModule(d, modules[0], nullptr);
+      error = "Could not create the G-buffer shader modules.";
+      return VK_NULL_HANDLE;
+    }
+  }
+  const VkBool32 forward = g.forward ? VK_TRUE : VK_FALSE;
+  const VkSpecializationMapEntry entry{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo spec{1, &entry, sizeof(forward), &forward};
+  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = modules[0];
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = modules[1];
+  stages[1].pName = "main";
+  stages[1].pSpecializationInfo = &spec;
+
+  VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription va[4] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
+      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))},
+      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+  };
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vi.vertexBindingDescriptionCount = 1;
+  vi.pVertexBindingDescriptions = &vb;
+  vi.vertexAttributeDescriptionCount = 4;
+  vi.pVertexAttributeDescriptions = va;
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  vp.viewportCount = 1;
+  vp.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.lineWidth = 1.0f;  // cull mode and front face are dynamic (doubleSided, flipWinding)
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
+  VkPipelineColorBlendAttachmentState cb[3] = {};
+  for (auto& a : cb) a.colorWriteMask = 0xF;
+  // The forward variant has one colour target; its shader's locations 1 and 2 are never written
+  // (the specialization constant returns before them).
+  const uint32_t colorCount = g.forward ? 1u : 3u;
+  VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cbs.attachmentCount = colorCount;
+  cbs.pAttachments = cb;
+  VkDynamicState dyn[4] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+                           VK_DYNAMIC_STATE_FRONT_FACE};
+  VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dy.dynamicStateCount = 4;
+  dy.pDynamicStates = dyn;
+  const VkFormat gbufferFormats[3] = {g.normalFormat, g.radianceFormat, g.radianceFormat};
+  VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rci.colorAttachmentCount = colorCount;
+  rci.pColorAttachmentFormats = g.forward ? &g.forwardFormat : gbufferFormats;
+  rci.depthAttachmentFormat = g.depthFormat;
+
+  VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  pci.pNext = &rci;
+  pci.stageCount = 2;
+  pci.pStages = stages;
+  pci.pVertexInputState = &vi;
+  pci.pInputAssemblyState = &ia;
+  pci.pViewportState = &vp;
+  pci.pRasterizationState = &rs;
+  pci.pMultisampleState = &ms;
+  pci.pDepthStencilState = &ds;
+  pci.pColorBlendState = &cbs;
+  pci.pDynamicState = &dy;
+  pci.layout = g.layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  const VkResult r = vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline);
+  vkDestroyShaderModule(d, modules[0], nullptr);
+  vkDestroyShaderModule(d, modules[1], nullptr);
+  if (r != VK_SUCCESS) {
+    error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
+            " (VkResult " + std::to_string(r) + ").";
+    return VK_NULL_HANDLE;
+  }
+  return pipeline;
+}
+
+}  // namespace luster::engine
