@@ -68,7 +68,11 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   for (int e = 0; e < 2; ++e) m.eyes[e] = m.gbuffer->createTargets(width, height);
   const VkImageUsageFlags usage =
       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-  for (Image& l : m.layers) l = createImage(device, width, height, kLayerFormat, usage);
+  // The composites L and R (layers 0 and 1 in StereoPair form) are also render targets of the
+  // two-view-render baseline, which draws each eye straight into them.
+  static_assert(kLayerFormat == GBufferPass::kForwardFormat, "the baseline renders into the layer images");
+  for (int i = 0; i < 4; ++i)
+    m.layers[i] = createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
   for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
 
   ContextDesc cd;
@@ -121,11 +125,13 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   const glm::mat4 proj = perspectiveReversedZ(yfov, float(m.width) / float(m.height), 0.05f);
   const glm::vec3 centreEye = glm::vec3(cameraWorld[3]);
 
-  // The layers: first use from UNDEFINED, later frames after the previous frame's readers.
+  // The layers: first use from UNDEFINED, later frames after the previous frame's readers and
+  // writers (compute stores, or the two-view-render baseline's colour attachment writes).
   const VkAccessFlags2 anyRead = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+  const VkAccessFlags2 anyWrite = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
   for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1]}) {
     layerBarrier(cmd, *img, m.layersReady ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT : 0,
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | anyWrite : 0,
                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   }
   m.layersReady = true;
@@ -139,6 +145,23 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     return r == Result::Success;
   };
 
+  if (method == Method::TwoViewRender || method == Method::OneViewGBuffer) {
+    if (method == Method::OneViewGBuffer) {
+      m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye});
+      return true;  // the layers keep what they held: only the raster is measured
+    }
+    if (s.form != OutputForm::StereoPair) {
+      error = "two-view-render writes the composite stereo pair only (OutputForm::StereoPair)";
+      return false;
+    }
+    for (int e = 0; e < 2; ++e) {
+      const float eye = e == 0 ? -1.0f : 1.0f;
+      const ViewParams v{eyeView(view, s.rig, eye), eyeProjection(proj, s.rig, eye), eyePosition(cameraWorld, s.rig, eye)};
+      // recordForward orders the layer after the barrier above and hands it to every reader.
+      if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error)) return false;
+    }
+    return true;
+  }
   if (method == Method::Performance) {
     const uint32_t ss = s.supersample == 2 ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);

@@ -7,8 +7,16 @@
 //   TwoViewOnSurface     specular shaded from the cyclopean eye;
 //   TwoViewMicrodisparity as OnSurface, plus each eye's warp computed from that eye's own G-buffer
 //                        with the library's weights (a b = 0 dispatch: no reprojection, only w-bar).
-// Every method writes the same four RGBA16F layer images (diffuse L/R, specular L/R, W x H, alpha
-// = 1 - hole) so that metrics compare like with like.
+// Every method above writes the same four RGBA16F layer images (diffuse L/R, specular L/R, W x H,
+// alpha = 1 - hole) so that metrics compare like with like.
+//
+// Timing baselines (StereoPair form only):
+//   TwoViewRender   what an application does for stereo without luster: each eye rendered
+//                   forward with its own off-axis camera and the G-buffer's shading (specular from
+//                   that eye, i.e. physical) straight into its output, layer(0) = L, layer(1) = R;
+//                   no G-buffer split, no library dispatch. Its composite is TwoViewPhysical's.
+//   OneViewGBuffer  the cyclopean G-buffer alone (the raster part of the performance path); no
+//                   output is written.
 #pragma once
 
 #include "gbuffer/gbuffer.h"
@@ -27,6 +35,8 @@ enum class Method {
   TwoViewPhysical,
   TwoViewOnSurface,
   TwoViewMicrodisparity,
+  TwoViewRender,
+  OneViewGBuffer,
 };
 
 /// The knobs of one stereo frame.

@@ -1,5 +1,6 @@
-# Engine tests: device, G-buffer pass against ray casting and the CPU BRDF, image I/O, real scenes.
+# Engine tests: device, G-buffer pass against ray casting and the CPU BRDF, image I/O, real scenes,
+# the two-view-render baseline against the physical two-view reference.
 luster_add_test(engine_tests
-  SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp
-  LIBS luster_engine luster_gbuffer luster_image_io
+  SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp test_two_view_render.cpp
+  LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics
   LABELS engine)
