@@ -1,15 +1,20 @@
 // A short smoke run of luster-bench: the report is complete, every error is finite, the references
-// compared with themselves give infinite PSNR (written as 999) and zero holes, and with b = 0 every
-// single-sampled performance-path mode reproduces its reference exactly. No assertion on times.
+// compared with themselves give infinite PSNR (written as 999) and zero holes, the two-view-render
+// baseline reproduces two-view-physical's composite, the ratios are the documented quotients of
+// the medians, and with b = 0 every single-sampled performance-path mode reproduces its reference
+// exactly. No assertion on times.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -42,6 +47,7 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   EXPECT_EQ(j["width"], 96);
   EXPECT_EQ(j["height"], 54);
   std::set<std::string> names;
+  std::map<std::string, double> median, passes;
   for (const auto& m : j["methods"]) {
     const std::string name = m["name"];
     names.insert(name);
@@ -49,19 +55,43 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
       ASSERT_TRUE(m["frame_ms"][k].is_number()) << name << " frame_ms." << k;
       EXPECT_GT(double(m["frame_ms"][k]), 0.0) << name;
     }
+    median[name] = m["frame_ms"]["median"];
     ASSERT_TRUE(m.contains("passes_ms")) << name;
+    if (m["passes_ms"]["total"].is_number()) passes[name] = m["passes_ms"]["total"];
+    ASSERT_TRUE(m["role"].is_string()) << name;
+    const std::string role = m["role"];
+    EXPECT_TRUE(role == "reference" || role == "baseline" || role == "performance" || role == "floor" ||
+                role == "component") << name << " role " << role;
+    EXPECT_EQ(m["reference_method"] == true, role == "reference") << name;
     const auto& e = m["error"];
-    for (const char* k : {"psnr_db", "ssim", "hole_percent", "diffuse_psnr_db", "specular_psnr_db",
-                          "vs_physical_psnr_db"}) {
+    EXPECT_TRUE(e["reference"].is_string()) << name;
+    if (role == "component") {  // one-view-gbuffer: no images, nothing compared
+      EXPECT_TRUE(e["psnr_db"].is_null()) << name;
+      EXPECT_EQ(e["frames_compared"], 0) << name;
+      continue;
+    }
+    // The baseline writes composites only: its separate layers are not compared.
+    std::vector<const char*> keys = {"psnr_db", "ssim", "hole_percent", "vs_physical_psnr_db"};
+    std::vector<const char*> eyeKeys = {"composite_psnr_db", "composite_ssim", "hole_percent"};
+    if (role != "baseline") {
+      keys.insert(keys.end(), {"diffuse_psnr_db", "specular_psnr_db"});
+      eyeKeys.insert(eyeKeys.end(), {"diffuse_psnr_db", "diffuse_ssim", "specular_psnr_db", "specular_ssim"});
+    }
+    for (const char* k : keys) {
       ASSERT_TRUE(e[k].is_number()) << name << " error." << k << " is not a finite number";
       EXPECT_TRUE(std::isfinite(double(e[k]))) << name << " " << k;
     }
-    EXPECT_TRUE(e["reference"].is_string()) << name;
     for (const char* eye : {"left", "right"}) {
-      for (const char* k : {"composite_psnr_db", "composite_ssim", "diffuse_psnr_db", "diffuse_ssim", "specular_psnr_db",
-                            "specular_ssim", "hole_percent"}) {
+      for (const char* k : eyeKeys) {
         ASSERT_TRUE(e["per_eye"][eye][k].is_number()) << name << " per_eye." << eye << "." << k;
       }
+    }
+    if (role == "baseline") {
+      // Same shading as two-view-physical, only stored differently (tests/engine
+      // TwoViewRender.* bounds it per pixel): far above any reprojection error.
+      EXPECT_EQ(e["reference"], "two-view-physical") << name;
+      EXPECT_GE(double(e["psnr_db"]), 50.0) << name;
+      EXPECT_EQ(double(e["hole_percent"]), 0.0) << name;
     }
     if (m["reference_method"] == true) {
       EXPECT_EQ(double(e["psnr_db"]), 999.0) << name << " against itself must be identical";
@@ -69,13 +99,24 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
       EXPECT_EQ(double(e["hole_percent"]), 0.0) << name;
     }
   }
-  for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "copy-floor",
-                               "dibr-fast-on-surface", "dibr-search8-microdisparity", "dibr-exact-microdisparity",
-                               "dibr-exact-microdisparity-ss2"}) {
+  for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "two-view-render",
+                               "one-view-gbuffer", "copy-floor", "dibr-fast-on-surface", "dibr-search8-microdisparity",
+                               "dibr-exact-microdisparity", "dibr-exact-microdisparity-ss2"}) {
     EXPECT_EQ(names.count(required), 1u) << required;
   }
-  EXPECT_TRUE(j["ratios"]["perf_over_two_view"].is_number());
-  EXPECT_TRUE(j["ratios"]["reproject_over_floor"].is_number());
+  const auto& r = j["ratios"];
+  for (const char* k : {"perf_over_two_view", "perf_over_two_view_render", "perf_over_two_view_microdisparity",
+                        "reproject_over_floor", "passes_over_gbuffer"}) {
+    ASSERT_TRUE(r[k].is_number()) << k;
+  }
+  // The ratios are the documented quotients (bench.json rounds every number to 4 decimals).
+  const std::string exact = "dibr-exact-microdisparity";
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-3 * std::max(1.0, std::abs(b)); };
+  EXPECT_EQ(double(r["perf_over_two_view"]), double(r["perf_over_two_view_render"]));
+  EXPECT_TRUE(near(r["perf_over_two_view"], median[exact] / median["two-view-render"])) << r;
+  EXPECT_TRUE(near(r["perf_over_two_view_microdisparity"], median[exact] / median["two-view-microdisparity"])) << r;
+  EXPECT_TRUE(near(r["reproject_over_floor"], passes[exact] / passes["copy-floor"])) << r;
+  EXPECT_TRUE(near(r["passes_over_gbuffer"], passes[exact] / median["one-view-gbuffer"])) << r;
 }
 
 TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {

@@ -27,7 +27,14 @@ struct MethodSpec {
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings settings;
   std::string reference;      ///< the reference of the same highlight model ("" for references)
-  bool isReference = false;
+  bool isReference = false;   ///< role == "reference"
+  /// What the method is for (bench.json "role"):
+  ///   "reference"   two-view-* error references (their frame times are reported, not compared);
+  ///   "baseline"    two-view-render, the frame perf_over_two_view divides by;
+  ///   "performance" dibr-*, the performance path;
+  ///   "floor"       copy-floor, the performance path's lower bound (G-buffer + a copy);
+  ///   "component"   one-view-gbuffer, one part of a frame (no images, no errors).
+  std::string role = "performance";
 };
 
 struct Stats {
@@ -58,7 +65,14 @@ struct Report {
   uint32_t width = 0, height = 0;
   int frames = 0;
   std::vector<MethodResult> methods;
-  double perfOverTwoView = 0, reprojectOverFloor = 0;
+  /// perfOverTwoView = perfOverTwoViewRender: dibr-exact-microdisparity over two-view-render
+  /// (frame medians). perfOverTwoViewMicrodisparity: the same over the microdisparity reference,
+  /// which runs library dispatches no two-view renderer does (kept only to compare with old runs).
+  double perfOverTwoView = 0, perfOverTwoViewRender = 0, perfOverTwoViewMicrodisparity = 0;
+  double reprojectOverFloor = 0;
+  /// Library pass time (timestamps total) of dibr-exact-microdisparity over the frame time of one
+  /// cyclopean G-buffer raster (one-view-gbuffer), medians.
+  double passesOverGBuffer = 0;
 };
 
 std::vector<MethodSpec> methodList(const Options& o);

@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-bench: %s\n", error.c_str());
     return 1;
   }
-  std::printf("luster-bench: wrote %s/bench.json; perf/two-view %.3f, reproject/floor %.3f\n", o.out.c_str(),
-              report.perfOverTwoView, report.reprojectOverFloor);
+  std::printf("luster-bench: wrote %s/bench.json; perf/two-view-render %.3f, reproject/floor %.3f, "
+              "passes/gbuffer %.3f\n",
+              o.out.c_str(), report.perfOverTwoView, report.reprojectOverFloor, report.passesOverGBuffer);
   return 0;
 }

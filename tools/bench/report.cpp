@@ -51,7 +51,8 @@ std::string json(const Report& r) {
   for (size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];
     const ErrorSummary& e = m.error;
-    o << "    {\"name\": " << quoted(m.spec.name) << ", \"reference_method\": " << (m.spec.isReference ? "true" : "false")
+    o << "    {\"name\": " << quoted(m.spec.name) << ", \"role\": " << quoted(m.spec.role)
+      << ", \"reference_method\": " << (m.spec.isReference ? "true" : "false")
       << ",\n     \"frame_ms\": " << statsJson(m.frameMs) << ",\n     \"passes_ms\": {\"prepare\": "
       << num(stats(m.prepareMs).median) << ", \"warp_tiles\": " << num(stats(m.warpTilesMs).median)
       << ", \"reproject\": " << num(stats(m.reprojectMs).median) << ", \"total\": " << num(stats(m.passTotalMs).median)
@@ -70,35 +71,45 @@ std::string json(const Report& r) {
     }
     o << "}}}" << (i + 1 < r.methods.size() ? "," : "") << "\n";
   }
+  // perf_over_two_view is measured against the two-view-render baseline (as is its explicit
+  // alias); the microdisparity-reference ratio is kept for comparison with older runs.
   o << "  ],\n  \"ratios\": {\"perf_over_two_view\": " << num(r.perfOverTwoView)
-    << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor) << "}\n}\n";
+    << ", \"perf_over_two_view_render\": " << num(r.perfOverTwoViewRender)
+    << ", \"perf_over_two_view_microdisparity\": " << num(r.perfOverTwoViewMicrodisparity)
+    << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor)
+    << ", \"passes_over_gbuffer\": " << num(r.passesOverGBuffer) << "}\n}\n";
   return o.str();
 }
 
 std::string csv(const Report& r) {
   std::ostringstream o;
   o << "name,frame_ms_median,frame_ms_p10,frame_ms_p90,passes_ms_total,reference,psnr_db,ssim,hole_percent,"
-       "diffuse_psnr_db,specular_psnr_db,highlight_psnr_db,vs_physical_psnr_db,shift_mean_px,shift_max_px\n";
+       "diffuse_psnr_db,specular_psnr_db,highlight_psnr_db,vs_physical_psnr_db,shift_mean_px,shift_max_px,role\n";
   for (const MethodResult& m : r.methods) {
     const Stats s = stats(m.frameMs);
     const ErrorSummary& e = m.error;
     o << m.spec.name << "," << num(s.median) << "," << num(s.p10) << "," << num(s.p90) << ","
       << num(stats(m.passTotalMs).median) << "," << e.reference << "," << num(e.psnr) << "," << num(e.ssim) << ","
       << num(e.holePercent) << "," << num(e.diffusePsnr) << "," << num(e.specularPsnr) << "," << num(e.highlightPsnr)
-      << "," << num(e.physicalPsnr) << "," << num(e.shiftMeanPx) << "," << num(e.shiftMaxPx) << "\n";
+      << "," << num(e.physicalPsnr) << "," << num(e.shiftMeanPx) << "," << num(e.shiftMaxPx) << "," << m.spec.role
+      << "\n";
   }
   return o.str();
 }
 
 // Frame time (x) against composite PSNR to the method's own reference (y). References are drawn
-// as squares at the PSNR they get against two-view-physical, so the plot shows both curves.
+// as squares at the PSNR they get against two-view-physical, so the plot shows both curves; the
+// two-view-render baseline (compared with two-view-physical) is a black square. one-view-gbuffer
+// has no error and is not drawn.
 std::string svg(const Report& r) {
-  struct P { double x, y; std::string label; bool ref; };
+  struct P { double x, y; std::string label; bool ref, baseline; };
   std::vector<P> pts;
   for (const MethodResult& m : r.methods) {
     const double x = stats(m.frameMs).median;
     const double y = m.spec.isReference ? m.error.physicalPsnr : m.error.psnr;
-    if (std::isfinite(x) && std::isfinite(y) && y < 500) pts.push_back({x, y, m.spec.name, m.spec.isReference});
+    const bool baseline = m.spec.role == "baseline";
+    if (std::isfinite(x) && std::isfinite(y) && y < 500)
+      pts.push_back({x, y, m.spec.name, m.spec.isReference || baseline, baseline});
   }
   const double W = 900, H = 560, L = 70, R = 260, T = 40, B = 60;
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
@@ -126,7 +137,7 @@ std::string svg(const Report& r) {
        "(performance path: vs its reference; references: vs two-view-physical)</text>\n";
   int k = 0;
   for (const P& p : pts) {
-    const std::string colour = p.ref ? "#c03030" : p.label.find("microdisparity") != std::string::npos ? "#2060c0" : "#30a050";
+    const std::string colour = p.baseline ? "#000000" : p.ref ? "#c03030" : p.label.find("microdisparity") != std::string::npos ? "#2060c0" : "#30a050";
     if (p.ref) {
       o << "<rect x='" << X(p.x) - 5 << "' y='" << Y(p.y) - 5 << "' width='10' height='10' fill='" << colour << "'/>\n";
     } else {
@@ -152,14 +163,16 @@ std::string markdown(const Report& r) {
   };
   o << "Device: " << r.device << ". Scene: `" << r.scene << "`, " << r.width << "x" << r.height << " per eye, "
     << r.frames << " frames (frame 0 warm-up). perf_over_two_view = " << f(r.perfOverTwoView, 3)
-    << ", reproject_over_floor = " << f(r.reprojectOverFloor, 2) << ".\n\n";
-  o << "| method | frame ms median (p10–p90) | passes ms: prepare / warp+tiles / reproject | PSNR dB | SSIM | holes % "
-       "| diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << " (dibr-exact-microdisparity over the two-view-render baseline; over two-view-microdisparity: "
+    << f(r.perfOverTwoViewMicrodisparity, 3) << "), reproject_over_floor = " << f(r.reprojectOverFloor, 2)
+    << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2) << ".\n\n";
+  o << "| method | role | frame ms median (p10–p90) | passes ms: prepare / warp+tiles / reproject | PSNR dB | SSIM | "
+       "holes % | diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodResult& m : r.methods) {
     const Stats s = stats(m.frameMs);
     const ErrorSummary& e = m.error;
-    o << "| `" << m.spec.name << "` | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–" << f(s.p90, 1) << ") | ";
+    o << "| `" << m.spec.name << "` | " << m.spec.role << " | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–" << f(s.p90, 1) << ") | ";
     if (m.passTotalMs.empty()) {
       o << "– | ";
     } else {

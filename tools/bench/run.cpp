@@ -3,7 +3,9 @@
 //     lavapipe's drift hits all methods alike); wall time around submit + wait, plus the pass
 //     library's own timestamps; nothing is read back;
 //   * errors: on a few frames spread over the path, the three references are rendered and read
-//     back, then each performance-path method is rendered, read back and compared.
+//     back, then each performance-path method is rendered, read back and compared; the
+//     two-view-render baseline (composite only) against two-view-physical, whose composite it
+//     must reproduce; one-view-gbuffer has no images and is not compared.
 #include "bench.h"
 
 #include "io/image_io.h"
@@ -41,6 +43,14 @@ struct Layers {
   uint32_t w = 0, h = 0;
   ImageView view(int i) const { return {reinterpret_cast<const Rgba*>(data[i].data()), w, h}; }
   ImageView comp(int e) const { return {composite[e].data(), w, h}; }
+  /// StereoPair readback (data[0], data[1] are the composites L and R): no separate layers.
+  void buildFromComposites() {
+    for (int e = 0; e < 2; ++e) {
+      composite[e].resize(size_t(w) * h);
+      for (size_t i = 0; i < composite[e].size(); ++i)
+        for (size_t c = 0; c < 4; ++c) composite[e][i][c] = data[e][i * 4 + c];
+    }
+  }
   void build() {
     for (int e = 0; e < 2; ++e) {
       composite[e].resize(size_t(w) * h);
@@ -91,25 +101,26 @@ Stats stats(std::vector<double> v) {
 
 std::vector<MethodSpec> methodList(const Options& o) {
   std::vector<MethodSpec> list;
-  auto ref = [&](const char* name, engine::Method m) {
+  auto add = [&](const char* name, engine::Method m, const char* role, const char* reference) {
     MethodSpec s;
     s.name = name;
     s.method = m;
     s.settings.rig = o.rig;
-    s.isReference = true;
+    s.role = role;
+    s.isReference = s.role == "reference";
+    s.reference = reference;
     list.push_back(s);
+    return &list.back();
   };
-  ref("two-view-physical", engine::Method::TwoViewPhysical);
-  ref("two-view-on-surface", engine::Method::TwoViewOnSurface);
-  ref("two-view-microdisparity", engine::Method::TwoViewMicrodisparity);
+  add("two-view-physical", engine::Method::TwoViewPhysical, "reference", "");
+  add("two-view-on-surface", engine::Method::TwoViewOnSurface, "reference", "");
+  add("two-view-microdisparity", engine::Method::TwoViewMicrodisparity, "reference", "");
+  add("two-view-render", engine::Method::TwoViewRender, "baseline", "two-view-physical");
+  add("one-view-gbuffer", engine::Method::OneViewGBuffer, "component", "");
   {
-    MethodSpec s;
-    s.name = "copy-floor";
-    s.settings.rig = o.rig;
-    s.settings.mode = DibrMode::CopyFloor;
-    s.settings.specular = SpecularMode::OnSurface;
-    s.reference = "two-view-on-surface";
-    list.push_back(s);
+    MethodSpec* s = add("copy-floor", engine::Method::Performance, "floor", "two-view-on-surface");
+    s->settings.mode = DibrMode::CopyFloor;
+    s->settings.specular = SpecularMode::OnSurface;
   }
   struct ModeStep { DibrMode mode; uint32_t steps; };
   std::vector<ModeStep> modes = {{DibrMode::Fast, 1}, {DibrMode::Search, 4}, {DibrMode::Search, 8},
@@ -215,13 +226,22 @@ bool run(const Options& o, Report& report, std::string& error) {
       if (render(m, world, VK_NULL_HANDLE, true) < 0.0 || !readInto(refs[m.spec.name])) return false;
     }
     for (MethodResult& m : report.methods) {
+      if (m.spec.role == "component") continue;
       std::printf("\r  errors frame %d  %-36s", f, m.spec.name.c_str());
       std::fflush(stdout);
       Layers own;
       const Layers* l = nullptr;
-      const bool micro = !m.spec.isReference && m.spec.settings.specular == SpecularMode::Microdisparity;
+      const bool baseline = m.spec.role == "baseline";
+      const bool micro = !m.spec.isReference && !baseline && m.spec.settings.specular == SpecularMode::Microdisparity;
       if (m.spec.isReference) {
         l = &refs[m.spec.name];  // compared with itself: the metrics' identity check
+      } else if (baseline) {
+        // The baseline writes only the composite pair (render(..., false): StereoPair form).
+        own.w = o.width;
+        own.h = o.height;
+        if (render(m, world, VK_NULL_HANDLE, false) < 0.0 || !renderer->readLayers(own.data)) return false;
+        own.buildFromComposites();
+        l = &own;
       } else {
         if (render(m, world, micro ? debug.buffer : VK_NULL_HANDLE, true) < 0.0 || !readInto(own)) return false;
         l = &own;
@@ -230,6 +250,18 @@ bool run(const Options& o, Report& report, std::string& error) {
       const Layers& phys = refs["two-view-physical"];
       auto& smp = samples[m.spec.name];
       for (int e = 0; e < 2; ++e) {
+        if (baseline) {
+          // Composite only: there are no separate diffuse/specular layers to compare.
+          smp["psnr"].push_back(metrics::psnrSrgb(l->comp(e), r.comp(e)));
+          smp["ssim"].push_back(metrics::ssim(l->comp(e), r.comp(e)));
+          smp["hole"].push_back(metrics::holePercent(l->comp(e)));
+          smp["physical"].push_back(metrics::psnrSrgb(l->comp(e), phys.comp(e)));
+          const std::string eye = e == 0 ? "left." : "right.";
+          smp[eye + "composite_psnr_db"].push_back(smp["psnr"].back());
+          smp[eye + "composite_ssim"].push_back(smp["ssim"].back());
+          smp[eye + "hole_percent"].push_back(smp["hole"].back());
+          continue;
+        }
         smp["psnr"].push_back(metrics::psnrSrgb(l->comp(e), r.comp(e)));
         smp["ssim"].push_back(metrics::ssim(l->comp(e), r.comp(e)));
         smp["hole"].push_back(metrics::holePercent(l->comp(e)));
@@ -328,10 +360,18 @@ bool run(const Options& o, Report& report, std::string& error) {
     return nullptr;
   };
   const MethodResult* exact = find("dibr-exact-microdisparity");
-  const MethodResult* twoView = find("two-view-microdisparity");
+  const MethodResult* twoViewRender = find("two-view-render");
+  const MethodResult* twoViewMicro = find("two-view-microdisparity");
   const MethodResult* floor = find("copy-floor");
-  if (exact && twoView) report.perfOverTwoView = stats(exact->frameMs).median / stats(twoView->frameMs).median;
+  const MethodResult* gbuffer = find("one-view-gbuffer");
+  if (exact && twoViewRender) {
+    report.perfOverTwoViewRender = stats(exact->frameMs).median / stats(twoViewRender->frameMs).median;
+    report.perfOverTwoView = report.perfOverTwoViewRender;
+  }
+  if (exact && twoViewMicro)
+    report.perfOverTwoViewMicrodisparity = stats(exact->frameMs).median / stats(twoViewMicro->frameMs).median;
   if (exact && floor) report.reprojectOverFloor = stats(exact->passTotalMs).median / stats(floor->passTotalMs).median;
+  if (exact && gbuffer) report.passesOverGBuffer = stats(exact->passTotalMs).median / stats(gbuffer->frameMs).median;
   return true;
 }
 
