@@ -1,5 +1,5 @@
 # luster_scene: the CPU-side scene model (no Vulkan): glTF loading, scene descriptions and
-# the procedural default scene. Every source is listed; no globbing.
+# the procedural default and heavy scenes. Every source is listed; no globbing.
 add_library(luster_scene STATIC
   scene.cpp
   mesh_utils.cpp
@@ -8,6 +8,7 @@ add_library(luster_scene STATIC
   gltf_materials.cpp
   gltf_loader.cpp
   default_scene.cpp
+  heavy_scene.cpp
   scene_description.cpp
   scene_compose.cpp
 )

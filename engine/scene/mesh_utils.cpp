@@ -161,25 +161,31 @@ Mesh makeBox(const glm::vec3& size) {
   return m;
 }
 
-Mesh makeCylinder(float radius, float height, int segments) {
+Mesh makeCylinder(float radius, float height, int segments, int stacks) {
   segments = std::max(segments, 3);
+  stacks = std::max(stacks, 1);
   Mesh m;
   const float hy = 0.5f * height;
   const uint32_t row = static_cast<uint32_t>(segments + 1);
-  for (int ring = 0; ring < 2; ++ring) {
+  for (int ring = 0; ring <= stacks; ++ring) {
+    const float v01 = static_cast<float>(ring) / static_cast<float>(stacks);  // 0 at the top
     for (int s = 0; s <= segments; ++s) {
       const float u = static_cast<float>(s) / static_cast<float>(segments);
       const float phi = u * 2.0f * kPi;
       const glm::vec3 n(std::cos(phi), 0.0f, -std::sin(phi));
       Vertex v;
-      v.position = radius * n + glm::vec3(0.0f, ring == 0 ? hy : -hy, 0.0f);
+      v.position = radius * n + glm::vec3(0.0f, hy - height * v01, 0.0f);
       v.normal = n;
-      v.uv = glm::vec2(u, static_cast<float>(ring));
+      v.uv = glm::vec2(u, v01);
       m.vertices.push_back(v);
     }
   }
-  for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s)
-    m.indices.insert(m.indices.end(), {s, s + row, s + 1, s + 1, s + row, s + row + 1});
+  for (uint32_t r = 0; r < static_cast<uint32_t>(stacks); ++r) {
+    for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s) {
+      const uint32_t a = r * row + s;
+      m.indices.insert(m.indices.end(), {a, a + row, a + 1, a + 1, a + row, a + row + 1});
+    }
+  }
   // Caps: their own vertices with the axis normal, so the rim edge stays sharp.
   for (int cap = 0; cap < 2; ++cap) {
     const float y = cap == 0 ? hy : -hy;
@@ -201,6 +207,37 @@ Mesh makeCylinder(float radius, float height, int segments) {
     for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s) {
       const uint32_t a = centre + 1 + s, b = centre + 1 + (s + 1) % static_cast<uint32_t>(segments);
       m.indices.insert(m.indices.end(), {centre, a, b});
+    }
+  }
+  finish(m);
+  return m;
+}
+
+Mesh makeTorus(float major, float minor, int segments, int sides) {
+  segments = std::max(segments, 3);
+  sides = std::max(sides, 3);
+  Mesh m;
+  // Seam columns and rows are duplicated so u and v run 0..1 without wrapping (as the sphere).
+  for (int i = 0; i <= segments; ++i) {
+    const float u = static_cast<float>(i) / static_cast<float>(segments);
+    const float phi = u * 2.0f * kPi;
+    const glm::vec3 radial(std::cos(phi), 0.0f, -std::sin(phi));
+    for (int j = 0; j <= sides; ++j) {
+      const float v = static_cast<float>(j) / static_cast<float>(sides);
+      const float theta = v * 2.0f * kPi;
+      const glm::vec3 n = std::cos(theta) * radial + glm::vec3(0.0f, std::sin(theta), 0.0f);
+      Vertex vx;
+      vx.position = major * radial + minor * n;
+      vx.normal = n;
+      vx.uv = glm::vec2(u, v);
+      m.vertices.push_back(vx);
+    }
+  }
+  const uint32_t col = static_cast<uint32_t>(sides + 1);
+  for (uint32_t i = 0; i < static_cast<uint32_t>(segments); ++i) {
+    for (uint32_t j = 0; j < static_cast<uint32_t>(sides); ++j) {
+      const uint32_t a = i * col + j, b = a + col;
+      m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
     }
   }
   finish(m);

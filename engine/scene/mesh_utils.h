@@ -25,7 +25,13 @@ Mesh makeUvSphere(float radius, int segments = 64, int rings = 32);
 /// face has its own normal and the edges stay sharp.
 Mesh makeBox(const glm::vec3& size);
 
-/// A capped cylinder along +Y, centred at the origin; sides smooth, caps flat.
-Mesh makeCylinder(float radius, float height, int segments = 32);
+/// A capped cylinder along +Y, centred at the origin; sides smooth, caps flat. `stacks` splits
+/// the side into that many rings of quads (same shape, more vertices: a column of game-like
+/// tessellation).
+Mesh makeCylinder(float radius, float height, int segments = 32, int stacks = 1);
+
+/// A torus around +Y centred at the origin: the tube of radius `minor` follows the circle of
+/// radius `major` in the XZ plane; `segments` around the ring, `sides` around the tube.
+Mesh makeTorus(float major, float minor, int segments = 64, int sides = 24);
 
 }  // namespace luster::engine

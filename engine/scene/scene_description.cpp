@@ -7,6 +7,7 @@
 
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
+#include "scene/heavy_scene.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -115,8 +116,18 @@ bool parseTransform(Parser& p, const json& item, const std::string& where, glm::
   return true;
 }
 
+// The built-in scenes, by the name a description's "builtin" gives, with their walkthroughs.
+struct Builtin {
+  const char* name;
+  Scene (*make)();
+  CameraPath (*walkthrough)();
+};
+constexpr Builtin kBuiltins[] = {{"default", &makeDefaultScene, &defaultWalkthrough},
+                                 {"heavy", &makeHeavyScene, &heavyWalkthrough}};
+
+// `builtin` receives the item's built-in scene, or nullptr for a glTF item.
 bool parseItem(Parser& p, const json& item, const std::string& where, const fs::path& base, Scene& scene,
-               bool& builtinDefault, glm::mat4& m) {
+               const Builtin*& builtin, glm::mat4& m) {
   if (!p.object(item, where, {"gltf", "builtin", "translate", "rotate_deg", "scale", "lights"})) return false;
   // "lights": false drops the item's own lights (e.g. a 6830-lux exported sun) so that the
   // description's lights alone light the composition.
@@ -129,13 +140,16 @@ bool parseItem(Parser& p, const json& item, const std::string& where, const fs::
   if (hasGltf == hasBuiltin) return p.fail(where, "needs exactly one of 'gltf' or 'builtin'");
   if (!parseTransform(p, item, where, m)) return false;
   Scene part;
-  builtinDefault = false;
+  builtin = nullptr;
   if (hasBuiltin) {
-    std::string name;
+    std::string name, known;
     if (!p.string(item["builtin"], where + ".builtin", name)) return false;
-    if (name != "default") return p.fail(where + ".builtin", "unknown builtin '" + name + "' (known: default)");
-    part = makeDefaultScene();
-    builtinDefault = true;
+    for (const Builtin& b : kBuiltins) {
+      if (name == b.name) builtin = &b;
+      known += std::string(known.empty() ? "" : ", ") + b.name;
+    }
+    if (!builtin) return p.fail(where + ".builtin", "unknown builtin '" + name + "' (known: " + known + ")");
+    part = builtin->make();
   } else {
     std::string raw, resolved, err;
     if (!p.string(item["gltf"], where + ".gltf", raw) || !resolvePath(p, where + ".gltf", raw, base, resolved))
@@ -219,13 +233,13 @@ bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& 
   const json& items = root["items"];
   if (!items.is_array() || items.empty() || items.size() > kMaxItems)
     return p.fail("items", "must be an array of 1 to " + std::to_string(kMaxItems) + " items");
-  bool onlyBuiltin = items.size() == 1, builtin = false;
+  const Builtin* builtin = nullptr;
   glm::mat4 firstTransform(1.0f), m(1.0f);
   for (size_t i = 0; i < items.size(); ++i) {
     if (!parseItem(p, items[i], "items[" + std::to_string(i) + "]", base, out, builtin, m)) return false;
-    onlyBuiltin = onlyBuiltin && builtin;
     if (i == 0) firstTransform = m;
   }
+  const Builtin* onlyBuiltin = items.size() == 1 ? builtin : nullptr;
   if (root.contains("lights")) {
     const json& lights = root["lights"];
     if (!lights.is_array() || lights.size() > kMaxLights)
@@ -243,8 +257,8 @@ bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& 
   if (out.lights.empty()) addLightsFromBounds(out);
   if (!walkthrough) return true;
   if (root.contains("walkthrough")) return parseWalkthrough(p, root["walkthrough"], "walkthrough", *walkthrough);
-  if (onlyBuiltin) {  // the default scene's own path, moved with the item
-    *walkthrough = defaultWalkthrough();
+  if (onlyBuiltin) {  // the built-in scene's own path, moved with the item
+    *walkthrough = onlyBuiltin->walkthrough();
     for (CameraPose& k : walkthrough->keys) {
       k.position = glm::vec3(firstTransform * glm::vec4(k.position, 1.0f));
       k.target = glm::vec3(firstTransform * glm::vec4(k.target, 1.0f));

@@ -14,8 +14,8 @@ namespace luster::engine {
 /// validated; errors read "<file>: <json path>: <what>", e.g. "x.json: items[1].scale: must
 /// be > 0". When the composed scene has no light, lights are added from its bounds
 /// (addLightsFromBounds). `walkthrough` (optional) receives the description's walkthrough,
-/// or, without one, the default walkthrough for a lone {"builtin": "default"} item and
-/// walkthroughFromScene otherwise.
+/// or, without one, the built-in scene's own walkthrough for a lone {"builtin": ...} item
+/// ("default" or "heavy") and walkthroughFromScene otherwise.
 bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error);
 
 /// Opens whatever a tool is given: "" -> the default scene and walkthrough; ".gltf"/".glb" ->

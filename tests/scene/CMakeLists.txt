@@ -1,9 +1,9 @@
 # Scene tests: the scene model, glTF loading (real shared assets and generated broken files),
-# the default scene and scene descriptions. CPU only.
+# the default and heavy scenes and scene descriptions. CPU only.
 find_package(nlohmann_json REQUIRED)
 luster_add_test(scene_tests
   SOURCES test_scene_model.cpp test_gltf_malformed.cpp test_gltf_assets.cpp
-          test_default_scene.cpp test_scene_description.cpp
+          test_default_scene.cpp test_heavy_scene.cpp test_scene_description.cpp
   LIBS luster_scene nlohmann_json::nlohmann_json
   LABELS scene)
 target_compile_definitions(scene_tests PRIVATE

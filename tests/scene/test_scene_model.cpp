@@ -99,4 +99,30 @@ TEST(SceneModel, ShapesHaveOutwardNormalsAndTangents) {
   expectWellFormed(cyl);
   EXPECT_NEAR(cyl.boundsMax.y, 1.0f, 1e-6f);
   EXPECT_NEAR(cyl.boundsMax.x, 0.02f, 1e-6f);
+  // Stacks only add rings: the same shape, `stacks` times the side triangles.
+  const Mesh column = makeCylinder(0.4f, 6.0f, 32, 12);
+  expectWellFormed(column);
+  EXPECT_EQ(column.indices.size(), makeCylinder(0.4f, 6.0f, 32).indices.size() + 11u * 32u * 6u);
+  EXPECT_NEAR(column.boundsMin.y, -3.0f, 1e-5f);
+  for (const Vertex& v : column.vertices) {
+    if (std::abs(v.normal.y) < 0.5f) {  // side vertices (caps have axis normals)
+      ASSERT_NEAR(glm::length(glm::vec2(v.position.x, v.position.z)), 0.4f, 1e-5f);
+    }
+  }
+}
+
+TEST(SceneModel, TorusIsATubeAroundItsRing) {
+  const float major = 0.6f, minor = 0.15f;
+  const Mesh t = makeTorus(major, minor, 48, 16);
+  expectWellFormed(t);
+  EXPECT_EQ(t.indices.size(), 48u * 16u * 6u);
+  for (const Vertex& v : t.vertices) {
+    // The nearest point of the ring circle, and the normal pointing from it to the vertex.
+    const glm::vec2 xz(v.position.x, v.position.z);
+    const glm::vec3 ring = glm::vec3(xz.x, 0.0f, xz.y) * (major / glm::length(xz));
+    ASSERT_NEAR(glm::distance(v.position, ring), minor, 1e-5f);
+    ASSERT_GT(glm::dot(v.normal, v.position - ring), 0.99f * minor);
+  }
+  EXPECT_NEAR(t.boundsMax.x, major + minor, 1e-5f);
+  EXPECT_NEAR(t.boundsMax.y, minor, 1e-5f);
 }
