@@ -94,6 +94,7 @@ TEST(SceneDescription, MalformedDescriptionsNameTheJsonPath) {
                 {"walkthrough.yfov_deg"});
   expectRefused(dir, R"({"items": []})", {"items", "1 to"});
   expectRefused(dir, R"({"items": [{"builtin": "default", "gltf": "tri.gltf"}]})", {"exactly one"});
+  expectRefused(dir, R"({"items": [{"builtin": "castle"}]})", {"items[0].builtin", "'castle'", "known: default, heavy"});
   expectRefused(dir, R"({"items": [{"gltf": "${HOME}/x.gltf"}]})", {"unknown variable"});
   expectRefused(dir, R"({"items": [ )", {"bad JSON"});
 }
