@@ -30,7 +30,7 @@ struct Anchor {
   float falloff = 1e-3f;     ///< eps > 0, 1 / output px^2
 };
 
-constexpr float kMaxStrength = 16.0f;
+constexpr float kMaxStrength = luster::kMaxConstraintStrength;
 constexpr float kMinFalloff = 1e-6f, kMaxFalloff = 1.0f;  ///< the viewer's eps key stays in here
 /// Relative slack of the occlusion test: visible when z_anchor <= z_surface * (1 + slack) + 0.01.
 /// A few percent absorbs the depth change between the anchor's pixel and the probed pixel centre

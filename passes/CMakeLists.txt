@@ -23,7 +23,7 @@ add_library(luster_reference STATIC
 )
 add_library(luster::reference ALIAS luster_reference)
 target_include_directories(luster_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu
-                           PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
+                           PRIVATE ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(luster_reference PUBLIC luster_passes)
 luster_target_warnings(luster_reference)
 

@@ -39,6 +39,7 @@ LUSTER_CONST uint LUSTER_TILE_PASS_WG = 64; // tile-range pass: 64x1 invocations
 // Limits (documented in passes.h)
 // ---------------------------------------------------------------------------
 LUSTER_CONST uint LUSTER_MAX_CONSTRAINTS = 256;
+LUSTER_CONST float LUSTER_MAX_CONSTRAINT_STRENGTH = 16.0f;  // |h_i| and |s| limit: w_a in [2^-16, 2^16]
 LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;  // clamp on w, per view, in output pixels
 LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;     // |d(a+1)-d(a)| >= this: a depth discontinuity
 LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;    // slope denominator kept >= this * |n|

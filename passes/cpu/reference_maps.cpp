@@ -2,9 +2,12 @@
 // w = w_b * w_c * w_e * w_a (paper section 3), the warp maps wbar, and the tile ranges.
 #include "luster/reference.h"
 
+#include "frame_constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace luster::cpu {
 namespace {
@@ -14,8 +17,6 @@ constexpr float kStretchLimit = 1.0f;   // mirrors LUSTER_STRETCH_LIMIT_PX
 constexpr float kSlopeEps = 1e-4f;      // mirrors LUSTER_SPHERE_SLOPE_EPS
 constexpr float kMaxOwnSlope = 0.5f / kSlopeEps;  // mirrors LUSTER_MAX_OWN_SLOPE: edge-on pixel
 
-float m(const float* p, int col, int row) { return p[col * 4 + row]; }
-
 bool finite(float v) { return std::isfinite(v); }
 
 int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
@@ -23,37 +24,34 @@ int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
 }  // namespace
 
 bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, const char** error) {
-  const float* p = s.projection;
-  for (int i = 0; i < 16; ++i) {
-    if (!finite(p[i])) {
-      *error = "projection has a non-finite element";
-      return false;
-    }
-  }
-  if (m(p, 2, 3) != -1.0f || m(p, 3, 3) != 0.0f || !(m(p, 0, 0) > 0.0f) || m(p, 3, 2) == 0.0f) {
-    *error = "projection is not a perspective matrix in the documented layout (need m[2][3] = -1, "
-             "m[3][3] = 0, m[0][0] > 0, m[3][2] != 0; column-major)";
+  // The library's own derivation (passes/src/frame_constants.cpp), so CPU and GPU cannot differ.
+  FrameInputs in;
+  in.projection = s.projection;
+  in.depthConvention = s.depthConvention;
+  in.inputWidth = inputWidth;
+  in.inputHeight = 1;  // the constants below do not depend on the height
+  in.supersample = s.supersample;
+  in.interaxial = s.interaxial;
+  in.zeroParallaxDistance = s.zeroParallaxDistance;
+  in.maxDisparityPx = s.maxDisparityPx;
+  in.wb = s.wb;
+  in.cmax = s.cmax;
+  in.edgeThreshold = s.edgeThreshold;
+  in.constraintCount = uint32_t(s.constraints.size());
+  shader::LusterPrepareParams p{};
+  static thread_local std::string message;  // *error points here until the next call on this thread
+  if (!deriveFrameConstants(in, p, message)) {
+    *error = message.c_str();
     return false;
   }
-  // ndc_depth = -m22 + m32 / z  =>  q = 1/z = (depth + m22) / m32.
-  k.qScale = 1.0f / m(p, 3, 2);
-  k.qBias = m(p, 2, 2) / m(p, 3, 2);
-  const float nearDepth = s.depthConvention == DepthConvention::ReversedZ ? 1.0f : 0.0f;
-  const float farDepth = 1.0f - nearDepth;
-  const float qNear = nearDepth * k.qScale + k.qBias;
-  const float qFarRaw = farDepth * k.qScale + k.qBias;
-  if (!(qNear > 0.0f) || !(qFarRaw > -1e-6f * qNear) || !(qNear > qFarRaw)) {
-    *error = "projection does not match depthConvention (1/z must be positive and larger at the near plane)";
-    return false;
-  }
-  k.qFar = std::max(qFarRaw, 0.0f);
-  const float fpx = m(p, 0, 0) * float(inputWidth) * 0.5f;
-  k.dispScale = fpx * s.interaxial * 0.5f;
-  k.qZeroParallax = 1.0f / s.zeroParallaxDistance;
-  const float ss = float(s.supersample);
-  k.maxDisparity = s.maxDisparityPx * ss;
-  k.wb = s.wb * ss;
-  k.wMax = kMaxShiftPx * ss;
+  k.qScale = p.qScale;
+  k.qBias = p.qBias;
+  k.qFar = p.qFar;
+  k.dispScale = p.dispScale;
+  k.qZeroParallax = p.qZeroParallax;
+  k.maxDisparity = p.maxDisparity;
+  k.wb = p.wb;
+  k.wMax = p.wMax;
   k.searchRadius = int(std::ceil(k.wMax));
   return true;
 }
@@ -126,7 +124,7 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
         const float dx = px - c.x, dy = py - c.y;
         sum += std::exp(-c.falloff * (dx * dx + dy * dy)) * c.strength;
       }
-      sum = std::min(std::max(sum, -16.0f), 16.0f);
+      sum = std::min(std::max(sum, -kMaxConstraintStrength), kMaxConstraintStrength);
       const float wa = std::exp2(sum);
 
       float w = k.wb * wc * we * wa;

@@ -1,12 +1,11 @@
 // Host-side constants of one frame: depth -> 1/z, disparity scale, weights in input pixels.
-#include "internal.h"
+#include "frame_constants.h"
 
 #include <cmath>
 
 namespace luster {
 
-bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::LusterPrepareParams& p,
-                          std::string& error) {
+bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, std::string& error) {
   const float* m = d.projection;  // m[col * 4 + row]
   for (int i = 0; i < 16; ++i) {
     if (!std::isfinite(m[i])) {
@@ -31,24 +30,24 @@ bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::Luste
   }
   const uint32_t ss = d.supersample;
   const float fss = float(ss);
-  p.inputWidth = int(d.depth.width);
-  p.inputHeight = int(d.depth.height);
-  p.tilesX = int((d.depth.width + shader::LUSTER_TILE - 1) / shader::LUSTER_TILE);
-  p.constraintCount = int(d.microdisparity.constraintCount);
+  p.inputWidth = int(d.inputWidth);
+  p.inputHeight = int(d.inputHeight);
+  p.tilesX = int((d.inputWidth + shader::LUSTER_TILE - 1) / shader::LUSTER_TILE);
+  p.constraintCount = int(d.constraintCount);
   p.qScale = qScale;
   p.qBias = qBias;
   p.qFar = std::fmax(qFar, 0.0f);
-  p.dispScale = m[0] * float(d.depth.width) * 0.5f * d.interaxial * 0.5f;
+  p.dispScale = m[0] * float(d.inputWidth) * 0.5f * d.interaxial * 0.5f;
   p.qZeroParallax = 1.0f / d.zeroParallaxDistance;
-  p.maxDisparity = c.desc.maxDisparityPx * fss;
-  p.wb = d.microdisparity.wb * fss;
-  p.cmax = d.microdisparity.cmax;
+  p.maxDisparity = d.maxDisparityPx * fss;
+  p.wb = d.wb * fss;
+  p.cmax = d.cmax;
   p.curvatureScale = fss;
-  p.edgeThreshold = d.microdisparity.edgeThreshold;
+  p.edgeThreshold = d.edgeThreshold;
   p.wMax = kMaxShiftPx * fss;
   p.outputPerInput = 1.0f / fss;
-  p.invInputWidth = 1.0f / float(d.depth.width);
-  p.invInputHeight = 1.0f / float(d.depth.height);
+  p.invInputWidth = 1.0f / float(d.inputWidth);
+  p.invInputHeight = 1.0f / float(d.inputHeight);
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
   const float derived[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity, p.wb, p.wMax};

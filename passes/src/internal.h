@@ -3,6 +3,7 @@
 
 #include <luster/passes.h>
 
+#include "frame_constants.h"
 #include "luster_shared.h"
 
 #include <cstdint>
@@ -54,9 +55,9 @@ struct Context {
   }
 };
 
-/// Host-side frame constants, derived from the projection and the rig (frame_constants.cpp).
-bool deriveFrameConstants(const DispatchDesc& d, const Context& c, shader::LusterPrepareParams& out,
-                          std::string& error);
+
+/// The handle-free inputs of deriveFrameConstants for one dispatch of a context.
+FrameInputs frameInputs(const Context& c, const DispatchDesc& d);
 
 Result validateContextDesc(const ContextDesc& desc, std::string& error);
 /// Checks every field; on success `constants` holds the frame's derived constants (derived once).

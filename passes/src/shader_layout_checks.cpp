@@ -21,10 +21,19 @@ static_assert(sizeof(LusterPrepareParams) <= 128 && sizeof(LusterReprojectParams
               "push constants must fit the guaranteed 128 bytes");
 static_assert(LUSTER_TILE == 8, "tile size is baked into the tile-range layout");
 static_assert(LUSTER_STAT_COUNT >= 5, "statistics counters");
-static_assert(LUSTER_DEBUG_PLANES == 10, "debugMapsSize() assumes 10 planes");
+static_assert(LUSTER_DEBUG_PLANES == uint32_t(DebugPlane::Count) && LUSTER_DEBUG_WC == uint32_t(DebugPlane::Wc) &&
+                  LUSTER_DEBUG_WE == uint32_t(DebugPlane::We) && LUSTER_DEBUG_WA == uint32_t(DebugPlane::Wa) &&
+                  LUSTER_DEBUG_W == uint32_t(DebugPlane::W) && LUSTER_DEBUG_WBAR_L == uint32_t(DebugPlane::WbarLeft) &&
+                  LUSTER_DEBUG_WBAR_R == uint32_t(DebugPlane::WbarRight) &&
+                  LUSTER_DEBUG_HOLE_L == uint32_t(DebugPlane::HoleLeft) &&
+                  LUSTER_DEBUG_HOLE_R == uint32_t(DebugPlane::HoleRight) &&
+                  LUSTER_DEBUG_SOURCE_L == uint32_t(DebugPlane::SourceLeft) &&
+                  LUSTER_DEBUG_SOURCE_R == uint32_t(DebugPlane::SourceRight),
+              "DebugPlane is the shader's LUSTER_DEBUG_* order");
 // The public limits restate the shader header's: tie them so neither can drift.
 static_assert(kMaxConstraints == LUSTER_MAX_CONSTRAINTS, "kMaxConstraints");
 static_assert(kMaxShiftPx == LUSTER_MAX_SHIFT_OUTPUT_PX, "kMaxShiftPx");
+static_assert(kMaxConstraintStrength == LUSTER_MAX_CONSTRAINT_STRENGTH, "kMaxConstraintStrength");
 static_assert(uint32_t(OutputForm::Layers) == LUSTER_FORM_LAYERS && uint32_t(OutputForm::StereoPair) == LUSTER_FORM_STEREO_PAIR &&
                   uint32_t(OutputForm::SideBySide) == LUSTER_FORM_SIDE_BY_SIDE &&
                   uint32_t(OutputForm::TopBottom) == LUSTER_FORM_TOP_BOTTOM && uint32_t(OutputForm::Anaglyph) == LUSTER_FORM_ANAGLYPH,

@@ -51,6 +51,23 @@ void checkImage(Checker& c, const ImageRef& img, const char* name, VkFormat form
 
 }  // namespace
 
+FrameInputs frameInputs(const Context& c, const DispatchDesc& d) {
+  FrameInputs in;
+  in.projection = d.projection;
+  in.depthConvention = d.depthConvention;
+  in.inputWidth = d.depth.width;
+  in.inputHeight = d.depth.height;
+  in.supersample = d.supersample;
+  in.interaxial = d.interaxial;
+  in.zeroParallaxDistance = d.zeroParallaxDistance;
+  in.maxDisparityPx = c.desc.maxDisparityPx;
+  in.wb = d.microdisparity.wb;
+  in.cmax = d.microdisparity.cmax;
+  in.edgeThreshold = d.microdisparity.edgeThreshold;
+  in.constraintCount = d.microdisparity.constraintCount;
+  return in;
+}
+
 bool validVariant(const VariantDesc& v, std::string& why) {
   if (v.mode != DibrMode::Fast && v.mode != DibrMode::Search && v.mode != DibrMode::Exact &&
       v.mode != DibrMode::CopyFloor) {
@@ -197,7 +214,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
     const Constraint& k = md.constraints[i];
     const std::string at = "DispatchDesc.microdisparity.constraints[" + std::to_string(i) + "]";
     c.require(finite(k.x) && finite(k.y), at + " has a non-finite position");
-    c.require(finite(k.strength) && std::fabs(k.strength) <= 16.0f, at + ".strength must be finite with |h| <= 16");
+    c.require(finite(k.strength) && std::fabs(k.strength) <= kMaxConstraintStrength,
+              at + ".strength must be finite with |h| <= kMaxConstraintStrength (16)");
     c.require(finite(k.falloff) && k.falloff > 0.0f, at + ".falloff (eps) must be finite and > 0");
   }
   c.require(d.mode == DibrMode::Fast || d.mode == DibrMode::Search || d.mode == DibrMode::Exact ||
@@ -221,7 +239,7 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   }
 
   std::string why;
-  if (!deriveFrameConstants(d, ctx, p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
+  if (!deriveFrameConstants(frameInputs(ctx, d), p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
   return c.result;
 }
 

@@ -209,7 +209,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   LUSTER_FUZZ_CHECK(std::isfinite(d.zeroParallaxDistance) && d.zeroParallaxDistance > 0.0f);
   shader::LusterPrepareParams p{};
   std::string why;
-  LUSTER_FUZZ_CHECK(deriveFrameConstants(d, *s.ctx[which], p, why));
+  LUSTER_FUZZ_CHECK(deriveFrameConstants(frameInputs(*s.ctx[which], d), p, why));
   const float constants[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity,
                              p.wb, p.cmax, p.curvatureScale, p.edgeThreshold, p.wMax, p.outputPerInput};
   for (float c : constants) {

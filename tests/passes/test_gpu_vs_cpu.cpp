@@ -71,7 +71,7 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
                             << " gpu=" << plane(p)[at] << " cpu=" << (*cpuPlanes[p])[at];
   }
   for (int e = 0; e < 2; ++e) {
-    const float* g = plane(e == 0 ? 8 : 9);
+    const float* g = plane(uint32_t(e == 0 ? DebugPlane::SourceLeft : DebugPlane::SourceRight));
     const std::vector<float>& r = e == 0 ? ref.sourceLeft : ref.sourceRight;
     size_t same = 0;
     for (size_t i = 0; i < n; ++i) same += std::fabs(g[i] - r[i]) <= 1e-3f ? 1 : 0;

@@ -328,27 +328,46 @@ TEST_F(HardCases, NonFiniteColourGivesZeroNeverNaN) {
   }
 }
 
-TEST_F(HardCases, NonFiniteColourGpuMatchesReference) {
-  // The reference zeroes a sample when either of the two texels it interpolates along its row is
-  // non-finite. The GPU must not zero more than that: in particular not the row above a bad texel
-  // (a bilinear fetch at a texel-centre v still reads the next row with weight 0, and 0 * NaN =
-  // NaN, which the sanitiser then turns into 0).
-  cpu::Frame f;
+TEST_F(HardCases, NonFiniteColourAffectsOnlyItsOwnFootprint) {
+  // A non-finite colour texel is read as 0 before the two texels of a row are blended, so it may
+  // change only the eye samples whose footprint (texels floor(sigma) and floor(sigma) + 1 of the
+  // same row) contains it: never another row (a hardware linear sample at a texel-centre v still
+  // reads the next row with weight 0, and 0 * NaN = NaN). Checked on a real rig, where sources are
+  // fractional, against the same frame without the bad texels.
+  cpu::Frame clean;
   cpu::Settings s;
-  sceneFrame(96, 64, f, s);
-  for (size_t i = 11; i < f.diffuse.size(); i += 89) {
-    f.diffuse[i][0] = kNaN;
-    f.specular[i][1] = kInf;
+  sceneFrame(96, 64, clean, s);
+  s.specular = SpecularMode::OnSurface;  // the diffuse and specular footprints coincide
+  cpu::Frame dirty = clean;
+  std::vector<bool> bad(clean.diffuse.size(), false);
+  for (size_t i = 11; i < dirty.diffuse.size(); i += 89) {
+    dirty.diffuse[i][0] = kNaN;
+    dirty.diffuse[i][1] = kInf;
+    bad[i] = true;
   }
-  s.interaxial = 0.0f;
-  s.wb = 0.0f;
-  const Both b = runBoth(f, s);  // identity rig: GPU and CPU should be bit-identical except at bad texels
-  size_t extraZeros = 0;
-  for (size_t i = 0; i < f.diffuse.size(); ++i) {
-    const bool cpuZero = b.ref.diffuseLeft[i][1] == 0.0f, gpuZero = b.gpu.outputs[0][i][1] == 0.0f;
-    extraZeros += gpuZero && !cpuZero ? 1 : 0;
+  const Both d = runBoth(dirty, s);  // GPU = CPU on the dirty frame (images >= 50 dB)
+  const Both c = runBoth(clean, s);
+  const uint32_t W = clean.width;
+  size_t changed = 0, outsideFootprint = 0;
+  for (size_t i = 0; i < clean.diffuse.size(); ++i) {
+    for (int e = 0; e < 2; ++e) {
+      const cpu::Vec4& a = d.gpu.outputs[size_t(e)][i];
+      const cpu::Vec4& b = c.gpu.outputs[size_t(e)][i];
+      if (a == b) continue;
+      ++changed;
+      const float sigma = (e == 0 ? d.ref.sourceLeft : d.ref.sourceRight)[i];
+      const size_t row = i / W * W;
+      const size_t i0 = row + size_t(std::floor(sigma)), i1 = std::min(i0 + 1, row + W - 1);
+      if (!bad[i0] && !bad[i1]) ++outsideFootprint;
+    }
   }
-  EXPECT_EQ(extraZeros, 0u) << "GPU output pixels zeroed by a non-finite texel of a neighbouring row";
+  EXPECT_GT(changed, 0u) << "the bad texels must change some samples, or this test checks nothing";
+  EXPECT_EQ(outsideFootprint, 0u) << "samples changed whose own footprint holds no bad texel";
+  for (const auto& img : d.gpu.outputs) {
+    for (const cpu::Vec4& v : img) {
+      for (float x : v) ASSERT_TRUE(std::isfinite(x));
+    }
+  }
 }
 
 TEST_F(HardCases, CopyFloorSanitisesNonFiniteInputsToo) {

@@ -379,7 +379,7 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
                             << nv[2] << ")";
   }
   for (int e = 0; e < 2; ++e) {
-    const float* g = plane(e == 0 ? 8 : 9);
+    const float* g = plane(uint32_t(e == 0 ? DebugPlane::SourceLeft : DebugPlane::SourceRight));
     const std::vector<float>& r = e == 0 ? ref.sourceLeft : ref.sourceRight;
     size_t same = 0, firstAt = n;
     for (size_t i = 0; i < n; ++i) {

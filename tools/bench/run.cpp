@@ -293,10 +293,10 @@ bool run(const Options& o, Report& report, std::string& error) {
         const std::vector<Rgba> sp = metrics::toRgba(spec);
         const metrics::Mask mask = metrics::highlightMask({sp.data(), g.width, g.height});
         const float* planes = static_cast<const float*>(debug.mapped);
-        const size_t plane = size_t(g.width) * g.height;
         for (int e = 0; e < 2; ++e) {
-          const metrics::ShiftStats st = metrics::shiftOverMask(planes + (4 + e) * plane, mask, g.width, g.height,
-                                                                1.0 / double(m.spec.settings.supersample));
+          const DebugPlane wbar = e == 0 ? DebugPlane::WbarLeft : DebugPlane::WbarRight;
+          const metrics::ShiftStats st = metrics::shiftOverMask(planes + debugPlaneOffset(wbar, g.width, g.height), mask,
+                                                                g.width, g.height, 1.0 / double(m.spec.settings.supersample));
           smp["shift_mean"].push_back(st.meanAbs);
           smp["shift_max"].push_back(st.maxAbs);
           smp[std::string(e == 0 ? "left." : "right.") + "shift_mean_px"].push_back(st.meanAbs);

@@ -316,7 +316,7 @@ bool loadConstraints(const std::string& path, std::vector<Constraint>& out, std:
     };
     if (!get("x", k.x, true) || !get("y", k.y, true) || !get("h", k.strength, true) || !get("eps", k.falloff, false))
       return false;
-    if (std::fabs(k.strength) > 16.0f) {
+    if (std::fabs(k.strength) > luster::kMaxConstraintStrength) {
       error = where + ": \"h\" must be in [-16, 16], got " + fmt(k.strength) + ".";
       return false;
     }

@@ -1,9 +1,12 @@
 // Luster CPU reference: a plain C++ implementation of every stage of luster::passes.
 //
-// It is the executable specification the shaders are tested against (weights and warp maps to
-// 1e-4, source choice on >= 99.9 % of samples, images to >= 50 dB), and the engine of
-// `luster-convert --cpu`. Written independently of the GLSL: loops, doubles where it is cheap,
-// no shared code with the shader cores except the display transforms in luster_shared.h.
+// What it is: a line-for-line C++ transcription of the shader cores, in float like the shaders,
+// sharing their limits and display transforms through luster_shared.h. It makes the GPU = CPU
+// checks possible (weights and warp maps to 1e-4, source choice on >= 99.9 % of samples, images to
+// >= 50 dB) and is the engine of `luster-convert --cpu`. Being a transcription, it cannot show
+// that the algorithm is right; the independent checks are elsewhere: the analytic disparity of a
+// plane, the exact w_b shift on a constant normal field, and the brute-force forward splat that
+// the exact mode is compared with (tests/passes).
 //
 // Inputs are already-decoded floats (what a sampler returns): depth in [0,1], view-space normals
 // (any length), linear RGBA radiance. Conventions are those of luster/passes.h.
@@ -44,8 +47,8 @@ struct Settings {
   SpecularMode specular = SpecularMode::Microdisparity;
 };
 
-/// Derived per-frame constants; the GPU path computes the same numbers on the host
-/// (see passes/src/frame_constants.cpp) and they are compared in the tests.
+/// Derived per-frame constants (the host side of the GPU path derives the same numbers in
+/// passes/src/frame_constants.cpp from the same formulas).
 struct FrameConstants {
   float qScale = 0, qBias = 0, qFar = 0;  ///< q = 1/z = depth * qScale + qBias
   float dispScale = 0;       ///< input px per unit of q: f_px(input) * b / 2

@@ -57,6 +57,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <cstddef>
 #include <cstdint>
 
 /// Library version (semantic versioning: the major changes when this header breaks source compatibility).
@@ -181,12 +182,14 @@ struct ContextDesc {
 /// One artistic constraint (p_i, h_i, eps_i): s(p) = sum_i exp(-eps_i * |p - p_i|^2) * h_i, w_a = 2^s.
 struct Constraint {
   float x = 0.0f, y = 0.0f;  ///< p_i, output pixels (pixel centres at +0.5)
-  float strength = 0.0f;     ///< h_i: > 0 raises the highlight disparity, < 0 lowers it; |h| <= 16
+  float strength = 0.0f;     ///< h_i: > 0 raises the highlight disparity, < 0 lowers it; |h| <= kMaxConstraintStrength
   float falloff = 1e-3f;     ///< eps_i > 0, 1 / output px^2
 };
 
 /// Maximum number of constraints per dispatch.
 constexpr uint32_t kMaxConstraints = 256;
+/// Largest |h_i| of a constraint (and of the sum s, so w_a stays within 2^-16 .. 2^16).
+constexpr float kMaxConstraintStrength = 16.0f;
 /// Clamp on the per-view microdisparity shift w, in output pixels (twice the paper's 2 px, so
 /// artistic boosts keep headroom; the default w_b stays within the paper's 2 px).
 constexpr float kMaxShiftPx = 4.0f;
@@ -226,7 +229,7 @@ struct DispatchDesc {
   OutputEncoding encoding = OutputEncoding::Linear;
   float exposure = 1.0f;               ///< TonemappedSrgb only, > 0
   /// Optional: a buffer (STORAGE_BUFFER usage, >= debugMapsSize(W_in, H_in) bytes from the offset,
-  /// offset a multiple of 256) receiving 10 float planes of W_in * H_in each, row-major:
+  /// offset a multiple of 256) receiving the DebugPlane planes of W_in * H_in floats each, row-major:
   /// w_c, w_e, w_a, w, wbar_L, wbar_R (centre view, input px), hole_L, hole_R, source_L, source_R
   /// (eye images at input resolution; source = the chosen centre-view x). Same synchronisation
   /// rules as the outputs.
@@ -256,12 +259,33 @@ inline VariantDesc variantOf(const DispatchDesc& d) {
   return v;
 }
 
+/// The planes of a debug-map buffer (DispatchDesc::debugMaps), in buffer order. Each is W_in x H_in
+/// floats, row-major. Centre-view maps (input px): w_c, w_e, w_a, w, wbar_L, wbar_R. Eye samples at
+/// input resolution: hole (1 = filled from the background) and source (the chosen centre-view x).
+enum class DebugPlane : uint32_t {
+  Wc = 0,
+  We = 1,
+  Wa = 2,
+  W = 3,
+  WbarLeft = 4,
+  WbarRight = 5,
+  HoleLeft = 6,
+  HoleRight = 7,
+  SourceLeft = 8,
+  SourceRight = 9,
+  Count = 10,
+};
+/// Index of the first float of `plane` in a debug-map buffer of a W_in x H_in input.
+inline size_t debugPlaneOffset(DebugPlane plane, uint32_t inputWidth, uint32_t inputHeight) {
+  return size_t(plane) * size_t(inputWidth) * size_t(inputHeight);
+}
+
 /// Number of timestamps a dispatch writes when DispatchDesc::timestamps is set.
 constexpr uint32_t kTimestampCount = 4;
 
 /// Bytes a debug-map buffer needs for a W_in x H_in input.
 inline VkDeviceSize debugMapsSize(uint32_t inputWidth, uint32_t inputHeight) {
-  return VkDeviceSize(inputWidth) * inputHeight * 10u * sizeof(float);
+  return VkDeviceSize(inputWidth) * inputHeight * uint32_t(DebugPlane::Count) * sizeof(float);
 }
 
 /// Counters of one frame slot's most recent dispatch, once its command buffer has completed.

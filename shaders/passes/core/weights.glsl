@@ -82,7 +82,7 @@ LusterWeights luster_weights(ivec2 p) {
     vec2 dv = po - c.xy;
     s += exp(-c.w * dot(dv, dv)) * c.z;
   }
-  r.wa = exp2(clamp(s, -16.0, 16.0));
+  r.wa = exp2(clamp(s, -LUSTER_MAX_CONSTRAINT_STRENGTH, LUSTER_MAX_CONSTRAINT_STRENGTH));
 
   float w = P.wb * r.wc * r.we * r.wa;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;

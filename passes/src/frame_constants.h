@@ -1,0 +1,31 @@
+// The constants of one frame, derived once per dispatch from handle-free inputs. The GPU path
+// (validateDispatchDesc) and the CPU reference (cpu::deriveConstants) both call this one function,
+// so the two can never derive different numbers or word an error differently.
+#pragma once
+
+#include <luster/passes.h>
+
+#include "luster_shared.h"
+
+#include <string>
+
+namespace luster {
+
+/// What the frame constants depend on: the projection, the rig, the sizes and the microdisparity
+/// settings (no Vulkan handles).
+struct FrameInputs {
+  const float* projection = nullptr;  ///< 16 floats, column-major (see passes.h)
+  DepthConvention depthConvention = DepthConvention::ReversedZ;
+  uint32_t inputWidth = 0, inputHeight = 0;
+  uint32_t supersample = 1;
+  float interaxial = 0.0f, zeroParallaxDistance = 1.0f;
+  float maxDisparityPx = 128.0f;  ///< output px (the context's value)
+  float wb = 0.0f, cmax = 0.03f, edgeThreshold = 0.02f;
+  uint32_t constraintCount = 0;
+};
+
+/// false with `error` naming the problem (a projection that is not a perspective matrix in the
+/// documented layout, or a derived constant that overflows).
+bool deriveFrameConstants(const FrameInputs& in, shader::LusterPrepareParams& out, std::string& error);
+
+}  // namespace luster
