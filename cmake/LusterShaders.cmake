@@ -23,9 +23,11 @@ function(luster_embed_shaders)
     add_custom_command(
       OUTPUT "${spv}" "${hdr}"
       COMMAND "${LUSTER_GLSLANG}" -V --target-env vulkan1.3
-              -I${PROJECT_SOURCE_DIR}/shaders -o "${spv}" "${CMAKE_CURRENT_SOURCE_DIR}/${src}"
+              -I${PROJECT_SOURCE_DIR}/shaders -I${PROJECT_SOURCE_DIR}/passes/include -o "${spv}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/${src}"
       COMMAND "${LUSTER_GLSLANG}" -V --target-env vulkan1.3
-              -I${PROJECT_SOURCE_DIR}/shaders --vn ${var} -o "${hdr}" "${CMAKE_CURRENT_SOURCE_DIR}/${src}"
+              -I${PROJECT_SOURCE_DIR}/shaders -I${PROJECT_SOURCE_DIR}/passes/include --vn ${var} -o "${hdr}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/${src}"
       DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${src}" ${ARG_DEPENDS}
       COMMENT "glslang ${name}"
       VERBATIM)

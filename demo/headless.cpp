@@ -6,7 +6,7 @@
 
 #include <luster/reference.h>
 
-#include "luster_shared.h"
+#include <luster/display.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -47,23 +47,6 @@ FloatImage sideBySide(const FloatImage& l, const FloatImage& r) {
   for (uint32_t y = 0; y < l.height; ++y) {
     std::copy_n(&l.pixels[size_t(y) * l.width * 4], l.width * 4, &o.pixels[size_t(y) * o.width * 4]);
     std::copy_n(&r.pixels[size_t(y) * r.width * 4], r.width * 4, &o.pixels[(size_t(y) * o.width + l.width) * 4]);
-  }
-  return o;
-}
-
-/// Dubois red-cyan of the tonemapped eyes, display-referred (for writePngDirect).
-FloatImage anaglyph(const FloatImage& l, const FloatImage& r, float exposure) {
-  FloatImage o{l.width, l.height, 3, std::vector<float>(size_t(l.width) * l.height * 3)};
-  using shader::luster_srgb_encode;
-  using shader::luster_tonemap;
-  for (size_t i = 0; i < size_t(l.width) * l.height; ++i) {
-    cpu::Vec3 a, b;
-    for (int c = 0; c < 3; ++c) {
-      a[size_t(c)] = luster_tonemap(l.pixels[i * 4 + size_t(c)] * exposure);
-      b[size_t(c)] = luster_tonemap(r.pixels[i * 4 + size_t(c)] * exposure);
-    }
-    const cpu::Vec3 m = cpu::anaglyphDubois(a, b);
-    for (int c = 0; c < 3; ++c) o.pixels[i * 3 + size_t(c)] = std::min(luster_srgb_encode(m[size_t(c)]), 1.0f);
   }
   return o;
 }
@@ -192,7 +175,7 @@ int runHeadless(const Options& o) {
     char stem[64];
     std::snprintf(stem, sizeof(stem), "frame_%04d_", f);
     const std::string base = (fs::path(o.out) / stem).string();
-    bool ok = engine::writePngDirect(base + "anaglyph.png", anaglyph(left, right, o.exposure), error) &&
+    bool ok = engine::writePngDirect(base + "anaglyph.png", engine::anaglyphSrgb(left, right, o.exposure), error) &&
               engine::writePngTonemapped(base + "sbs.png", sideBySide(left, right), o.exposure, error);
     if (ok && last) {
       const std::string dir = fs::path(o.out).string() + "/";

@@ -11,18 +11,16 @@
 #ifndef LUSTER_SHARED_H
 #define LUSTER_SHARED_H
 
+// The display transforms (tonemap, sRGB, Dubois anaglyph) are public: luster/display.h.
+#include "luster/display.h"
+
 #ifdef __cplusplus
 #include <cstdint>
-#include <cmath>
-#include <algorithm>
 namespace luster::shader {
 using uint = uint32_t;
+using namespace luster::display;
 #define LUSTER_CONST static constexpr
 #define LUSTER_INLINE inline
-inline float clamp(float x, float lo, float hi) { return std::min(std::max(x, lo), hi); }
-inline float pow(float x, float y) { return std::pow(x, y); }
-inline float max(float a, float b) { return std::max(a, b); }
-inline float min(float a, float b) { return std::min(a, b); }
 #else
 #define LUSTER_CONST const
 #define LUSTER_INLINE
@@ -188,23 +186,6 @@ struct LusterReprojectParams {
 
 // Tile min/max buffer: [0, n) ordered min per tile then per tile row, [n, 2n) ordered max.
 LUSTER_INLINE uint luster_minmax_half(uint tilesX, uint tilesY) { return tilesX * tilesY + tilesY; }
-
-// ---------------------------------------------------------------------------
-// Shared scalar functions (identical in GLSL and C++: display transforms only;
-// the algorithm's CPU reference is written independently in passes/cpu)
-// ---------------------------------------------------------------------------
-// ACES filmic fit (Narkowicz 2015), input linear radiance * exposure, output [0,1].
-LUSTER_INLINE float luster_tonemap(float x) {
-  x = max(x, 0.0f);
-  return clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
-}
-// Linear [0,1] to sRGB-encoded [0,1].
-LUSTER_INLINE float luster_srgb_encode(float c) {
-  c = clamp(c, 0.0f, 1.0f);
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
-}
-// Ordered encoding of a float as uint, so atomicMin/atomicMax on uints order floats.
-// (Written with plain integer ops in GLSL; see luster_order_float in the shader cores.)
 
 #ifdef __cplusplus
 }  // namespace luster::shader

@@ -5,7 +5,8 @@ find_library(LUSTER_STB_LIB stb REQUIRED)  # Debian's libstb holds the implement
 add_library(luster_image_io STATIC
   image_io.cpp
 )
-target_include_directories(luster_image_io PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
+target_include_directories(luster_image_io PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
+                           ${PROJECT_SOURCE_DIR}/passes/include)
 target_include_directories(luster_image_io SYSTEM PRIVATE ${LUSTER_STB_INCLUDE})
 target_link_libraries(luster_image_io PUBLIC Vulkan::Vulkan glm::glm PRIVATE tinyexr::tinyexr ${LUSTER_STB_LIB})
 luster_target_warnings(luster_image_io)

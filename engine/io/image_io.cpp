@@ -2,7 +2,7 @@
 #include "io/image_io.h"
 
 #include "engine/engine_shared.h"
-#include "luster_shared.h"
+#include <luster/display.h>
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -99,14 +99,32 @@ void unpackB10G11R11(uint32_t packed, float rgb[3]) {
   rgb[2] = unpackUfloat((packed >> 22) & 0x3FFu, 5);
 }
 
+FloatImage anaglyphSrgb(const FloatImage& l, const FloatImage& r, float exposure) {
+  using namespace luster::display;
+  FloatImage o{l.width, l.height, 3, std::vector<float>(size_t(l.width) * l.height * 3)};
+  for (size_t i = 0; i < size_t(l.width) * l.height; ++i) {
+    const float* a = &l.pixels[i * l.channels];
+    const float* b = &r.pixels[i * r.channels];
+    float t[6];
+    for (int c = 0; c < 3; ++c) {
+      t[c] = luster_tonemap(a[c] * exposure);
+      t[3 + c] = luster_tonemap(b[c] * exposure);
+    }
+    o.pixels[i * 3 + 0] = luster_srgb_encode(luster_anaglyph_r(t[0], t[1], t[2], t[3], t[4], t[5]));
+    o.pixels[i * 3 + 1] = luster_srgb_encode(luster_anaglyph_g(t[0], t[1], t[2], t[3], t[4], t[5]));
+    o.pixels[i * 3 + 2] = luster_srgb_encode(luster_anaglyph_b(t[0], t[1], t[2], t[3], t[4], t[5]));
+  }
+  return o;
+}
+
 bool writePngTonemapped(const std::string& path, const FloatImage& image, float exposure, std::string& error) {
   if (!checkImage(path, image, error)) return false;
   std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
   for (size_t i = 0; i < size_t(image.width) * image.height; ++i)
     for (uint32_t c = 0; c < 3; ++c) {
       const float x = image.pixels[i * image.channels + std::min(c, image.channels - 1)];
-      // The same display transform as the pass library's sRGB output (shaders/luster_shared.h).
-      rgb[i * 3 + c] = toByte(luster::shader::luster_srgb_encode(luster::shader::luster_tonemap(x * exposure)));
+      // The same display transform as the pass library's sRGB output (luster/display.h).
+      rgb[i * 3 + c] = toByte(luster::display::luster_srgb_encode(luster::display::luster_tonemap(x * exposure)));
     }
   return writePng8(path, image.width, image.height, rgb, error);
 }

@@ -20,6 +20,11 @@ struct FloatImage {
   float at(uint32_t x, uint32_t y, uint32_t c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
 };
 
+/// The red-cyan anaglyph of two linear eye images (channels >= 3) as the library's TonemappedSrgb
+/// Anaglyph output makes it: tonemap each eye, Dubois (luster/display.h), sRGB-encode. The result
+/// is display-referred RGB in [0, 1] (for writePngDirect). Both images must have the same size.
+FloatImage anaglyphSrgb(const FloatImage& left, const FloatImage& right, float exposure);
+
 /// Linear radiance to a display PNG: x * exposure, then luster_tonemap (ACES fit) and
 /// luster_srgb_encode per channel, 8-bit RGB. Uses the first 3 channels (1 channel: grey).
 bool writePngTonemapped(const std::string& path, const FloatImage& image, float exposure, std::string& error);

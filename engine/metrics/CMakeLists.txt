@@ -6,7 +6,8 @@ add_library(luster_metrics STATIC
   ssim.cpp
   heatmap.cpp
 )
-target_include_directories(luster_metrics PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
+target_include_directories(luster_metrics PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
+                           ${PROJECT_SOURCE_DIR}/passes/include)
 target_link_libraries(luster_metrics PUBLIC luster_image_io)
 target_compile_features(luster_metrics PUBLIC cxx_std_17)
 # No FMA contraction: ssim() promises exactly 1 for identical images and ssim(a, b) == ssim(b, a)

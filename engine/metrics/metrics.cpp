@@ -2,7 +2,7 @@
 // SSIM lives in ssim.cpp, the heat map in heatmap.cpp.
 #include "metrics/metrics.h"
 
-#include "luster_shared.h"
+#include <luster/display.h>
 #include "metrics/metrics_detail.h"
 
 #include <algorithm>
@@ -77,7 +77,7 @@ std::vector<Rgba> toRgba(const engine::FloatImage& image) {
 }
 
 float displayValue(float linear, float exposure) {
-  return shader::luster_srgb_encode(shader::luster_tonemap(linear * exposure));
+  return display::luster_srgb_encode(display::luster_tonemap(linear * exposure));
 }
 
 double psnrSrgb(ImageView a, ImageView b, float exposure) {

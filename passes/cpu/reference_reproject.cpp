@@ -233,16 +233,9 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
 Vec4 composite(const Vec4& d, const Vec4& s) { return {d[0] + s[0], d[1] + s[1], d[2] + s[2], d[3]}; }
 
 Vec3 anaglyphDubois(const Vec3& l, const Vec3& r) {
-  // Dubois (2001) least-squares red-cyan matrices; rows = output r, g, b.
-  static const float L[3][3] = {{0.437f, 0.449f, 0.164f}, {-0.062f, -0.062f, -0.024f}, {-0.048f, -0.050f, -0.017f}};
-  static const float R[3][3] = {{-0.011f, -0.032f, -0.007f}, {0.377f, 0.761f, 0.009f}, {-0.026f, -0.093f, 1.234f}};
-  Vec3 out{};
-  for (int i = 0; i < 3; ++i) {
-    float v = 0.0f;
-    for (int j = 0; j < 3; ++j) v += L[i][j] * l[size_t(j)] + R[i][j] * r[size_t(j)];
-    out[size_t(i)] = std::max(v, 0.0f);
-  }
-  return out;
+  using namespace luster::display;
+  return {luster_anaglyph_r(l[0], l[1], l[2], r[0], r[1], r[2]), luster_anaglyph_g(l[0], l[1], l[2], r[0], r[1], r[2]),
+          luster_anaglyph_b(l[0], l[1], l[2], r[0], r[1], r[2])};
 }
 
 Vec4 encodeSrgb(const Vec4& c, float exposure) {

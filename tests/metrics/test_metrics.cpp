@@ -2,7 +2,7 @@
 // from a direct (slow, obviously correct) implementation written here in double precision.
 #include "metrics/metrics.h"
 
-#include "luster_shared.h"
+#include <luster/display.h>
 
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ Image randomImage(uint32_t w, uint32_t h, unsigned seed) {
 
 // Display value written straight from the shared functions, independent of metrics.cpp.
 double disp(float x, float exposure = 1.0f) {
-  return luster::shader::luster_srgb_encode(luster::shader::luster_tonemap(x * exposure));
+  return luster::display::luster_srgb_encode(luster::display::luster_tonemap(x * exposure));
 }
 double luma(const Rgba& p, float exposure) {
   return 0.2126 * disp(p[0], exposure) + 0.7152 * disp(p[1], exposure) + 0.0722 * disp(p[2], exposure);

@@ -1,6 +1,6 @@
 #include "convert.h"
 
-#include "luster_shared.h"
+#include <luster/display.h>
 
 #include <algorithm>
 #include <chrono>
@@ -148,20 +148,13 @@ bool writeOutputs(const std::string& dir, const RunResult& r, float exposure, bo
       }
   if (!engine::writePngTonemapped(base + "sbs.png", sbs, exposure, error)) return false;
   // Anaglyph as the library's TonemappedSrgb anaglyph form: Dubois on tonemapped colours, then sRGB.
-  engine::FloatImage ana;
-  ana.width = W;
-  ana.height = H;
-  ana.channels = 3;
-  ana.pixels.resize(size_t(W) * H * 3);
-  for (size_t i = 0; i < size_t(W) * H; ++i) {
-    cpu::Vec3 l{}, rr{};
-    for (size_t c = 0; c < 3; ++c) {
-      l[c] = shader::luster_tonemap(r.left[i][c] * exposure);
-      rr[c] = shader::luster_tonemap(r.right[i][c] * exposure);
-    }
-    const cpu::Vec3 a = cpu::anaglyphDubois(l, rr);
-    for (size_t c = 0; c < 3; ++c) ana.pixels[i * 3 + c] = shader::luster_srgb_encode(a[c]);
+  engine::FloatImage eyes[2];
+  for (int e = 0; e < 2; ++e) {
+    const auto& src = e == 0 ? r.left : r.right;
+    eyes[e] = {W, H, 4, std::vector<float>(size_t(W) * H * 4)};
+    for (size_t i = 0; i < size_t(W) * H; ++i) std::copy(src[i].begin(), src[i].end(), &eyes[e].pixels[i * 4]);
   }
+  const engine::FloatImage ana = engine::anaglyphSrgb(eyes[0], eyes[1], exposure);
   if (!engine::writePngDirect(base + "anaglyph.png", ana, error)) return false;
   if (dump) {
     for (size_t p = 0; p < 8 && p < r.maps.size(); ++p) {

@@ -3,7 +3,7 @@
 #include "png16.h"
 
 #include <io/image_io.h>
-#include "luster_shared.h"
+#include <luster/display.h>
 
 #include <algorithm>
 #include <cmath>
@@ -71,7 +71,7 @@ bool writeExample(const std::string& dir, std::string& error) {
       const double spec = ndl > 0 ? ks * std::pow(std::max(0.0, dot(n, h)), shin) : 0.0;
       const double dr[3] = {albedo.x, albedo.y, albedo.z};
       for (int c = 0; c < 3; ++c) {
-        diffuse[i * 3 + size_t(c)] = shader::luster_srgb_encode(float(dr[c] * (0.85 * ndl + 0.12)));
+        diffuse[i * 3 + size_t(c)] = display::luster_srgb_encode(float(dr[c] * (0.85 * ndl + 0.12)));
         specular[i * 3 + size_t(c)] = float(spec);
       }
       normals[i * 3 + 0] = float(n.x * 0.5 + 0.5);

@@ -18,12 +18,10 @@ vec4 luster_encode(vec4 c, uint encoding, float exposure) {
   return c;
 }
 
-// Dubois (2001) least-squares red-cyan anaglyph. GLSL matrices are column-major: the constructor
-// lists columns, so these are the transposes of Dubois' row tables.
+// Dubois (2001) least-squares red-cyan anaglyph (luster/display.h).
 vec3 luster_anaglyph(vec3 l, vec3 r) {
-  const mat3 ML = mat3(0.437, -0.062, -0.048, 0.449, -0.062, -0.050, 0.164, -0.024, -0.017);
-  const mat3 MR = mat3(-0.011, 0.377, -0.026, -0.032, 0.761, -0.093, -0.007, 0.009, 1.234);
-  return max(ML * l + MR * r, vec3(0.0));
+  return vec3(luster_anaglyph_r(l.r, l.g, l.b, r.r, r.g, r.b), luster_anaglyph_g(l.r, l.g, l.b, r.r, r.g, r.b),
+              luster_anaglyph_b(l.r, l.g, l.b, r.r, r.g, r.b));
 }
 
 #endif
