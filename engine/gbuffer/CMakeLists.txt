@@ -4,6 +4,7 @@ add_library(luster_gbuffer STATIC
   gbuffer_pipeline.cpp
   brdf_cpu.cpp
 )
-target_include_directories(luster_gbuffer PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders)
+target_include_directories(luster_gbuffer PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
+                           ${PROJECT_SOURCE_DIR}/passes/include)
 target_link_libraries(luster_gbuffer PUBLIC luster_engine PRIVATE luster_engine_shaders)
 luster_target_warnings(luster_gbuffer)

@@ -1,7 +1,7 @@
 # Engine shaders: the cyclopean G-buffer pass. Embedded as SPIR-V headers (luster_engine_shaders).
 luster_embed_shaders(TARGET luster_engine_shaders
   SOURCES gbuffer.vert gbuffer.frag
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine_shared.h)
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine_shared.h ${LUSTER_SHADER_HEADERS})
 
 # The interactive viewer's display pass (engine/window/present_pass.cpp): luster_window_shaders.
 luster_embed_shaders(TARGET luster_window_shaders

@@ -7,10 +7,13 @@
 #ifndef LUSTER_ENGINE_SHARED_H
 #define LUSTER_ENGINE_SHARED_H
 
+#include "luster/octahedral.h"
+
 #ifdef __cplusplus
 #include <glm/glm.hpp>
 #include <cstdint>
 namespace luster::engine::shader {
+using namespace luster::octahedral;
 using uint = uint32_t;
 using vec2 = glm::vec2;
 using vec3 = glm::vec3;
@@ -101,14 +104,10 @@ LUSTER_ENG_INLINE vec2 luster_eng_oct_encode(vec3 n) {
   return vec2(px, py);
 }
 
+// The library's decode (luster/octahedral.h), normalised.
 LUSTER_ENG_INLINE vec3 luster_eng_oct_decode(vec2 e) {
-  vec3 v = vec3(e.x, e.y, 1.0f - abs(e.x) - abs(e.y));
-  if (v.z < 0.0f) {
-    float fx = (1.0f - abs(e.y)) * luster_eng_sign_nz(e.x);
-    float fy = (1.0f - abs(e.x)) * luster_eng_sign_nz(e.y);
-    v.x = fx;
-    v.y = fy;
-  }
+  vec3 v;
+  luster_decode_octahedral(e.x, e.y, v.x, v.y, v.z);
   return normalize(v);
 }
 

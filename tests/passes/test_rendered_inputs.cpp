@@ -11,7 +11,7 @@
 //   * D32_SFLOAT: the float as stored.
 //   * B10G11R11_UFLOAT: engine::unpackB10G11R11, exact (every 10/11-bit float is a float).
 //   * R16G16_SNORM: e = max(c / 32767, -1) (the Vulkan SNORM rule), then the SAME octahedral decode
-//     as shaders/passes/core/common.glsl luster_decode_octahedral, which does NOT normalise.
+//     with the library's luster_decode_octahedral (luster/octahedral.h), which does NOT normalise.
 //     engine::decodeToRgba uses the engine's luster_eng_oct_decode, which normalises. The slope
 //     n_x / n_z and the test |n_z| >= 1e-4 |n| are scale-invariant, so normalising changes the
 //     slope only by rounding (a few ulp); the test RawAndNormalisedDecodeAgree measures this on the
@@ -36,6 +36,8 @@
 #include "scene/default_scene.h"
 #include "scene/scene_description.h"
 #include "stereo.h"
+
+#include <luster/octahedral.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,17 +76,11 @@ std::string caseName(const Case& c) {
 /// Vulkan SNORM to float: max(c / (2^15 - 1), -1).
 float snorm16(int16_t c) { return std::max(float(c) / 32767.0f, -1.0f); }
 
-/// shaders/passes/core/common.glsl luster_decode_octahedral, operation for operation: sign(0) = +1,
-/// not normalised.
+/// The library's decode (luster/octahedral.h): sign(0) = +1, not normalised.
 cpu::Vec3 decodeOctahedralRaw(float ex, float ey) {
-  float x = ex, y = ey;
-  const float z = 1.0f - std::fabs(ex) - std::fabs(ey);
-  if (z < 0.0f) {
-    const float sx = ex >= 0.0f ? 1.0f : -1.0f, sy = ey >= 0.0f ? 1.0f : -1.0f;
-    x = (1.0f - std::fabs(ey)) * sx;  // n.xy = (1 - abs(n.yx)) * s
-    y = (1.0f - std::fabs(ex)) * sy;
-  }
-  return {x, y, z};
+  cpu::Vec3 n{};
+  octahedral::luster_decode_octahedral(ex, ey, n[0], n[1], n[2]);
+  return n;
 }
 
 /// What the CPU side needs of one rendered G-buffer.

@@ -18,13 +18,11 @@ bool luster_finite(float v) { return !isnan(v) && !isinf(v); }
 bool luster_finite4(vec4 v) { return !any(isnan(v)) && !any(isinf(v)); }
 vec4 luster_sanitize(vec4 c) { return luster_finite4(c) ? c : vec4(0.0); }
 
-// Cigolle et al. 2014 octahedral decode; sign(0) taken as +1.
+#include "luster/octahedral.h"
+
 vec3 luster_decode_octahedral(vec2 e) {
-  vec3 n = vec3(e.x, e.y, 1.0 - abs(e.x) - abs(e.y));
-  if (n.z < 0.0) {
-    vec2 s = vec2(e.x >= 0.0 ? 1.0 : -1.0, e.y >= 0.0 ? 1.0 : -1.0);
-    n.xy = (1.0 - abs(n.yx)) * s;
-  }
+  vec3 n;
+  luster_decode_octahedral(e.x, e.y, n.x, n.y, n.z);
   return n;  // not normalised: the slope n_x / n_z does not need it
 }
 
