@@ -351,11 +351,13 @@ TEST_F(Validation, EveryInvalidContextArgumentIsRejectedAndNamed) {
 TEST_F(Validation, DocumentedFormatsCreateAndDispatchCleanly) {
   // Every documented output format must work with the shaders' storage-image declarations (a
   // declared format that differs from the image's is a validation error).
+  int exercised = 0;
   for (VkFormat of : {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM}) {
     ContextDesc cd = baseContext();
     cd.outputFormat = of;
     Context* c = nullptr;
     if (!engine::formatSupports(*device_, of, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT)) continue;
+    ++exercised;
     ASSERT_EQ(createContext(cd, &c), Result::Success);
     engine::Image o[2];
     for (auto& im : o) im = engine::createImage(*device_, kW, kH, of, VK_IMAGE_USAGE_STORAGE_BIT);
@@ -381,6 +383,7 @@ TEST_F(Validation, DocumentedFormatsCreateAndDispatchCleanly) {
     for (auto& im : o) engine::destroyImage(*device_, im);
     destroyContext(c);
   }
+  EXPECT_GT(exercised, 0) << "the device supports none of the documented output formats as storage images";
 }
 
 }  // namespace
