@@ -8,7 +8,11 @@
 //   * 1e-5 px fold tolerance: rounding of fl(w + i) (see test_reference_behaviour.cpp).
 //   * output forms vs the GPU's own StereoPair: 1e-5 (same shader maths, another specialization);
 //     vs the CPU reference: >= 50 dB PSNR (test_gpu_vs_cpu's bound);
-//     sRGB vs cpu::encodeSrgb of the linear result: 1e-3 (the bound; pow/exp ulps).
+//     sRGB vs the ACES fit + sRGB curve of the linear result, written out here in double
+//     (independently of the shared luster_tonemap / luster_srgb_encode that both the shader and
+//     cpu::encodeSrgb use): 1e-3 (a quarter of an 8-bit step; fp32 pow/exp ulps are ~1e-6).
+//     That double version against hand-computed values: 1e-12 for exact fractions, 1e-7 (1e-8)
+//     for values written to 7 (8) digits.
 #include "gpu_fixture.h"
 #include "synthetic.h"
 
@@ -17,6 +21,42 @@
 
 namespace luster::test {
 namespace {
+
+// Exposure, the ACES filmic fit (Narkowicz 2015) and the sRGB curve from their published
+// formulas, in double: the expected display values of OutputEncoding::TonemappedSrgb.
+double acesFit(double x) {
+  x = std::max(x, 0.0);
+  return std::clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+double srgbCurve(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+cpu::Vec4 tonemappedSrgb(const cpu::Vec4& linear, float exposure) {
+  cpu::Vec4 out;
+  for (size_t c = 0; c < 3; ++c) out[c] = float(srgbCurve(acesFit(double(linear[c]) * double(exposure))));
+  out[3] = linear[3];  // alpha (1 - hole) is not encoded
+  return out;
+}
+
+TEST(TonemapFormulas, MatchHandComputedValues) {
+  // ACES: x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14), worked by hand.
+  EXPECT_EQ(acesFit(0.0), 0.0);
+  EXPECT_NEAR(acesFit(0.18), 0.086724 / 0.324932, 1e-12);  // 0.18 * 0.4818 / (0.18 * 1.0274 + 0.14)
+  EXPECT_NEAR(acesFit(1.0), 2.54 / 3.16, 1e-12);
+  EXPECT_NEAR(acesFit(4.0), 40.28 / 41.38, 1e-12);
+  EXPECT_EQ(acesFit(100.0), 1.0);  // 25103 / 24359.14 > 1: clamped
+  EXPECT_EQ(acesFit(-1.0), 0.0);
+  // sRGB: the linear toe, the knee where both pieces meet (0.04045), and 1.055 * 0.5^(1/2.4) - 0.055.
+  EXPECT_NEAR(srgbCurve(0.001), 0.01292, 1e-12);
+  EXPECT_NEAR(srgbCurve(0.0031308), 0.04044994, 1e-8);
+  EXPECT_NEAR(1.055 * std::pow(0.0031308, 1.0 / 2.4) - 0.055, 0.04044994, 1e-6);  // continuous at the knee
+  EXPECT_NEAR(srgbCurve(0.5), 0.7353570, 1e-7);
+  EXPECT_NEAR(srgbCurve(1.0), 1.0, 1e-12);
+  // The composition at mid grey and at 1.
+  EXPECT_NEAR(srgbCurve(acesFit(0.18)), 0.5534576, 1e-7);
+  EXPECT_NEAR(srgbCurve(acesFit(1.0)), 0.9082305, 1e-7);
+}
 
 class GpuBehaviour : public GpuTest {
  protected:
@@ -283,22 +323,24 @@ TEST_F(GpuOutputForms, AnaglyphIsDuboisOfLeftAndRight) {
   EXPECT_GE(psnrSrgb(g.outputs[0], expectRef), 50.0);
 }
 
-TEST_F(GpuOutputForms, TonemappedSrgbEqualsEncodeSrgbOfLinear) {
+TEST_F(GpuOutputForms, TonemappedSrgbIsAcesThenSrgbCurveOfLinear) {
   for (float exposure : {1.0f, 0.25f}) {
     const engine::GpuFrameResult g = runGpu(frame, s, OutputForm::StereoPair, OutputEncoding::TonemappedSrgb, exposure);
     ASSERT_EQ(g.outputs.size(), 2u);
     for (int e = 0; e < 2; ++e) {
+      ASSERT_EQ(g.outputs[size_t(e)].size(), pair.outputs[size_t(e)].size());
       for (size_t i = 0; i < g.outputs[size_t(e)].size(); ++i) {
-        expectNear(g.outputs[size_t(e)][i], cpu::encodeSrgb(pair.outputs[size_t(e)][i], exposure), 1e-3f,
+        expectNear(g.outputs[size_t(e)][i], tonemappedSrgb(pair.outputs[size_t(e)][i], exposure), 1e-3f,
                    "sRGB eye " + std::to_string(e) + " at " + std::to_string(i));
       }
     }
   }
   // Side-by-side sRGB too (the encoding is applied per form).
   const engine::GpuFrameResult g = runGpu(frame, s, OutputForm::SideBySide, OutputEncoding::TonemappedSrgb, 1.0f);
+  ASSERT_EQ(g.outputs.size(), 1u);
   for (uint32_t y = 0; y < H; ++y) {
     for (uint32_t x = 0; x < W; ++x) {
-      expectNear(g.outputs[0][size_t(y) * 2 * W + x], cpu::encodeSrgb(pair.outputs[0][size_t(y) * W + x], 1.0f), 1e-3f,
+      expectNear(g.outputs[0][size_t(y) * 2 * W + x], tonemappedSrgb(pair.outputs[0][size_t(y) * W + x], 1.0f), 1e-3f,
                  "SBS sRGB left");
     }
   }
@@ -306,7 +348,7 @@ TEST_F(GpuOutputForms, TonemappedSrgbEqualsEncodeSrgbOfLinear) {
 
 TEST_F(GpuOutputForms, TonemappedSrgbAnaglyphIsDuboisOfTonemappedEyes) {
   // Dubois mixes display-linear colours: expected = sRGB(Dubois(tonemap(L), tonemap(R))).
-  // tonemap(x) is recovered from cpu::encodeSrgb by the standard sRGB decode; 1e-3 as above.
+  // tonemap(x) is recovered from the independent tonemappedSrgb by the sRGB decode; 1e-3 as above.
   auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
   auto encode = [](float c) {
     c = std::min(std::max(c, 0.0f), 1.0f);
@@ -314,7 +356,7 @@ TEST_F(GpuOutputForms, TonemappedSrgbAnaglyphIsDuboisOfTonemappedEyes) {
   };
   const engine::GpuFrameResult g = runGpu(frame, s, OutputForm::Anaglyph, OutputEncoding::TonemappedSrgb, 1.0f);
   for (size_t i = 0; i < refL.size(); ++i) {
-    const cpu::Vec4 l = cpu::encodeSrgb(pair.outputs[0][i], 1.0f), r = cpu::encodeSrgb(pair.outputs[1][i], 1.0f);
+    const cpu::Vec4 l = tonemappedSrgb(pair.outputs[0][i], 1.0f), r = tonemappedSrgb(pair.outputs[1][i], 1.0f);
     const cpu::Vec3 a = cpu::anaglyphDubois({decode(l[0]), decode(l[1]), decode(l[2])},
                                             {decode(r[0]), decode(r[1]), decode(r[2])});
     expectNear(g.outputs[0][i], {encode(a[0]), encode(a[1]), encode(a[2]), std::min(l[3], r[3])}, 1e-3f,
