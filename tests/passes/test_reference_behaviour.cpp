@@ -498,7 +498,8 @@ TEST(ReferenceBehaviour, ErrorFallsFromFastToSearchToExact) {
       err[k] += std::fabs(double(r.res.sourceLeft[i]) - double(truth[i]));
       ++n;
     }
-    err[k] /= double(std::max<size_t>(n, 1));
+    ASSERT_GT(n, truth.size() / 2) << "the forward splat covers too few eye samples to compare";
+    err[k] /= double(n);
   }
   EXPECT_GE(err[0], err[1]) << "fast " << err[0] << " search " << err[1];
   EXPECT_GE(err[1], err[2]) << "search " << err[1] << " exact " << err[2];
