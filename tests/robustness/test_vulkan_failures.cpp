@@ -230,6 +230,8 @@ TEST(RobustnessVulkan, CreateContextSurvivesHostAllocationFailureAtEveryStep) {
   }
   std::printf("createContext: %ld allocation points failed in turn: %d OutOfDeviceMemory, %d VulkanError\n", total,
               outOfMemory, vulkanError);
+  // Every run may have made fewer allocations than the first (cache hits); then no failure path ran.
+  EXPECT_GT(outOfMemory + vulkanError, 0) << "no allocation failure reached createContext";
   // The layer reports each failed vkCreate* call as an error message naming the result; that is
   // expected here. Any other message (misuse on a failure path) fails the test.
   int oomReports = 0;
