@@ -2,7 +2,8 @@
 // and then LLVMFuzzerTestOneInput on every regular file of every folder (sorted, recursively)
 // or file named on the command line. A crash, sanitizer report or failed invariant aborts the
 // process, so ctest reports the test as failed. Missing folders are skipped (a target may have
-// no regressions yet). Prints how many inputs ran and how many the entry accepted.
+// no regressions yet), but no input at all is a failure. Prints how many inputs ran and how many
+// the entry accepted.
 #include "fuzz_common.h"
 
 #include <algorithm>
@@ -31,6 +32,10 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    std::printf("replay: no inputs found: nothing was replayed\n");
+    return 1;
+  }
   for (const fs::path& f : files) {
     std::ifstream in(f, std::ios::binary);
     const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
