@@ -39,9 +39,13 @@ TEST(EngineImageIo, ExrRoundTripsEveryChannelCount) {
     EXPECT_EQ(back.channels, channels);
     EXPECT_EQ(back.pixels, img.pixels);  // 32-bit float: exact
   }
-  // No temporaries left behind.
-  for (const auto& e : fs::directory_iterator(dir))
+  // The four files and no temporaries left behind.
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 4u);
   fs::remove_all(dir);
 }
 
