@@ -255,7 +255,9 @@ TEST_F(ConvertGpu, RoundTripMatchesTheDirectLibraryRun) {
   EXPECT_GE(psnrSrgb(viaFiles.left, g.outputs[0]), 60.0);
   EXPECT_GE(psnrSrgb(viaFiles.right, g.outputs[1]), 60.0);
   const size_t n = rt.frame.depth.size();
+  ASSERT_GE(g.debug.size(), 6 * n) << "the direct run returned no debug maps";
   for (size_t p = 0; p < 6; ++p) {
+    ASSERT_EQ(viaFiles.maps[p].size(), n) << convert::kMapNames[p];
     double worst = 0;
     for (size_t i = 0; i < n; ++i) worst = std::max(worst, double(std::fabs(viaFiles.maps[p][i] - g.debug[p * n + i])));
     EXPECT_LE(worst, 1e-3) << convert::kMapNames[p];
@@ -300,6 +302,8 @@ TEST_F(ConvertGpu, GpuMatchesCpuReference) {
     EXPECT_GE(psnrSrgb(a.left, b.left), 50.0) << int(mode);
     EXPECT_GE(psnrSrgb(a.right, b.right), 50.0) << int(mode);
     for (size_t p = 0; p < 6; ++p) {
+      ASSERT_EQ(a.maps[p].size(), set.frame.depth.size()) << convert::kMapNames[p];
+      ASSERT_EQ(b.maps[p].size(), a.maps[p].size()) << convert::kMapNames[p];
       double worst = 0;
       for (size_t i = 0; i < a.maps[p].size(); ++i) worst = std::max(worst, double(std::fabs(a.maps[p][i] - b.maps[p][i])));
       EXPECT_LE(worst, 1e-4) << convert::kMapNames[p];
