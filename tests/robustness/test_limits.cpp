@@ -66,6 +66,20 @@ std::vector<uint8_t> pngHeader(uint32_t w, uint32_t h, uint8_t bitDepth = 8, uin
 
 std::string nested(size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
+/// A GLB holding `text` as its only (JSON) chunk, padded with spaces to 4 bytes.
+std::vector<uint8_t> glbWithJson(std::string text) {
+  while (text.size() % 4) text.push_back(' ');
+  std::vector<uint8_t> out;
+  auto u32 = [&out](uint32_t v) { for (int s = 0; s < 32; s += 8) out.push_back(uint8_t(v >> s)); };
+  u32(0x46546C67u);  // "glTF"
+  u32(2);
+  u32(uint32_t(12 + 8 + text.size()));
+  u32(uint32_t(text.size()));
+  u32(0x4E4F534Au);  // "JSON"
+  out.insert(out.end(), text.begin(), text.end());
+  return out;
+}
+
 // ---------------------------------------------------------------- glTF
 
 TEST(RobustnessLimits, GltfNodeCount) {
@@ -111,11 +125,18 @@ TEST(RobustnessLimits, GltfDeeplyNestedJsonDoesNotOverflowTheStack) {
   // tinygltf converts extras recursively (a stack overflow at this depth before the limit).
   const std::string err = gltfError(dir / "deep.gltf");
   EXPECT_NE(err.find("nesting is deeper than 256 levels (limit)"), std::string::npos) << err;
-  // The same in a GLB's JSON chunk, and a modest depth inside the limit still loads.
+  // The same in a GLB's JSON chunk, and a modest depth inside the limit still loads (both forms).
+  const std::vector<uint8_t> glb = glbWithJson(text);
+  writeBytes(dir / "deep.glb", glb.data(), glb.size());
+  const std::string glbErr = gltfError(dir / "deep.glb");
+  EXPECT_NE(glbErr.find("nesting is deeper than 256 levels (limit)"), std::string::npos) << glbErr;
   std::string ok = tinyGltf().dump();
   ok.insert(ok.size() - 1, ",\"extras\":" + nested(200));
   writeText(dir / "ok.gltf", ok);
   EXPECT_EQ(gltfError(dir / "ok.gltf"), "(loaded)");
+  const std::vector<uint8_t> okGlb = glbWithJson(ok);
+  writeBytes(dir / "ok.glb", okGlb.data(), okGlb.size());
+  EXPECT_EQ(gltfError(dir / "ok.glb"), "(loaded)");
 }
 
 // ---------------------------------------------------------------- scene descriptions
