@@ -63,8 +63,12 @@ std::string bytes(const fs::path& p) {
 
 bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1 && command -v Xvfb > /dev/null 2>&1") == 0; }
 
-#define REQUIRE_XVFB()                                                                             \
-  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped"
+// ./luster installs xvfb and xauth, so in CI (CI set) a missing Xvfb is a failure, not a skip.
+#define REQUIRE_XVFB()                                                                               \
+  if (!haveXvfb()) {                                                                                 \
+    if (std::getenv("CI")) FAIL() << "xvfb-run/Xvfb not installed in CI (./luster deps installs xvfb, xauth)"; \
+    GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped";       \
+  }
 
 /// Max and >1-LSB share of |a - b| over RGB bytes; false when sizes differ.
 bool compare(const fs::path& a, const fs::path& b, int& maxDiff, double& over1, std::string& error) {
