@@ -21,6 +21,7 @@ endfunction()
 
 add_subdirectory(shaders)
 if(LUSTER_BUILD_ENGINE)
+  add_subdirectory(support)
   add_subdirectory(scene)
   add_subdirectory(engine)
   add_subdirectory(metrics)
