@@ -3,25 +3,16 @@
 
 #include <cstdlib>
 
+#include "validated_device.h"
 #include "vk/device.h"
 
 using namespace luster::engine;
-
-namespace {
-void expectNoValidationErrors(const Device& d) {
-  EXPECT_EQ(d.validationErrorCount(), 0u);
-  for (const auto& m : d.validationErrors()) ADD_FAILURE() << m;
-}
-}  // namespace
+using luster::test::expectNoValidationErrors;
+using luster::test::makeValidatedDevice;
 
 TEST(EngineDevice, CreatesLavapipeWithValidation) {
-  DeviceOptions o;
-  o.preference = DevicePreference::Cpu;
-  o.validation = true;
-  o.requireValidation = true;
-  std::string err;
-  auto dev = Device::create(o, err);
-  ASSERT_TRUE(dev) << err;
+  auto dev = makeValidatedDevice();
+  ASSERT_TRUE(dev);
   EXPECT_TRUE(dev->isCpu());
   EXPECT_NE(dev->name().find("llvmpipe"), std::string::npos) << dev->name();
   EXPECT_GE(dev->properties().apiVersion, VK_API_VERSION_1_3);
@@ -60,13 +51,8 @@ TEST(EngineDevice, UnmetGpuPreferenceIsAClearError) {
 }
 
 TEST(EngineDevice, BufferAndImageRoundTrip) {
-  DeviceOptions o;
-  o.preference = DevicePreference::Cpu;
-  o.validation = true;
-  o.requireValidation = true;
-  std::string err;
-  auto dev = Device::create(o, err);
-  ASSERT_TRUE(dev) << err;
+  auto dev = makeValidatedDevice();
+  ASSERT_TRUE(dev);
   {
     // Upload RGBA8 with 3 mips (exercises the blit chain), read mip 0 back.
     const uint32_t w = 8, h = 4;

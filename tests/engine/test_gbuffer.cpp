@@ -12,7 +12,7 @@
 #include <cmath>
 
 using namespace luster::engine;
-using namespace luster::engine::test;
+using namespace luster::test;
 
 namespace {
 
@@ -169,11 +169,11 @@ bool interior(const TestCamera& c, uint32_t x, uint32_t y, Hit& hit) {
 
 glm::vec3 rgb(const FloatImage& img, uint32_t x, uint32_t y) { return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)}; }
 
-class EngineGBuffer : public ::testing::Test {
+class EngineGBuffer : public ValidatedDeviceTest {
  protected:
   void SetUp() override {
-    dev = makeValidatedDevice();
-    ASSERT_TRUE(dev);
+    ValidatedDeviceTest::SetUp();
+    if (HasFatalFailure()) return;
     scene = makeScene();
     std::string err;
     pass = GBufferPass::create(*dev, scene, err);
@@ -184,9 +184,8 @@ class EngineGBuffer : public ::testing::Test {
   void TearDown() override {
     if (pass) pass->destroyTargets(targets);
     pass.reset();
-    if (dev) expectNoValidationErrors(*dev);
+    ValidatedDeviceTest::TearDown();
   }
-  std::unique_ptr<Device> dev;
   Scene scene;
   std::unique_ptr<GBufferPass> pass;
   GBufferTargets targets;

@@ -3,10 +3,9 @@
 
 #include "engine/engine_shared.h"
 #include "io/image_io.h"
+#include "test_files.h"
 
 #include <glm/glm.hpp>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,11 +15,7 @@ using namespace luster::engine;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path tempDir() {
-  fs::path d = fs::temp_directory_path() / ("luster-io-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path tempDir() { return luster::test::freshTestDir("luster_image_io"); }
 }  // namespace
 
 TEST(EngineImageIo, ExrRoundTripsEveryChannelCount) {

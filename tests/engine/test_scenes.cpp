@@ -11,7 +11,7 @@
 #include <map>
 
 using namespace luster::engine;
-using namespace luster::engine::test;
+using namespace luster::test;
 namespace fs = std::filesystem;
 
 namespace {

@@ -6,6 +6,7 @@
 #include "options.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_description.h"
+#include "test_files.h"
 
 #include <io/image_io.h>
 
@@ -23,19 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path freshDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(::testing::TempDir()) / "luster_robustness" / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using luster::test::writeBytes;
+using luster::test::writeText;
 
-void writeBytes(const fs::path& p, const void* data, size_t n) {
-  std::ofstream out(p, std::ios::binary);
-  out.write(static_cast<const char*>(data), std::streamsize(n));
-}
-void writeText(const fs::path& p, const std::string& s) { writeBytes(p, s.data(), s.size()); }
+fs::path freshDir() { return luster::test::freshTestDir("luster_robustness"); }
 
 /// A one-triangle glTF with its buffer as a data URI (3 float3 positions + 3 uint16 indices).
 json tinyGltf() {

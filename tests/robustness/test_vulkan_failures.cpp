@@ -3,6 +3,7 @@
 // every allocation luster::createContext makes (a failing VkAllocationCallbacks), each giving a
 // clear error and leaving nothing allocated. Device loss cannot be forced on lavapipe (see
 // docs/robustness.md).
+#include "validated_device.h"
 #include "vk/device.h"
 
 #include <luster/passes.h>
@@ -179,13 +180,8 @@ struct Messages {
 };
 
 TEST(RobustnessVulkan, CreateContextSurvivesHostAllocationFailureAtEveryStep) {
-  DeviceOptions o;
-  o.preference = DevicePreference::Cpu;
-  o.validation = true;
-  o.requireValidation = true;
-  std::string err;
-  auto dev = Device::create(o, err);
-  ASSERT_TRUE(dev) << err;
+  auto dev = luster::test::makeValidatedDevice();
+  ASSERT_TRUE(dev);
 
   FailingAllocator alloc;
   const VkAllocationCallbacks cb = alloc.callbacks();
