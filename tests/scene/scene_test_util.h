@@ -1,6 +1,8 @@
 // Scene tests: helpers to find the shared assets and to write small glTF files (valid or
-// deliberately broken) into a temporary folder.
+// deliberately broken) into a temporary folder (folder and file helpers from tests/support).
 #pragma once
+
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -9,7 +11,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -32,26 +33,7 @@ inline std::string sharedAssets() {
                  << "the CMake cache variable LUSTER_ASSETS_DIR sets it for ctest)"
 
 /// A fresh, empty folder under the gtest temp dir, named after the running test.
-inline fs::path freshDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(::testing::TempDir()) / "luster_scene_tests" /
-                 (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-inline void writeBytes(const fs::path& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-}
-
-inline void writeText(const fs::path& path, const std::string& text) { writeBytes(path, text.data(), text.size()); }
-
-inline std::vector<uint8_t> readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+inline fs::path freshDir() { return freshTestDir("luster_scene_tests"); }
 
 /// A minimal glTF: one CCW triangle in the z = 0 plane (normal +Z), POSITION only, uint16
 /// indices, one node, one scene. Tests edit `json` and `bin` to break it in one place.
