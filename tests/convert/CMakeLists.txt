@@ -2,7 +2,7 @@
 # GPU against --cpu, every bad input (the binary run as a subprocess) and batches.
 luster_add_test(convert_tests
   SOURCES test_convert.cpp test_convert_cli.cpp
-  LIBS luster_convert_lib luster_pass_test_support
+  LIBS luster_convert_lib luster_pass_test_support luster_test_support
   LABELS convert)
 target_compile_definitions(convert_tests PRIVATE LUSTER_CONVERT_EXE="$<TARGET_FILE:luster-convert>")
 add_dependencies(convert_tests luster-convert)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "png16.h"
+#include "test_files.h"
 
 #include <io/image_io.h>
 #include <luster/reference.h>
@@ -9,12 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,24 +20,8 @@ namespace luster::test {
 
 namespace fs = std::filesystem;
 
-/// A fresh folder per test, unique per process so ctest -j is safe (left for inspection; the next
-/// run of the same test removes it).
-inline std::string tempDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path p = fs::temp_directory_path() /
-               ("luster-convert-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-                std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+/// A fresh folder per test (left for inspection; the next run of the same test removes it).
+inline std::string tempDir() { return freshTestDir("luster_convert").string(); }
 
 struct ToolRun {
   int rc = -1;
@@ -53,8 +35,8 @@ inline ToolRun runTool(const std::string& args, const std::string& scratch) {
   const int status = std::system(cmd.c_str());
   ToolRun r;
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
+  r.out = readText(o);
+  r.err = readText(e);
   return r;
 }
 

@@ -1,15 +1,17 @@
 // luster-convert in-process tests: option parsing, known-answer conversions (a fronto-parallel
 // plane shifts by the requested disparity; a highlight moves by w_b against its surface), the
 // round trip layers -> files -> convert against the direct library run, and GPU against --cpu.
-// GPU tests use the passes' validated device fixture (validation + synchronization validation on,
-// requireValidation; TearDown fails the test on any validation error).
+// GPU tests use the shared validated device fixture (tests/support: validation + synchronization
+// validation on, requireValidation; TearDown fails the test on any validation error).
 #include "convert.h"
 #include "convert_test_util.h"
 #include "example.h"
-#include "gpu_fixture.h"
 #include "inputs.h"
 #include "options.h"
+#include "stereo/frame_runner.h"
 #include "synthetic.h"
+#include "validated_device.h"
+#include "worst_diff.h"
 
 #include <algorithm>
 #include <cmath>
@@ -175,13 +177,17 @@ TEST(ConvertKnownAnswer, DisparityKindReproducesTheFile) {
   checkPlane(cpu, a, 4.0, 1.5);
 }
 
-class ConvertGpu : public GpuTest {};
+/// A validated device of the default kind (LUSTER_DEVICE, else a GPU if any, else lavapipe).
+class ConvertGpu : public ValidatedDeviceTest {
+ protected:
+  engine::DevicePreference devicePreference() const override { return engine::DevicePreference::Auto; }
+};
 
 TEST_F(ConvertGpu, PlaneShiftsAndHighlightMovesGpu) {
   const std::string dir = tempDir();
   std::vector<std::string> args = writePlaneScene(dir);
   args.insert(args.end(), {"--max-disparity", "5"});
-  convert::Runner gpu(false, device_.get());
+  convert::Runner gpu(false, dev.get());
   checkPlane(gpu, args, 5.0, 1.5);
 }
 
@@ -244,12 +250,13 @@ TEST_F(ConvertGpu, RoundTripMatchesTheDirectLibraryRun) {
   for (size_t i = 0; i < rt.frame.depth.size(); ++i) ASSERT_NEAR(set.frame.depth[i], rt.frame.depth[i], 1e-6f) << i;
   for (int k = 0; k < 16; ++k) EXPECT_NEAR(set.settings.projection[k], rt.settings.projection[k], 1e-5f) << k;
 
-  convert::Runner gpu(false, device_.get());
+  convert::Runner gpu(false, dev.get());
   convert::RunResult viaFiles;
   ASSERT_TRUE(gpu.run(set, true, viaFiles, err)) << err;
-  engine::FrameRunner& direct = runner();
+  const std::unique_ptr<engine::FrameRunner> direct = engine::FrameRunner::create(*dev, 512, 512, 128.0f, err);
+  ASSERT_TRUE(direct) << err;
   engine::GpuFrameResult g;
-  ASSERT_EQ(direct.run(rt.frame, rt.settings, OutputForm::StereoPair, OutputEncoding::Linear, 1.0f, true, g, err),
+  ASSERT_EQ(direct->run(rt.frame, rt.settings, OutputForm::StereoPair, OutputEncoding::Linear, 1.0f, true, g, err),
             Result::Success)
       << err;
   EXPECT_GE(psnrSrgb(viaFiles.left, g.outputs[0]), 60.0);
@@ -258,9 +265,8 @@ TEST_F(ConvertGpu, RoundTripMatchesTheDirectLibraryRun) {
   ASSERT_GE(g.debug.size(), 6 * n) << "the direct run returned no debug maps";
   for (size_t p = 0; p < 6; ++p) {
     ASSERT_EQ(viaFiles.maps[p].size(), n) << convert::kMapNames[p];
-    double worst = 0;
-    for (size_t i = 0; i < n; ++i) worst = std::max(worst, double(std::fabs(viaFiles.maps[p][i] - g.debug[p * n + i])));
-    EXPECT_LE(worst, 1e-3) << convert::kMapNames[p];
+    const WorstDiff d = worstAbsDiff(viaFiles.maps[p].data(), g.debug.data() + p * n, n);
+    EXPECT_LE(d.worst, 1e-3f) << convert::kMapNames[p] << " at " << d.at;
   }
   // And the CPU path against the direct CPU reference run.
   convert::Runner cpuRunner(true);
@@ -295,7 +301,7 @@ TEST_F(ConvertGpu, GpuMatchesCpuReference) {
       << err;
   for (DibrMode mode : {DibrMode::Exact, DibrMode::Search, DibrMode::Fast}) {
     set.settings.mode = mode;
-    convert::Runner gpu(false, device_.get()), cpuRunner(true);
+    convert::Runner gpu(false, dev.get()), cpuRunner(true);
     convert::RunResult a, b;
     ASSERT_TRUE(gpu.run(set, true, a, err)) << err;
     ASSERT_TRUE(cpuRunner.run(set, true, b, err)) << err;
@@ -303,10 +309,8 @@ TEST_F(ConvertGpu, GpuMatchesCpuReference) {
     EXPECT_GE(psnrSrgb(a.right, b.right), 50.0) << int(mode);
     for (size_t p = 0; p < 6; ++p) {
       ASSERT_EQ(a.maps[p].size(), set.frame.depth.size()) << convert::kMapNames[p];
-      ASSERT_EQ(b.maps[p].size(), a.maps[p].size()) << convert::kMapNames[p];
-      double worst = 0;
-      for (size_t i = 0; i < a.maps[p].size(); ++i) worst = std::max(worst, double(std::fabs(a.maps[p][i] - b.maps[p][i])));
-      EXPECT_LE(worst, 1e-4) << convert::kMapNames[p];
+      const WorstDiff d = worstAbsDiff(a.maps[p], b.maps[p]);
+      EXPECT_LE(d.worst, 1e-4f) << convert::kMapNames[p] << " at " << d.at;
     }
   }
 }

@@ -94,7 +94,7 @@ void expectRefused(const std::string& args, const std::string& message, int rc, 
 }
 
 void truncateFile(const std::string& from, const std::string& to, double fraction) {
-  const std::string bytes = slurp(from);
+  const std::string bytes = readText(from);
   std::ofstream(to, std::ios::binary).write(bytes.data(), std::streamsize(double(bytes.size()) * fraction));
 }
 
