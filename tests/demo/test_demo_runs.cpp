@@ -6,6 +6,7 @@
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 #include "stereo.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <sys/wait.h>
 
@@ -42,23 +42,13 @@ int run(const fs::path& dir, const std::string& args, std::string& log, bool xvf
   const std::string cmd = "cd '" + dir.string() + "' && rm -f run.rc && LUSTER_VALIDATION=1 timeout 300 " + body +
                           " > run.log 2>&1";
   const int status = std::system(cmd.c_str());
-  std::ifstream f(dir / "run.log");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  log = ss.str();
+  log = luster::test::readText(dir / "run.log");
   if (xvfb) {
     std::ifstream rc(dir / "run.rc");
     int code = -1;
     if (rc >> code) return code;
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1 && command -v Xvfb > /dev/null 2>&1") == 0; }
@@ -109,7 +99,7 @@ TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".png" && e.path().extension() != ".exr") continue;
     ++files;
-    EXPECT_EQ(bytes(e.path()), bytes(b / name)) << name << " differs between two runs";
+    EXPECT_EQ(luster::test::readText(e.path()), luster::test::readText(b / name)) << name << " differs between two runs";
   }
   EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
 }
