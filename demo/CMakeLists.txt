@@ -10,7 +10,7 @@ target_include_directories(luster_demo_constraints PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(luster_demo_constraints PUBLIC luster::passes glm::glm PRIVATE nlohmann_json::nlohmann_json)
 luster_target_warnings(luster_demo_constraints)
 
-add_executable(luster-demo main.cpp headless.cpp viewer.cpp viewer_ui.cpp)
+add_executable(luster-demo main.cpp headless.cpp viewer.cpp viewer_ui.cpp viewer_anchors.cpp)
 target_link_libraries(luster-demo PRIVATE luster_stereo luster_scene luster_window luster_demo_constraints
                       PkgConfig::IMGUI)
 luster_target_warnings(luster-demo)

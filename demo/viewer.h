@@ -1,5 +1,5 @@
-// luster-demo's interactive viewer: the state shared by the frame loop (viewer.cpp) and the
-// control panel / keyboard (viewer_ui.cpp).
+// luster-demo's interactive viewer: the state shared by the frame loop (viewer.cpp), the
+// control panel / keyboard / walking (viewer_ui.cpp) and the constraints on screen (viewer_anchors.cpp).
 #pragma once
 
 #include "constraints.h"
@@ -7,6 +7,8 @@
 #include "window/present_pass.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 struct GLFWwindow;
 
@@ -58,5 +60,41 @@ void drawPanel(ViewerState& s, const FrameStats& stats, const std::string& devic
 /// Next view in the automation cycle: the five image views, then every map plane.
 void nextViewInCycle(ViewerState& s);
 const char* viewName(engine::DisplayView v, int plane);
+
+/// Right-button drag state between frames.
+struct MouseLook {
+  bool held = false;
+  double lastX = 0, lastY = 0;
+};
+/// WASD/QE or a right-button drag leave the walkthrough at the current pose and walk freely
+/// (uiHasKeyboard / uiHasMouse: the panel has them, then they do not walk).
+void walkWithKeysAndMouse(GLFWwindow* w, bool uiHasKeyboard, bool uiHasMouse, const glm::mat4& walkPose, float dt,
+                          ViewerState& s, MouseLook& mouse);
+
+// ---- constraints on screen (viewer_anchors.cpp)
+
+/// Per anchor, from the previous frame's depth probes: its position then and whether it was visible.
+using Visibility = std::vector<std::pair<glm::vec3, bool>>;
+using Probes = std::vector<std::pair<int, ProjectedAnchor>>;  ///< anchor index, where it projects
+
+/// Window cursor to output pixel of the cyclopean view (eye views are taken as cyclopean: the
+/// click lands within the disparity of the intended point, which the depth read-back absorbs).
+bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss,
+                    float& x, float& y);
+/// The anchors on screen become this frame's constraints (occlusion from the last frame's probes:
+/// one frame late while the camera moves, exact when it stands still); each gets a depth probe.
+void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility, const glm::mat4& cameraWorld,
+                         const glm::mat4& proj, const Options& o, std::vector<luster::Constraint>& active,
+                         Probes& probes);
+/// Rings (falloff radius) and dots at the anchors: yellow selected, white active, grey hidden
+/// (between ImGui::NewFrame and ImGui::Render).
+void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active,
+                       const engine::PresentParams& pp, uint32_t ss);
+/// Copies the cyclopean depth at each probe's pixel into `buffer` (one float each), host-visible
+/// once the frame's fence has signalled.
+void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss,
+                       const engine::Buffer& buffer);
+/// Ctrl+S / Ctrl+L: write or read the constraints file.
+void saveOrLoadConstraintsOnKey(ViewerState& s, std::string& error);
 
 }  // namespace luster::demo

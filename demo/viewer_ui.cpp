@@ -1,4 +1,4 @@
-// luster-demo viewer: keyboard shortcuts and the Dear ImGui control panel.
+// luster-demo viewer: keyboard shortcuts, walking with keys and mouse, and the Dear ImGui control panel.
 #include "viewer.h"
 
 #include "luster_shared.h"
@@ -187,6 +187,35 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
     if (keys && end) ImGui::TextUnformatted(keys, end);
   }
   ImGui::End();
+}
+
+void walkWithKeysAndMouse(GLFWwindow* gw, bool uiHasKeyboard, bool uiHasMouse, const glm::mat4& walkPose, float dt,
+                          ViewerState& s, MouseLook& mouse) {
+  if (!uiHasKeyboard) {
+    glm::vec3 move(0.0f);
+    const glm::vec3 f = s.camera.forward(), r = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
+    if (glfwGetKey(gw, GLFW_KEY_W) == GLFW_PRESS) move += f;
+    if (glfwGetKey(gw, GLFW_KEY_S) == GLFW_PRESS) move -= f;
+    if (glfwGetKey(gw, GLFW_KEY_D) == GLFW_PRESS) move += r;
+    if (glfwGetKey(gw, GLFW_KEY_A) == GLFW_PRESS) move -= r;
+    if (glfwGetKey(gw, GLFW_KEY_E) == GLFW_PRESS) move.y += 1.0f;
+    if (glfwGetKey(gw, GLFW_KEY_Q) == GLFW_PRESS) move.y -= 1.0f;
+    if (glm::length(move) > 0.0f) {
+      if (!s.freeWalk) s.camera.lookFrom(walkPose), s.freeWalk = true;
+      const bool fast = glfwGetKey(gw, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+      s.camera.position += glm::normalize(move) * s.moveSpeed * (fast ? 4.0f : 1.0f) * dt;
+    }
+  }
+  double cx = 0, cy = 0;
+  glfwGetCursorPos(gw, &cx, &cy);
+  const bool held = glfwGetMouseButton(gw, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !uiHasMouse;
+  if (held && mouse.held) {
+    if (!s.freeWalk) s.camera.lookFrom(walkPose), s.freeWalk = true;
+    s.camera.yaw += float(cx - mouse.lastX) * 0.003f;
+    s.camera.pitch = std::clamp(s.camera.pitch - float(cy - mouse.lastY) * 0.003f, -1.5f, 1.5f);
+  }
+  mouse.held = held, mouse.lastX = cx, mouse.lastY = cy;
+  if (!s.freeWalk) s.camera.lookFrom(walkPose);  // F then starts walking from here
 }
 
 }  // namespace luster::demo
