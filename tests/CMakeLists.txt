@@ -32,7 +32,7 @@ endif()
 add_subdirectory(passes)
 add_subdirectory(consumer)
 
-# Robustness (issue #7): Vulkan failure paths and input limits (tests/robustness), and the fuzz
+# Robustness (docs/robustness.md): Vulkan failure paths and input limits (tests/robustness), and the fuzz
 # targets' regression replays (tests/fuzz; the libFuzzer binaries only with -DLUSTER_FUZZ=ON).
 if(LUSTER_BUILD_ENGINE)
   add_subdirectory(robustness)

@@ -340,7 +340,8 @@ double Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record)
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
-    // Wall time around submit + wait: on lavapipe raster timestamps are unreliable (anchors.md).
+    // Wall time around submit + wait: on lavapipe, timestamps around raster work are unreliable
+    // (docs/benchmark.md, "Per-pass split on lavapipe").
     const auto t0 = std::chrono::steady_clock::now();
     if (vkQueueSubmit2(d.queue, 1, &si, d.fence) == VK_SUCCESS &&
         vkWaitForFences(d.device, 1, &d.fence, VK_TRUE, UINT64_MAX) == VK_SUCCESS) {

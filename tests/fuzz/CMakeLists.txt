@@ -1,4 +1,4 @@
-# Fuzz targets (issue #7). Each fuzz_<name>.cpp defines LLVMFuzzerTestOneInput for one input
+# Fuzz targets (docs/robustness.md). Each fuzz_<name>.cpp defines LLVMFuzzerTestOneInput for one input
 # format. Two builds of the same sources:
 #   * always: fuzz_replay_<name> (replay_main.cpp, no libFuzzer) and the ctest test
 #     fuzz_replay.<name>, which runs every file in regressions/<name>/ (inputs that once crashed

@@ -1,6 +1,6 @@
-# Robustness (issue #7). Vulkan failure paths (need lavapipe: gpu label) and input limits with
+# Robustness: Vulkan failure paths (need lavapipe: gpu label) and input limits with clear errors
+# (CPU only). docs/robustness.md summarises what each covers.
 find_package(nlohmann_json REQUIRED)
-# clear errors (CPU only). docs/robustness.md summarises what each covers.
 luster_add_test(robustness_vulkan_tests
   SOURCES test_vulkan_failures.cpp
   LIBS luster_engine luster::passes luster_test_support

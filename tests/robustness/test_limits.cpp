@@ -1,4 +1,4 @@
-// Limits with clear errors (issue #7): counts, sizes and nesting that a hostile or broken file can
+// Limits with clear errors: counts, sizes and nesting that a hostile or broken file can
 // push past, in every reader of the engine and of luster-convert. Each case checks the message
 // names the limit. Deeply nested JSON (100 000 levels) must be refused or loaded, never overflow
 // the stack. CPU only.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer test run (issue #7): configures the asan preset (clang, LUSTER_SANITIZE=ON:
+# The sanitizer test run (docs/robustness.md): configures the asan preset (clang, LUSTER_SANITIZE=ON:
 # AddressSanitizer + UndefinedBehaviorSanitizer, UB fatal), builds, and runs ctest.
 #
 #   tests/sanitizers/run.sh [extra ctest flags]
