@@ -81,7 +81,7 @@ bool loadConstraints(const std::string& path, std::vector<Anchor>& out, std::str
   std::ifstream f(path, std::ios::binary);
   if (!f) return error = "cannot open " + path + ".", false;
   std::string text(1u << 20, '\0');
-  f.read(&text[0], std::streamsize(text.size()));
+  f.read(text.data(), std::streamsize(text.size()));
   text.resize(size_t(f.gcount()));
   if (f.peek() != std::char_traits<char>::eof()) return error = path + " is larger than 1 MiB.", false;
   if (!parseConstraints(text, out, error)) return error = path + ": " + error, false;

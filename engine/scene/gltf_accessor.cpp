@@ -215,7 +215,7 @@ bool readFloats(const tinygltf::Model& model, int index, int components, std::ve
     for (int c = 0; c < components; ++c)
       out[e * static_cast<size_t>(components) + static_cast<size_t>(c)] = toFloat(p + c * cs, ct, norm);
   };
-  if (!forEachElement(model, index, *a, static_cast<size_t>(cs * components), convert, err)) return false;
+  if (!forEachElement(model, index, *a, static_cast<size_t>(cs) * static_cast<size_t>(components), convert, err)) return false;
   for (size_t i = 0; i < out.size() && !allowNonFinite; ++i) {
     if (!std::isfinite(out[i])) {
       err = "accessor " + std::to_string(index) + " element " + std::to_string(i / static_cast<size_t>(components)) +

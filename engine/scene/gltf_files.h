@@ -37,7 +37,7 @@ tinygltf::FsCallbacks sandboxCallbacks(Sandbox& sandbox);
 
 /// tinygltf image callback: refuses images over kMaxTextureSize before decoding, then
 /// decodes with tinygltf's stb-based loader (to 8 or 16 bits per channel, RGBA).
-bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::string* err, std::string* warn,
+bool limitedImageLoader(tinygltf::Image* image, int imageIndex, std::string* err, std::string* warn,
                         int reqWidth, int reqHeight, const unsigned char* bytes, int size, void* user);
 
 }  // namespace luster::engine::gltf_detail

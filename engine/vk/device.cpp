@@ -235,10 +235,10 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
       }
     }
   }
-  if (pref == DevicePreference::Cpu) { d.physical = cpu; d.family = cpuFamily; }
-  else if (pref == DevicePreference::Gpu) { d.physical = best; d.family = bestFamily; }
-  else if (best) { d.physical = best; d.family = bestFamily; }
-  else { d.physical = cpu; d.family = cpuFamily; }
+  // Cpu: lavapipe; Gpu: the best GPU (none is an error below); Auto: the best GPU, else lavapipe.
+  const bool useGpu = pref == DevicePreference::Gpu || (pref == DevicePreference::Auto && best != VK_NULL_HANDLE);
+  d.physical = useGpu ? best : cpu;
+  d.family = useGpu ? bestFamily : cpuFamily;
   if (!d.physical) {
     const char* want = pref == DevicePreference::Cpu ? "a CPU (lavapipe) device"
                      : pref == DevicePreference::Gpu ? "a GPU" : "any device";

@@ -27,7 +27,7 @@ const std::string kDemo = LUSTER_DEMO_BIN;
 const std::string kCommon = " --size 148x92 --frames 3 --device cpu";
 
 fs::path outDir(const std::string& name) {
-  const fs::path d = fs::path(LUSTER_TEST_OUT) / "out" / name;
+  fs::path d = fs::path(LUSTER_TEST_OUT) / "out" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -28,7 +28,7 @@ inline std::string sharedAssets() {
 
 #define LUSTER_REQUIRE_ASSETS(dir)                                                                     \
   const std::string dir = ::luster::test::sharedAssets();                                              \
-  if (dir.empty())                                                                                     \
+  if ((dir).empty())                                                                                   \
     GTEST_SKIP() << "shared assets not found: set LUSTER_ASSETS_DIR to the ../shared/assets folder (" \
                  << "the CMake cache variable LUSTER_ASSETS_DIR sets it for ctest)"
 

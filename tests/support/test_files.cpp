@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 fs::path freshTestDir(const std::string& group) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "no-test";
-  const fs::path dir = fs::path(::testing::TempDir()) / group / name;
+  fs::path dir = fs::path(::testing::TempDir()) / group / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

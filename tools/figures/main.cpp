@@ -354,6 +354,7 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
   auto zoomFor = [&](Rect r, int panels) { return std::max(1, std::min(6, (640 - 4 * (panels - 1)) / (panels * r.w))); };
   auto cropRow = [&](const std::vector<const Rgb*>& imgs, Rect r) {
     std::vector<Rgb> p;
+    p.reserve(imgs.size());
     for (const Rgb* im : imgs) p.push_back(crop(*im, r, zoomFor(r, int(imgs.size()))));
     return hstack(p);
   };
