@@ -235,10 +235,10 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
       }
     }
   }
-  if (pref == DevicePreference::Cpu) { d.physical = cpu; d.family = cpuFamily; }
-  else if (pref == DevicePreference::Gpu) { d.physical = best; d.family = bestFamily; }
-  else if (best) { d.physical = best; d.family = bestFamily; }
-  else { d.physical = cpu; d.family = cpuFamily; }
+  // Cpu: lavapipe; Gpu: the best GPU (none is an error below); Auto: the best GPU, else lavapipe.
+  const bool useGpu = pref == DevicePreference::Gpu || (pref == DevicePreference::Auto && best != VK_NULL_HANDLE);
+  d.physical = useGpu ? best : cpu;
+  d.family = useGpu ? bestFamily : cpuFamily;
   if (!d.physical) {
     const char* want = pref == DevicePreference::Cpu ? "a CPU (lavapipe) device"
                      : pref == DevicePreference::Gpu ? "a GPU" : "any device";
@@ -340,7 +340,8 @@ double Device::submitAndWait(const std::function<void(VkCommandBuffer)>& record)
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
-    // Wall time around submit + wait: on lavapipe raster timestamps are unreliable (anchors.md).
+    // Wall time around submit + wait: on lavapipe, timestamps around raster work are unreliable
+    // (docs/benchmark.md, "Per-pass split on lavapipe").
     const auto t0 = std::chrono::steady_clock::now();
     if (vkQueueSubmit2(d.queue, 1, &si, d.fence) == VK_SUCCESS &&
         vkWaitForFences(d.device, 1, &d.fence, VK_TRUE, UINT64_MAX) == VK_SUCCESS) {

@@ -6,6 +6,7 @@
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 #include "stereo.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <sys/wait.h>
 
@@ -27,7 +27,7 @@ const std::string kDemo = LUSTER_DEMO_BIN;
 const std::string kCommon = " --size 148x92 --frames 3 --device cpu";
 
 fs::path outDir(const std::string& name) {
-  const fs::path d = fs::path(LUSTER_TEST_OUT) / "out" / name;
+  fs::path d = fs::path(LUSTER_TEST_OUT) / "out" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -42,10 +42,7 @@ int run(const fs::path& dir, const std::string& args, std::string& log, bool xvf
   const std::string cmd = "cd '" + dir.string() + "' && rm -f run.rc && LUSTER_VALIDATION=1 timeout 300 " + body +
                           " > run.log 2>&1";
   const int status = std::system(cmd.c_str());
-  std::ifstream f(dir / "run.log");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  log = ss.str();
+  log = luster::test::readText(dir / "run.log");
   if (xvfb) {
     std::ifstream rc(dir / "run.rc");
     int code = -1;
@@ -54,17 +51,14 @@ int run(const fs::path& dir, const std::string& args, std::string& log, bool xvf
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string bytes(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1 && command -v Xvfb > /dev/null 2>&1") == 0; }
 
-#define REQUIRE_XVFB()                                                                             \
-  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped"
+// ./luster installs xvfb and xauth, so in CI (CI set) a missing Xvfb is a failure, not a skip.
+#define REQUIRE_XVFB()                                                                               \
+  if (!haveXvfb()) {                                                                                 \
+    if (std::getenv("CI")) FAIL() << "xvfb-run/Xvfb not installed in CI (./luster deps installs xvfb, xauth)"; \
+    GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped";       \
+  }
 
 /// Max and >1-LSB share of |a - b| over RGB bytes; false when sizes differ.
 bool compare(const fs::path& a, const fs::path& b, int& maxDiff, double& over1, std::string& error) {
@@ -105,7 +99,7 @@ TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".png" && e.path().extension() != ".exr") continue;
     ++files;
-    EXPECT_EQ(bytes(e.path()), bytes(b / name)) << name << " differs between two runs";
+    EXPECT_EQ(luster::test::readText(e.path()), luster::test::readText(b / name)) << name << " differs between two runs";
   }
   EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
 }

@@ -3,10 +3,9 @@
 
 #include "engine/engine_shared.h"
 #include "io/image_io.h"
+#include "test_files.h"
 
 #include <glm/glm.hpp>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,11 +15,7 @@ using namespace luster::engine;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path tempDir() {
-  fs::path d = fs::temp_directory_path() / ("luster-io-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path tempDir() { return luster::test::freshTestDir("luster_image_io"); }
 }  // namespace
 
 TEST(EngineImageIo, ExrRoundTripsEveryChannelCount) {
@@ -39,9 +34,13 @@ TEST(EngineImageIo, ExrRoundTripsEveryChannelCount) {
     EXPECT_EQ(back.channels, channels);
     EXPECT_EQ(back.pixels, img.pixels);  // 32-bit float: exact
   }
-  // No temporaries left behind.
-  for (const auto& e : fs::directory_iterator(dir))
+  // The four files and no temporaries left behind.
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 4u);
   fs::remove_all(dir);
 }
 
