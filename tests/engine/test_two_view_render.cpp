@@ -18,7 +18,7 @@
 
 using namespace luster;
 using namespace luster::engine;
-using namespace luster::engine::test;
+using namespace luster::test;
 
 namespace {
 
