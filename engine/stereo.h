@@ -31,23 +31,27 @@ struct StereoRig {
   float zeroParallaxDistance = 3.0f;  ///< zc, world units, > 0
 };
 
-/// eye = -1 for the left eye, +1 for the right eye.
-inline glm::mat4 eyeView(const glm::mat4& centreView, const StereoRig& rig, float eye) {
+/// Which eye. Its sign is the pass library's eye sign g (shaders/passes/core/dibr.glsl): +1 left,
+/// -1 right; a centre-view point moves by g * d in the eye, and the eye sits at -g * b / 2.
+enum class Eye { Left, Right };
+constexpr float eyeSign(Eye eye) { return eye == Eye::Left ? 1.0f : -1.0f; }
+
+inline glm::mat4 eyeView(const glm::mat4& centreView, const StereoRig& rig, Eye eye) {
   glm::mat4 t(1.0f);
-  t[3][0] = -eye * 0.5f * rig.interaxial;  // moving the camera by +x moves the world by -x
+  t[3][0] = eyeSign(eye) * 0.5f * rig.interaxial;  // the camera at -g*b/2 moves the world by +g*b/2
   return t * centreView;
 }
 
-inline glm::mat4 eyeProjection(const glm::mat4& centreProjection, const StereoRig& rig, float eye) {
+inline glm::mat4 eyeProjection(const glm::mat4& centreProjection, const StereoRig& rig, Eye eye) {
   glm::mat4 p = centreProjection;
-  // ndc_x gains -m[2][0]; the shear -(eye) * m00 * b / (2 zc) puts zero parallax at zc.
-  p[2][0] += -eye * centreProjection[0][0] * 0.5f * rig.interaxial / rig.zeroParallaxDistance;
+  // ndc_x gains -m[2][0]; the shear g * m00 * b / (2 zc) puts zero parallax at zc.
+  p[2][0] += eyeSign(eye) * centreProjection[0][0] * 0.5f * rig.interaxial / rig.zeroParallaxDistance;
   return p;
 }
 
 /// The eye's position in world space (for shading the specular layer from that eye).
-inline glm::vec3 eyePosition(const glm::mat4& centreCameraWorld, const StereoRig& rig, float eye) {
-  return glm::vec3(centreCameraWorld * glm::vec4(eye * 0.5f * rig.interaxial, 0.0f, 0.0f, 1.0f));
+inline glm::vec3 eyePosition(const glm::mat4& centreCameraWorld, const StereoRig& rig, Eye eye) {
+  return glm::vec3(centreCameraWorld * glm::vec4(-eyeSign(eye) * 0.5f * rig.interaxial, 0.0f, 0.0f, 1.0f));
 }
 
 }  // namespace luster::engine

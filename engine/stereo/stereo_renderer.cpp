@@ -158,7 +158,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       return false;
     }
     for (int e = 0; e < 2; ++e) {
-      const float eye = e == 0 ? -1.0f : 1.0f;
+      const Eye eye = e == 0 ? Eye::Left : Eye::Right;
       const ViewParams v{eyeView(view, s.rig, eye), eyeProjection(proj, s.rig, eye), eyePosition(cameraWorld, s.rig, eye)};
       // recordForward orders the layer after the barrier above and hands it to every reader.
       if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error)) return false;
@@ -185,7 +185,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     if (!dispatch(d)) return false;
   } else {
     for (int e = 0; e < 2; ++e) {
-      const float eye = e == 0 ? -1.0f : 1.0f;
+      const Eye eye = e == 0 ? Eye::Left : Eye::Right;
       const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
       m.gbuffer->record(cmd, m.eyes[e], {ev, ep, shading});

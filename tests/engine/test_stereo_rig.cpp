@@ -49,8 +49,8 @@ TEST(EngineStereoRig, EyeMatricesShiftPointsByTheDisparity) {
   int checked = 0;
   for (const StereoRig rig : {StereoRig{0.065f, 3.0f}, StereoRig{0.3f, 1.2f}}) {
     const glm::mat4 centre = proj * view;
-    const glm::mat4 left = eyeProjection(proj, rig, -1.0f) * eyeView(view, rig, -1.0f);
-    const glm::mat4 right = eyeProjection(proj, rig, 1.0f) * eyeView(view, rig, 1.0f);
+    const glm::mat4 left = eyeProjection(proj, rig, Eye::Left) * eyeView(view, rig, Eye::Left);
+    const glm::mat4 right = eyeProjection(proj, rig, Eye::Right) * eyeView(view, rig, Eye::Right);
     for (const double z : {0.2, 0.7, 1.2, 2.9, 3.0, 3.1, 10.0, 100.0}) {
       for (const glm::vec2 dir : {glm::vec2(0.0f), glm::vec2(0.3f, -0.2f), glm::vec2(-0.45f, 0.35f)}) {
         // The point at view distance z in direction dir (view-space x / z, y / z).
@@ -69,10 +69,10 @@ TEST(EngineStereoRig, EyeMatricesShiftPointsByTheDisparity) {
       }
     }
     // The eye camera sits where eyePosition says: -b/2 (left) and +b/2 (right) along the camera's x.
-    for (const float eye : {-1.0f, 1.0f}) {
+    for (const Eye eye : {Eye::Left, Eye::Right}) {
       const glm::vec3 fromView(glm::inverse(eyeView(view, rig, eye))[3]);
       EXPECT_LT(glm::distance(fromView, eyePosition(world, rig, eye)), 1e-5f);
-      EXPECT_NEAR(glm::dot(fromView - pose.position, glm::vec3(world[0])), eye * 0.5f * rig.interaxial, 1e-5f);
+      EXPECT_NEAR(glm::dot(fromView - pose.position, glm::vec3(world[0])), -eyeSign(eye) * 0.5f * rig.interaxial, 1e-5f);
     }
   }
   EXPECT_EQ(checked, 2 * 8 * 3);
@@ -170,8 +170,8 @@ TEST_F(EngineStereoRigRendered, FrontoParallelPlaneShiftsByTheDisparityInEachEye
     // (StereoRenderer, Method::TwoViewPhysical).
     const ViewParams views[3] = {
         {view, proj, glm::vec3(cameraWorld[3])},
-        {eyeView(view, rig, -1.0f), eyeProjection(proj, rig, -1.0f), eyePosition(cameraWorld, rig, -1.0f)},
-        {eyeView(view, rig, 1.0f), eyeProjection(proj, rig, 1.0f), eyePosition(cameraWorld, rig, 1.0f)}};
+        {eyeView(view, rig, Eye::Left), eyeProjection(proj, rig, Eye::Left), eyePosition(cameraWorld, rig, Eye::Left)},
+        {eyeView(view, rig, Eye::Right), eyeProjection(proj, rig, Eye::Right), eyePosition(cameraWorld, rig, Eye::Right)}};
     double edge[3] = {0.0, 0.0, 0.0};
     for (int v = 0; v < 3; ++v) {
       GBufferImages g;

@@ -266,7 +266,7 @@ bool readCentreLayers(Session& session, FloatImage& dif, FloatImage& spe, std::s
          decodeToRgba(g.diffuse.format, W, H, db, dif, error) && decodeToRgba(g.specular.format, W, H, sb, spe, error);
 }
 
-const float* plane(const Run& r, int k, size_t n) { return r.debug.data() + size_t(k) * n; }
+const float* plane(const Run& r, DebugPlane k, size_t n) { return r.debug.data() + size_t(k) * n; }
 
 /// The 52x46 window (scaled with --size) where removing w_e adds the most shift under the
 /// brightest specular, i.e. where Fig. 7b's floating highlights would be.
@@ -280,7 +280,7 @@ Rect findEdgeCrop(const Options& o, const Runs& runs, const FloatImage& spe) {
     for (uint32_t x = 0; x < W; ++x) {
       const size_t i = size_t(y) * W + x;
       const float lum = 0.2126f * spe.pixels[i * 4] + 0.7152f * spe.pixels[i * 4 + 1] + 0.0722f * spe.pixels[i * 4 + 2];
-      const double v = double(std::max(plane(runs.microNoWe, 3, n)[i] - plane(runs.microPlain, 3, n)[i], 0.0f)) * std::min(lum, 4.0f);
+      const double v = double(std::max(plane(runs.microNoWe, DebugPlane::W, n)[i] - plane(runs.microPlain, DebugPlane::W, n)[i], 0.0f)) * std::min(lum, 4.0f);
       integral[size_t(y + 1) * (W + 1) + x + 1] = v + integral[size_t(y) * (W + 1) + x + 1] +
                                                   integral[size_t(y + 1) * (W + 1) + x] - integral[size_t(y) * (W + 1) + x];
     }
@@ -311,7 +311,7 @@ Rgb overviewWithMarks(const Options& o, const Rgb& centreImg) {
 Rgb holesOverCentre(const Run& micro, const Rgb& centreImg, size_t n) {
   Rgb holes = centreImg;
   for (size_t i = 0; i < n; ++i) {
-    const bool hl = plane(micro, 6, n)[i] > 0.5f, hr = plane(micro, 7, n)[i] > 0.5f;
+    const bool hl = plane(micro, DebugPlane::HoleLeft, n)[i] > 0.5f, hr = plane(micro, DebugPlane::HoleRight, n)[i] > 0.5f;
     float* p = holes.p.data() + i * 3;
     for (int c = 0; c < 3; ++c) p[c] *= 0.35f;
     if (hl) p[0] = 1.0f;
@@ -332,7 +332,7 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
   const Run &micro = runs.micro, &onSurface = runs.onSurface, &microPlain = runs.microPlain;
   // w_a on a log2 scale: s = log2 w_a in [-2, 2] -> 0..1 (1 = 0.5 of the scale).
   std::vector<float> logWa(n);
-  for (size_t i = 0; i < n; ++i) logWa[i] = std::log2(std::max(plane(micro, 2, n)[i], 1e-6f));
+  for (size_t i = 0; i < n; ++i) logWa[i] = std::log2(std::max(plane(micro, DebugPlane::Wa, n)[i], 1e-6f));
 
   // Left over right.
   const Rgb pairOn = vstack({reduce(tonemapped(onSurface.left, W, H, o.exposure), o.reduce),
@@ -344,10 +344,10 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
   const Rgb anaPlain = anaglyph(microPlain.left, microPlain.right, W, H, o.exposure);
   const Rgb anaNoWc = anaglyph(runs.microNoWc.left, runs.microNoWc.right, W, H, o.exposure);
   const Rgb anaNoWe = anaglyph(runs.microNoWe.left, runs.microNoWe.right, W, H, o.exposure);
-  const Rgb wPlain = heat(plane(microPlain, 3, n), W, H, 0.0f, kMaxShiftPx);
-  const Rgb wNoWc = heat(plane(runs.microNoWc, 3, n), W, H, 0.0f, kMaxShiftPx);
-  const Rgb wNoWe = heat(plane(runs.microNoWe, 3, n), W, H, 0.0f, kMaxShiftPx);
-  const Rgb wMicro = heat(plane(micro, 3, n), W, H, 0.0f, kMaxShiftPx);
+  const Rgb wPlain = heat(plane(microPlain, DebugPlane::W, n), W, H, 0.0f, kMaxShiftPx);
+  const Rgb wNoWc = heat(plane(runs.microNoWc, DebugPlane::W, n), W, H, 0.0f, kMaxShiftPx);
+  const Rgb wNoWe = heat(plane(runs.microNoWe, DebugPlane::W, n), W, H, 0.0f, kMaxShiftPx);
+  const Rgb wMicro = heat(plane(micro, DebugPlane::W, n), W, H, 0.0f, kMaxShiftPx);
 
   // Crops: rows of [on-surface | microdisparity (all weights) | microdisparity without the weight],
   // anaglyphs on top and the w map below; zoomed so that a row is at most 640 px wide.
@@ -375,12 +375,12 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
   return {
       {"cyclopean.png", reduce(overviewWithMarks(o, centreImg), k)},
       {"specular.png", reduce(tonemapped(std::vector<float>(spe.pixels.begin(), spe.pixels.end()), W, H, o.exposure), k)},
-      {"wc.png", reduce(heat(plane(micro, 0, n), W, H, 0.0f, 1.0f), k)},
-      {"we.png", reduce(heat(plane(micro, 1, n), W, H, 0.0f, 1.0f), k)},
+      {"wc.png", reduce(heat(plane(micro, DebugPlane::Wc, n), W, H, 0.0f, 1.0f), k)},
+      {"we.png", reduce(heat(plane(micro, DebugPlane::We, n), W, H, 0.0f, 1.0f), k)},
       {"wa.png", reduce(heat(logWa.data(), W, H, -2.0f, 2.0f), k)},
       {"w.png", reduce(wMicro, k)},
-      {"wbar_L.png", reduce(heat(plane(micro, 4, n), W, H, 0.0f, kMaxShiftPx, true), k)},
-      {"wbar_R.png", reduce(heat(plane(micro, 5, n), W, H, 0.0f, kMaxShiftPx, true), k)},
+      {"wbar_L.png", reduce(heat(plane(micro, DebugPlane::WbarLeft, n), W, H, 0.0f, kMaxShiftPx, true), k)},
+      {"wbar_R.png", reduce(heat(plane(micro, DebugPlane::WbarRight, n), W, H, 0.0f, kMaxShiftPx, true), k)},
       {"holes.png", reduce(holesOverCentre(micro, centreImg, n), k)},
       {"pair_onsurface.png", pairOn},
       {"pair_micro.png", pairMicro},
@@ -400,7 +400,7 @@ void printCaptionNumbers(const Options& o, const Runs& runs) {
     double s = 0;
     int count = 0;
     for (int y = std::max(c.y, 0); y < std::min(c.y + c.h, int(H)); ++y)
-      for (int x = std::max(c.x, 0); x < std::min(c.x + c.w, int(W)); ++x, ++count) s += plane(r, 3, n)[size_t(y) * W + size_t(x)];
+      for (int x = std::max(c.x, 0); x < std::min(c.x + c.w, int(W)); ++x, ++count) s += plane(r, DebugPlane::W, n)[size_t(y) * W + size_t(x)];
     return count ? s / count : 0.0;
   };
   std::printf("mean w (output px): small-sphere crop %.3f (without w_c %.3f), large-sphere crop %.3f (without w_c %.3f), "
