@@ -29,7 +29,7 @@ using namespace luster::display;
 // ---------------------------------------------------------------------------
 // Workgroup sizes
 // ---------------------------------------------------------------------------
-// 8x8 was fastest on lavapipe (shared/notes/anchors.md) and is a fine default on GPUs.
+// 8x8 was the fastest workgroup measured on lavapipe and is a fine default on GPUs.
 LUSTER_CONST uint LUSTER_TILE = 8;          // per-pixel passes: 8x8 invocations; also the tile size
 LUSTER_CONST uint LUSTER_TILE_PASS_WG = 64; // tile-range pass: 64x1 invocations, one per tile
 

@@ -1,5 +1,5 @@
 // GPU against the CPU reference on a synthetic frame, for every DIBR mode, both specular modes
-// and both supersampling factors. Tolerances (from the issue, and why they hold):
+// and both supersampling factors. Tolerances (and why they hold):
 //   * weights and warp maps: max |diff| <= 1e-4 — both evaluate the same fp32 formulas; exp/exp2
 //     differ by a few ulp, far below 1e-4 on values <= 8 px.
 //   * source choice: identical (|diff| <= 1e-3 px) on >= 99.9 % of eye samples — ties at exact

@@ -220,7 +220,7 @@ TEST(ReferenceBehaviour, SlantedFloorIsNotAnEdge) {
       ++interior;
       EXPECT_EQ(r.maps.we[i], 1.0f) << "floor interior x=" << x << " y=" << y;
       // (w_c is not asserted: the floor's view-space normal (0,1,0) has n_z = 0, which the contract
-      // classes as "grazing" -> w_c = 0. See the report: a horizontal camera gets no microdisparity
+      // classes as "grazing" -> w_c = 0: a horizontal camera gets no microdisparity
       // on floors although their image-space depth slope along a row is 0.)
     }
   }

@@ -94,6 +94,7 @@ struct Rendered {
 /// The scenes, loaded once per process (CPU data only).
 struct LoadedScene {
   bool ok = false;
+  bool missingAssets = false;  ///< the only reason a test may skip (a failed load is a failure)
   std::string why;
   engine::Scene scene;
   engine::CameraPath walk;
@@ -114,6 +115,7 @@ const LoadedScene& loadScene(SceneId id) {
       if (!std::filesystem::exists(assets / rel)) {
         s.why = "shared assets not found (" + (assets / rel).string() +
                 "); set LUSTER_ASSETS_DIR to the shared/assets folder";
+        s.missingAssets = true;
         return s;
       }
     }
@@ -321,7 +323,8 @@ class RenderedVsCpu : public RenderedInputs, public ::testing::WithParamInterfac
 TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
   const Case c = GetParam();
   const LoadedScene& scene = loadScene(c.scene);
-  if (!scene.ok) GTEST_SKIP() << scene.why;
+  if (scene.missingAssets) GTEST_SKIP() << scene.why;
+  ASSERT_TRUE(scene.ok) << scene.why;
   ASSERT_TRUE(context_ != nullptr) << contextError_ << passError_;
   engine::GBufferPass* gp = pass(c.scene);
   ASSERT_TRUE(gp != nullptr) << passError_;
@@ -442,10 +445,17 @@ TEST_F(RenderedInputs, RawAndNormalisedDecodeAgree) {
   cpu::Maps raw, unit;
   cpu::computeMaps(in.frame, s, k, raw);
   cpu::computeMaps(normalised, s, k, unit);
-  float worstWc = 0.0f, worstW = 0.0f, worstLen = 0.0f;
-  for (size_t i = 0; i < raw.w.size(); ++i) {
+  // The GPU decodes the raw normals too: its w_c and w must match the normalised decode as well.
+  const size_t n = raw.w.size();
+  ASSERT_GE(gpu.debug.size(), size_t(DebugPlane::W) * n + n);
+  const float* gpuWc = gpu.debug.data() + debugPlaneOffset(DebugPlane::Wc, in.frame.width, in.frame.height);
+  const float* gpuW = gpu.debug.data() + debugPlaneOffset(DebugPlane::W, in.frame.width, in.frame.height);
+  float worstWc = 0.0f, worstW = 0.0f, worstLen = 0.0f, worstGpuWc = 0.0f, worstGpuW = 0.0f;
+  for (size_t i = 0; i < n; ++i) {
     worstWc = std::max(worstWc, std::fabs(raw.wc[i] - unit.wc[i]));
     worstW = std::max(worstW, std::fabs(raw.w[i] - unit.w[i]));
+    worstGpuWc = std::max(worstGpuWc, std::fabs(gpuWc[i] - unit.wc[i]));
+    worstGpuW = std::max(worstGpuW, std::fabs(gpuW[i] - unit.w[i]));
     const cpu::Vec3& a = in.frame.normal[i];
     const float len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     worstLen = std::max(worstLen, std::fabs(1.0f - len));
@@ -453,6 +463,8 @@ TEST_F(RenderedInputs, RawAndNormalisedDecodeAgree) {
   EXPECT_GT(worstLen, 1e-3f) << "the raw decode should not be unit length (else this test proves nothing)";
   EXPECT_LE(worstWc, 1e-4f) << "w_c from raw vs normalised normals";
   EXPECT_LE(worstW, 1e-4f) << "w from raw vs normalised normals";
+  EXPECT_LE(worstGpuWc, 1e-4f) << "GPU w_c vs the CPU's on normalised normals";
+  EXPECT_LE(worstGpuW, 1e-4f) << "GPU w vs the CPU's on normalised normals";
   RecordProperty("worst_wc_diff", std::to_string(worstWc));
   RecordProperty("worst_w_diff", std::to_string(worstW));
 }

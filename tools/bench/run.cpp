@@ -270,7 +270,7 @@ bool run(const Options& o, Report& report, std::string& error) {
         const metrics::Mask mask = metrics::highlightMask(r.view(2 + e));
         smp["highlight"].push_back(metrics::psnrSrgbMasked(l->view(2 + e), r.view(2 + e), mask));
         smp["physical"].push_back(metrics::psnrSrgb(l->comp(e), phys.comp(e)));
-        // Per eye and per layer, as the issue asks (the headline numbers above are eye means).
+        // Per eye and per layer (the headline numbers above are eye means).
         const std::string eye = e == 0 ? "left." : "right.";
         smp[eye + "composite_psnr_db"].push_back(smp["psnr"].back());
         smp[eye + "composite_ssim"].push_back(smp["ssim"].back());
