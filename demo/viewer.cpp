@@ -7,7 +7,6 @@
 #include "scene/scene_description.h"
 #include "window/window.h"
 
-#include "luster_shared.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

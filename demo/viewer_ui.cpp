@@ -1,7 +1,6 @@
 // luster-demo viewer: keyboard shortcuts, walking with keys and mouse, and the Dear ImGui control panel.
 #include "viewer.h"
 
-#include "luster_shared.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>

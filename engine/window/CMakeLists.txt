@@ -2,6 +2,7 @@
 # Added from demo/CMakeLists.txt: only the interactive demo needs GLFW.
 find_package(glfw3 3.3 REQUIRED)
 add_library(luster_window STATIC window.cpp present_pass.cpp)
-target_include_directories(luster_window PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_include_directories(luster_window PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
+                           ${PROJECT_SOURCE_DIR}/passes/include)
 target_link_libraries(luster_window PUBLIC luster_engine glfw PRIVATE luster_window_shaders)
 luster_target_warnings(luster_window)

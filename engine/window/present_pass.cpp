@@ -3,7 +3,14 @@
 #include "present.frag.spv.h"
 #include "present.vert.spv.h"
 
+#include <luster/passes.h>
+
 namespace luster::engine {
+
+static_assert(shader::LUSTER_ENG_PLANE_WA == int(DebugPlane::Wa) && shader::LUSTER_ENG_PLANE_W == int(DebugPlane::W) &&
+                  shader::LUSTER_ENG_PLANE_WBAR_L == int(DebugPlane::WbarLeft) &&
+                  shader::LUSTER_ENG_PLANE_WBAR_R == int(DebugPlane::WbarRight),
+              "present.frag's plane constants are luster::DebugPlane values");
 
 struct PresentPass::Impl {
   Device* device = nullptr;

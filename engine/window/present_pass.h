@@ -3,6 +3,7 @@
 // side-by-side, top-bottom, one eye) or shows one plane of the library's debug maps.
 #pragma once
 
+#include "engine/engine_shared.h"
 #include "vk/device.h"
 
 #include <memory>
@@ -13,18 +14,11 @@ namespace luster::engine {
 enum class DisplayView : int { Anaglyph = 0, SideBySide = 1, TopBottom = 2, Left = 3, Right = 4, Map = 5 };
 
 /// Push constants of shaders/engine/present.frag (4-byte scalars only, 48 bytes).
-struct PresentParams {
-  int view = 0;
-  int plane = 0;             ///< LUSTER_DEBUG_* plane for DisplayView::Map
-  int outW = 0, outH = 0;    ///< per-eye layer size
-  int inW = 0, inH = 0;      ///< debug-map plane size (supersampled input)
-  int hasMaps = 0;
-  float exposure = 1.0f;
-  float offsetX = 0, offsetY = 0;  ///< canvas origin in framebuffer pixels
-  float scale = 1.0f;              ///< framebuffer pixels per canvas pixel
-  float shiftScale = 4.0f;         ///< |w|, |wbar| (input px) drawn at full colour
+/// The display pass's push constants (engine_shared.h, shared with present.frag) with defaults.
+struct PresentParams : shader::LusterEngPresentParams {
+  PresentParams() : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f} {}
 };
-static_assert(sizeof(PresentParams) == 48, "keep PresentParams in step with present.frag");
+static_assert(sizeof(PresentParams) == 48, "12 scalars, no padding, as std430 lays them out");
 
 /// The canvas a view draws (before letterboxing into the window).
 inline void canvasSize(DisplayView v, uint32_t outW, uint32_t outH, uint32_t inW, uint32_t inH, uint32_t& w,

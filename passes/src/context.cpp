@@ -190,7 +190,7 @@ Result createObjects(Context& c) {
   place(c.disp, pixels * 4);
   place(c.weight, pixels * 4);
   place(c.wbar, pixels * 8);
-  place(c.tileMinMax, (tilesX * tilesY + tilesY) * 2 * 4);
+  place(c.tileMinMax, VkDeviceSize(luster_minmax_half(uint32_t(tilesX), uint32_t(tilesY))) * 2 * 4);
   place(c.tileRange, tilesX * tilesY * 16);
   place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
   // Every binding must fit the device's storage-buffer range (the largest is w-bar, 8 bytes per

@@ -111,6 +111,28 @@ LUSTER_ENG_INLINE vec3 luster_eng_oct_decode(vec2 e) {
   return normalize(v);
 }
 
+// ---------------------------------------------------------------------------
+// Viewer display pass (present.frag): push constants, 12 scalars (48 bytes, no padding)
+// ---------------------------------------------------------------------------
+// The debug planes the map view colours specially (luster::DebugPlane values; static_asserted in
+// engine/window/present_pass.cpp).
+LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WA = 2;
+LUSTER_ENG_CONST int LUSTER_ENG_PLANE_W = 3;
+LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_L = 4;
+LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_R = 5;
+
+struct LusterEngPresentParams {
+  int view;          // DisplayView: 0 anaglyph, 1 side-by-side, 2 top-bottom, 3 left, 4 right, 5 map
+  int plane;         // luster::DebugPlane shown by the map view
+  int outW, outH;    // per-eye layer size
+  int inW, inH;      // debug-map plane size (supersampled input)
+  int hasMaps;
+  float exposure;
+  float offsetX, offsetY;  // canvas origin, framebuffer px
+  float scale;             // framebuffer px per canvas px
+  float shiftScale;        // |w|, |wbar| (input px) drawn at full colour
+};
+
 #ifdef __cplusplus
 }  // namespace luster::engine::shader
 #undef LUSTER_ENG_CONST

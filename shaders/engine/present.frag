@@ -1,10 +1,11 @@
 #version 460
 // Luster viewer display pass: composes the window image from the stereo renderer's four layers
 // (L = D_L + S_L, R = D_R + S_R) or from one debug-map plane of the library.
-// The display transform is luster_shared.h's tonemap + sRGB encode, written into a UNORM
+// The display transform is luster/display.h's tonemap + sRGB encode, written into a UNORM
 // swapchain image: the same bytes as the headless PNGs, so a screenshot compares with them.
 #extension GL_GOOGLE_include_directive : require
-#include "luster_shared.h"
+#include "engine/engine_shared.h"
+#include "luster/display.h"
 
 layout(set = 0, binding = 0) uniform sampler2D diffuseL;
 layout(set = 0, binding = 1) uniform sampler2D diffuseR;
@@ -12,18 +13,7 @@ layout(set = 0, binding = 2) uniform sampler2D specularL;
 layout(set = 0, binding = 3) uniform sampler2D specularR;
 layout(set = 0, binding = 4, std430) readonly buffer Maps { float maps[]; };
 
-// Keep in step with engine/window/present_pass.h (PresentParams).
-layout(push_constant, std430) uniform Params {
-  int view;        // 0 anaglyph, 1 side-by-side, 2 top-bottom, 3 left, 4 right, 5 map
-  int plane;       // LUSTER_DEBUG_* plane for view 5
-  int outW, outH;  // per-eye layer size
-  int inW, inH;    // debug-map size (supersampled input)
-  int hasMaps;
-  float exposure;
-  float offsetX, offsetY;  // canvas origin, framebuffer px
-  float scale;             // framebuffer px per canvas px
-  float shiftScale;        // |w|, |wbar| shown at full colour (input px)
-} P;
+layout(push_constant, std430) uniform Params { LusterEngPresentParams P; };
 
 layout(location = 0) out vec4 outColor;
 
@@ -35,11 +25,10 @@ vec3 srgb3(vec3 c) { return vec3(luster_srgb_encode(c.r), luster_srgb_encode(c.g
 vec3 leftEye(ivec2 p) { return texelFetch(diffuseL, p, 0).rgb + texelFetch(specularL, p, 0).rgb; }
 vec3 rightEye(ivec2 p) { return texelFetch(diffuseR, p, 0).rgb + texelFetch(specularR, p, 0).rgb; }
 
-// Dubois (2001) least-squares red-cyan, as shaders/passes/core/present.glsl (columns listed).
+// Dubois (2001) least-squares red-cyan: the library's own definition (luster/display.h).
 vec3 anaglyph(vec3 l, vec3 r) {
-  const mat3 ML = mat3(0.437, -0.062, -0.048, 0.449, -0.062, -0.050, 0.164, -0.024, -0.017);
-  const mat3 MR = mat3(-0.011, 0.377, -0.026, -0.032, 0.761, -0.093, -0.007, 0.009, 1.234);
-  return max(ML * l + MR * r, vec3(0.0));
+  return vec3(luster_anaglyph_r(l.r, l.g, l.b, r.r, r.g, r.b), luster_anaglyph_g(l.r, l.g, l.b, r.r, r.g, r.b),
+              luster_anaglyph_b(l.r, l.g, l.b, r.r, r.g, r.b));
 }
 
 // Signed values: black at 0, warm (red to yellow) for +, cool (blue to cyan) for -.
@@ -52,9 +41,9 @@ vec3 mapColour(ivec2 p) {
   if (P.hasMaps == 0) return vec3(0.25, 0.0, 0.25);  // the map needs the performance path
   float v = maps[P.plane * P.inW * P.inH + p.y * P.inW + p.x];
   if (isnan(v) || isinf(v)) return vec3(1.0, 0.0, 1.0);
-  if (P.plane == LUSTER_DEBUG_WA) return signedMap(log2(max(v, 1e-6)) / 4.0);  // w_a = 2^s: show s
-  if (P.plane == LUSTER_DEBUG_W) return vec3(clamp(v / P.shiftScale, 0.0, 1.0));
-  if (P.plane == LUSTER_DEBUG_WBAR_L || P.plane == LUSTER_DEBUG_WBAR_R) return signedMap(v / P.shiftScale);
+  if (P.plane == LUSTER_ENG_PLANE_WA) return signedMap(log2(max(v, 1e-6)) / 4.0);  // w_a = 2^s: show s
+  if (P.plane == LUSTER_ENG_PLANE_W) return vec3(clamp(v / P.shiftScale, 0.0, 1.0));
+  if (P.plane == LUSTER_ENG_PLANE_WBAR_L || P.plane == LUSTER_ENG_PLANE_WBAR_R) return signedMap(v / P.shiftScale);
   return vec3(clamp(v, 0.0, 1.0));  // w_c, w_e, holes: [0, 1]
 }
 

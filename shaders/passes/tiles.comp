@@ -12,7 +12,7 @@ layout(set = 0, binding = LUSTER_BIND_TILES_MINMAX, std430) readonly buffer Tile
 layout(set = 0, binding = LUSTER_BIND_TILES_RANGE, std430) writeonly buffer Range { vec4 luster_range[]; };
 
 void luster_union(int ty, float s0, float s1, out float lo, out float hi) {
-  int n = P.tilesX * P.tilesY + P.tilesY;
+  int n = int(luster_minmax_half(uint(P.tilesX), uint(P.tilesY)));
   int a = clamp(int(floor(s0)), 0, P.inputWidth - 1) / int(LUSTER_TILE);
   int b = clamp(int(floor(s1)), 0, P.inputWidth - 1) / int(LUSTER_TILE);
   lo = 3.0e38;
@@ -27,7 +27,7 @@ void main() {
   int t = int(gl_GlobalInvocationID.x);
   if (t >= P.tilesX * P.tilesY) return;
   int tx = t % P.tilesX, ty = t / P.tilesX;
-  int n = P.tilesX * P.tilesY + P.tilesY;
+  int n = int(luster_minmax_half(uint(P.tilesX), uint(P.tilesY)));
   float rowLo = luster_unorder_float(luster_tiles[P.tilesX * P.tilesY + ty]);
   float rowHi = luster_unorder_float(luster_tiles[n + P.tilesX * P.tilesY + ty]);
   float x0 = float(tx * int(LUSTER_TILE));

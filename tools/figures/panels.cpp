@@ -1,7 +1,7 @@
 #include "panels.h"
 
 #include "io/image_io.h"
-#include "luster_shared.h"
+#include <luster/display.h>
 #include "metrics/metrics.h"
 
 #include <luster/reference.h>
@@ -19,7 +19,7 @@ using namespace luster::engine;
 namespace {
 
 float display(float linear, float exposure) {
-  return shader::luster_srgb_encode(shader::luster_tonemap(linear * exposure));
+  return display::luster_srgb_encode(display::luster_tonemap(linear * exposure));
 }
 
 }  // namespace
@@ -42,16 +42,10 @@ Rgb heat(const float* v, uint32_t w, uint32_t h, float lo, float hi, bool absolu
 }
 
 Rgb anaglyph(const std::vector<float>& L, const std::vector<float>& R, uint32_t w, uint32_t h, float exposure) {
+  // engine::anaglyphSrgb: the one CPU anaglyph, as the library's TonemappedSrgb Anaglyph form.
+  const FloatImage a = anaglyphSrgb({w, h, 4, L}, {w, h, 4, R}, exposure);
   Rgb out(w, h);
-  for (size_t i = 0; i < size_t(w) * h; ++i) {
-    cpu::Vec3 l{}, r{};
-    for (int c = 0; c < 3; ++c) {
-      l[size_t(c)] = shader::luster_tonemap(L[i * 4 + size_t(c)] * exposure);
-      r[size_t(c)] = shader::luster_tonemap(R[i * 4 + size_t(c)] * exposure);
-    }
-    const cpu::Vec3 a = cpu::anaglyphDubois(l, r);
-    for (int c = 0; c < 3; ++c) out.p[i * 3 + size_t(c)] = shader::luster_srgb_encode(a[size_t(c)]);
-  }
+  out.p = a.pixels;
   return out;
 }
 
