@@ -140,11 +140,11 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
     } else if (a == "--zero-parallax") {
       if (!number(o.stereo.rig.zeroParallaxDistance, 1e-6f, 1e9f)) return false;
     } else if (a == "--wb") {
-      if (!number(o.stereo.microdisparity.wb, 0.0f, kMaxShiftPx)) return false;
+      if (!number(o.stereo.rig.microdisparity.wb, 0.0f, kMaxShiftPx)) return false;
     } else if (a == "--cmax") {
-      if (!number(o.stereo.microdisparity.cmax, 1e-6f, 1e6f)) return false;
+      if (!number(o.stereo.rig.microdisparity.cmax, 1e-6f, 1e6f)) return false;
     } else if (a == "--edge-threshold") {
-      if (!number(o.stereo.microdisparity.edgeThreshold, 1e-6f, 1e6f)) return false;
+      if (!number(o.stereo.rig.microdisparity.edgeThreshold, 1e-6f, 1e6f)) return false;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
     } else if (a == "--view") {

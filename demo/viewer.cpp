@@ -136,7 +136,7 @@ bool writeScreenshot(const engine::Window& window, const std::string& file, View
 /// What one loop iteration decided before recording: camera, constraints, settings, the click.
 struct FramePlan {
   glm::mat4 cameraWorld{1.0f}, proj{1.0f};
-  std::vector<luster::Constraint> active;  ///< st.microdisparity points into it: never copy a plan
+  std::vector<luster::Constraint> active;  ///< st.rig.microdisparity points into it: never copy a plan
   Probes probes;
   engine::StereoSettings st;
   uint32_t ss = 1;
@@ -246,8 +246,8 @@ void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& p
   plan.perf = !s_.twoView;
   plan.st = s_.stereo;
   plan.st.specular = s_.highlight == Highlight::OnSurface ? SpecularMode::OnSurface : SpecularMode::Microdisparity;
-  plan.st.microdisparity.constraints = plan.active.data();
-  plan.st.microdisparity.constraintCount = uint32_t(plan.active.size());
+  plan.st.rig.microdisparity.constraints = plan.active.data();
+  plan.st.rig.microdisparity.constraintCount = uint32_t(plan.active.size());
   plan.wantMaps = s_.view == engine::DisplayView::Map && plan.perf;
   if (plan.wantMaps && res_.mapsSs != plan.ss) {  // the planes are at the supersampled input size
     vkDeviceWaitIdle(dev_->device());

@@ -151,9 +151,9 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   bool ss = s.stereo.supersample == 2;
   ImGui::Checkbox("2x2 supersampling (X)", &ss);
   s.stereo.supersample = ss ? 2 : 1;
-  ImGui::SliderFloat("w_b (px)", &s.stereo.microdisparity.wb, 0.0f, kMaxShiftPx);
-  ImGui::SliderFloat("c_max", &s.stereo.microdisparity.cmax, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic);
-  ImGui::SliderFloat("edge threshold", &s.stereo.microdisparity.edgeThreshold, 0.001f, 0.3f, "%.4f",
+  ImGui::SliderFloat("w_b (px)", &s.stereo.rig.microdisparity.wb, 0.0f, kMaxShiftPx);
+  ImGui::SliderFloat("c_max", &s.stereo.rig.microdisparity.cmax, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("edge threshold", &s.stereo.rig.microdisparity.edgeThreshold, 0.001f, 0.3f, "%.4f",
                      ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("interaxial", &s.stereo.rig.interaxial, 0.0f, 0.3f, "%.4f");
   ImGui::SliderFloat("zero parallax", &s.stereo.rig.zeroParallaxDistance, 0.2f, 30.0f, "%.2f",

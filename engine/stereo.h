@@ -6,6 +6,8 @@
 // Matrices are glm (column-major, m[column][row]).
 #pragma once
 
+#include <luster/passes.h>
+
 #include <glm/glm.hpp>
 
 namespace luster::engine {
@@ -26,10 +28,9 @@ inline glm::mat4 perspectiveReversedZ(float yfov, float aspect, float znear) {
 /// with an off-axis (sheared) frustum so that points at distance zc have zero parallax.
 /// A point at distance z then appears in the left eye shifted by
 ///   +(f_px * b / 2) * (1/z - 1/zc) pixels (f_px = m[0][0] * width / 2), and by the negative in the right eye.
-struct StereoRig {
-  float interaxial = 0.065f;        ///< b, world units (metres)
-  float zeroParallaxDistance = 3.0f;  ///< zc, world units, > 0
-};
+/// The rig is the library's StereoParams (interaxial b and zero-parallax distance zc in world
+/// units, plus the microdisparity settings), so engine, tools and dispatch share one struct.
+using StereoRig = luster::StereoParams;
 
 /// Which eye. Its sign is the pass library's eye sign g (shaders/passes/core/dibr.glsl): +1 left,
 /// -1 right; a centre-view point moves by g * d in the eye, and the eye sits at -g * b / 2.

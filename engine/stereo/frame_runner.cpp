@@ -79,13 +79,9 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
   std::memcpy(d.projection, s.projection, sizeof(d.projection));
   d.depthConvention = s.depthConvention;
-  d.interaxial = s.interaxial;
-  d.zeroParallaxDistance = s.zeroParallaxDistance;
-  d.microdisparity.wb = s.wb;
-  d.microdisparity.cmax = s.cmax;
-  d.microdisparity.edgeThreshold = s.edgeThreshold;
-  d.microdisparity.constraints = s.constraints.data();
-  d.microdisparity.constraintCount = uint32_t(s.constraints.size());
+  d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
+  d.stereo.microdisparity.constraints = s.constraints.data();
+  d.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
   d.mode = s.mode;
   d.searchSteps = s.searchSteps;
   d.specularMode = s.specular;

@@ -173,9 +173,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     d.supersample = ss;
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
     std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
-    d.interaxial = s.rig.interaxial;
-    d.zeroParallaxDistance = s.rig.zeroParallaxDistance;
-    d.microdisparity = s.microdisparity;
+    d.stereo = s.rig;
     d.mode = s.mode;
     d.searchSteps = s.searchSteps;
     d.specularMode = s.specular;
@@ -194,9 +192,8 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
       DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form);
       std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
-      d.interaxial = 0.0f;
-      d.zeroParallaxDistance = s.rig.zeroParallaxDistance;
-      d.microdisparity = s.microdisparity;
+      d.stereo = s.rig;
+      d.stereo.interaxial = 0.0f;
       const bool micro = method == Method::TwoViewMicrodisparity;
       d.mode = DibrMode::Exact;
       d.specularMode = micro ? SpecularMode::Microdisparity : SpecularMode::OnSurface;

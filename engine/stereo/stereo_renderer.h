@@ -41,12 +41,11 @@ enum class Method {
 
 /// The knobs of one stereo frame.
 struct StereoSettings {
-  StereoRig rig;
+  StereoRig rig;  ///< the rig and the microdisparity settings (constraints pointer must outlive record())
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;
   SpecularMode specular = SpecularMode::Microdisparity;
   uint32_t supersample = 1;  ///< performance path only: the G-buffer is rendered at s*W x s*H
-  MicrodisparitySettings microdisparity;  ///< constraints pointer must outlive record()
   /// Layers: the four layer images (diffuse L/R, specular L/R). StereoPair: layer(0) and layer(1)
   /// hold the composites L and R, what an engine would present (half the output stores).
   OutputForm form = OutputForm::Layers;

@@ -31,13 +31,9 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   in.inputWidth = inputWidth;
   in.inputHeight = 1;  // the constants below do not depend on the height
   in.supersample = s.supersample;
-  in.interaxial = s.interaxial;
-  in.zeroParallaxDistance = s.zeroParallaxDistance;
   in.maxDisparityPx = s.maxDisparityPx;
-  in.wb = s.wb;
-  in.cmax = s.cmax;
-  in.edgeThreshold = s.edgeThreshold;
-  in.constraintCount = uint32_t(s.constraints.size());
+  in.stereo = s.stereo;
+  in.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
   shader::LusterPrepareParams p{};
   static thread_local std::string message;  // *error points here until the next call on this thread
   if (!deriveFrameConstants(in, p, message)) {
@@ -109,13 +105,13 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
       const float h = (gr - gl) * 0.5f * float(s.supersample);
       const bool ownOk = finite(g[i]) && std::fabs(g[i]) < kMaxOwnSlope;
-      const float wc = ownOk && finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.cmax, 0.0f), 1.0f) : 0.0f;
+      const float wc = ownOk && finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.stereo.microdisparity.cmax, 0.0f), 1.0f) : 0.0f;
 
       // w_e: 3x3 Laplacian of q = 1/z (affine in NDC depth: zero on any plane), relative to q so
       // the threshold is scale-free.
       const float lap = q[size_t(y) * W + xl] + q[size_t(y) * W + xr] + q[size_t(yu) * W + x] +
                         q[size_t(yd) * W + x] - 4.0f * q[i];
-      const float we = std::fabs(lap) > s.edgeThreshold * q[i] ? 0.0f : 1.0f;
+      const float we = std::fabs(lap) > s.stereo.microdisparity.edgeThreshold * q[i] ? 0.0f : 1.0f;
 
       // w_a = 2^s, Gaussian RBFs in output pixels.
       float sum = 0.0f;

@@ -18,10 +18,8 @@ struct FrameInputs {
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   uint32_t inputWidth = 0, inputHeight = 0;
   uint32_t supersample = 1;
-  float interaxial = 0.0f, zeroParallaxDistance = 1.0f;
   float maxDisparityPx = 128.0f;  ///< output px (the context's value)
-  float wb = 0.0f, cmax = 0.03f, edgeThreshold = 0.02f;
-  uint32_t constraintCount = 0;
+  StereoParams stereo;            ///< the constraints themselves are not read, only their count
 };
 
 /// false with `error` naming the problem (a projection that is not a perspective matrix in the

@@ -110,7 +110,7 @@ FramePlan planFrame(const DispatchDesc& d) {
   f.outTilesY = groups(f.ho, LUSTER_TILE);
   f.debug = d.debugMaps != VK_NULL_HANDLE ? 1u : 0u;
   f.copyFloor = d.mode == DibrMode::CopyFloor;
-  f.identity = !f.copyFloor && d.interaxial == 0.0f;
+  f.identity = !f.copyFloor && d.stereo.interaxial == 0.0f;
   f.micro = d.specularMode == SpecularMode::Microdisparity && !f.copyFloor;
   f.weights = f.micro || f.debug;
   f.runPrepare = !f.copyFloor && (!f.identity || f.weights);
@@ -136,16 +136,16 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
   }
-  if (f.runPrepare && d.microdisparity.constraintCount > 0) {
+  if (f.runPrepare && d.stereo.microdisparity.constraintCount > 0) {
     float packed[kMaxConstraints * 4];
-    for (uint32_t i = 0; i < d.microdisparity.constraintCount; ++i) {
-      const Constraint& k = d.microdisparity.constraints[i];
+    for (uint32_t i = 0; i < d.stereo.microdisparity.constraintCount; ++i) {
+      const Constraint& k = d.stereo.microdisparity.constraints[i];
       packed[i * 4 + 0] = k.x;
       packed[i * 4 + 1] = k.y;
       packed[i * 4 + 2] = k.strength;
       packed[i * 4 + 3] = k.falloff;
     }
-    vkCmdUpdateBuffer(cmd, c.buffer, c.constraints.offset, d.microdisparity.constraintCount * 16, packed);
+    vkCmdUpdateBuffer(cmd, c.buffer, c.constraints.offset, d.stereo.microdisparity.constraintCount * 16, packed);
   }
   bufferBarrier(cmd, {c.buffer, c.statsBuffer}, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -58,13 +58,8 @@ FrameInputs frameInputs(const Context& c, const DispatchDesc& d) {
   in.inputWidth = d.depth.width;
   in.inputHeight = d.depth.height;
   in.supersample = d.supersample;
-  in.interaxial = d.interaxial;
-  in.zeroParallaxDistance = d.zeroParallaxDistance;
   in.maxDisparityPx = c.desc.maxDisparityPx;
-  in.wb = d.microdisparity.wb;
-  in.cmax = d.microdisparity.cmax;
-  in.edgeThreshold = d.microdisparity.edgeThreshold;
-  in.constraintCount = d.microdisparity.constraintCount;
+  in.stereo = d.stereo;
   return in;
 }
 
@@ -197,22 +192,22 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   for (int i = 0; i < 16; ++i) c.require(finite(m[i]), "DispatchDesc.projection has a non-finite element");
   c.require(d.depthConvention == DepthConvention::ReversedZ || d.depthConvention == DepthConvention::Standard,
             "DispatchDesc.depthConvention is not a DepthConvention value");
-  c.require(finite(d.interaxial) && d.interaxial >= 0.0f, "DispatchDesc.interaxial must be finite and >= 0");
-  c.require(finite(d.zeroParallaxDistance) && d.zeroParallaxDistance > 0.0f,
-            "DispatchDesc.zeroParallaxDistance must be finite and > 0");
-  const MicrodisparitySettings& md = d.microdisparity;
+  c.require(finite(d.stereo.interaxial) && d.stereo.interaxial >= 0.0f, "DispatchDesc.stereo.interaxial must be finite and >= 0");
+  c.require(finite(d.stereo.zeroParallaxDistance) && d.stereo.zeroParallaxDistance > 0.0f,
+            "DispatchDesc.stereo.zeroParallaxDistance must be finite and > 0");
+  const MicrodisparitySettings& md = d.stereo.microdisparity;
   c.require(finite(md.wb) && md.wb >= 0.0f && md.wb <= kMaxShiftPx,
-            "DispatchDesc.microdisparity.wb must be finite and in [0, kMaxShiftPx]");
-  c.require(finite(md.cmax) && md.cmax > 0.0f, "DispatchDesc.microdisparity.cmax must be finite and > 0");
+            "DispatchDesc.stereo.microdisparity.wb must be finite and in [0, kMaxShiftPx]");
+  c.require(finite(md.cmax) && md.cmax > 0.0f, "DispatchDesc.stereo.microdisparity.cmax must be finite and > 0");
   c.require(finite(md.edgeThreshold) && md.edgeThreshold > 0.0f,
-            "DispatchDesc.microdisparity.edgeThreshold must be finite and > 0");
-  c.require(md.constraintCount <= kMaxConstraints, "DispatchDesc.microdisparity.constraintCount exceeds kMaxConstraints");
+            "DispatchDesc.stereo.microdisparity.edgeThreshold must be finite and > 0");
+  c.require(md.constraintCount <= kMaxConstraints, "DispatchDesc.stereo.microdisparity.constraintCount exceeds kMaxConstraints");
   c.require(md.constraintCount == 0 || md.constraints != nullptr,
-            "DispatchDesc.microdisparity.constraints is null but constraintCount > 0");
+            "DispatchDesc.stereo.microdisparity.constraints is null but constraintCount > 0");
   if (c.result != Result::Success) return c.result;
   for (uint32_t i = 0; i < md.constraintCount; ++i) {
     const Constraint& k = md.constraints[i];
-    const std::string at = "DispatchDesc.microdisparity.constraints[" + std::to_string(i) + "]";
+    const std::string at = "DispatchDesc.stereo.microdisparity.constraints[" + std::to_string(i) + "]";
     c.require(finite(k.x) && finite(k.y), at + " has a non-finite position");
     c.require(finite(k.strength) && std::fabs(k.strength) <= kMaxConstraintStrength,
               at + ".strength must be finite with |h| <= kMaxConstraintStrength (16)");
@@ -231,7 +226,7 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
   c.require(d.frameSlot < cd.maxFramesInFlight, "DispatchDesc.frameSlot must be < ContextDesc.maxFramesInFlight");
   if (c.result != Result::Success) return c.result;
-  if (!findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.interaxial == 0.0f))) {
+  if (!findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.stereo.interaxial == 0.0f))) {
     return c.fail(Result::InvalidArgument,
                   "the dispatch's variant (DispatchDesc mode, searchSteps, specularMode, form, encoding, supersample, "
                   "debugMaps) is not declared in ContextDesc.variants; declare it or call createVariants first"),

@@ -209,7 +209,7 @@ RoundTrip writeRoundTrip(const std::string& dir) {
   projection(0.9f, float(W) / float(H), proj);
   rt.frame = render(defaultScene(), W, H, proj);
   rt.settings = defaultSettings(proj);
-  rt.settings.interaxial = 0.3f;
+  rt.settings.stereo.interaxial = 0.3f;
   rt.settings.maxDisparityPx = 512.0f;  // as luster-convert sets it (nothing is clamped)
   const size_t n = size_t(W) * H;
   std::vector<float> dif, spe, nor, dep(n);

@@ -157,9 +157,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const uint8_t at = in.byte();
     m[at % 16] = in.f32();
   }
-  d.interaxial = (flags & 64) ? in.f32() : float(in.byte()) / 256.0f;
-  d.zeroParallaxDistance = (flags & 64) ? in.f32() : 0.1f + float(in.byte());
-  MicrodisparitySettings& md = d.microdisparity;
+  d.stereo.interaxial = (flags & 64) ? in.f32() : float(in.byte()) / 256.0f;
+  d.stereo.zeroParallaxDistance = (flags & 64) ? in.f32() : 0.1f + float(in.byte());
+  MicrodisparitySettings& md = d.stereo.microdisparity;
   const uint8_t mdFlags = in.byte();
   if (mdFlags & 1) md.wb = in.f32();
   if (mdFlags & 2) md.cmax = in.f32();
@@ -205,8 +205,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   LUSTER_FUZZ_CHECK(d.depth.width >= 1 && d.depth.width <= cd.maxInputWidth);
   LUSTER_FUZZ_CHECK(d.depth.height >= 1 && d.depth.height <= cd.maxInputHeight);
   LUSTER_FUZZ_CHECK(md.constraintCount <= kMaxConstraints);
-  LUSTER_FUZZ_CHECK(std::isfinite(d.interaxial) && d.interaxial >= 0.0f);
-  LUSTER_FUZZ_CHECK(std::isfinite(d.zeroParallaxDistance) && d.zeroParallaxDistance > 0.0f);
+  LUSTER_FUZZ_CHECK(std::isfinite(d.stereo.interaxial) && d.stereo.interaxial >= 0.0f);
+  LUSTER_FUZZ_CHECK(std::isfinite(d.stereo.zeroParallaxDistance) && d.stereo.zeroParallaxDistance > 0.0f);
   shader::LusterPrepareParams p{};
   std::string why;
   LUSTER_FUZZ_CHECK(deriveFrameConstants(frameInputs(*s.ctx[which], d), p, why));
@@ -216,7 +216,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!std::isfinite(c)) {
       std::fprintf(stderr, "accepted description with non-finite frame constants: qScale %g qBias %g qFar %g "
                    "dispScale %g qZeroParallax %g (interaxial %g, z_c %g, m[0] %g, m[14] %g)\n", p.qScale, p.qBias,
-                   p.qFar, p.dispScale, p.qZeroParallax, d.interaxial, d.zeroParallaxDistance, m[0], m[14]);
+                   p.qFar, p.dispScale, p.qZeroParallax, d.stereo.interaxial, d.stereo.zeroParallaxDistance, m[0], m[14]);
       fuzz::invariantFailed("std::isfinite(frame constant)");
     }
   }

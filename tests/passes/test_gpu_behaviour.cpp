@@ -77,7 +77,7 @@ constexpr uint32_t kW = 3, kWbarL = 4, kWbarR = 5, kSourceL = 8, kSourceR = 9;  
 cpu::Settings settingsFor(uint32_t W, uint32_t H, float proj[16]) {
   projection(0.9f, float(W) / float(H), proj);
   cpu::Settings s = defaultSettings(proj);
-  s.interaxial = 0.3f;
+  s.stereo.interaxial = 0.3f;
   return s;
 }
 
@@ -87,8 +87,8 @@ TEST_F(GpuBehaviour, PlanarInputIsShiftedByExactlyWb) {
     float proj[16];
     cpu::Settings s = settingsFor(W, H, proj);
     s.supersample = ss;
-    s.wb = 1.5f;
-    s.interaxial = 0.0f;
+    s.stereo.microdisparity.wb = 1.5f;
+    s.stereo.interaxial = 0.0f;
     cpu::Frame f = planarFrame(W, H, 3.0f);
     for (uint32_t y = 0; y < H; ++y) {
       for (uint32_t x = 0; x < W; ++x) {
@@ -124,8 +124,8 @@ TEST_F(GpuBehaviour, PlanarInputWithIntegerWbTranslatesTheSpecularExactly) {
   const uint32_t W = 64, H = 48;
   float proj[16];
   cpu::Settings s = settingsFor(W, H, proj);
-  s.wb = 2.0f;
-  const cpu::Frame f = planarFrame(W, H, s.zeroParallaxDistance);
+  s.stereo.microdisparity.wb = 2.0f;
+  const cpu::Frame f = planarFrame(W, H, s.stereo.zeroParallaxDistance);
   const engine::GpuFrameResult g = runGpu(f, s);
   for (uint32_t y = 0; y < H; ++y) {
     for (uint32_t x = 2; x + 2 < W; ++x) {
@@ -143,7 +143,7 @@ TEST_F(GpuBehaviour, ZeroInteraxialOutputsTheCentreDiffuseExactly) {
   const uint32_t W = 96, H = 64;
   float proj[16];
   cpu::Settings s = settingsFor(W, H, proj);
-  s.interaxial = 0.0f;
+  s.stereo.interaxial = 0.0f;
   const cpu::Frame f = render(defaultScene(), W, H, proj);
   for (DibrMode m : {DibrMode::Fast, DibrMode::Search, DibrMode::Exact, DibrMode::CopyFloor}) {
     s.mode = m;
@@ -154,7 +154,7 @@ TEST_F(GpuBehaviour, ZeroInteraxialOutputsTheCentreDiffuseExactly) {
     }
     // And with w_b = 0 as well, the specular is the centre's too.
     cpu::Settings s0 = s;
-    s0.wb = 0.0f;
+    s0.stereo.microdisparity.wb = 0.0f;
     const engine::GpuFrameResult g0 = runGpu(f, s0);
     for (size_t i = 0; i < f.specular.size(); ++i) {
       ASSERT_EQ(g0.outputs[2][i], f.specular[i]) << "left specular, mode " << int(m) << " at " << i;
@@ -169,7 +169,7 @@ TEST_F(GpuBehaviour, ShiftIsClampedAndWarpMapsAreFoldFree) {
     float proj[16];
     cpu::Settings s = settingsFor(W, H, proj);
     s.supersample = ss;
-    s.wb = kMaxShiftPx;
+    s.stereo.microdisparity.wb = kMaxShiftPx;
     s.constraints = {{20.0f, 20.0f, 16.0f, 1e-4f}, {70.0f, 40.0f, -16.0f, 0.01f}, {50.0f, 10.0f, 3.0f, 0.02f}};
     const cpu::Frame f = render(defaultScene(), W, H, proj);
     const engine::GpuFrameResult g = runGpu(f, s);
@@ -213,7 +213,7 @@ TEST_F(GpuBehaviour, FrontoParallelPlaneShiftsByTheDocumentedDisparity) {
   for (float z : {1.5f, 7.0f}) {
     const cpu::Frame f = planarFrame(W, H, z);
     const engine::GpuFrameResult g = runGpu(f, s);
-    const float d = float(double(proj[0]) * W / 2.0 * s.interaxial / 2.0 * (1.0 / z - 1.0 / s.zeroParallaxDistance));
+    const float d = float(double(proj[0]) * W / 2.0 * s.stereo.interaxial / 2.0 * (1.0 / z - 1.0 / s.stereo.zeroParallaxDistance));
     const size_t n = size_t(W) * H;
     for (uint32_t y = 0; y < H; ++y) {
       for (uint32_t x = 0; x < W; ++x) {

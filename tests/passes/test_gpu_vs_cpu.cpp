@@ -39,7 +39,7 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
   s.searchSteps = c.steps;
   s.specular = c.specular;
   s.supersample = c.supersample;
-  s.interaxial = 0.3f;  // large, so that disocclusions and depth ranges are non-trivial at this size
+  s.stereo.interaxial = 0.3f;  // large, so that disocclusions and depth ranges are non-trivial at this size
   s.constraints = {{30.0f, 20.0f, 1.0f, 0.01f}, {70.0f, 40.0f, -1.5f, 0.005f}};
 
   cpu::Maps maps;

@@ -113,7 +113,7 @@ class HardCases : public GpuTest {
   static cpu::Settings settingsFor(uint32_t W, uint32_t H, float proj[16]) {
     projection(0.9f, float(W) / float(H), proj);
     cpu::Settings s = defaultSettings(proj);
-    s.interaxial = 0.3f;
+    s.stereo.interaxial = 0.3f;
     return s;
   }
 
@@ -315,8 +315,8 @@ TEST_F(HardCases, NonFiniteColourGivesZeroNeverNaN) {
     runBoth(f, s, nullptr, /*compareImages=*/false);  // finite and bounded (agreement: next test)
   }
   // With the identity rig (b = 0, w_b = 0) the sample sits exactly on the bad texel: output 0.
-  s.interaxial = 0.0f;
-  s.wb = 0.0f;
+  s.stereo.interaxial = 0.0f;
+  s.stereo.microdisparity.wb = 0.0f;
   s.mode = DibrMode::Exact;
   const Both b = runBoth(f, s, nullptr, false);
   for (size_t i : bad) {
@@ -404,7 +404,7 @@ TEST_F(HardCases, SkyAtTheFarPlane) {
   for (DibrMode m : kModes) {
     s.mode = m;
     const Both b = runBoth(f, s);
-    const float farD = -float(double(proj[0]) * W / 2.0 * s.interaxial / 2.0 / s.zeroParallaxDistance);
+    const float farD = -float(double(proj[0]) * W / 2.0 * s.stereo.interaxial / 2.0 / s.stereo.zeroParallaxDistance);
     for (size_t i = 0; i < ids.size(); ++i) {
       if (ids[i] != kSkyId) continue;
       ASSERT_NEAR(b.maps.disparity[i], farD, 1e-4f) << i;
@@ -420,7 +420,7 @@ TEST_F(HardCases, NearGeometryBeyondSearchRangeIsClampedAndCounted) {
     float proj[16];
     cpu::Settings s = settingsFor(W, H, proj);
     s.supersample = ss;
-    s.interaxial = 1.0f;
+    s.stereo.interaxial = 1.0f;
     cpu::Frame f = render(defaultScene(), W, H, proj);
     // A block at the near plane (z = 0.1): d = f_px * b / 2 * (10 - 1/3) ~ 230 * ss px > 128 * ss.
     uint32_t count = 0;
@@ -497,7 +497,7 @@ TEST_F(HardCases, ZeroWbShiftsNothing) {
   cpu::Frame f;
   cpu::Settings s;
   sceneFrame(96, 64, f, s);
-  s.wb = 0.0f;
+  s.stereo.microdisparity.wb = 0.0f;
   s.constraints = {{30.0f, 20.0f, 16.0f, 1e-3f}};  // 0 * 2^16 is still 0
   cpu::Settings onSurface = s;
   onSurface.specular = SpecularMode::OnSurface;

@@ -67,7 +67,7 @@ void expectClamped(const cpu::Maps& m, float limit, const char* what) {
 cpu::Settings sceneSettings(uint32_t W, uint32_t H, float proj[16]) {
   projection(0.9f, float(W) / float(H), proj);
   cpu::Settings s = defaultSettings(proj);
-  s.interaxial = 0.3f;
+  s.stereo.interaxial = 0.3f;
   return s;
 }
 
@@ -79,7 +79,7 @@ TEST(ReferenceBehaviour, ShiftNeverExceedsClampEvenWithStrongConstraints) {
     float proj[16];
     cpu::Settings s = sceneSettings(W, H, proj);
     s.supersample = ss;
-    s.wb = kMaxShiftPx;  // the largest legal basic shift
+    s.stereo.microdisparity.wb = kMaxShiftPx;  // the largest legal basic shift
     // Strong boosts (w_a up to 2^16) everywhere and a strong cut in one place.
     s.constraints = {{20.0f, 20.0f, 16.0f, 1e-4f}, {70.0f, 40.0f, 8.0f, 1e-3f}, {48.0f, 10.0f, -16.0f, 0.01f}};
     const RefRun r = runRef(render(defaultScene(), W, H, proj), s);
@@ -97,7 +97,7 @@ TEST(ReferenceBehaviour, WarpMapsAreFoldFreeOnSceneWithConstraints) {
     float proj[16];
     cpu::Settings s = sceneSettings(W, H, proj);
     s.supersample = ss;
-    s.wb = 2.0f;
+    s.stereo.microdisparity.wb = 2.0f;
     s.constraints = {{30.0f, 20.0f, 1.0f, 0.01f}, {70.0f, 40.0f, -1.5f, 0.005f}, {10.0f, 50.0f, 3.0f, 0.02f}};
     const RefRun r = runRef(render(defaultScene(), W, H, proj), s);
     expectFoldFree(r.maps, "scene");
@@ -115,8 +115,8 @@ TEST(ReferenceBehaviour, WarpMapsAreFoldFreeOnRandomWeightMaps) {
     float proj[16];
     cpu::Settings s = sceneSettings(W, H, proj);
     s.supersample = ss;
-    s.wb = 0.5f + 3.5f * u01(rng);
-    s.cmax = 0.05f + 0.5f * u01(rng);
+    s.stereo.microdisparity.wb = 0.5f + 3.5f * u01(rng);
+    s.stereo.microdisparity.cmax = 0.05f + 0.5f * u01(rng);
     cpu::Frame f = planarFrame(W, H, 3.0f);
     for (size_t i = 0; i < f.depth.size(); ++i) {
       f.normal[i] = {0.3f * u(rng), 0.3f * u(rng), 1.0f};
@@ -252,7 +252,7 @@ TEST(ReferenceBehaviour, ConstraintSignRaisesOrLowersShift) {
   const uint32_t W = 96, H = 64;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
-  s.wb = 1.0f;
+  s.stereo.microdisparity.wb = 1.0f;
   const cpu::Frame f = planarFrame(W, H, 3.0f);
   const RefRun base = runRef(f, s);
   const float px = 40.5f, py = 30.5f;  // a pixel centre
@@ -283,7 +283,7 @@ TEST(ReferenceBehaviour, ConstraintPositionsAreInOutputPixels) {
   const uint32_t W = 96, H = 64;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
-  s.wb = 1.0f;
+  s.stereo.microdisparity.wb = 1.0f;
   s.constraints = {{40.5f, 30.5f, 1.0f, 0.01f}};
   const RefRun r1 = runRef(planarFrame(W, H, 3.0f), s);
   s.supersample = 2;
@@ -303,8 +303,8 @@ TEST(ReferenceBehaviour, PlanarInputIsShiftedByExactlyWb) {
       float proj[16];
       cpu::Settings s = sceneSettings(W, H, proj);
       s.supersample = ss;
-      s.wb = wb;
-      s.interaxial = 0.0f;  // isolate the microdisparity: the surface itself does not move
+      s.stereo.microdisparity.wb = wb;
+      s.stereo.interaxial = 0.0f;  // isolate the microdisparity: the surface itself does not move
       cpu::Frame f = planarFrame(W, H, 3.0f);
       // A linear ramp specular: linear interpolation reproduces it exactly at any sub-pixel shift.
       for (uint32_t y = 0; y < H; ++y) {
@@ -344,8 +344,8 @@ TEST(ReferenceBehaviour, PlanarInputWithIntegerWbIsAnExactTranslationOfAnyPatter
   const uint32_t W = 64, H = 48;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
-  s.wb = 2.0f;
-  const float z = s.zeroParallaxDistance;  // the plane at the zero-parallax distance: d = 0
+  s.stereo.microdisparity.wb = 2.0f;
+  const float z = s.stereo.zeroParallaxDistance;  // the plane at the zero-parallax distance: d = 0
   const cpu::Frame f = planarFrame(W, H, z);
   const RefRun r = runRef(f, s);
   for (uint32_t y = 0; y < H; ++y) {
@@ -367,7 +367,7 @@ TEST(ReferenceBehaviour, ZeroInteraxialLeavesDiffuseExactlyTheCentreView) {
   const uint32_t W = 96, H = 64;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
-  s.interaxial = 0.0f;
+  s.stereo.interaxial = 0.0f;
   s.constraints = {{30.0f, 20.0f, 1.0f, 0.01f}};
   const cpu::Frame f = render(defaultScene(), W, H, proj);
   for (DibrMode m : kModes) {
@@ -388,8 +388,8 @@ TEST(ReferenceBehaviour, ZeroInteraxialAndZeroWbReproduceTheCentreView) {
   const uint32_t W = 96, H = 64;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
-  s.interaxial = 0.0f;
-  s.wb = 0.0f;
+  s.stereo.interaxial = 0.0f;
+  s.stereo.microdisparity.wb = 0.0f;
   s.constraints = {{30.0f, 20.0f, 4.0f, 0.01f}};  // w_a cannot resurrect a zero w_b
   const cpu::Frame f = render(defaultScene(), W, H, proj);
   for (DibrMode m : kModes) {
@@ -421,7 +421,7 @@ TEST(ReferenceBehaviour, FrontoParallelPlaneShiftsByTheDocumentedDisparity) {
         const cpu::Frame f = planarFrame(W, H, z);
         const RefRun r = runRef(f, s);
         const double fpx = double(proj[0]) * Wout / 2.0;  // output px
-        const double dOut = fpx * s.interaxial / 2.0 * (1.0 / z - 1.0 / s.zeroParallaxDistance);
+        const double dOut = fpx * s.stereo.interaxial / 2.0 * (1.0 / z - 1.0 / s.stereo.zeroParallaxDistance);
         const float d = float(dOut * ss);  // input px
         for (size_t i = 0; i < r.maps.disparity.size(); ++i) {
           ASSERT_NEAR(r.maps.disparity[i], d, 1e-4f * std::max(1.0f, std::fabs(d)));

@@ -197,13 +197,9 @@ class RenderedInputs : public GpuTest {
     for (int i = 0; i < 4; ++i) d.outputs[i] = {outs[i].view, kOut, kW, kH};
     std::memcpy(d.projection, s.projection, sizeof(d.projection));
     d.depthConvention = s.depthConvention;
-    d.interaxial = s.interaxial;
-    d.zeroParallaxDistance = s.zeroParallaxDistance;
-    d.microdisparity.wb = s.wb;
-    d.microdisparity.cmax = s.cmax;
-    d.microdisparity.edgeThreshold = s.edgeThreshold;
-    d.microdisparity.constraints = s.constraints.data();
-    d.microdisparity.constraintCount = uint32_t(s.constraints.size());
+    d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
+    d.stereo.microdisparity.constraints = s.constraints.data();
+    d.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
     d.mode = s.mode;
     d.searchSteps = s.searchSteps;
     d.specularMode = s.specular;
@@ -298,12 +294,12 @@ class RenderedInputs : public GpuTest {
     s.supersample = c.supersample;
     // Larger than a human interaxial (0.065 m) so that, at 192 px, disparities of several pixels,
     // disocclusions and wide tile ranges occur; the zero-parallax plane in the middle of the room.
-    s.interaxial = 0.25f;
-    s.zeroParallaxDistance = 3.0f;
+    s.stereo.interaxial = 0.25f;
+    s.stereo.zeroParallaxDistance = 3.0f;
     // c_max 0.1 instead of the paper's 0.03 (per output px): at 192 px a sphere needs a radius of
     // more than 1 / c_max px for 0 < w_c < 1, so with 0.03 w_c is 0 or 1 almost everywhere and
     // its comparison would be one of 0s and 1s. 0.1 gives partial w_c on spheres > 10 px across.
-    s.cmax = 0.1f;
+    s.stereo.microdisparity.cmax = 0.1f;
     // One raising and one lowering constraint (output px), so w_a is exercised away from 1.
     s.constraints = {{0.3f * kW, 0.55f * kH, 1.0f, 2e-3f}, {0.72f * kW, 0.5f * kH, -1.5f, 1.5e-3f}};
     return s;

@@ -137,16 +137,16 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
          (void)view;
        },
        "supersample"},
-      {"cmax 0", [](DispatchDesc& d, auto&) { d.microdisparity.cmax = 0.0f; }, "cmax"},
-      {"cmax negative", [](DispatchDesc& d, auto&) { d.microdisparity.cmax = -1.0f; }, "cmax"},
-      {"edge threshold 0", [](DispatchDesc& d, auto&) { d.microdisparity.edgeThreshold = 0.0f; }, "edgeThreshold"},
-      {"wb negative", [](DispatchDesc& d, auto&) { d.microdisparity.wb = -0.1f; }, "wb"},
-      {"wb above kMaxShiftPx", [](DispatchDesc& d, auto&) { d.microdisparity.wb = kMaxShiftPx + 0.01f; }, "wb"},
-      {"wb NaN", [](DispatchDesc& d, auto&) { d.microdisparity.wb = kNaN; }, "wb"},
-      {"NaN interaxial", [](DispatchDesc& d, auto&) { d.interaxial = kNaN; }, "interaxial"},
-      {"negative interaxial", [](DispatchDesc& d, auto&) { d.interaxial = -0.1f; }, "interaxial"},
-      {"zero z_c", [](DispatchDesc& d, auto&) { d.zeroParallaxDistance = 0.0f; }, "zeroParallaxDistance"},
-      {"Inf z_c", [](DispatchDesc& d, auto&) { d.zeroParallaxDistance = kInf; }, "zeroParallaxDistance"},
+      {"cmax 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.cmax = 0.0f; }, "cmax"},
+      {"cmax negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.cmax = -1.0f; }, "cmax"},
+      {"edge threshold 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.edgeThreshold = 0.0f; }, "edgeThreshold"},
+      {"wb negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = -0.1f; }, "wb"},
+      {"wb above kMaxShiftPx", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = kMaxShiftPx + 0.01f; }, "wb"},
+      {"wb NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = kNaN; }, "wb"},
+      {"NaN interaxial", [](DispatchDesc& d, auto&) { d.stereo.interaxial = kNaN; }, "interaxial"},
+      {"negative interaxial", [](DispatchDesc& d, auto&) { d.stereo.interaxial = -0.1f; }, "interaxial"},
+      {"zero z_c", [](DispatchDesc& d, auto&) { d.stereo.zeroParallaxDistance = 0.0f; }, "zeroParallaxDistance"},
+      {"Inf z_c", [](DispatchDesc& d, auto&) { d.stereo.zeroParallaxDistance = kInf; }, "zeroParallaxDistance"},
       {"Inf in projection", [](DispatchDesc& d, auto&) { d.projection[5] = kInf; }, "projection"},
       {"NaN in projection", [](DispatchDesc& d, auto&) { d.projection[14] = kNaN; }, "projection"},
       {"orthographic projection",
@@ -167,45 +167,45 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
       {"constraintCount 257",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c.assign(kMaxConstraints + 1, Constraint{1, 1, 1, 0.01f});
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = kMaxConstraints + 1;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = kMaxConstraints + 1;
        },
        "constraintCount"},
       {"constraints null with a count",
-       [](DispatchDesc& d, auto&) { d.microdisparity.constraintCount = 3; }, "constraints"},
+       [](DispatchDesc& d, auto&) { d.stereo.microdisparity.constraintCount = 3; }, "constraints"},
       {"NaN constraint position",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, 1, 0.01f}, {kNaN, 1, 1, 0.01f}};
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = 2;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = 2;
        },
        "constraints[1]"},
       {"NaN constraint strength",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, kNaN, 0.01f}};
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = 1;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = 1;
        },
        "constraints[0].strength"},
       {"constraint strength 17",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, 17.0f, 0.01f}};
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = 1;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = 1;
        },
        "strength"},
       {"constraint eps 0",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, 1.0f, 0.0f}};
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = 1;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = 1;
        },
        "falloff"},
       {"constraint eps negative",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, 1.0f, -1.0f}};
-         d.microdisparity.constraints = c.data();
-         d.microdisparity.constraintCount = 1;
+         d.stereo.microdisparity.constraints = c.data();
+         d.stereo.microdisparity.constraintCount = 1;
        },
        "falloff"},
       {"searchSteps 0",
@@ -266,7 +266,7 @@ TEST_F(Validation, InvalidRecordDispatchRecordsNothingAndTheContextStillWorks) {
     d.supersample = 3;
     results.push_back(recordDispatch(ctx_, d));
     d = validDesc(cmd);
-    d.microdisparity.constraintCount = kMaxConstraints + 1;
+    d.stereo.microdisparity.constraintCount = kMaxConstraints + 1;
     results.push_back(recordDispatch(ctx_, d));
     d = validDesc(cmd);
     d.form = OutputForm(99);

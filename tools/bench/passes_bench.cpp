@@ -144,8 +144,8 @@ int main(int argc, char** argv) {
         }
         d.form = OutputForm::StereoPair;
         std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
-        d.interaxial = v.interaxial < 0 ? rig.interaxial : v.interaxial;
-        d.zeroParallaxDistance = rig.zeroParallaxDistance;
+        d.stereo.interaxial = v.interaxial < 0 ? rig.interaxial : v.interaxial;
+        d.stereo.zeroParallaxDistance = rig.zeroParallaxDistance;
         d.mode = v.mode;
         d.searchSteps = v.steps;
         d.specularMode = v.specular;

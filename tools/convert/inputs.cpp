@@ -328,12 +328,12 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
   cpu::Settings& s = out.settings;
   s.supersample = 1;
   s.depthConvention = DepthConvention::ReversedZ;
-  s.interaxial = cam.interaxial;
-  s.zeroParallaxDistance = cam.zeroParallax;
+  s.stereo.interaxial = cam.interaxial;
+  s.stereo.zeroParallaxDistance = cam.zeroParallax;
   s.maxDisparityPx = kMaxDisparityPx;  // no pixel exceeds it (checked above), so nothing is clamped
-  s.wb = o.wb;
-  s.cmax = o.cmax;
-  s.edgeThreshold = o.edgeThreshold;
+  s.stereo.microdisparity.wb = o.wb;
+  s.stereo.microdisparity.cmax = o.cmax;
+  s.stereo.microdisparity.edgeThreshold = o.edgeThreshold;
   s.constraints = constraints;
   s.mode = o.mode;
   s.searchSteps = o.steps;

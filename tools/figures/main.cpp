@@ -208,7 +208,7 @@ bool renderRun(Session& session, SpecularMode sp, MicrodisparitySettings md, Run
   s.mode = DibrMode::Exact;
   s.specular = sp;
   s.supersample = 1;
-  s.microdisparity = md;
+  s.rig.microdisparity = md;
   s.debugMaps = session.debug.buffer;
   bool ok = true;
   if (session.dev->submitAndWait([&](VkCommandBuffer cmd) {

@@ -37,10 +37,10 @@ struct Settings {
   uint32_t supersample = 1;
   float projection[16] = {};
   DepthConvention depthConvention = DepthConvention::ReversedZ;
-  float interaxial = 0.065f;
-  float zeroParallaxDistance = 3.0f;
   float maxDisparityPx = 128.0f;  ///< output px (the context's value)
-  float wb = 1.5f, cmax = 0.03f, edgeThreshold = 0.02f;
+  /// The rig and the microdisparity settings, as in DispatchDesc::stereo. Its constraint pointer
+  /// and count are not read: the reference owns its constraints in `constraints`.
+  StereoParams stereo;
   std::vector<Constraint> constraints;
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;

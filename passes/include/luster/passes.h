@@ -202,6 +202,16 @@ struct MicrodisparitySettings {
   uint32_t constraintCount = 0;  ///< <= kMaxConstraints
 };
 
+/// The stereo rig and the microdisparity settings of a frame: everything about the stereo effect
+/// that is not an image, a handle or the camera. Handle-free, so the CPU reference, the engine and
+/// the tools hold the same struct the dispatch does. (The disparity clamp is
+/// ContextDesc::maxDisparityPx.)
+struct StereoParams {
+  float interaxial = 0.065f;          ///< b >= 0, view-space units; 0 gives the centre view
+  float zeroParallaxDistance = 3.0f;  ///< z_c > 0, view-space units
+  MicrodisparitySettings microdisparity;
+};
+
 /// An application image handed to a dispatch: its view plus what the library checks it against.
 struct ImageRef {
   VkImageView view = VK_NULL_HANDLE;
@@ -219,9 +229,7 @@ struct DispatchDesc {
   ImageRef outputs[4];                 ///< see OutputForm for how many and which sizes
   float projection[16] = {};    ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
-  float interaxial = 0.065f;           ///< b >= 0, view-space units; 0 gives the centre view
-  float zeroParallaxDistance = 3.0f;   ///< z_c > 0, view-space units
-  MicrodisparitySettings microdisparity;
+  StereoParams stereo;                 ///< the rig and the microdisparity settings
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;            ///< Search mode: 1..64
   SpecularMode specularMode = SpecularMode::Microdisparity;
