@@ -1,5 +1,7 @@
 #include "gpu_fixture.h"
 
+#include "validated_device.h"
+
 namespace luster::test {
 
 std::unique_ptr<engine::Device> GpuTest::device_;
@@ -27,13 +29,7 @@ void GpuTest::SetUp() {
 }
 
 void GpuTest::TearDown() {
-  if (!device_) return;
-  const uint32_t now = device_->validationErrorCount();
-  std::string all;
-  for (uint32_t i = errorsBefore_; i < now && i < device_->validationErrors().size(); ++i) {
-    all += device_->validationErrors()[i] + "\n";
-  }
-  EXPECT_EQ(now, errorsBefore_) << "validation errors during the test:\n" << all;
+  if (device_) expectNoValidationErrors(*device_, errorsBefore_);
 }
 
 engine::FrameRunner& GpuTest::runner() { return *runner_; }
