@@ -39,7 +39,9 @@ bool parseConstraints(const std::string& text, std::vector<Anchor>& out, std::st
     return error = "\"constraints\" must be an array.", false;
   const json& list = doc["constraints"];
   if (list.size() > kMaxConstraints)
-    return error = "at most " + std::to_string(kMaxConstraints) + " constraints, not " + std::to_string(list.size()) + ".", false;
+    return error =
+               "at most " + std::to_string(kMaxConstraints) + " constraints, not " + std::to_string(list.size()) + ".",
+           false;
   std::vector<Anchor> parsed;
   for (size_t i = 0; i < list.size(); ++i) {
     const json& e = list[i];
@@ -69,9 +71,8 @@ bool parseConstraints(const std::string& text, std::vector<Anchor>& out, std::st
 std::string formatConstraints(const std::vector<Anchor>& anchors) {
   json list = json::array();
   for (const Anchor& a : anchors) {
-    list.push_back({{"position", {a.position.x, a.position.y, a.position.z}},
-                    {"strength", a.strength},
-                    {"falloff", a.falloff}});
+    list.push_back(
+        {{"position", {a.position.x, a.position.y, a.position.z}}, {"strength", a.strength}, {"falloff", a.falloff}});
   }
   const json doc = {{"version", 1}, {"constraints", list}};
   return doc.dump(2) + "\n";
@@ -120,7 +121,7 @@ ProjectedAnchor projectAnchor(const glm::vec3& world, const glm::mat4& cameraWor
   const float znear = projection[3][2];  // perspectiveReversedZ keeps znear there
   if (!(r.viewDepth > znear)) return r;  // behind the camera or in front of the near plane
   const glm::vec4 c = projection * v;
-  r.x = (c.x / c.w * 0.5f + 0.5f) * float(width);   // Vulkan clip space: y already points down
+  r.x = (c.x / c.w * 0.5f + 0.5f) * float(width);  // Vulkan clip space: y already points down
   r.y = (c.y / c.w * 0.5f + 0.5f) * float(height);
   r.onScreen = r.x >= 0.0f && r.y >= 0.0f && r.x < float(width) && r.y < float(height);
   return r;

@@ -69,10 +69,10 @@ class ConstraintSet {
   const std::vector<Anchor>& anchors() const { return anchors_; }
   int selected() const { return selected_; }
   void select(int i) { selected_ = (i >= 0 && i < int(anchors_.size())) ? i : -1; }
-  bool add(const Anchor& a);           ///< false when kMaxConstraints are placed already
+  bool add(const Anchor& a);  ///< false when kMaxConstraints are placed already
   bool removeSelected();
-  void changeStrength(float delta);    ///< of the selected anchor, clamped to |h| <= 16
-  void scaleFalloff(float factor);     ///< of the selected anchor, clamped to [kMinFalloff, kMaxFalloff]
+  void changeStrength(float delta);                  ///< of the selected anchor, clamped to |h| <= 16
+  void scaleFalloff(float factor);                   ///< of the selected anchor, clamped to [kMinFalloff, kMaxFalloff]
   void replace(const std::vector<Anchor>& anchors);  ///< e.g. after a load (undoable)
   bool undo();
   size_t undoDepth() const { return history_.size(); }

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <filesystem>
 
-
 namespace fs = std::filesystem;
 
 namespace luster::demo {
@@ -198,10 +197,11 @@ int runHeadless(const Options& o) {
                   percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5));
     std::string json = "{\n  \"device\": \"" + dev->name() + "\",\n  \"scene\": \"" + scene.name + "\",\n";
     json += "  \"width\": " + std::to_string(o.width) + ",\n  \"height\": " + std::to_string(o.height) + ",\n";
-    json += "  \"frames\": " + std::to_string(frameMs.size()) + ",\n  \"frame_ms\": {\"median\": " +
-            std::to_string(percentile(frameMs, 0.5)) + ", \"p10\": " + std::to_string(percentile(frameMs, 0.1)) +
-            ", \"p90\": " + std::to_string(percentile(frameMs, 0.9)) + "},\n  \"passes_ms_median\": " +
-            std::to_string(percentile(passMs, 0.5)) + "\n}\n";
+    json += "  \"frames\": " + std::to_string(frameMs.size()) +
+            ",\n  \"frame_ms\": {\"median\": " + std::to_string(percentile(frameMs, 0.5)) +
+            ", \"p10\": " + std::to_string(percentile(frameMs, 0.1)) +
+            ", \"p90\": " + std::to_string(percentile(frameMs, 0.9)) +
+            "},\n  \"passes_ms_median\": " + std::to_string(percentile(passMs, 0.5)) + "\n}\n";
     std::fputs(summary, stdout);
     if (!engine::writeTextAtomic((fs::path(o.out) / "frametimes.json").string(), json, error) ||
         !engine::writeTextAtomic((fs::path(o.out) / "summary.txt").string(), summary, error)) {

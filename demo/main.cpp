@@ -44,7 +44,8 @@ const char* kHelp =
     "  --click-at K X,Y        left click on output pixel (X, Y) during frame K (automation)\n"
     "  --save-at-exit          save the constraints file when the viewer exits (automation)\n"
     "Viewer keys:\n"
-    "  1-6 anaglyph / side-by-side / top-bottom / left / right / map;  M next map (w_c w_e w_a w wbar_L wbar_R hole_L hole_R)\n"
+    "  1-6 anaglyph / side-by-side / top-bottom / left / right / map;  M next map (w_c w_e w_a w wbar_L wbar_R hole_L "
+    "hole_R)\n"
     "  G highlight: physical / on-surface / microdisparity;  T two-view reference <-> performance path\n"
     "  B DIBR fast / search / exact;  X supersampling 1 <-> 2;  H panel;  P screenshot;  Esc quit\n"
     "  F free walk <-> walkthrough;  W A S D Q E move (Shift faster), right mouse button held: look\n"
@@ -111,30 +112,46 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       o.height = h;
     } else if (a == "--device") {
       if (!value()) return false;
-      if (std::strcmp(v, "cpu") == 0) o.device = engine::DevicePreference::Cpu;
-      else if (std::strcmp(v, "gpu") == 0) o.device = engine::DevicePreference::Gpu;
-      else return error = "--device must be cpu or gpu, not '" + std::string(v) + "'.", false;
+      if (std::strcmp(v, "cpu") == 0)
+        o.device = engine::DevicePreference::Cpu;
+      else if (std::strcmp(v, "gpu") == 0)
+        o.device = engine::DevicePreference::Gpu;
+      else
+        return error = "--device must be cpu or gpu, not '" + std::string(v) + "'.", false;
     } else if (a == "--method") {
       if (!value()) return false;
       const std::string m = v;
-      if (m == "perf") o.method = engine::Method::Performance;
-      else if (m == "two-view-physical") o.method = engine::Method::TwoViewPhysical;
-      else if (m == "two-view-on-surface") o.method = engine::Method::TwoViewOnSurface;
-      else if (m == "two-view-microdisparity") o.method = engine::Method::TwoViewMicrodisparity;
-      else return error = "--method must be perf, two-view-physical, two-view-on-surface or two-view-microdisparity.", false;
+      if (m == "perf")
+        o.method = engine::Method::Performance;
+      else if (m == "two-view-physical")
+        o.method = engine::Method::TwoViewPhysical;
+      else if (m == "two-view-on-surface")
+        o.method = engine::Method::TwoViewOnSurface;
+      else if (m == "two-view-microdisparity")
+        o.method = engine::Method::TwoViewMicrodisparity;
+      else
+        return error = "--method must be perf, two-view-physical, two-view-on-surface or two-view-microdisparity.",
+               false;
     } else if (a == "--mode") {
       if (!value()) return false;
       const std::string m = v;
-      if (m == "fast") o.stereo.mode = DibrMode::Fast;
-      else if (m == "search") o.stereo.mode = DibrMode::Search;
-      else if (m == "exact") o.stereo.mode = DibrMode::Exact;
-      else return error = "--mode must be fast, search or exact, not '" + m + "'.", false;
+      if (m == "fast")
+        o.stereo.mode = DibrMode::Fast;
+      else if (m == "search")
+        o.stereo.mode = DibrMode::Search;
+      else if (m == "exact")
+        o.stereo.mode = DibrMode::Exact;
+      else
+        return error = "--mode must be fast, search or exact, not '" + m + "'.", false;
     } else if (a == "--specular") {
       if (!value()) return false;
       const std::string m = v;
-      if (m == "on-surface") o.stereo.specular = SpecularMode::OnSurface;
-      else if (m == "microdisparity") o.stereo.specular = SpecularMode::Microdisparity;
-      else return error = "--specular must be on-surface or microdisparity, not '" + m + "'.", false;
+      if (m == "on-surface")
+        o.stereo.specular = SpecularMode::OnSurface;
+      else if (m == "microdisparity")
+        o.stereo.specular = SpecularMode::Microdisparity;
+      else
+        return error = "--specular must be on-surface or microdisparity, not '" + m + "'.", false;
     } else if (a == "--interaxial") {
       if (!number(o.stereo.rig.interaxial, 0.0f, 1e6f)) return false;
     } else if (a == "--zero-parallax") {
@@ -153,8 +170,11 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       static const char* const kMaps[] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
       bool found = false;
       for (int k = 0; k < 5 && !found; ++k) found = std::strcmp(v, kViews[k]) == 0 && ((o.view = k), true);
-      for (int k = 0; k < 8 && !found; ++k) found = std::strcmp(v, kMaps[k]) == 0 && ((o.view = 5), (o.mapPlane = k), true);
-      if (!found) return error = "--view must be anaglyph, sbs, tb, left, right or a map name, not '" + std::string(v) + "'.", false;
+      for (int k = 0; k < 8 && !found; ++k)
+        found = std::strcmp(v, kMaps[k]) == 0 && ((o.view = 5), (o.mapPlane = k), true);
+      if (!found)
+        return error = "--view must be anaglyph, sbs, tb, left, right or a map name, not '" + std::string(v) + "'.",
+               false;
     } else if (a == "--quit-after" || a == "--view-cycle") {
       if (!number(f, 1, 1e7f)) return false;
       (a == "--quit-after" ? o.quitAfter : o.viewCycle) = int(f);
@@ -169,7 +189,8 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (!number(f, 0, 1e7f) || !value()) return false;
       o.clickAt = int(f);
       if (std::sscanf(v, "%f,%f", &o.clickX, &o.clickY) != 2 || !(o.clickX >= 0) || !(o.clickY >= 0))
-        return error = "--click-at K X,Y needs output pixel coordinates like 40,30, not '" + std::string(v) + "'.", false;
+        return error = "--click-at K X,Y needs output pixel coordinates like 40,30, not '" + std::string(v) + "'.",
+               false;
     } else if (a == "--save-at-exit") {
       o.saveAtExit = true;
     } else if (a == "--screenshot" || a == "--constraints") {

@@ -14,29 +14,29 @@ struct Options {
   std::string out = "luster-out";
   std::string scene;  ///< empty: the built-in default scene
   uint32_t width = 1280, height = 720;
-  std::string dump;   ///< empty: no dump of the last frame
+  std::string dump;  ///< empty: no dump of the last frame
   engine::DevicePreference device = engine::DevicePreference::Auto;
   float exposure = 1.0f;
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;
-  int pngEvery = 1;   ///< write the per-frame PNGs every N frames (the last frame always)
+  int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
-  int view = 0;              ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map
-  int mapPlane = 0;          ///< LUSTER_DEBUG_* plane shown by view 5
-  int quitAfter = 0;         ///< exit after presenting N frames (0: run until closed)
-  std::string screenshot;    ///< PNG of the last presented frame (read back from the swapchain)
-  int viewCycle = 0;         ///< automation: switch to the next view mode every N presented frames
-  int resizeAt = -1;         ///< automation: resize the window after this presented frame
+  int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map
+  int mapPlane = 0;        ///< LUSTER_DEBUG_* plane shown by view 5
+  int quitAfter = 0;       ///< exit after presenting N frames (0: run until closed)
+  std::string screenshot;  ///< PNG of the last presented frame (read back from the swapchain)
+  int viewCycle = 0;       ///< automation: switch to the next view mode every N presented frames
+  int resizeAt = -1;       ///< automation: resize the window after this presented frame
   uint32_t resizeWidth = 0, resizeHeight = 0;
-  bool ui = true;            ///< the Dear ImGui panel (H toggles it)
+  bool ui = true;  ///< the Dear ImGui panel (H toggles it)
   bool vsync = true;
-  bool freeWalk = false;     ///< start walking freely instead of following the walkthrough
+  bool freeWalk = false;  ///< start walking freely instead of following the walkthrough
   bool paused = false;
-  std::string constraints;   ///< empty: <scene>.constraints.json beside the scene
-  int clickAt = -1;          ///< automation: a left click on output pixel (clickX, clickY) at this frame
+  std::string constraints;  ///< empty: <scene>.constraints.json beside the scene
+  int clickAt = -1;         ///< automation: a left click on output pixel (clickX, clickY) at this frame
   float clickX = 0, clickY = 0;
-  bool saveAtExit = false;   ///< automation: write the constraints file when the viewer exits
+  bool saveAtExit = false;  ///< automation: write the constraints file when the viewer exits
 };
 
 extern const char* kHelp;

@@ -7,7 +7,6 @@
 #include "scene/scene_description.h"
 #include "window/window.h"
 
-
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
@@ -27,10 +26,10 @@ ViewerState* gState = nullptr;  // GLFW callbacks carry no user data of ours (th
 double gScroll = 0.0;
 
 void onKey(GLFWwindow*, int key, int, int action, int mods) {
-  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && !ImGui::GetIO().WantCaptureKeyboard) handleKey(*gState, key, mods);
+  if ((action == GLFW_PRESS || action == GLFW_REPEAT) && !ImGui::GetIO().WantCaptureKeyboard)
+    handleKey(*gState, key, mods);
 }
 void onScroll(GLFWwindow*, double, double dy) { gScroll += dy; }
-
 
 struct Resources {
   engine::Device* dev = nullptr;
@@ -53,7 +52,7 @@ void applyOptions(const Options& o, const engine::Scene& scene, const engine::Ca
   s.paused = o.paused;
   s.walkFrames = std::max(1, o.frames);
   s.twoView = o.method != engine::Method::Performance;
-  s.highlight = o.method == engine::Method::TwoViewPhysical     ? Highlight::Physical
+  s.highlight = o.method == engine::Method::TwoViewPhysical    ? Highlight::Physical
                 : o.method == engine::Method::TwoViewOnSurface ? Highlight::OnSurface
                 : o.method == engine::Method::Performance && o.stereo.specular == SpecularMode::OnSurface
                     ? Highlight::OnSurface
@@ -219,7 +218,8 @@ bool Viewer::start(std::string& error) {
   present_ = engine::PresentPass::create(*dev_, window_->renderPass(), error);
   if (!present_) return false;
   res_.dev = dev_.get();
-  res_.probes = engine::createBuffer(*dev_, (kMaxConstraints + 1) * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  res_.probes =
+      engine::createBuffer(*dev_, (kMaxConstraints + 1) * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
   imguiPool_ = initImGui(*dev_, *window_);
   lastTime_ = glfwGetTime();
   return true;
@@ -256,7 +256,8 @@ void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& p
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
     res_.mapsSs = plan.ss;
   }
-  const engine::Image* layers[4] = {&renderer_->layer(0), &renderer_->layer(1), &renderer_->layer(2), &renderer_->layer(3)};
+  const engine::Image* layers[4] = {&renderer_->layer(0), &renderer_->layer(1), &renderer_->layer(2),
+                                    &renderer_->layer(3)};
   present_->setInputs(layers, res_.maps.buffer, res_.maps.size);
   plan.st.debugMaps = plan.wantMaps ? res_.maps.buffer : VK_NULL_HANDLE;
 
@@ -292,13 +293,18 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
   lastFrame = o_.quitAfter > 0 && presented_ + 1 >= uint32_t(o_.quitAfter);
   shot = (s_.screenshotKey || (lastFrame && !o_.screenshot.empty())) && window_->canScreenshot();
   const engine::Buffer& maps = res_.maps;
-  if (maps.buffer) engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  if (maps.buffer)
+    engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   if (!renderer_->record(cmd, s_.method(), plan.cameraWorld, path_.yfov, plan.st, error_)) status_ = 1;
-  if (maps.buffer) engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  if (maps.buffer)
+    engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   // Depth probes at the anchors' pixels (performance path: the cyclopean depth of this frame).
-  if (plan.perf && !plan.probes.empty()) recordDepthProbes(cmd, renderer_->cyclopean(plan.ss).depth, plan.probes, plan.ss, res_.probes);
+  if (plan.perf && !plan.probes.empty())
+    recordDepthProbes(cmd, renderer_->cyclopean(plan.ss).depth, plan.probes, plan.ss, res_.probes);
   window_->beginRenderPass(cmd, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
   present_->record(cmd, window_->extent(), pp_);
   if (s_.ui) ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
@@ -357,7 +363,8 @@ void Viewer::selectOrPlaceAnchor(const FramePlan& plan) {
   const float ox = (float(px) + 0.5f) / float(ss), oy = (float(py) + 0.5f) / float(ss);
   if (!(z > 0.0f)) {
     s_.say("no surface under the cursor (sky)");
-  } else if (!s_.constraints.add({unprojectPixel(ox, oy, z, plan.cameraWorld, plan.proj, o_.width, o_.height), 1.0f, 1e-3f})) {
+  } else if (!s_.constraints.add(
+                 {unprojectPixel(ox, oy, z, plan.cameraWorld, plan.proj, o_.width, o_.height), 1.0f, 1e-3f})) {
     s_.say("at most 256 constraints");
   }
 }
@@ -456,7 +463,9 @@ int runViewer(const Options& o) {
   };
   if (!engine::loadAnyScene(o.scene, scene, path, error)) return fail(error);
   if (!engine::Window::initGlfw(error)) return fail(error);
-  struct GlfwGuard { ~GlfwGuard() { engine::Window::terminateGlfw(); } } glfwGuard;
+  struct GlfwGuard {
+    ~GlfwGuard() { engine::Window::terminateGlfw(); }
+  } glfwGuard;
   Viewer viewer(o, scene, path);
   if (!viewer.start(error)) return fail(error);
   viewer.run();

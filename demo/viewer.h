@@ -26,8 +26,8 @@ struct FreeCamera {
 };
 
 struct FrameStats {
-  double frameMs = 0;     ///< submit to fence: stereo frame + display pass + UI
-  double loopMs = 0;      ///< whole loop iteration (events, UI, frame, present)
+  double frameMs = 0;  ///< submit to fence: stereo frame + display pass + UI
+  double loopMs = 0;   ///< whole loop iteration (events, UI, frame, present)
   engine::PassTimes passes;
   bool havePasses = false;
   size_t activeConstraints = 0;
@@ -79,8 +79,8 @@ using Probes = std::vector<std::pair<int, ProjectedAnchor>>;  ///< anchor index,
 
 /// Window cursor to output pixel of the cyclopean view (eye views are taken as cyclopean: the
 /// click lands within the disparity of the intended point, which the depth read-back absorbs).
-bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss,
-                    float& x, float& y);
+bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss, float& x,
+                    float& y);
 /// The anchors on screen become this frame's constraints (occlusion from the last frame's probes:
 /// one frame late while the camera moves, exact when it stands still); each gets a depth probe.
 void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility, const glm::mat4& cameraWorld,

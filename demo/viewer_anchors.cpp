@@ -10,8 +10,8 @@
 
 namespace luster::demo {
 
-bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss,
-                    float& x, float& y) {
+bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss, float& x,
+                    float& y) {
   double cx = 0, cy = 0;
   int ww = 1, wh = 1, fw = 1, fh = 1;
   glfwGetCursorPos(w, &cx, &cy);
@@ -55,12 +55,17 @@ void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::ve
   const auto& anchors = s.constraints.anchors();
   for (const auto& [i, probe] : probes) {
     const auto& p = probe;  // a structured binding cannot be captured by a lambda in C++17
-    const bool on = std::any_of(active.begin(), active.end(), [&](const Constraint& c) { return c.x == p.x && c.y == p.y; });
-    const ImU32 col = i == s.constraints.selected() ? IM_COL32(255, 220, 0, 255) : on ? IM_COL32(255, 255, 255, 220) : IM_COL32(120, 120, 120, 200);
-    const float radius = 1.0f / std::sqrt(anchors[size_t(i)].falloff) * pp.scale * (s.view == engine::DisplayView::Map ? float(ss) : 1.0f);
+    const bool on =
+        std::any_of(active.begin(), active.end(), [&](const Constraint& c) { return c.x == p.x && c.y == p.y; });
+    const ImU32 col = i == s.constraints.selected() ? IM_COL32(255, 220, 0, 255)
+                      : on                          ? IM_COL32(255, 255, 255, 220)
+                                                    : IM_COL32(120, 120, 120, 200);
+    const float radius = 1.0f / std::sqrt(anchors[size_t(i)].falloff) * pp.scale *
+                         (s.view == engine::DisplayView::Map ? float(ss) : 1.0f);
     const bool two = s.view == engine::DisplayView::SideBySide || s.view == engine::DisplayView::TopBottom;
     for (int k = 0; k < (two ? 2 : 1); ++k) {
-      const ImVec2 c = outputToWindow(pp, s.view, ss, p.x, p.y, s.view == engine::DisplayView::SideBySide ? float(k * pp.outW) : 0.0f,
+      const ImVec2 c = outputToWindow(pp, s.view, ss, p.x, p.y,
+                                      s.view == engine::DisplayView::SideBySide ? float(k * pp.outW) : 0.0f,
                                       s.view == engine::DisplayView::TopBottom ? float(k * pp.outH) : 0.0f);
       dl->AddCircle(c, radius, col, 32, 1.5f);
       dl->AddCircleFilled(c, 3.0f, col);
@@ -82,7 +87,8 @@ void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& 
     r.imageExtent = {1, 1, 1};
     regions.push_back(r);
   }
-  vkCmdCopyImageToBuffer(cmd, depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer, uint32_t(regions.size()), regions.data());
+  vkCmdCopyImageToBuffer(cmd, depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer,
+                         uint32_t(regions.size()), regions.data());
   engine::imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);

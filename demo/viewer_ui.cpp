@@ -1,7 +1,6 @@
 // luster-demo viewer: keyboard shortcuts, walking with keys and mouse, and the Dear ImGui control panel.
 #include "viewer.h"
 
-
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -27,9 +26,12 @@ void FreeCamera::lookFrom(const glm::mat4& cameraWorld) {
 engine::Method ViewerState::method() const {
   if (!twoView) return engine::Method::Performance;
   switch (highlight) {
-    case Highlight::Physical: return engine::Method::TwoViewPhysical;
-    case Highlight::OnSurface: return engine::Method::TwoViewOnSurface;
-    default: return engine::Method::TwoViewMicrodisparity;
+    case Highlight::Physical:
+      return engine::Method::TwoViewPhysical;
+    case Highlight::OnSurface:
+      return engine::Method::TwoViewOnSurface;
+    default:
+      return engine::Method::TwoViewMicrodisparity;
   }
 }
 
@@ -88,28 +90,56 @@ void handleKey(ViewerState& s, int key, int mods) {
   }
   if (key >= GLFW_KEY_1 && key <= GLFW_KEY_6) s.view = engine::DisplayView(key - GLFW_KEY_1);
   switch (key) {
-    case GLFW_KEY_ESCAPE: s.quit = true; break;
+    case GLFW_KEY_ESCAPE:
+      s.quit = true;
+      break;
     case GLFW_KEY_M:
       if (s.view == engine::DisplayView::Map) s.mapPlane = (s.mapPlane + 1) % 8;
       s.view = engine::DisplayView::Map;
       break;
-    case GLFW_KEY_G: setHighlight(s, Highlight((int(s.highlight) + 1) % 3)); break;
-    case GLFW_KEY_T: setTwoView(s, !s.twoView); break;
-    case GLFW_KEY_B: s.stereo.mode = DibrMode((uint32_t(s.stereo.mode) + 1) % 3); break;
-    case GLFW_KEY_X: s.stereo.supersample = s.stereo.supersample == 2 ? 1 : 2; break;
-    case GLFW_KEY_H: s.ui = !s.ui; break;
-    case GLFW_KEY_P: s.screenshotKey = true; break;
-    case GLFW_KEY_F: s.freeWalk = !s.freeWalk; break;
-    case GLFW_KEY_SPACE: s.paused = !s.paused; break;
-    case GLFW_KEY_N: s.paused = true, s.stepOnce = true; break;
+    case GLFW_KEY_G:
+      setHighlight(s, Highlight((int(s.highlight) + 1) % 3));
+      break;
+    case GLFW_KEY_T:
+      setTwoView(s, !s.twoView);
+      break;
+    case GLFW_KEY_B:
+      s.stereo.mode = DibrMode((uint32_t(s.stereo.mode) + 1) % 3);
+      break;
+    case GLFW_KEY_X:
+      s.stereo.supersample = s.stereo.supersample == 2 ? 1 : 2;
+      break;
+    case GLFW_KEY_H:
+      s.ui = !s.ui;
+      break;
+    case GLFW_KEY_P:
+      s.screenshotKey = true;
+      break;
+    case GLFW_KEY_F:
+      s.freeWalk = !s.freeWalk;
+      break;
+    case GLFW_KEY_SPACE:
+      s.paused = !s.paused;
+      break;
+    case GLFW_KEY_N:
+      s.paused = true, s.stepOnce = true;
+      break;
     case GLFW_KEY_TAB:
       if (!s.constraints.anchors().empty())
         s.constraints.select((s.constraints.selected() + 1) % int(s.constraints.anchors().size()));
       break;
-    case GLFW_KEY_LEFT_BRACKET: s.constraints.scaleFalloff(1.0f / 1.25f); break;
-    case GLFW_KEY_RIGHT_BRACKET: s.constraints.scaleFalloff(1.25f); break;
-    case GLFW_KEY_DELETE: case GLFW_KEY_BACKSPACE: s.constraints.removeSelected(); break;
-    default: break;
+    case GLFW_KEY_LEFT_BRACKET:
+      s.constraints.scaleFalloff(1.0f / 1.25f);
+      break;
+    case GLFW_KEY_RIGHT_BRACKET:
+      s.constraints.scaleFalloff(1.25f);
+      break;
+    case GLFW_KEY_DELETE:
+    case GLFW_KEY_BACKSPACE:
+      s.constraints.removeSelected();
+      break;
+    default:
+      break;
   }
 }
 
@@ -131,8 +161,8 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   ImGui::Combo("view (1-6)", &view, views, 6);
   s.view = engine::DisplayView(view);
   if (s.view == engine::DisplayView::Map) {
-    const char* maps[] = {"w_c", "w_e", "w_a (as s = log2)", "w", "wbar_L (signed)", "wbar_R (signed)", "hole_L",
-                          "hole_R"};
+    const char* maps[] = {"w_c",    "w_e",   "w_a (as s = log2)", "w", "wbar_L (signed)", "wbar_R (signed)",
+                          "hole_L", "hole_R"};
     ImGui::Combo("map (M)", &s.mapPlane, maps, 8);
     if (!s.mapsAvailable()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "maps need the performance path (T)");
   }

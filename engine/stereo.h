@@ -17,9 +17,9 @@ inline glm::mat4 perspectiveReversedZ(float yfov, float aspect, float znear) {
   const float f = 1.0f / std::tan(0.5f * yfov);
   glm::mat4 m(0.0f);
   m[0][0] = f / aspect;
-  m[1][1] = -f;       // Vulkan's clip y points down
-  m[2][2] = 0.0f;     // depth = znear / distance
-  m[2][3] = -1.0f;    // clip.w = -z_view = distance
+  m[1][1] = -f;     // Vulkan's clip y points down
+  m[2][2] = 0.0f;   // depth = znear / distance
+  m[2][3] = -1.0f;  // clip.w = -z_view = distance
   m[3][2] = znear;
   return m;
 }

@@ -30,47 +30,46 @@ using namespace luster::display;
 // Workgroup sizes
 // ---------------------------------------------------------------------------
 // 8x8 was the fastest workgroup measured on lavapipe and is a fine default on GPUs.
-LUSTER_CONST uint LUSTER_TILE = 8;          // per-pixel passes: 8x8 invocations; also the tile size
-LUSTER_CONST uint LUSTER_TILE_PASS_WG = 64; // tile-range pass: 64x1 invocations, one per tile
+LUSTER_CONST uint LUSTER_TILE = 8;           // per-pixel passes: 8x8 invocations; also the tile size
+LUSTER_CONST uint LUSTER_TILE_PASS_WG = 64;  // tile-range pass: 64x1 invocations, one per tile
 
 // ---------------------------------------------------------------------------
 // Limits (documented in passes.h)
 // ---------------------------------------------------------------------------
 LUSTER_CONST uint LUSTER_MAX_CONSTRAINTS = 256;
 LUSTER_CONST float LUSTER_MAX_CONSTRAINT_STRENGTH = 16.0f;  // |h_i| and |s| limit: w_a in [2^-16, 2^16]
-LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;  // clamp on w, per view, in output pixels
-LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;     // |d(a+1)-d(a)| >= this: a depth discontinuity
-LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;    // slope denominator kept >= this * |n|
-LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;      // a pixel whose own |slope| exceeds this is seen edge-on: w_c = 0
+LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;       // clamp on w, per view, in output pixels
+LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;          // |d(a+1)-d(a)| >= this: a depth discontinuity
+LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;         // slope denominator kept >= this * |n|
+LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;  // a pixel whose own |slope| exceeds this is seen edge-on: w_c = 0
 
 // ---------------------------------------------------------------------------
 // Specialization-constant ids (passes)
 // ---------------------------------------------------------------------------
-LUSTER_CONST uint LUSTER_SPEC_MODE = 0;           // LUSTER_MODE_*
-LUSTER_CONST uint LUSTER_SPEC_SEARCH_STEPS = 1;   // search mode step count
-LUSTER_CONST uint LUSTER_SPEC_SUPERSAMPLE = 2;    // 1 or 2
-LUSTER_CONST uint LUSTER_SPEC_OUTPUT_FORM = 3;    // LUSTER_FORM_*
-LUSTER_CONST uint LUSTER_SPEC_ENCODING = 4;       // LUSTER_ENCODING_*
-LUSTER_CONST uint LUSTER_SPEC_MICRODISPARITY = 5; // 0 on-surface, 1 microdisparity
-LUSTER_CONST uint LUSTER_SPEC_NORMAL_ENCODING = 6;// LUSTER_NORMALS_*
-LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;          // 1: write the debug maps
-LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;        // prepare: 1 computes w (microdisparity or debug maps)
+LUSTER_CONST uint LUSTER_SPEC_MODE = 0;             // LUSTER_MODE_*
+LUSTER_CONST uint LUSTER_SPEC_SEARCH_STEPS = 1;     // search mode step count
+LUSTER_CONST uint LUSTER_SPEC_SUPERSAMPLE = 2;      // 1 or 2
+LUSTER_CONST uint LUSTER_SPEC_OUTPUT_FORM = 3;      // LUSTER_FORM_*
+LUSTER_CONST uint LUSTER_SPEC_ENCODING = 4;         // LUSTER_ENCODING_*
+LUSTER_CONST uint LUSTER_SPEC_MICRODISPARITY = 5;   // 0 on-surface, 1 microdisparity
+LUSTER_CONST uint LUSTER_SPEC_NORMAL_ENCODING = 6;  // LUSTER_NORMALS_*
+LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
+LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
 LUSTER_CONST uint LUSTER_MODE_EXACT = 2;
 LUSTER_CONST uint LUSTER_MODE_COPY_FLOOR = 3;
-LUSTER_CONST uint LUSTER_MODE_IDENTITY = 4;    // b = 0: every eye sample's source is its own pixel
+LUSTER_CONST uint LUSTER_MODE_IDENTITY = 4;  // b = 0: every eye sample's source is its own pixel
 
-
-LUSTER_CONST uint LUSTER_FORM_LAYERS = 0;      // 4 images: diffuse L/R, specular L/R
-LUSTER_CONST uint LUSTER_FORM_STEREO_PAIR = 1; // 2 images: composite L, R
-LUSTER_CONST uint LUSTER_FORM_SIDE_BY_SIDE = 2;// 1 image, 2W x H
-LUSTER_CONST uint LUSTER_FORM_TOP_BOTTOM = 3;  // 1 image, W x 2H
-LUSTER_CONST uint LUSTER_FORM_ANAGLYPH = 4;    // 1 image, W x H, Dubois red-cyan
+LUSTER_CONST uint LUSTER_FORM_LAYERS = 0;        // 4 images: diffuse L/R, specular L/R
+LUSTER_CONST uint LUSTER_FORM_STEREO_PAIR = 1;   // 2 images: composite L, R
+LUSTER_CONST uint LUSTER_FORM_SIDE_BY_SIDE = 2;  // 1 image, 2W x H
+LUSTER_CONST uint LUSTER_FORM_TOP_BOTTOM = 3;    // 1 image, W x 2H
+LUSTER_CONST uint LUSTER_FORM_ANAGLYPH = 4;      // 1 image, W x H, Dubois red-cyan
 
 LUSTER_CONST uint LUSTER_ENCODING_LINEAR = 0;
-LUSTER_CONST uint LUSTER_ENCODING_SRGB = 1;    // tonemapped, sRGB-encoded values in a UNORM image
+LUSTER_CONST uint LUSTER_ENCODING_SRGB = 1;  // tonemapped, sRGB-encoded values in a UNORM image
 
 LUSTER_CONST uint LUSTER_NORMALS_OCTAHEDRAL = 0;  // rg: octahedral, [-1,1]
 LUSTER_CONST uint LUSTER_NORMALS_XYZ_SIGNED = 1;  // rgb: n in [-1,1]
@@ -80,42 +79,42 @@ LUSTER_CONST uint LUSTER_NORMALS_XYZ_UNORM = 2;   // rgb: n * 0.5 + 0.5
 // Descriptor bindings (one push-descriptor set per pass)
 // ---------------------------------------------------------------------------
 // prepare.comp
-LUSTER_CONST uint LUSTER_BIND_PREPARE_DEPTH = 0;       // sampler2D, nearest
-LUSTER_CONST uint LUSTER_BIND_PREPARE_NORMAL = 1;      // sampler2D, nearest
-LUSTER_CONST uint LUSTER_BIND_PREPARE_DISP = 2;        // float[] disparity, input px (left eye sign)
-LUSTER_CONST uint LUSTER_BIND_PREPARE_WEIGHT = 3;      // float[] w, input px
-LUSTER_CONST uint LUSTER_BIND_PREPARE_TILES = 4;       // uint[] tile min/max, ordered-float encoding
-LUSTER_CONST uint LUSTER_BIND_PREPARE_STATS = 5;       // uint[] LusterStats
-LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6; // vec4[] constraints (x, y, h, eps)
-LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;       // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_PREPARE_DEPTH = 0;        // sampler2D, nearest
+LUSTER_CONST uint LUSTER_BIND_PREPARE_NORMAL = 1;       // sampler2D, nearest
+LUSTER_CONST uint LUSTER_BIND_PREPARE_DISP = 2;         // float[] disparity, input px (left eye sign)
+LUSTER_CONST uint LUSTER_BIND_PREPARE_WEIGHT = 3;       // float[] w, input px
+LUSTER_CONST uint LUSTER_BIND_PREPARE_TILES = 4;        // uint[] tile min/max, ordered-float encoding
+LUSTER_CONST uint LUSTER_BIND_PREPARE_STATS = 5;        // uint[] LusterStats
+LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6;  // vec4[] constraints (x, y, h, eps)
+LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
 // warpmap.comp
-LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;         // float[] w
-LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;           // vec2[] (wbar_L, wbar_R)
-LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;          // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
+LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)
+LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;   // float[] debug planes
 // tiles.comp
-LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;        // uint[] from prepare
-LUSTER_CONST uint LUSTER_BIND_TILES_RANGE = 1;         // vec4[] per tile (lo_L, hi_L, lo_R, hi_R)
+LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;  // uint[] from prepare
+LUSTER_CONST uint LUSTER_BIND_TILES_RANGE = 1;   // vec4[] per tile (lo_L, hi_L, lo_R, hi_R)
 // reproject.comp
-LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH = 0;         // sampler2D (copy floor only)
-LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;        // sampler2D (copy floor only)
-LUSTER_CONST uint LUSTER_BIND_REPRO_DIFFUSE = 2;       // sampler2D, linear
-LUSTER_CONST uint LUSTER_BIND_REPRO_SPECULAR = 3;      // sampler2D, linear
-LUSTER_CONST uint LUSTER_BIND_REPRO_DISP = 4;          // float[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;          // vec2[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_RANGE = 6;         // vec4[] per tile
-LUSTER_CONST uint LUSTER_BIND_REPRO_STATS = 7;         // uint[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT0 = 8;          // image2D: L / diffuse L / combined
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT1 = 9;          // image2D: R / diffuse R
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT2 = 10;         // image2D: specular L
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;         // image2D: specular R
-LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;        // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH = 0;     // sampler2D (copy floor only)
+LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;    // sampler2D (copy floor only)
+LUSTER_CONST uint LUSTER_BIND_REPRO_DIFFUSE = 2;   // sampler2D, linear
+LUSTER_CONST uint LUSTER_BIND_REPRO_SPECULAR = 3;  // sampler2D, linear
+LUSTER_CONST uint LUSTER_BIND_REPRO_DISP = 4;      // float[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;      // vec2[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_RANGE = 6;     // vec4[] per tile
+LUSTER_CONST uint LUSTER_BIND_REPRO_STATS = 7;     // uint[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT0 = 8;      // image2D: L / diffuse L / combined
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT1 = 9;      // image2D: R / diffuse R
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT2 = 10;     // image2D: specular L
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;     // image2D: specular R
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;    // float[] debug planes
 
 // Statistics counters (uint each), read back with luster::readStatistics.
-LUSTER_CONST uint LUSTER_STAT_CLAMPED = 0;      // input pixels whose disparity was clamped
-LUSTER_CONST uint LUSTER_STAT_NONFINITE = 1;    // input pixels with a non-finite depth
-LUSTER_CONST uint LUSTER_STAT_HOLES_LEFT = 2;   // eye samples filled from the background (left)
+LUSTER_CONST uint LUSTER_STAT_CLAMPED = 0;     // input pixels whose disparity was clamped
+LUSTER_CONST uint LUSTER_STAT_NONFINITE = 1;   // input pixels with a non-finite depth
+LUSTER_CONST uint LUSTER_STAT_HOLES_LEFT = 2;  // eye samples filled from the background (left)
 LUSTER_CONST uint LUSTER_STAT_HOLES_RIGHT = 3;
-LUSTER_CONST uint LUSTER_STAT_OUT_OF_RANGE = 4; // eye samples whose source lay outside the search range
+LUSTER_CONST uint LUSTER_STAT_OUT_OF_RANGE = 4;  // eye samples whose source lay outside the search range
 LUSTER_CONST uint LUSTER_STAT_COUNT = 8;
 
 // Debug planes: each inputWidth * inputHeight floats, in this order.
@@ -125,9 +124,9 @@ LUSTER_CONST uint LUSTER_DEBUG_WA = 2;
 LUSTER_CONST uint LUSTER_DEBUG_W = 3;
 LUSTER_CONST uint LUSTER_DEBUG_WBAR_L = 4;
 LUSTER_CONST uint LUSTER_DEBUG_WBAR_R = 5;
-LUSTER_CONST uint LUSTER_DEBUG_HOLE_L = 6;   // per eye sample (input resolution): 1 = hole
+LUSTER_CONST uint LUSTER_DEBUG_HOLE_L = 6;  // per eye sample (input resolution): 1 = hole
 LUSTER_CONST uint LUSTER_DEBUG_HOLE_R = 7;
-LUSTER_CONST uint LUSTER_DEBUG_SOURCE_L = 8; // per eye sample: the chosen source x (sigma), input px
+LUSTER_CONST uint LUSTER_DEBUG_SOURCE_L = 8;  // per eye sample: the chosen source x (sigma), input px
 LUSTER_CONST uint LUSTER_DEBUG_SOURCE_R = 9;
 LUSTER_CONST uint LUSTER_DEBUG_PLANES = 10;
 
@@ -162,7 +161,7 @@ struct LusterPrepareParams {
 struct LusterWarpParams {
   int inputWidth;
   int inputHeight;
-  int searchRadius;      // ceil(wMax)
+  int searchRadius;  // ceil(wMax)
   int _pad0;
 };
 
@@ -179,8 +178,8 @@ struct LusterReprojectParams {
   int inputWidth;
   int inputHeight;
   int tilesX;
-  float exposure;        // linear scale before tonemapping (sRGB encoding only)
-  float floorKeep;       // copy floor: 0 at run time, keeps the reads alive
+  float exposure;   // linear scale before tonemapping (sRGB encoding only)
+  float floorKeep;  // copy floor: 0 at run time, keeps the reads alive
   int _pad0;
 };
 

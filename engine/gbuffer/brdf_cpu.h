@@ -16,9 +16,9 @@
 namespace luster::engine {
 
 struct ShadingInput {
-  glm::vec3 position{0.0f};  ///< world
+  glm::vec3 position{0.0f};            ///< world
   glm::vec3 normal{0.0f, 1.0f, 0.0f};  ///< world, unit, the shading normal
-  glm::vec3 eye{0.0f};       ///< world position the specular layer is shaded from
+  glm::vec3 eye{0.0f};                 ///< world position the specular layer is shaded from
   glm::vec3 baseColor{1.0f};
   float metallic = 0.0f;
   float roughness = 0.5f;

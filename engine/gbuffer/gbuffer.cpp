@@ -145,7 +145,8 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     draws.push_back(d);
   }
   // Sorted by material, so textures are pushed once per material run.
-  std::stable_sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  std::stable_sort(draws.begin(), draws.end(),
+                   [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
   return true;
 }
 
@@ -192,7 +193,8 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
     normalTex.push_back(nt);
   }
   const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);
-  materials = createBuffer(*device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  materials =
+      createBuffer(*device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   if (!materials.buffer || !uploadBuffer(*device, materials, gpu.data(), bytes)) {
     error = "Could not upload the material table.";
     return false;
@@ -204,14 +206,14 @@ void GBufferPass::Impl::setLights(const Scene& scene) {
   uint32_t count = 0;
   for (const Light& l : scene.lights) {
     if (count == shader::LUSTER_ENG_MAX_LIGHTS) {
-      std::fprintf(stderr, "luster: scene has %zu lights, the G-buffer pass shades the first %u\n",
-                   scene.lights.size(), shader::LUSTER_ENG_MAX_LIGHTS);
+      std::fprintf(stderr, "luster: scene has %zu lights, the G-buffer pass shades the first %u\n", scene.lights.size(),
+                   shader::LUSTER_ENG_MAX_LIGHTS);
       break;
     }
     LusterEngLight& g = viewTemplate.lights[count++];
-    const int type = l.type == Light::Type::Point ? shader::LUSTER_ENG_LIGHT_POINT
-                   : l.type == Light::Type::Spot  ? shader::LUSTER_ENG_LIGHT_SPOT
-                                                  : shader::LUSTER_ENG_LIGHT_DIRECTIONAL;
+    const int type = l.type == Light::Type::Point  ? shader::LUSTER_ENG_LIGHT_POINT
+                     : l.type == Light::Type::Spot ? shader::LUSTER_ENG_LIGHT_SPOT
+                                                   : shader::LUSTER_ENG_LIGHT_DIRECTIONAL;
     g.positionRange = glm::vec4(l.position, std::max(l.range, 0.0f));
     const float len = glm::length(l.direction);
     g.directionType = glm::vec4(len > 0.0f ? l.direction / len : glm::vec3(0, 0, -1), float(type));
@@ -226,7 +228,8 @@ void GBufferPass::Impl::setLights(const Scene& scene) {
 
 bool GBufferPass::Impl::buildPipeline(std::string& error) {
   VkDevice d = device->device();
-  pushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d, "vkCmdPushDescriptorSetKHR"));
+  pushDescriptorSet =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d, "vkCmdPushDescriptorSetKHR"));
   if (!pushDescriptorSet) {
     error = "The device does not expose vkCmdPushDescriptorSetKHR (VK_KHR_push_descriptor).";
     return false;
@@ -236,15 +239,21 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
   sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.maxLod = VK_LOD_CLAMP_NONE;
-  if (vkCreateSampler(d, &sci, nullptr, &sampler) != VK_SUCCESS) { error = "vkCreateSampler failed."; return false; }
+  if (vkCreateSampler(d, &sci, nullptr, &sampler) != VK_SUCCESS) {
+    error = "vkCreateSampler failed.";
+    return false;
+  }
 
   const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkDescriptorSetLayoutBinding b[5] = {
       {shader::LUSTER_ENG_BIND_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
       {shader::LUSTER_ENG_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {shader::LUSTER_ENG_BIND_BASECOLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {shader::LUSTER_ENG_BIND_METALROUGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {shader::LUSTER_ENG_BIND_BASECOLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {shader::LUSTER_ENG_BIND_METALROUGH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -273,9 +282,11 @@ std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& sc
   p.device = &device;
   // B10G11R11 is 4 bytes per pixel instead of 8; it must render, be sampled and be filtered.
   const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
-                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
+                                    VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
   if (!formatSupports(device, VK_FORMAT_B10G11R11_UFLOAT_PACK32, need)) p.radiance = VK_FORMAT_R16G16B16A16_SFLOAT;
-  if (!formatSupports(device, kNormalFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
+  if (!formatSupports(device, kNormalFormat,
+                      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
     error = "The device cannot render to R16G16_SNORM, which the G-buffer's normal target needs.";
     return nullptr;
   }
@@ -321,8 +332,9 @@ VkDescriptorImageInfo sampled(VkSampler s, const Image& img) {
 }
 
 // Stages that may read the targets and the uniform buffer after a previous record.
-constexpr VkPipelineStageFlags2 kReaders =
-    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
 constexpr VkAccessFlags2 kReadAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
 constexpr VkAccessFlags2 kColorRW = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
 constexpr VkPipelineStageFlags2 kDepthStages =
@@ -341,8 +353,9 @@ VkRenderingAttachmentInfo clearedAttachment(const Image& img, VkImageLayout layo
 // Depth: contents discarded (UNDEFINED, cleared), after earlier readers (WAR); after the draws
 // it is handed to sampled and transfer reads like every target.
 void depthToAttachment(VkCommandBuffer cmd, const Image& depth) {
-  imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders, VK_ACCESS_2_NONE,
-               kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+  imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders,
+               VK_ACCESS_2_NONE, kDepthStages,
+               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
 }
 void depthToReaders(VkCommandBuffer cmd, const Image& depth) {
   imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -352,7 +365,8 @@ void depthToReaders(VkCommandBuffer cmd, const Image& depth) {
 }  // namespace
 
 void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const {
-  const VkPipelineStageFlags2 uniformReaders = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  const VkPipelineStageFlags2 uniformReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
   LusterEngView v = viewTemplate;
   v.view = params.view;
   v.viewProj = params.projection * params.view;
@@ -407,8 +421,8 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buff
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
     vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     vkCmdSetFrontFace(cmd, d.flip ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(LusterEngDraw), &d.push);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(LusterEngDraw),
+                       &d.push);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
   }
 }

@@ -1,8 +1,8 @@
 // Luster engine: PNG/EXR files (atomic writes) and G-buffer readback decoding.
 #include "io/image_io.h"
 
-#include "engine/engine_shared.h"
 #include <luster/display.h>
+#include "engine/engine_shared.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -87,9 +87,12 @@ bool writeTextAtomic(const std::string& path, const std::string& text, std::stri
 float halfToFloat(uint16_t h) {
   const uint32_t sign = h >> 15, exponent = (h >> 10) & 31u, mantissa = h & 1023u;
   float v;
-  if (exponent == 0) v = std::ldexp(float(mantissa), -24);
-  else if (exponent == 31) v = mantissa ? NAN : INFINITY;
-  else v = std::ldexp(1.0f + float(mantissa) / 1024.0f, int(exponent) - 15);
+  if (exponent == 0)
+    v = std::ldexp(float(mantissa), -24);
+  else if (exponent == 31)
+    v = mantissa ? NAN : INFINITY;
+  else
+    v = std::ldexp(1.0f + float(mantissa) / 1024.0f, int(exponent) - 15);
   return sign ? -v : v;
 }
 
@@ -133,7 +136,8 @@ bool writePngDirect(const std::string& path, const FloatImage& image, std::strin
   if (!checkImage(path, image, error)) return false;
   std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
   for (size_t i = 0; i < size_t(image.width) * image.height; ++i)
-    for (uint32_t c = 0; c < 3; ++c) rgb[i * 3 + c] = toByte(image.pixels[i * image.channels + std::min(c, image.channels - 1)]);
+    for (uint32_t c = 0; c < 3; ++c)
+      rgb[i * 3 + c] = toByte(image.pixels[i * image.channels + std::min(c, image.channels - 1)]);
   return writePng8(path, image.width, image.height, rgb, error);
 }
 
@@ -269,14 +273,22 @@ bool readPng(const std::string& path, FloatImage& image, std::string& error) {
   return true;
 }
 
-bool decodeToRgba(VkFormat format, uint32_t width, uint32_t height, const std::vector<uint8_t>& bytes,
-                  FloatImage& out, std::string& error) {
+bool decodeToRgba(VkFormat format, uint32_t width, uint32_t height, const std::vector<uint8_t>& bytes, FloatImage& out,
+                  std::string& error) {
   const size_t n = size_t(width) * height;
   size_t texel = 0;
   switch (format) {
-    case VK_FORMAT_B10G11R11_UFLOAT_PACK32: case VK_FORMAT_R16G16_SNORM: case VK_FORMAT_D32_SFLOAT:
-    case VK_FORMAT_R32_SFLOAT: case VK_FORMAT_R8G8B8A8_UNORM: case VK_FORMAT_R8G8B8A8_SRGB: texel = 4; break;
-    case VK_FORMAT_R16G16B16A16_SFLOAT: texel = 8; break;
+    case VK_FORMAT_B10G11R11_UFLOAT_PACK32:
+    case VK_FORMAT_R16G16_SNORM:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+      texel = 4;
+      break;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+      texel = 8;
+      break;
     default:
       error = "decodeToRgba: VkFormat " + std::to_string(int(format)) + " is not a G-buffer format.";
       return false;

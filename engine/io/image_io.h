@@ -49,8 +49,8 @@ bool readPng(const std::string& path, FloatImage& image, std::string& error);
 ///   R16G16_SNORM            -> the octahedral-decoded unit normal (x, y, z, 0) (sky decodes to (0,0,1));
 ///   D32_SFLOAT / R32_SFLOAT -> (d, 0, 0, 0); R8G8B8A8_* -> rgba / 255.
 /// Returns false for any other format or a byte count that does not match.
-bool decodeToRgba(VkFormat format, uint32_t width, uint32_t height, const std::vector<uint8_t>& bytes,
-                  FloatImage& out, std::string& error);
+bool decodeToRgba(VkFormat format, uint32_t width, uint32_t height, const std::vector<uint8_t>& bytes, FloatImage& out,
+                  std::string& error);
 
 /// Unpacks one B10G11R11_UFLOAT_PACK32 texel (R in bits 0-10, G 11-21, B 22-31).
 void unpackB10G11R11(uint32_t packed, float rgb[3]);

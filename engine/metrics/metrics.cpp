@@ -29,8 +29,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void requireMask(const Mask& mask, size_t pixels, const char* function) {
   if (mask.size() != pixels)
-    throw std::invalid_argument(std::string(function) + ": mask has " + std::to_string(mask.size()) +
-                                " entries for " + std::to_string(pixels) + " pixels");
+    throw std::invalid_argument(std::string(function) + ": mask has " + std::to_string(mask.size()) + " entries for " +
+                                std::to_string(pixels) + " pixels");
 }
 
 // Sum of squared display-space RGB differences of pixel i (double accumulation: a 4K image has
@@ -54,8 +54,8 @@ double psnrFromSum(double sumSquared, size_t pixels) {
 
 ImageView viewOf(const std::vector<Rgba>& pixels, uint32_t width, uint32_t height) {
   if (pixels.size() != size_t(width) * height)
-    throw std::invalid_argument("viewOf: " + std::to_string(pixels.size()) + " pixels for " +
-                                std::to_string(width) + "x" + std::to_string(height));
+    throw std::invalid_argument("viewOf: " + std::to_string(pixels.size()) + " pixels for " + std::to_string(width) +
+                                "x" + std::to_string(height));
   return ImageView{pixels.data(), width, height};
 }
 
@@ -67,10 +67,18 @@ std::vector<Rgba> toRgba(const engine::FloatImage& image) {
   for (size_t i = 0; i < n; ++i) {
     const float* p = &image.pixels[i * image.channels];
     switch (image.channels) {
-      case 1: out[i] = {p[0], p[0], p[0], 1.0f}; break;
-      case 2: out[i] = {p[0], p[1], 0.0f, 1.0f}; break;
-      case 3: out[i] = {p[0], p[1], p[2], 1.0f}; break;
-      default: out[i] = {p[0], p[1], p[2], p[3]}; break;
+      case 1:
+        out[i] = {p[0], p[0], p[0], 1.0f};
+        break;
+      case 2:
+        out[i] = {p[0], p[1], 0.0f, 1.0f};
+        break;
+      case 3:
+        out[i] = {p[0], p[1], p[2], 1.0f};
+        break;
+      default:
+        out[i] = {p[0], p[1], p[2], p[3]};
+        break;
     }
   }
   return out;

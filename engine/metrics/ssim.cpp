@@ -16,7 +16,7 @@ namespace luster::metrics {
 
 namespace {
 constexpr double kSigma = 1.5;
-constexpr uint32_t kRadius = 5;  // 11 taps
+constexpr uint32_t kRadius = 5;                      // 11 taps
 constexpr double kC1 = (0.01 * 1.0) * (0.01 * 1.0);  // (K1 L)^2
 constexpr double kC2 = (0.03 * 1.0) * (0.03 * 1.0);  // (K2 L)^2
 
@@ -59,10 +59,10 @@ double ssim(ImageView a, ImageView b, float exposure) {
     for (uint32_t x = 0; x < w; ++x) {
       const Rgba& p = a.at(x, y);
       const Rgba& q = b.at(x, y);
-      lumaA[x] = detail::rec709(displayValue(p[0], exposure), displayValue(p[1], exposure),
-                                displayValue(p[2], exposure));
-      lumaB[x] = detail::rec709(displayValue(q[0], exposure), displayValue(q[1], exposure),
-                                displayValue(q[2], exposure));
+      lumaA[x] =
+          detail::rec709(displayValue(p[0], exposure), displayValue(p[1], exposure), displayValue(p[2], exposure));
+      lumaB[x] =
+          detail::rec709(displayValue(q[0], exposure), displayValue(q[1], exposure), displayValue(q[2], exposure));
     }
     std::vector<double>& row = ring[y % taps];
     for (uint32_t ox = 0; ox < ow; ++ox) {

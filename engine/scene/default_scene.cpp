@@ -146,10 +146,12 @@ Scene makeDefaultScene() {
   // the objects, i.e. diffuse radiance ~0.5-1 for light albedos: well exposed at exposure
   // 1 under ACES, with glossy highlights well above 1 as they should be.
   const glm::vec3 warm(1.0f, 0.92f, 0.80f), neutral(1.0f), cool(0.85f, 0.92f, 1.0f);
-  const struct { glm::vec3 p, c; } lights[4] = {{{-0.8f, 2.7f, -1.5f}, warm},
-                                                {{0.8f, 2.7f, -4.5f}, neutral},
-                                                {{-0.8f, 2.7f, -7.5f}, cool},
-                                                {{0.8f, 2.7f, -10.5f}, warm}};
+  const struct {
+    glm::vec3 p, c;
+  } lights[4] = {{{-0.8f, 2.7f, -1.5f}, warm},
+                 {{0.8f, 2.7f, -4.5f}, neutral},
+                 {{-0.8f, 2.7f, -7.5f}, cool},
+                 {{0.8f, 2.7f, -10.5f}, warm}};
   for (const auto& l : lights) {
     Light light;
     light.type = Light::Type::Point;
@@ -168,14 +170,14 @@ CameraPath defaultWalkthrough() {
   const float eye = 1.6f;
   // Each key looks at one object group; positions weave gently so the path is not a line.
   path.keys = {
-      {{0.0f, eye, -0.5f}, {0.0f, 1.1f, -3.0f}},     // entrance: both pedestals
-      {{0.2f, eye, -1.8f}, {-1.3f, 1.0f, -2.5f}},    // chrome sphere close up
-      {{-0.2f, eye, -3.0f}, {1.0f, 0.4f, -4.0f}},    // gold sphere
-      {{-0.4f, eye, -4.6f}, {1.7f, 1.1f, -6.3f}},    // boxes and the mirror panel
-      {{0.2f, eye, -6.2f}, {-1.85f, 0.9f, -7.0f}},   // railing rods
-      {{-0.2f, eye, -7.4f}, {1.65f, 0.9f, -8.6f}},   // roughness sweep
-      {{0.3f, eye, -8.8f}, {-0.8f, 0.6f, -10.3f}},   // box crease
-      {{0.0f, eye, -9.4f}, {0.0f, 1.3f, -11.5f}},    // thin rods against the end wall
+      {{0.0f, eye, -0.5f}, {0.0f, 1.1f, -3.0f}},    // entrance: both pedestals
+      {{0.2f, eye, -1.8f}, {-1.3f, 1.0f, -2.5f}},   // chrome sphere close up
+      {{-0.2f, eye, -3.0f}, {1.0f, 0.4f, -4.0f}},   // gold sphere
+      {{-0.4f, eye, -4.6f}, {1.7f, 1.1f, -6.3f}},   // boxes and the mirror panel
+      {{0.2f, eye, -6.2f}, {-1.85f, 0.9f, -7.0f}},  // railing rods
+      {{-0.2f, eye, -7.4f}, {1.65f, 0.9f, -8.6f}},  // roughness sweep
+      {{0.3f, eye, -8.8f}, {-0.8f, 0.6f, -10.3f}},  // box crease
+      {{0.0f, eye, -9.4f}, {0.0f, 1.3f, -11.5f}},   // thin rods against the end wall
   };
   return path;
 }

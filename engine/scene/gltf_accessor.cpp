@@ -12,22 +12,31 @@ namespace {
 int componentSize(int componentType) {
   switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;  // INT and DOUBLE are not valid glTF 2.0 accessor component types
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;  // INT and DOUBLE are not valid glTF 2.0 accessor component types
   }
 }
 
 int componentCount(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    default: return 0;  // matrices never appear in vertex attributes or indices
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    default:
+      return 0;  // matrices never appear in vertex attributes or indices
   }
 }
 
@@ -62,8 +71,8 @@ bool resolve(const tinygltf::Model& model, int bv, size_t offset, size_t count, 
   size_t stride = elemSize;
   if (allowStride && view.byteStride != 0) {
     if (view.byteStride < elemSize || view.byteStride > 252) {
-      err = "bufferView " + std::to_string(bv) + " byteStride " + std::to_string(view.byteStride) +
-            " is invalid for " + std::to_string(elemSize) + "-byte elements";
+      err = "bufferView " + std::to_string(bv) + " byteStride " + std::to_string(view.byteStride) + " is invalid for " +
+            std::to_string(elemSize) + "-byte elements";
       return false;
     }
     stride = view.byteStride;
@@ -92,7 +101,8 @@ T load(const uint8_t* p) {
 
 float toFloat(const uint8_t* p, int componentType, bool normalized) {
   switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return load<float>(p);
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return load<float>(p);
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
       const float v = static_cast<float>(load<int8_t>(p));
       return normalized ? std::max(v / 127.0f, -1.0f) : v;
@@ -117,9 +127,12 @@ float toFloat(const uint8_t* p, int componentType, bool normalized) {
 
 uint32_t toIndex(const uint8_t* p, int componentType) {
   switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return load<uint8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return load<uint16_t>(p);
-    default: return load<uint32_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return load<uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return load<uint16_t>(p);
+    default:
+      return load<uint32_t>(p);
   }
 }
 
@@ -144,8 +157,8 @@ const tinygltf::Accessor* getAccessor(const tinygltf::Model& model, int index, s
 
 // Reads the accessor's raw elements (sparse applied) through `convert(elementPtr, slot)`.
 template <typename Fn>
-bool forEachElement(const tinygltf::Model& model, int index, const tinygltf::Accessor& a, size_t elemSize,
-                    Fn convert, std::string& err) {
+bool forEachElement(const tinygltf::Model& model, int index, const tinygltf::Accessor& a, size_t elemSize, Fn convert,
+                    std::string& err) {
   const std::string where = "accessor " + std::to_string(index) + ": ";
   if (a.bufferView >= 0) {
     View v;
@@ -215,7 +228,8 @@ bool readFloats(const tinygltf::Model& model, int index, int components, std::ve
     for (int c = 0; c < components; ++c)
       out[e * static_cast<size_t>(components) + static_cast<size_t>(c)] = toFloat(p + c * cs, ct, norm);
   };
-  if (!forEachElement(model, index, *a, static_cast<size_t>(cs) * static_cast<size_t>(components), convert, err)) return false;
+  if (!forEachElement(model, index, *a, static_cast<size_t>(cs) * static_cast<size_t>(components), convert, err))
+    return false;
   for (size_t i = 0; i < out.size() && !allowNonFinite; ++i) {
     if (!std::isfinite(out[i])) {
       err = "accessor " + std::to_string(index) + " element " + std::to_string(i / static_cast<size_t>(components)) +

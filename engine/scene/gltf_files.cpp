@@ -1,8 +1,8 @@
 // Luster engine: byte-level checks around tinygltf (see gltf_files.h).
 #include "scene/gltf_files.h"
 
-#include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -22,9 +22,9 @@ bool readFileLimited(const std::string& path, std::vector<unsigned char>& out, s
   }
   const uintmax_t size = fs::file_size(path, ec);
   if (ec || size > kMaxFileBytes) {
-    err = ec ? "cannot read the size of '" + path + "'"
-             : "'" + path + "' is " + std::to_string(size) + " bytes, over the limit of " +
-                   std::to_string(kMaxFileBytes);
+    err =
+        ec ? "cannot read the size of '" + path + "'"
+           : "'" + path + "' is " + std::to_string(size) + " bytes, over the limit of " + std::to_string(kMaxFileBytes);
     return false;
   }
   std::ifstream in(path, std::ios::binary);
@@ -60,8 +60,7 @@ bool hasDotDot(const std::string& rel) {
 bool allowed(const std::string& path, Sandbox& sb) {
   // tinygltf also tries "./<uri>" (the process's working directory): never allowed, and not
   // worth a message since the root attempt comes first and is the one reported.
-  if (path.size() <= sb.root.size() + 1 || path.compare(0, sb.root.size(), sb.root) != 0 ||
-      path[sb.root.size()] != '/')
+  if (path.size() <= sb.root.size() + 1 || path.compare(0, sb.root.size(), sb.root) != 0 || path[sb.root.size()] != '/')
     return false;
   const std::string rel = path.substr(sb.root.size() + 1);
   std::string why;
@@ -79,7 +78,8 @@ bool allowed(const std::string& path, Sandbox& sb) {
       why = "resolves outside the scene folder";
   }
   if (why.empty()) return true;
-  if (sb.violation.empty()) sb.violation = "URI '" + rel + "' " + why + "; only files inside the scene's folder may be read";
+  if (sb.violation.empty())
+    sb.violation = "URI '" + rel + "' " + why + "; only files inside the scene's folder may be read";
   return false;
 }
 
@@ -96,8 +96,10 @@ std::string sbExpand(const std::string& path, void*) { return path; }
 bool sbRead(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   Sandbox& sb = *static_cast<Sandbox*>(user);
   std::string e;
-  if (!allowed(path, sb)) e = sb.violation.empty() ? "outside the scene folder" : sb.violation;
-  else if (readFileLimited(path, *out, e)) return true;
+  if (!allowed(path, sb))
+    e = sb.violation.empty() ? "outside the scene folder" : sb.violation;
+  else if (readFileLimited(path, *out, e))
+    return true;
   if (err) *err += e;
   return false;
 }
@@ -166,8 +168,10 @@ bool precheckJson(const char* json, size_t size, const std::vector<std::string>&
   for (size_t i = 0; i < size; ++i) {
     const char ch = json[i];
     if (inString) {
-      if (ch == '\\') ++i;
-      else if (ch == '"') inString = false;
+      if (ch == '\\')
+        ++i;
+      else if (ch == '"')
+        inString = false;
     } else if (ch == '"') {
       inString = true;
     } else if (ch == '[' || ch == '{') {
@@ -220,8 +224,8 @@ tinygltf::FsCallbacks sandboxCallbacks(Sandbox& sandbox) {
   return cb;
 }
 
-bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::string* err, std::string* warn,
-                        int reqWidth, int reqHeight, const unsigned char* bytes, int size, void*) {
+bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::string* err, std::string* warn, int reqWidth,
+                        int reqHeight, const unsigned char* bytes, int size, void*) {
   int w = 0, h = 0, comp = 0;
   if (bytes && size > 0 && stbi_info_from_memory(bytes, size, &w, &h, &comp) &&
       (w > kMaxTextureSize || h > kMaxTextureSize)) {

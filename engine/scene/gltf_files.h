@@ -19,8 +19,7 @@ bool readFileLimited(const std::string& path, std::vector<unsigned char>& out, s
 
 /// Validates the GLB header and chunk table against the actual byte count (a truncated or
 /// padded file is caught here, before tinygltf parses it). Gives the JSON chunk's range.
-bool checkGlbContainer(const std::vector<unsigned char>& bytes, size_t& jsonOffset, size_t& jsonSize,
-                       std::string& err);
+bool checkGlbContainer(const std::vector<unsigned char>& bytes, size_t& jsonOffset, size_t& jsonSize, std::string& err);
 
 /// Parses the glTF JSON once with nlohmann::json to report syntax errors with a position and
 /// to refuse unsupported required extensions before any data is decoded.
@@ -37,7 +36,7 @@ tinygltf::FsCallbacks sandboxCallbacks(Sandbox& sandbox);
 
 /// tinygltf image callback: refuses images over kMaxTextureSize before decoding, then
 /// decodes with tinygltf's stb-based loader (to 8 or 16 bits per channel, RGBA).
-bool limitedImageLoader(tinygltf::Image* image, int imageIndex, std::string* err, std::string* warn,
-                        int reqWidth, int reqHeight, const unsigned char* bytes, int size, void* user);
+bool limitedImageLoader(tinygltf::Image* image, int imageIndex, std::string* err, std::string* warn, int reqWidth,
+                        int reqHeight, const unsigned char* bytes, int size, void* user);
 
 }  // namespace luster::engine::gltf_detail

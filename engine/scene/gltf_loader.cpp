@@ -150,7 +150,8 @@ bool convertPrimitive(Ctx& c, const tinygltf::Primitive& p, const std::string& w
     for (size_t i = 0; i < n; ++i) mesh.indices[i] = static_cast<uint32_t>(i);
   }
   if (mesh.indices.size() % 3 != 0) {
-    c.warn(where + ": index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3; the rest is dropped");
+    c.warn(where + ": index count " + std::to_string(mesh.indices.size()) +
+           " is not a multiple of 3; the rest is dropped");
     mesh.indices.resize(mesh.indices.size() / 3 * 3);
   }
   c.triangles += mesh.indices.size() / 3;
@@ -177,8 +178,10 @@ bool convertPrimitive(Ctx& c, const tinygltf::Primitive& p, const std::string& w
       badTangent = badTangent || !finiteVec(&tan[v * 4], 4) || !(len > 1e-12f);
       x.tangent = glm::vec4(t / len, tan[v * 4 + 3] < 0.0f ? -1.0f : 1.0f);
     }
-    if (hasUv && finiteVec(&uv[v * 2], 2)) x.uv = glm::make_vec2(&uv[v * 2]);
-    else if (hasUv) ++badUv;
+    if (hasUv && finiteVec(&uv[v * 2], 2))
+      x.uv = glm::make_vec2(&uv[v * 2]);
+    else if (hasUv)
+      ++badUv;
   }
   if (hasN) {
     if (const size_t fixed = repairNormals(mesh, badNormal); fixed > 0)
@@ -220,7 +223,8 @@ bool localTransform(const tinygltf::Node& n, glm::mat4& m, std::string& err) {
       err = "matrix has " + std::to_string(n.matrix.size()) + " elements, not 16";
       return false;
     }
-    for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = static_cast<float>(n.matrix[static_cast<size_t>(k)]);  // column-major
+    for (int k = 0; k < 16; ++k)
+      m[k / 4][k % 4] = static_cast<float>(n.matrix[static_cast<size_t>(k)]);  // column-major
     return true;
   }
   if ((!n.translation.empty() && n.translation.size() != 3) || (!n.rotation.empty() && n.rotation.size() != 4) ||
@@ -256,9 +260,12 @@ bool addLight(Ctx& c, const tinygltf::Node& node, const std::string& where, cons
   }
   const tinygltf::Light& g = c.model.lights[static_cast<size_t>(li)];
   Light l;
-  if (g.type == "point") l.type = Light::Type::Point;
-  else if (g.type == "spot") l.type = Light::Type::Spot;
-  else if (g.type == "directional") l.type = Light::Type::Directional;
+  if (g.type == "point")
+    l.type = Light::Type::Point;
+  else if (g.type == "spot")
+    l.type = Light::Type::Spot;
+  else if (g.type == "directional")
+    l.type = Light::Type::Directional;
   else {
     c.warn(where + ": light type '" + g.type + "' is unknown; ignored");
     return true;
@@ -377,8 +384,8 @@ bool loadImpl(const std::string& path, Scene& out, std::string& error, std::vect
   const bool glb = ext == ".glb" || (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0);
   size_t jsonOff = 0, jsonSize = bytes.size();
   if (glb && !checkGlbContainer(bytes, jsonOff, jsonSize, e)) return fail(e);
-  if (!precheckJson(reinterpret_cast<const char*>(bytes.data()) + jsonOff, jsonSize,
-                    supportedRequiredGltfExtensions(), e))
+  if (!precheckJson(reinterpret_cast<const char*>(bytes.data()) + jsonOff, jsonSize, supportedRequiredGltfExtensions(),
+                    e))
     return fail(e);
 
   Sandbox sandbox;

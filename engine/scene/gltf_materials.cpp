@@ -65,8 +65,8 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   }
   const size_t w = static_cast<size_t>(img.width), h = static_cast<size_t>(img.height);
   const size_t comp = static_cast<size_t>(img.component), bytes = img.bits == 16 ? 2 : 1;
-  if (w > size_t(GltfLimits::kMaxTextureSize) || h > size_t(GltfLimits::kMaxTextureSize) || comp < 1 ||
-      comp > 4 || (img.bits != 8 && img.bits != 16) || img.image.size() != w * h * comp * bytes) {
+  if (w > size_t(GltfLimits::kMaxTextureSize) || h > size_t(GltfLimits::kMaxTextureSize) || comp < 1 || comp > 4 ||
+      (img.bits != 8 && img.bits != 16) || img.image.size() != w * h * comp * bytes) {
     err = where + ": image " + std::to_string(source) + " has an unsupported layout (" + std::to_string(w) + "x" +
           std::to_string(h) + ", " + std::to_string(comp) + " channels, " + std::to_string(img.bits) + " bits)";
     return false;
@@ -113,8 +113,8 @@ bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<st
     Material m;
     m.name = g.name;
     if (pbr.baseColorFactor.size() == 4 && finiteAll(pbr.baseColorFactor))
-      m.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
-                                    pbr.baseColorFactor[3]);
+      m.baseColorFactor =
+          glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
     auto factor = [](double v, float fallback) { return std::isfinite(v) ? static_cast<float>(v) : fallback; };
     m.metallicFactor = glm::clamp(factor(pbr.metallicFactor, 1.0f), 0.0f, 1.0f);
     m.roughnessFactor = glm::clamp(factor(pbr.roughnessFactor, 1.0f), 0.0f, 1.0f);

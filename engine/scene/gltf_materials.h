@@ -14,7 +14,6 @@ namespace luster::engine::gltf_detail {
 /// and the textures they use to scene.textures: each (image, colour space) pair decoded once
 /// to RGBA8, base colour as sRGB. Out-of-range texture/image indices and unsupported image
 /// layouts are errors naming the material and slot; images that failed to load are warnings.
-bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<std::string>* warnings,
-                      std::string& err);
+bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<std::string>* warnings, std::string& err);
 
 }  // namespace luster::engine::gltf_detail

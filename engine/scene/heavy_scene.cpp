@@ -22,7 +22,7 @@ constexpr float kDeg = 0.01745329252f;
 
 struct Builder {
   Scene scene;
-  std::vector<Mesh> shapes;                  // unit geometry, material-less
+  std::vector<Mesh> shapes;                   // unit geometry, material-less
   std::map<std::pair<int, int>, int> meshOf;  // (shape, material) -> scene mesh
 
   int material(const char* name, glm::vec3 color, float metallic, float roughness) {
@@ -165,14 +165,14 @@ CameraPath heavyWalkthrough() {
   const float eye = 1.6f;
   // Down the aisle (|x| <= 0.4, clear of the objects at |x| >= 1.65), looking at a group each.
   path.keys = {
-      {{0.0f, eye, -0.5f}, {0.0f, 1.2f, -8.0f}},      // the hall from the entrance
-      {{0.4f, eye, -4.0f}, {-3.0f, 0.6f, -7.0f}},     // left spheres
-      {{-0.4f, eye, -8.0f}, {5.0f, 1.1f, -14.0f}},    // a torus on the right
-      {{0.3f, eye, -12.0f}, {-3.8f, 0.9f, -14.4f}},   // a sphere on a plinth, columns behind
-      {{-0.3f, eye, -16.0f}, {0.0f, 1.5f, -26.0f}},   // down the hall
-      {{0.4f, eye, -20.0f}, {-5.0f, 1.1f, -24.5f}},   // a torus on the left
-      {{-0.2f, eye, -24.0f}, {3.0f, 0.5f, -26.6f}},   // right spheres
-      {{0.0f, eye, -27.0f}, {0.0f, 2.5f, -32.0f}},    // the end wall
+      {{0.0f, eye, -0.5f}, {0.0f, 1.2f, -8.0f}},     // the hall from the entrance
+      {{0.4f, eye, -4.0f}, {-3.0f, 0.6f, -7.0f}},    // left spheres
+      {{-0.4f, eye, -8.0f}, {5.0f, 1.1f, -14.0f}},   // a torus on the right
+      {{0.3f, eye, -12.0f}, {-3.8f, 0.9f, -14.4f}},  // a sphere on a plinth, columns behind
+      {{-0.3f, eye, -16.0f}, {0.0f, 1.5f, -26.0f}},  // down the hall
+      {{0.4f, eye, -20.0f}, {-5.0f, 1.1f, -24.5f}},  // a torus on the left
+      {{-0.2f, eye, -24.0f}, {3.0f, 0.5f, -26.6f}},  // right spheres
+      {{0.0f, eye, -27.0f}, {0.0f, 2.5f, -32.0f}},   // the end wall
   };
   return path;
 }

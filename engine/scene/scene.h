@@ -44,8 +44,8 @@ struct Vertex {
 /// One indexed triangle list with one material (a glTF primitive).
 struct Mesh {
   std::vector<Vertex> vertices;
-  std::vector<uint32_t> indices;  ///< every index < vertices.size(), count divisible by 3
-  int material = -1;              ///< -1 = the default material
+  std::vector<uint32_t> indices;               ///< every index < vertices.size(), count divisible by 3
+  int material = -1;                           ///< -1 = the default material
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  ///< object-space AABB
 };
 
@@ -76,7 +76,7 @@ struct Camera {
   glm::mat4 world{1.0f};  ///< camera-to-world
   float yfov = 0.8f;      ///< radians
   float znear = 0.05f;
-  float zfar = 0.0f;      ///< 0 = infinite far plane
+  float zfar = 0.0f;  ///< 0 = infinite far plane
   std::string name;
 };
 

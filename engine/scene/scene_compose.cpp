@@ -110,7 +110,8 @@ bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walk
       return true;
     }
     std::string ext = std::filesystem::path(pathOrEmpty).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == ".json") return loadSceneDescription(pathOrEmpty, scene, &walkthrough, error);
     if (ext != ".gltf" && ext != ".glb") {
       error = pathOrEmpty + ": unknown scene type (expected .gltf, .glb or a .json scene description)";

@@ -162,16 +162,20 @@ bool parseItem(Parser& p, const json& item, const std::string& where, const fs::
 }
 
 bool parseLight(Parser& p, const json& j, const std::string& where, Light& l) {
-  if (!p.object(j, where, {"type", "position", "direction", "color", "intensity", "range", "inner_cone_deg",
-                           "outer_cone_deg"}))
+  if (!p.object(j, where,
+                {"type", "position", "direction", "color", "intensity", "range", "inner_cone_deg", "outer_cone_deg"}))
     return false;
   std::string type;
   if (!j.contains("type")) return p.fail(where, "missing 'type' (point, spot or directional)");
   if (!p.string(j["type"], where + ".type", type)) return false;
-  if (type == "point") l.type = Light::Type::Point;
-  else if (type == "spot") l.type = Light::Type::Spot;
-  else if (type == "directional") l.type = Light::Type::Directional;
-  else return p.fail(where + ".type", "unknown light type '" + type + "' (point, spot or directional)");
+  if (type == "point")
+    l.type = Light::Type::Point;
+  else if (type == "spot")
+    l.type = Light::Type::Spot;
+  else if (type == "directional")
+    l.type = Light::Type::Directional;
+  else
+    return p.fail(where + ".type", "unknown light type '" + type + "' (point, spot or directional)");
   const bool positioned = l.type != Light::Type::Directional, aimed = l.type != Light::Type::Point;
   if (positioned && !j.contains("position")) return p.fail(where, "a " + type + " light needs 'position'");
   if (aimed && !j.contains("direction")) return p.fail(where, "a " + type + " light needs 'direction'");
@@ -181,7 +185,8 @@ bool parseLight(Parser& p, const json& j, const std::string& where, Light& l) {
     if (glm::length(l.direction) < 1e-6f) return p.fail(where + ".direction", "must not be zero");
     l.direction = glm::normalize(l.direction);
   }
-  if (j.contains("color") && (!p.vec3(j["color"], where + ".color", l.color) || !p.nonNegative(l.color, where + ".color")))
+  if (j.contains("color") &&
+      (!p.vec3(j["color"], where + ".color", l.color) || !p.nonNegative(l.color, where + ".color")))
     return false;
   if (j.contains("intensity")) {
     if (!p.number(j["intensity"], where + ".intensity", l.intensity)) return false;
@@ -216,9 +221,9 @@ bool parseWalkthrough(Parser& p, const json& j, const std::string& where, Camera
     const std::string w = where + ".keys[" + std::to_string(i) + "]";
     CameraPose k;
     if (!p.object(keys[i], w, {"position", "target"})) return false;
-    if (!keys[i].contains("position") || !keys[i].contains("target"))
-      return p.fail(w, "needs 'position' and 'target'");
-    if (!p.vec3(keys[i]["position"], w + ".position", k.position) || !p.vec3(keys[i]["target"], w + ".target", k.target))
+    if (!keys[i].contains("position") || !keys[i].contains("target")) return p.fail(w, "needs 'position' and 'target'");
+    if (!p.vec3(keys[i]["position"], w + ".position", k.position) ||
+        !p.vec3(keys[i]["target"], w + ".target", k.target))
       return false;
     if (glm::length(k.target - k.position) < 1e-4f) return p.fail(w, "target must differ from position");
     path.keys.push_back(k);

@@ -49,7 +49,8 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   Image specular = createImage(device_, wi, hi, VK_FORMAT_R32G32B32A32_SFLOAT, inUsage);
   std::vector<cpu::Vec4> normals(n);
   for (uint32_t i = 0; i < n; ++i) normals[i] = {f.normal[i][0], f.normal[i][1], f.normal[i][2], 0.0f};
-  bool ok = uploadImage(device_, depth, f.depth.data(), n * 4) && uploadImage(device_, normal, normals.data(), n * 16) &&
+  bool ok = uploadImage(device_, depth, f.depth.data(), n * 4) &&
+            uploadImage(device_, normal, normals.data(), n * 16) &&
             uploadImage(device_, diffuse, f.diffuse.data(), n * 16) &&
             uploadImage(device_, specular, f.specular.data(), n * 16);
 

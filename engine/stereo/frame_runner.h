@@ -19,16 +19,16 @@ namespace luster::engine {
 
 /// What one GPU run produced, read back to the host.
 struct GpuFrameResult {
-  uint32_t width = 0, height = 0;          ///< output size (W x H)
+  uint32_t width = 0, height = 0;               ///< output size (W x H)
   std::vector<std::vector<cpu::Vec4>> outputs;  ///< one per output image of the form, RGBA32F
   std::vector<uint32_t> outputWidths, outputHeights;
-  std::vector<float> debug;                ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
+  std::vector<float> debug;  ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
   Statistics statistics{};
-  double submitMs = 0.0;                   ///< wall time of submit + wait of the dispatch (median of repeats)
-  double gpuMs = 0.0;                      ///< the library's timestamps, first to last (median of repeats)
-  double gpuPassMs[3] = {};                ///< prepare, warpmap + tiles, reproject (medians)
-  double cpuMs = 0.0;                      ///< process CPU time during submit + wait (median): on lavapipe
-                                           ///< the work itself, much less sensitive to a busy machine
+  double submitMs = 0.0;     ///< wall time of submit + wait of the dispatch (median of repeats)
+  double gpuMs = 0.0;        ///< the library's timestamps, first to last (median of repeats)
+  double gpuPassMs[3] = {};  ///< prepare, warpmap + tiles, reproject (medians)
+  double cpuMs = 0.0;        ///< process CPU time during submit + wait (median): on lavapipe
+                             ///< the work itself, much less sensitive to a busy machine
 };
 
 class FrameRunner {

@@ -72,7 +72,8 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   // two-view-render baseline, which draws each eye straight into them.
   static_assert(kLayerFormat == GBufferPass::kForwardFormat, "the baseline renders into the layer images");
   for (int i = 0; i < 4; ++i)
-    m.layers[i] = createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
+    m.layers[i] =
+        createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
   for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
 
   ContextDesc cd;
@@ -159,7 +160,8 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     }
     for (int e = 0; e < 2; ++e) {
       const Eye eye = e == 0 ? Eye::Left : Eye::Right;
-      const ViewParams v{eyeView(view, s.rig, eye), eyeProjection(proj, s.rig, eye), eyePosition(cameraWorld, s.rig, eye)};
+      const ViewParams v{eyeView(view, s.rig, eye), eyeProjection(proj, s.rig, eye),
+                         eyePosition(cameraWorld, s.rig, eye)};
       // recordForward orders the layer after the barrier above and hands it to every reader.
       if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error)) return false;
     }

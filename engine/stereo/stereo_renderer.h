@@ -62,8 +62,8 @@ struct PassTimes {
 class StereoRenderer {
  public:
   /// Output size W x H; the cyclopean G-buffer is made for up to 2W x 2H.
-  static std::unique_ptr<StereoRenderer> create(Device& device, const Scene& scene, uint32_t width,
-                                                uint32_t height, std::string& error);
+  static std::unique_ptr<StereoRenderer> create(Device& device, const Scene& scene, uint32_t width, uint32_t height,
+                                                std::string& error);
   ~StereoRenderer();
 
   /// Records one frame of `method` for the centre camera `cameraWorld` (camera-to-world) with

@@ -70,8 +70,7 @@ struct Device::Impl {
 
   static VKAPI_ATTR VkBool32 VKAPI_CALL callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                  VkDebugUtilsMessageTypeFlagsEXT,
-                                                 const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                 void* user) {
+                                                 const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<Impl*>(user);
     const char* msg = data && data->pMessage ? data->pMessage : "(no message)";
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
@@ -108,8 +107,10 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
   DevicePreference pref = options.preference;
   if (pref == DevicePreference::Auto) {
     if (const char* env = std::getenv("LUSTER_DEVICE")) {
-      if (std::strcmp(env, "cpu") == 0) pref = DevicePreference::Cpu;
-      else if (std::strcmp(env, "gpu") == 0) pref = DevicePreference::Gpu;
+      if (std::strcmp(env, "cpu") == 0)
+        pref = DevicePreference::Cpu;
+      else if (std::strcmp(env, "gpu") == 0)
+        pref = DevicePreference::Gpu;
       else if (env[0] != '\0' && std::strcmp(env, "auto") != 0) {
         error = std::string("LUSTER_DEVICE must be 'cpu', 'gpu' or 'auto', not '") + env + "'.";
         return nullptr;
@@ -144,7 +145,8 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
     return nullptr;
   }
   if (layerOn) instExts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  const bool validationFeatures = layerOn && hasInstanceExtension(kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+  const bool validationFeatures =
+      layerOn && hasInstanceExtension(kValidationLayer, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
   if (validationFeatures) instExts.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
   for (const char* e : options.instanceExtensions) {
     if (!hasInstanceExtension(nullptr, e)) {
@@ -221,17 +223,26 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
     uint32_t family = UINT32_MAX;
     for (uint32_t i = 0; i < qc; ++i) {
       const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-      if ((qf[i].queueFlags & need) == need) { family = i; break; }
+      if ((qf[i].queueFlags & need) == need) {
+        family = i;
+        break;
+      }
     }
     if (family == UINT32_MAX) continue;
     if (p.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
-      if (!cpu) { cpu = pd; cpuFamily = family; }
+      if (!cpu) {
+        cpu = pd;
+        cpuFamily = family;
+      }
     } else if (isGpuType(p.deviceType)) {
       // Prefer a discrete GPU over an integrated or virtual one.
       if (!best || p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) {
         VkPhysicalDeviceProperties bp{};
         if (best) vkGetPhysicalDeviceProperties(best, &bp);
-        if (!best || bp.deviceType != VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) { best = pd; bestFamily = family; }
+        if (!best || bp.deviceType != VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) {
+          best = pd;
+          bestFamily = family;
+        }
       }
     }
   }
@@ -240,8 +251,9 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options, std::string
   d.physical = useGpu ? best : cpu;
   d.family = useGpu ? bestFamily : cpuFamily;
   if (!d.physical) {
-    const char* want = pref == DevicePreference::Cpu ? "a CPU (lavapipe) device"
-                     : pref == DevicePreference::Gpu ? "a GPU" : "any device";
+    const char* want = pref == DevicePreference::Cpu   ? "a CPU (lavapipe) device"
+                       : pref == DevicePreference::Gpu ? "a GPU"
+                                                       : "any device";
     error = std::string("No Vulkan 1.3 device with VK_KHR_push_descriptor") +
             (options.swapchain ? " and VK_KHR_swapchain" : "") + " matches the request for " + want +
             " (devices seen: " + (seen.empty() ? "none" : seen) + ").";

@@ -20,10 +20,10 @@ enum class DevicePreference { Auto, Cpu, Gpu };
 
 struct DeviceOptions {
   DevicePreference preference = DevicePreference::Auto;  ///< Auto: LUSTER_DEVICE, else GPU if any, else lavapipe
-  bool validation = false;              ///< VK_LAYER_KHRONOS_validation (+ synchronization validation)
-  bool requireValidation = false;       ///< fail (clear message) if the layer is missing
-  std::vector<const char*> instanceExtensions;  ///< e.g. from glfwGetRequiredInstanceExtensions
-  bool swapchain = false;               ///< enable VK_KHR_swapchain on the device
+  bool validation = false;                               ///< VK_LAYER_KHRONOS_validation (+ synchronization validation)
+  bool requireValidation = false;                        ///< fail (clear message) if the layer is missing
+  std::vector<const char*> instanceExtensions;           ///< e.g. from glfwGetRequiredInstanceExtensions
+  bool swapchain = false;                                ///< enable VK_KHR_swapchain on the device
 };
 
 /// Owns instance, debug messenger, device, one queue (graphics+compute+transfer),
@@ -82,14 +82,14 @@ struct Image {
 
 Buffer createBuffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
 void destroyBuffer(Device& device, Buffer& buffer);
-Image createImage(Device& device, uint32_t width, uint32_t height, VkFormat format,
-                  VkImageUsageFlags usage, uint32_t mipLevels = 1);
+Image createImage(Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
+                  uint32_t mipLevels = 1);
 void destroyImage(Device& device, Image& image);
 
 /// One synchronization2 image barrier over all mips (helper for recording).
 void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess);
 
 /// The same for a raw image (e.g. a swapchain image) and a mip range, one array layer.
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, uint32_t baseMip, uint32_t mipCount,

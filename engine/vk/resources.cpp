@@ -33,7 +33,8 @@ struct Staging {
 
 uint32_t formatTexelBytes(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_R8_UNORM: return 1;
+    case VK_FORMAT_R8_UNORM:
+      return 1;
     case VK_FORMAT_R8G8B8A8_UNORM:
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
@@ -44,11 +45,15 @@ uint32_t formatTexelBytes(VkFormat format) {
     case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
     case VK_FORMAT_R32_SFLOAT:
     case VK_FORMAT_R32_UINT:
-    case VK_FORMAT_D32_SFLOAT: return 4;
+    case VK_FORMAT_D32_SFLOAT:
+      return 4;
     case VK_FORMAT_R16G16B16A16_SFLOAT:
-    case VK_FORMAT_R32G32_SFLOAT: return 8;
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-    default: return 0;
+    case VK_FORMAT_R32G32_SFLOAT:
+      return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return 16;
+    default:
+      return 0;
   }
 }
 
@@ -69,13 +74,12 @@ Buffer createBuffer(Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
   vkGetBufferMemoryRequirements(device.device(), b.buffer, &req);
   // Host-visible buffers are coherent so that mapped writes need no flush.
   const VkMemoryPropertyFlags flags = hostVisible
-      ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-      : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+                                          ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                          : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
   mai.memoryTypeIndex = device.findMemoryType(req.memoryTypeBits, flags);
-  if (mai.memoryTypeIndex == UINT32_MAX ||
-      vkAllocateMemory(device.device(), &mai, nullptr, &b.memory) != VK_SUCCESS) {
+  if (mai.memoryTypeIndex == UINT32_MAX || vkAllocateMemory(device.device(), &mai, nullptr, &b.memory) != VK_SUCCESS) {
     vkDestroyBuffer(device.device(), b.buffer, nullptr);
     return Buffer{};
   }
@@ -94,8 +98,8 @@ void destroyBuffer(Device& device, Buffer& buffer) {
   buffer = Buffer{};
 }
 
-Image createImage(Device& device, uint32_t width, uint32_t height, VkFormat format,
-                  VkImageUsageFlags usage, uint32_t mipLevels) {
+Image createImage(Device& device, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
+                  uint32_t mipLevels) {
   Image img;
   img.format = format;
   img.width = width;
@@ -164,10 +168,10 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  imageBarrier(cmd, image.image, image.aspect, 0, image.mipLevels, oldLayout, newLayout, srcStage, srcAccess,
-               dstStage, dstAccess);
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess) {
+  imageBarrier(cmd, image.image, image.aspect, 0, image.mipLevels, oldLayout, newLayout, srcStage, srcAccess, dstStage,
+               dstAccess);
 }
 
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
@@ -217,8 +221,8 @@ bool uploadBuffer(Device& device, Buffer& dst, const void* data, size_t bytes) {
 bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
   const uint32_t texel = formatTexelBytes(image.format);
   if (!image.image || texel == 0 || bytes != size_t(image.width) * image.height * texel) {
-    std::fprintf(stderr, "luster: uploadImage: %zu bytes do not match a %ux%u image of format %d\n", bytes,
-                 image.width, image.height, int(image.format));
+    std::fprintf(stderr, "luster: uploadImage: %zu bytes do not match a %ux%u image of format %d\n", bytes, image.width,
+                 image.height, int(image.format));
     return false;
   }
   Staging staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -227,8 +231,8 @@ bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
   // Linear filtering of blits needs a format feature; fall back to nearest (box-less) if absent.
   const bool linear = formatSupports(device, image.format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
   const double ms = device.submitAndWait([&](VkCommandBuffer cmd) {
-    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                 VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);  // the copy into mip 0 and the blits into the others
     VkBufferImageCopy region{};
     region.imageSubresource = {image.aspect, 0, 0, 1};
@@ -255,8 +259,8 @@ bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
     const uint32_t last = image.mipLevels - 1;
     if (last > 0)
       imageBarrier(cmd, image.image, image.aspect, 0, last, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                   VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
+                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     imageBarrier(cmd, image.image, image.aspect, last, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -276,8 +280,8 @@ bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std
   const double ms = device.submitAndWait([&](VkCommandBuffer cmd) {
     // Whatever wrote the image before (a render pass, a compute pass) must finish first.
     imageBarrier(cmd, image.image, image.aspect, 0, 1, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {image.aspect, 0, 0, 1};
     region.imageExtent = {image.width, image.height, 1};

@@ -235,7 +235,8 @@ bool Window::recreate(std::string& error) {
   ci.imageColorSpace = m.surfaceFormat.colorSpace;
   ci.imageExtent = ext;
   ci.imageArrayLayers = 1;
-  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (m.transferSrc ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u);
+  ci.imageUsage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (m.transferSrc ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0u);
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
   ci.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
@@ -288,8 +289,8 @@ bool Window::recreate(std::string& error) {
 bool Window::beginFrame(VkCommandBuffer& cmd, std::string& error) {
   Impl& m = *impl_;
   if (m.resized && !recreate(error)) return false;
-  const VkResult r = vkAcquireNextImageKHR(m.device->device(), m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE,
-                                           &m.imageIndex);
+  const VkResult r =
+      vkAcquireNextImageKHR(m.device->device(), m.swapchain, UINT64_MAX, m.acquired, VK_NULL_HANDLE, &m.imageIndex);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {  // nothing was signalled: rebuild and skip this frame
     recreate(error);
     return false;

@@ -13,8 +13,8 @@ namespace luster::cpu {
 namespace {
 
 constexpr int kTile = 8;
-constexpr float kStretchLimit = 1.0f;   // mirrors LUSTER_STRETCH_LIMIT_PX
-constexpr float kSlopeEps = 1e-4f;      // mirrors LUSTER_SPHERE_SLOPE_EPS
+constexpr float kStretchLimit = 1.0f;             // mirrors LUSTER_STRETCH_LIMIT_PX
+constexpr float kSlopeEps = 1e-4f;                // mirrors LUSTER_SPHERE_SLOPE_EPS
 constexpr float kMaxOwnSlope = 0.5f / kSlopeEps;  // mirrors LUSTER_MAX_OWN_SLOPE: edge-on pixel
 
 bool finite(float v) { return std::isfinite(v); }
@@ -105,12 +105,14 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
       const float h = (gr - gl) * 0.5f * float(s.supersample);
       const bool ownOk = finite(g[i]) && std::fabs(g[i]) < kMaxOwnSlope;
-      const float wc = ownOk && finite(h) ? std::min(std::max(1.0f - std::fabs(h) / s.stereo.microdisparity.cmax, 0.0f), 1.0f) : 0.0f;
+      const float wc = ownOk && finite(h)
+                           ? std::min(std::max(1.0f - std::fabs(h) / s.stereo.microdisparity.cmax, 0.0f), 1.0f)
+                           : 0.0f;
 
       // w_e: 3x3 Laplacian of q = 1/z (affine in NDC depth: zero on any plane), relative to q so
       // the threshold is scale-free.
-      const float lap = q[size_t(y) * W + xl] + q[size_t(y) * W + xr] + q[size_t(yu) * W + x] +
-                        q[size_t(yd) * W + x] - 4.0f * q[i];
+      const float lap =
+          q[size_t(y) * W + xl] + q[size_t(y) * W + xr] + q[size_t(yu) * W + x] + q[size_t(yd) * W + x] - 4.0f * q[i];
       const float we = std::fabs(lap) > s.stereo.microdisparity.edgeThreshold * q[i] ? 0.0f : 1.0f;
 
       // w_a = 2^s, Gaussian RBFs in output pixels.

@@ -144,8 +144,7 @@ void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out
 
 }  // namespace
 
-EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, const Settings& s, int g,
-                          int x, int y) {
+EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, const Settings& s, int g, int x, int y) {
   Row r{f, m, int(f.width), y};
   r.H = int(f.height);
   const auto& range = t.range[size_t(y / kTile) * t.tilesX + size_t(x / kTile)];
@@ -153,9 +152,15 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   const float hi = g > 0 ? range[1] : range[3];
   EyeSample out;
   switch (s.mode) {
-    case DibrMode::Exact: selectExact(r, g, float(x), lo, hi, out); break;
-    case DibrMode::Search: selectSearch(r, g, float(x), lo, hi, s.searchSteps, out); break;
-    case DibrMode::Fast: selectFast(r, g, float(x), lo, hi, out); break;
+    case DibrMode::Exact:
+      selectExact(r, g, float(x), lo, hi, out);
+      break;
+    case DibrMode::Search:
+      selectSearch(r, g, float(x), lo, hi, s.searchSteps, out);
+      break;
+    case DibrMode::Fast:
+      selectFast(r, g, float(x), lo, hi, out);
+      break;
     case DibrMode::CopyFloor:
       out.source = float(x);
       out.diffuse = sanitize(f.diffuse[size_t(y) * r.W + x]);  // one texel fetch, no interpolation

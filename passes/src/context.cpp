@@ -132,14 +132,19 @@ Result createObjects(Context& c) {
   const VkSampler* N = &c.nearest;
   const VkSampler* L = &c.linear;
   r = makeLayout(c,
-                 {{LUSTER_BIND_PREPARE_DEPTH, SMP, N}, {LUSTER_BIND_PREPARE_NORMAL, SMP, N},
-                  {LUSTER_BIND_PREPARE_DISP, BUF, nullptr}, {LUSTER_BIND_PREPARE_WEIGHT, BUF, nullptr},
-                  {LUSTER_BIND_PREPARE_TILES, BUF, nullptr}, {LUSTER_BIND_PREPARE_STATS, BUF, nullptr},
-                  {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr}, {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr}},
+                 {{LUSTER_BIND_PREPARE_DEPTH, SMP, N},
+                  {LUSTER_BIND_PREPARE_NORMAL, SMP, N},
+                  {LUSTER_BIND_PREPARE_DISP, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_WEIGHT, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_TILES, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_STATS, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr}},
                  sizeof(LusterPrepareParams), c.prepareLayout, c.preparePipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
-                   {{LUSTER_BIND_WARP_WEIGHT, BUF, nullptr}, {LUSTER_BIND_WARP_WBAR, BUF, nullptr},
+                   {{LUSTER_BIND_WARP_WEIGHT, BUF, nullptr},
+                    {LUSTER_BIND_WARP_WBAR, BUF, nullptr},
                     {LUSTER_BIND_WARP_DEBUG, BUF, nullptr}},
                    sizeof(LusterWarpParams), c.warpLayout, c.warpPipeLayout);
   if (r == VK_SUCCESS)
@@ -147,12 +152,18 @@ Result createObjects(Context& c) {
                    sizeof(LusterTilesParams), c.tilesLayout, c.tilesPipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
-                   {{LUSTER_BIND_REPRO_DEPTH, SMP, N}, {LUSTER_BIND_REPRO_NORMAL, SMP, N},
-                    {LUSTER_BIND_REPRO_DIFFUSE, SMP, L}, {LUSTER_BIND_REPRO_SPECULAR, SMP, L},
-                    {LUSTER_BIND_REPRO_DISP, BUF, nullptr}, {LUSTER_BIND_REPRO_WBAR, BUF, nullptr},
-                    {LUSTER_BIND_REPRO_RANGE, BUF, nullptr}, {LUSTER_BIND_REPRO_STATS, BUF, nullptr},
-                    {LUSTER_BIND_REPRO_OUT0, IMG, nullptr}, {LUSTER_BIND_REPRO_OUT1, IMG, nullptr},
-                    {LUSTER_BIND_REPRO_OUT2, IMG, nullptr}, {LUSTER_BIND_REPRO_OUT3, IMG, nullptr},
+                   {{LUSTER_BIND_REPRO_DEPTH, SMP, N},
+                    {LUSTER_BIND_REPRO_NORMAL, SMP, N},
+                    {LUSTER_BIND_REPRO_DIFFUSE, SMP, L},
+                    {LUSTER_BIND_REPRO_SPECULAR, SMP, L},
+                    {LUSTER_BIND_REPRO_DISP, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_WBAR, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_RANGE, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_STATS, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_OUT0, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_OUT1, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_OUT2, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_OUT3, IMG, nullptr},
                     {LUSTER_BIND_REPRO_DEBUG, BUF, nullptr}},
                    sizeof(LusterReprojectParams), c.reprojectLayout, c.reprojectPipeLayout);
   if (r == VK_SUCCESS) r = makeModule(c, luster_spv_prepare_comp, sizeof(luster_spv_prepare_comp), c.prepareModule);
@@ -165,9 +176,9 @@ Result createObjects(Context& c) {
   const uint32_t enc = uint32_t(c.desc.normalEncoding);
   for (uint32_t dbg = 0; dbg < 2; ++dbg) {
     for (uint32_t weights = 0; weights < 2; ++weights) {
-      c.prepare[weights][dbg] = makePipeline(
-          c, c.prepareModule, c.preparePipeLayout,
-          {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}, {LUSTER_SPEC_WEIGHTS, weights}});
+      c.prepare[weights][dbg] =
+          makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                       {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}, {LUSTER_SPEC_WEIGHTS, weights}});
       if (!c.prepare[weights][dbg]) return Result::VulkanError;
     }
     c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
@@ -203,13 +214,14 @@ Result createObjects(Context& c) {
   if (c.wbar.size > c.properties.limits.maxStorageBufferRange || at > m3.maxMemoryAllocationSize) {
     c.message(Result::InvalidArgument,
               "ContextDesc.maxInputWidth x maxInputHeight needs intermediates of " + std::to_string(at) +
-                  " bytes (one binding of " + std::to_string(c.wbar.size) + "), beyond this device's maxStorageBufferRange (" +
+                  " bytes (one binding of " + std::to_string(c.wbar.size) +
+                  "), beyond this device's maxStorageBufferRange (" +
                   std::to_string(c.properties.limits.maxStorageBufferRange) + ") or maxMemoryAllocationSize");
     return Result::InvalidArgument;
   }
-  r = makeBuffer(c, at,
-                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);
+  r = makeBuffer(
+      c, at, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);
   if (r != VK_SUCCESS) {
     c.message(fromVk(r), "allocating the intermediate buffer (" + std::to_string(at) + " bytes) failed");
     return fromVk(r);
@@ -219,7 +231,8 @@ Result createObjects(Context& c) {
                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, c.statsBuffer,
                  c.statsMemory);
-  if (r == VK_SUCCESS) r = vkMapMemory(dev, c.statsMemory, 0, VK_WHOLE_SIZE, 0, reinterpret_cast<void**>(&c.statsMapped));
+  if (r == VK_SUCCESS)
+    r = vkMapMemory(dev, c.statsMemory, 0, VK_WHOLE_SIZE, 0, reinterpret_cast<void**>(&c.statsMapped));
   if (r != VK_SUCCESS) return fromVk(r);
   for (VkDeviceSize i = 0; i < c.statsStride / 4 * c.desc.maxFramesInFlight; ++i) c.statsMapped[i] = 0;
   if (c.desc.variantCount == 0) {
@@ -235,12 +248,18 @@ uint32_t version() { return LUSTER_VERSION_MAJOR * 10000u + LUSTER_VERSION_MINOR
 
 const char* toString(Result r) {
   switch (r) {
-    case Result::Success: return "Success";
-    case Result::InvalidArgument: return "InvalidArgument";
-    case Result::UnsupportedFormat: return "UnsupportedFormat";
-    case Result::UnsupportedDevice: return "UnsupportedDevice";
-    case Result::OutOfDeviceMemory: return "OutOfDeviceMemory";
-    case Result::VulkanError: return "VulkanError";
+    case Result::Success:
+      return "Success";
+    case Result::InvalidArgument:
+      return "InvalidArgument";
+    case Result::UnsupportedFormat:
+      return "UnsupportedFormat";
+    case Result::UnsupportedDevice:
+      return "UnsupportedDevice";
+    case Result::OutOfDeviceMemory:
+      return "OutOfDeviceMemory";
+    case Result::VulkanError:
+      return "VulkanError";
   }
   return "Unknown";
 }
@@ -320,7 +339,8 @@ Result createContext(const ContextDesc& desc, Context** out) {
   VkPhysicalDeviceProperties props{};
   vkGetPhysicalDeviceProperties(desc.physicalDevice, &props);
   if (props.apiVersion < VK_API_VERSION_1_3) {
-    if (desc.onMessage) desc.onMessage(Result::UnsupportedDevice, "the device does not support Vulkan 1.3", desc.messageUser);
+    if (desc.onMessage)
+      desc.onMessage(Result::UnsupportedDevice, "the device does not support Vulkan 1.3", desc.messageUser);
     return Result::UnsupportedDevice;
   }
   Context* c = new (std::nothrow) Context();
@@ -341,8 +361,8 @@ void destroyContext(Context* c) {
   const VkDevice dev = c->desc.device;
   const VkAllocationCallbacks* a = c->desc.allocator;
   for (auto& [key, pipe] : c->reproject) vkDestroyPipeline(dev, pipe, a);
-  for (VkPipeline p : {c->prepare[0][0], c->prepare[0][1], c->prepare[1][0], c->prepare[1][1], c->warp[0], c->warp[1],
-                       c->tiles})
+  for (VkPipeline p :
+       {c->prepare[0][0], c->prepare[0][1], c->prepare[1][0], c->prepare[1][1], c->warp[0], c->warp[1], c->tiles})
     vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);

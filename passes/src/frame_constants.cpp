@@ -14,8 +14,9 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
     }
   }
   if (m[2 * 4 + 3] != -1.0f || m[3 * 4 + 3] != 0.0f || !(m[0] > 0.0f) || m[3 * 4 + 2] == 0.0f) {
-    error = "projection is not a perspective matrix in the documented layout (need m[2][3] = -1, "
-            "m[3][3] = 0, m[0][0] > 0, m[3][2] != 0; column-major)";
+    error =
+        "projection is not a perspective matrix in the documented layout (need m[2][3] = -1, "
+        "m[3][3] = 0, m[0][0] > 0, m[3][2] != 0; column-major)";
     return false;
   }
   // ndc_depth = -m22 + m32 / z for a point at distance z, so 1/z is affine in depth.

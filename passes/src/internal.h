@@ -33,8 +33,8 @@ struct Context {
   PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
   VkSampler nearest = VK_NULL_HANDLE, linear = VK_NULL_HANDLE;
-  VkDescriptorSetLayout prepareLayout = VK_NULL_HANDLE, warpLayout = VK_NULL_HANDLE,
-                        tilesLayout = VK_NULL_HANDLE, reprojectLayout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout prepareLayout = VK_NULL_HANDLE, warpLayout = VK_NULL_HANDLE, tilesLayout = VK_NULL_HANDLE,
+                        reprojectLayout = VK_NULL_HANDLE;
   VkPipelineLayout preparePipeLayout = VK_NULL_HANDLE, warpPipeLayout = VK_NULL_HANDLE,
                    tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
   VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
@@ -54,7 +54,6 @@ struct Context {
     if (desc.onMessage) desc.onMessage(r, text.c_str(), desc.messageUser);
   }
 };
-
 
 /// The handle-free inputs of deriveFrameConstants for one dispatch of a context.
 FrameInputs frameInputs(const Context& c, const DispatchDesc& d);

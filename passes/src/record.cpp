@@ -125,11 +125,12 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
   const VkCommandBuffer cmd = d.commandBuffer;
   // Order this frame after the previous frame's use of the intermediates (WAR/WAW) and the host's
   // reads of the statistics.
-  bufferBarrier(cmd, {c.buffer, c.statsBuffer},
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT,
-                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  bufferBarrier(
+      cmd, {c.buffer, c.statsBuffer},
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
+          VK_ACCESS_2_HOST_READ_BIT,
+      VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, c.statsBuffer, d.frameSlot * c.statsStride, c.statsStride, 0u);
   if (f.runPrepare) {
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
@@ -184,7 +185,8 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   };
   // ALL_COMMANDS: each stamp waits for the work before it, so differences are per-pass times.
   auto stamp = [&](uint32_t i) {
-    if (d.timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, d.timestamps, d.firstTimestamp + i);
+    if (d.timestamps)
+      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, d.timestamps, d.firstTimestamp + i);
   };
   stamp(0);
   if (f.runPrepare) {

@@ -34,12 +34,15 @@ static_assert(LUSTER_DEBUG_PLANES == uint32_t(DebugPlane::Count) && LUSTER_DEBUG
 static_assert(kMaxConstraints == LUSTER_MAX_CONSTRAINTS, "kMaxConstraints");
 static_assert(kMaxShiftPx == LUSTER_MAX_SHIFT_OUTPUT_PX, "kMaxShiftPx");
 static_assert(kMaxConstraintStrength == LUSTER_MAX_CONSTRAINT_STRENGTH, "kMaxConstraintStrength");
-static_assert(uint32_t(OutputForm::Layers) == LUSTER_FORM_LAYERS && uint32_t(OutputForm::StereoPair) == LUSTER_FORM_STEREO_PAIR &&
+static_assert(uint32_t(OutputForm::Layers) == LUSTER_FORM_LAYERS &&
+                  uint32_t(OutputForm::StereoPair) == LUSTER_FORM_STEREO_PAIR &&
                   uint32_t(OutputForm::SideBySide) == LUSTER_FORM_SIDE_BY_SIDE &&
-                  uint32_t(OutputForm::TopBottom) == LUSTER_FORM_TOP_BOTTOM && uint32_t(OutputForm::Anaglyph) == LUSTER_FORM_ANAGLYPH,
+                  uint32_t(OutputForm::TopBottom) == LUSTER_FORM_TOP_BOTTOM &&
+                  uint32_t(OutputForm::Anaglyph) == LUSTER_FORM_ANAGLYPH,
               "OutputForm values are the shader's LUSTER_FORM_*");
 static_assert(uint32_t(DibrMode::Fast) == LUSTER_MODE_FAST && uint32_t(DibrMode::Search) == LUSTER_MODE_SEARCH &&
-                  uint32_t(DibrMode::Exact) == LUSTER_MODE_EXACT && uint32_t(DibrMode::CopyFloor) == LUSTER_MODE_COPY_FLOOR,
+                  uint32_t(DibrMode::Exact) == LUSTER_MODE_EXACT &&
+                  uint32_t(DibrMode::CopyFloor) == LUSTER_MODE_COPY_FLOOR,
               "DibrMode values are the shader's LUSTER_MODE_*");
 
 }  // namespace luster::shader

@@ -32,11 +32,16 @@ struct Checker {
 
 const char* formName(OutputForm f) {
   switch (f) {
-    case OutputForm::Layers: return "Layers";
-    case OutputForm::StereoPair: return "StereoPair";
-    case OutputForm::SideBySide: return "SideBySide";
-    case OutputForm::TopBottom: return "TopBottom";
-    case OutputForm::Anaglyph: return "Anaglyph";
+    case OutputForm::Layers:
+      return "Layers";
+    case OutputForm::StereoPair:
+      return "StereoPair";
+    case OutputForm::SideBySide:
+      return "SideBySide";
+    case OutputForm::TopBottom:
+      return "TopBottom";
+    case OutputForm::Anaglyph:
+      return "Anaglyph";
   }
   return "?";
 }
@@ -44,9 +49,9 @@ const char* formName(OutputForm f) {
 void checkImage(Checker& c, const ImageRef& img, const char* name, VkFormat format, uint32_t w, uint32_t h) {
   if (!c.require(img.view != VK_NULL_HANDLE, std::string(name) + ".view is null")) return;
   c.require(img.format == format, std::string(name) + ".format does not match the format declared in ContextDesc");
-  c.require(img.width == w && img.height == h,
-            std::string(name) + " is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                ", expected " + std::to_string(w) + "x" + std::to_string(h));
+  c.require(img.width == w && img.height == h, std::string(name) + " is " + std::to_string(img.width) + "x" +
+                                                   std::to_string(img.height) + ", expected " + std::to_string(w) +
+                                                   "x" + std::to_string(h));
 }
 
 }  // namespace
@@ -97,7 +102,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
   if (c.result != Result::Success) return c.result;
   for (uint32_t i = 0; i < d.variantCount; ++i) {
     std::string why;
-    if (!validVariant(d.variants[i], why)) c.fail(Result::InvalidArgument, "ContextDesc.variants[" + std::to_string(i) + "]" + why);
+    if (!validVariant(d.variants[i], why))
+      c.fail(Result::InvalidArgument, "ContextDesc.variants[" + std::to_string(i) + "]" + why);
   }
   if (c.result != Result::Success) return c.result;
 
@@ -116,19 +122,19 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
                                         VK_FORMAT_R16G16B16A16_SNORM, VK_FORMAT_R8G8B8A8_SNORM});
       break;
     case NormalEncoding::XyzUnorm:
-      normalOk = oneOf(d.normalFormat, {VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_FORMAT_R8G8B8A8_UNORM,
-                                        VK_FORMAT_R16G16B16A16_UNORM});
+      normalOk = oneOf(d.normalFormat,
+                       {VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R16G16B16A16_UNORM});
       break;
     default:
       return c.fail(Result::InvalidArgument, "ContextDesc.normalEncoding is not a NormalEncoding value"), c.result;
   }
   if (!normalOk) c.fail(Result::UnsupportedFormat, "ContextDesc.normalFormat is not supported for its normalEncoding");
-  if (!oneOf(d.colorFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32,
-                             VK_FORMAT_R32G32B32A32_SFLOAT})) {
+  if (!oneOf(d.colorFormat,
+             {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32, VK_FORMAT_R32G32B32A32_SFLOAT})) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat is not one of the supported colour formats");
   }
-  if (!oneOf(d.outputFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
-                              VK_FORMAT_R8G8B8A8_UNORM})) {
+  if (!oneOf(d.outputFormat,
+             {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM})) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat is not one of the supported output formats");
   }
   if (c.result != Result::Success) return c.result;
@@ -192,7 +198,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   for (int i = 0; i < 16; ++i) c.require(finite(m[i]), "DispatchDesc.projection has a non-finite element");
   c.require(d.depthConvention == DepthConvention::ReversedZ || d.depthConvention == DepthConvention::Standard,
             "DispatchDesc.depthConvention is not a DepthConvention value");
-  c.require(finite(d.stereo.interaxial) && d.stereo.interaxial >= 0.0f, "DispatchDesc.stereo.interaxial must be finite and >= 0");
+  c.require(finite(d.stereo.interaxial) && d.stereo.interaxial >= 0.0f,
+            "DispatchDesc.stereo.interaxial must be finite and >= 0");
   c.require(finite(d.stereo.zeroParallaxDistance) && d.stereo.zeroParallaxDistance > 0.0f,
             "DispatchDesc.stereo.zeroParallaxDistance must be finite and > 0");
   const MicrodisparitySettings& md = d.stereo.microdisparity;
@@ -201,7 +208,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   c.require(finite(md.cmax) && md.cmax > 0.0f, "DispatchDesc.stereo.microdisparity.cmax must be finite and > 0");
   c.require(finite(md.edgeThreshold) && md.edgeThreshold > 0.0f,
             "DispatchDesc.stereo.microdisparity.edgeThreshold must be finite and > 0");
-  c.require(md.constraintCount <= kMaxConstraints, "DispatchDesc.stereo.microdisparity.constraintCount exceeds kMaxConstraints");
+  c.require(md.constraintCount <= kMaxConstraints,
+            "DispatchDesc.stereo.microdisparity.constraintCount exceeds kMaxConstraints");
   c.require(md.constraintCount == 0 || md.constraints != nullptr,
             "DispatchDesc.stereo.microdisparity.constraints is null but constraintCount > 0");
   if (c.result != Result::Success) return c.result;

@@ -10,8 +10,8 @@
 #include "luster/octahedral.h"
 
 #ifdef __cplusplus
-#include <glm/glm.hpp>
 #include <cstdint>
+#include <glm/glm.hpp>
 namespace luster::engine::shader {
 using namespace luster::octahedral;
 using uint = uint32_t;
@@ -43,7 +43,7 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent spa
 // One shader for both keeps the shading of the baseline and of the G-buffer the same code.
 LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
 
-LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;      // lights past the 16th are ignored (logged)
+LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;  // lights past the 16th are ignored (logged)
 
 LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_POINT = 0;
 LUSTER_ENG_CONST int LUSTER_ENG_LIGHT_SPOT = 1;
@@ -54,34 +54,34 @@ LUSTER_ENG_CONST float LUSTER_ENG_AMBIENT_SPECULAR = 0.5f;  // ambient specular 
 
 // KHR_lights_punctual, world space.
 struct LusterEngLight {
-  vec4 positionRange;   // xyz position, w range (0 = infinite)
-  vec4 directionType;   // xyz direction the light points to (unit), w type (LUSTER_ENG_LIGHT_*)
-  vec4 radiance;        // rgb color * intensity (cd or lux), w unused
-  vec4 spot;            // x angle scale, y angle offset (spec: 1/(cos inner - cos outer), -cos outer * scale)
+  vec4 positionRange;  // xyz position, w range (0 = infinite)
+  vec4 directionType;  // xyz direction the light points to (unit), w type (LUSTER_ENG_LIGHT_*)
+  vec4 radiance;       // rgb color * intensity (cd or lux), w unused
+  vec4 spot;           // x angle scale, y angle offset (spec: 1/(cos inner - cos outer), -cos outer * scale)
 };
 
 // Per view (uniform buffer, std140).
 struct LusterEngView {
-  mat4 view;            // world to view
-  mat4 viewProj;        // world to Vulkan clip (reversed-Z)
-  vec4 shadingEye;      // xyz world position the specular layer is shaded from
-  vec4 ambient;         // rgb ambient radiance, w light count (as float)
+  mat4 view;        // world to view
+  mat4 viewProj;    // world to Vulkan clip (reversed-Z)
+  vec4 shadingEye;  // xyz world position the specular layer is shaded from
+  vec4 ambient;     // rgb ambient radiance, w light count (as float)
   LusterEngLight lights[LUSTER_ENG_MAX_LIGHTS];
 };
 
 // Per material (storage buffer, std430).
 struct LusterEngMaterial {
   vec4 baseColorFactor;
-  vec4 factors;         // x metallic, y roughness, z normal scale, w 1 = has a normal map
+  vec4 factors;  // x metallic, y roughness, z normal scale, w 1 = has a normal map
 };
 
 // Per draw (push constants, 128 bytes: the guaranteed minimum).
 struct LusterEngDraw {
-  mat4 model;           // object to world
-  vec4 normal0;         // columns of inverse-transpose(mat3(model)), xyz
+  mat4 model;    // object to world
+  vec4 normal0;  // columns of inverse-transpose(mat3(model)), xyz
   vec4 normal1;
   vec4 normal2;
-  vec4 params;          // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
+  vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
 };
 
 // ---------------------------------------------------------------------------
@@ -122,10 +122,10 @@ LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_L = 4;
 LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_R = 5;
 
 struct LusterEngPresentParams {
-  int view;          // DisplayView: 0 anaglyph, 1 side-by-side, 2 top-bottom, 3 left, 4 right, 5 map
-  int plane;         // luster::DebugPlane shown by the map view
-  int outW, outH;    // per-eye layer size
-  int inW, inH;      // debug-map plane size (supersampled input)
+  int view;        // DisplayView: 0 anaglyph, 1 side-by-side, 2 top-bottom, 3 left, 4 right, 5 map
+  int plane;       // luster::DebugPlane shown by the map view
+  int outW, outH;  // per-eye layer size
+  int inW, inH;    // debug-map plane size (supersampled input)
   int hasMaps;
   float exposure;
   float offsetX, offsetY;  // canvas origin, framebuffer px

@@ -23,8 +23,9 @@ namespace {
 nlohmann::json runBench(const std::string& name, const std::string& extra) {
   const fs::path out = fs::temp_directory_path() / ("luster-bench-smoke-" + name);
   fs::remove_all(out);
-  const std::string cmd = std::string(LUSTER_BENCH_EXE) + " --size 96x54 --frames 2 --error-frames 1 --quick --device cpu --out " +
-                          out.string() + " " + extra + " > " + (out.string() + ".log") + " 2>&1";
+  const std::string cmd = std::string(LUSTER_BENCH_EXE) +
+                          " --size 96x54 --frames 2 --error-frames 1 --quick --device cpu --out " + out.string() + " " +
+                          extra + " > " + (out.string() + ".log") + " 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   std::ifstream f(out / "bench.json");
@@ -61,7 +62,8 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
     ASSERT_TRUE(m["role"].is_string()) << name;
     const std::string role = m["role"];
     EXPECT_TRUE(role == "reference" || role == "baseline" || role == "performance" || role == "floor" ||
-                role == "component") << name << " role " << role;
+                role == "component")
+        << name << " role " << role;
     EXPECT_EQ(m["reference_method"] == true, role == "reference") << name;
     const auto& e = m["error"];
     EXPECT_TRUE(e["reference"].is_string()) << name;

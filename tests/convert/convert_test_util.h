@@ -48,7 +48,8 @@ inline bool noFiles(const std::string& dir) {
   return true;
 }
 
-inline void writeExrOrDie(const std::string& path, uint32_t w, uint32_t h, uint32_t channels, const std::vector<float>& px) {
+inline void writeExrOrDie(const std::string& path, uint32_t w, uint32_t h, uint32_t channels,
+                          const std::vector<float>& px) {
   engine::FloatImage im;
   im.width = w;
   im.height = h;
@@ -60,7 +61,8 @@ inline void writeExrOrDie(const std::string& path, uint32_t w, uint32_t h, uint3
 
 inline void writeDepthPng16(const std::string& path, uint32_t w, uint32_t h, const std::vector<float>& v01) {
   std::vector<uint16_t> q(v01.size());
-  for (size_t i = 0; i < v01.size(); ++i) q[i] = uint16_t(std::lround(std::fmin(std::fmax(v01[i], 0.0f), 1.0f) * 65535.0f));
+  for (size_t i = 0; i < v01.size(); ++i)
+    q[i] = uint16_t(std::lround(std::fmin(std::fmax(v01[i], 0.0f), 1.0f) * 65535.0f));
   std::string err;
   ASSERT_TRUE(convert::writePng16(path, w, h, 1, q, err)) << err;
 }

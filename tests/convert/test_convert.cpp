@@ -29,8 +29,8 @@ Options parse(const std::vector<std::string>& args) {
 }
 
 TEST(ConvertOptions, DefaultsAndRequiredFlags) {
-  const Options o = parse({"--diffuse", "d.png", "--specular", "s.png", "--depth", "z.png", "--near", "1", "--far",
-                           "5", "--out", "o"});
+  const Options o = parse(
+      {"--diffuse", "d.png", "--specular", "s.png", "--depth", "z.png", "--near", "1", "--far", "5", "--out", "o"});
   EXPECT_EQ(o.depthKind, convert::DepthKind::Linear);
   EXPECT_EQ(o.mode, DibrMode::Exact);
   EXPECT_FLOAT_EQ(o.wb, 1.5f);
@@ -115,8 +115,13 @@ std::vector<std::string> writePlaneScene(const std::string& dir) {
   writeExrOrDie(dir + "/diffuse.exr", kW, kH, 3, diffuse);
   writeExrOrDie(dir + "/specular.exr", kW, kH, 3, specular);
   writeDepthPng16(dir + "/depth.png", kW, kH, std::vector<float>(size_t(kW) * kH, 0.5f));
-  return {"--diffuse", dir + "/diffuse.exr", "--specular", dir + "/specular.exr", "--depth", dir + "/depth.png",
-          "--near", "1", "--far", "3", "--zero-parallax", "4", "--out", dir + "/out"};
+  return {"--diffuse",       dir + "/diffuse.exr",
+          "--specular",      dir + "/specular.exr",
+          "--depth",         dir + "/depth.png",
+          "--near",          "1",
+          "--far",           "3",
+          "--zero-parallax", "4",
+          "--out",           dir + "/out"};
 }
 
 void checkPlane(convert::Runner& runner, const std::vector<std::string>& args, double d, double wb) {
@@ -171,8 +176,9 @@ TEST(ConvertKnownAnswer, DisparityKindReproducesTheFile) {
   const std::string dir = tempDir();
   std::vector<std::string> args = writePlaneScene(dir);
   writeExrOrDie(dir + "/disp.exr", kW, kH, 1, std::vector<float>(size_t(kW) * kH, 4.0f));
-  std::vector<std::string> a = {"--diffuse", dir + "/diffuse.exr", "--specular", dir + "/specular.exr", "--depth",
-                                dir + "/disp.exr", "--depth-kind", "disparity", "--out", dir + "/out"};
+  std::vector<std::string> a = {"--diffuse", dir + "/diffuse.exr", "--specular",   dir + "/specular.exr",
+                                "--depth",   dir + "/disp.exr",    "--depth-kind", "disparity",
+                                "--out",     dir + "/out"};
   convert::Runner cpu(true);
   checkPlane(cpu, a, 4.0, 1.5);
 }
@@ -228,9 +234,16 @@ RoundTrip writeRoundTrip(const std::string& dir) {
   const double hfov = 2.0 * std::atan(1.0 / double(proj[0])) * 180.0 / M_PI;
   char b[64];
   std::snprintf(b, sizeof(b), "%.9g", hfov);
-  rt.args = {"--diffuse", dir + "/diffuse.exr", "--specular", dir + "/specular.exr", "--depth", dir + "/depth.exr",
-             "--normals", dir + "/normals.exr", "--depth-kind", "inverse", "--near", "0.1", "--far", "1000",
-             "--hfov", b, "--interaxial", "0.3", "--zero-parallax", "3"};
+  rt.args = {"--diffuse",       dir + "/diffuse.exr",
+             "--specular",      dir + "/specular.exr",
+             "--depth",         dir + "/depth.exr",
+             "--normals",       dir + "/normals.exr",
+             "--depth-kind",    "inverse",
+             "--near",          "0.1",
+             "--far",           "1000",
+             "--hfov",          b,
+             "--interaxial",    "0.3",
+             "--zero-parallax", "3"};
   return rt;
 }
 
@@ -296,8 +309,8 @@ TEST_F(ConvertGpu, GpuMatchesCpuReference) {
                            dir + "/depth.png", "--normals", dir + "/normals.png", "--near", "1", "--far", "8",
                            "--zero-parallax", "3", "--max-disparity", "6", "--out", dir + "/out"});
   convert::PreparedSet set;
-  ASSERT_TRUE(convert::prepareSet(o, {{60.0f, 60.0f, 1.0f, 0.01f}}, {o.diffuse, o.specular, o.depth, o.normals}, set,
-                                  err))
+  ASSERT_TRUE(
+      convert::prepareSet(o, {{60.0f, 60.0f, 1.0f, 0.01f}}, {o.diffuse, o.specular, o.depth, o.normals}, set, err))
       << err;
   for (DibrMode mode : {DibrMode::Exact, DibrMode::Search, DibrMode::Fast}) {
     set.settings.mode = mode;

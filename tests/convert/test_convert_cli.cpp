@@ -136,14 +136,17 @@ TEST(ConvertCli, BadInputFilesAreRefused) {
   truncateFile(in.depth, dir + "/cut.png", 0.5);
   expectRefused(with("depth", dir + "/cut.png"), "truncated or corrupt PNG", 1, dir);
   truncateFile(in.specular, dir + "/cut.exr", 0.6);
-  expectRefused(with("specular", dir + "/cut.exr"), "specular " + dir + "/cut.exr could not be decoded: truncated or corrupt EXR", 1, dir);
+  expectRefused(with("specular", dir + "/cut.exr"),
+                "specular " + dir + "/cut.exr could not be decoded: truncated or corrupt EXR", 1, dir);
   truncateFile(in.specular, dir + "/cut2.exr", 0.95);  // header intact, pixel data cut
-  expectRefused(with("specular", dir + "/cut2.exr"), "specular " + dir + "/cut2.exr could not be decoded: truncated or corrupt EXR", 1, dir);
+  expectRefused(with("specular", dir + "/cut2.exr"),
+                "specular " + dir + "/cut2.exr could not be decoded: truncated or corrupt EXR", 1, dir);
   std::ofstream(dir + "/empty.png").flush();
   expectRefused(with("depth", dir + "/empty.png"), "(it is empty or truncated)", 1, dir);
   // Wrong channel counts: a 2-channel diffuse, a 3-channel depth, a 1-channel normal map.
   writeExrOrDie(dir + "/rg.exr", W, H, 2, std::vector<float>(size_t(W) * H * 2, 0.5f));
-  expectRefused(with("diffuse", dir + "/rg.exr"), "has 2 channels; a colour layer needs 1 (grey), 3 (RGB) or 4", 1, dir);
+  expectRefused(with("diffuse", dir + "/rg.exr"), "has 2 channels; a colour layer needs 1 (grey), 3 (RGB) or 4", 1,
+                dir);
   writeExrOrDie(dir + "/z3.exr", W, H, 3, std::vector<float>(size_t(W) * H * 3, 0.5f));
   expectRefused(with("depth", dir + "/z3.exr"), "has 3 channels; a depth map needs exactly 1", 1, dir);
   writeExrOrDie(dir + "/n1.exr", W, H, 1, std::vector<float>(size_t(W) * H, 0.5f));
@@ -152,7 +155,8 @@ TEST(ConvertCli, BadInputFilesAreRefused) {
   std::vector<float> bad(size_t(W) * H * 3, 0.5f);
   bad[(size_t(2) * W + 3) * 3 + 1] = std::nanf("");
   writeExrOrDie(dir + "/nan.exr", W, H, 3, bad);
-  expectRefused(with("diffuse", dir + "/nan.exr"), "diffuse " + dir + "/nan.exr: pixel (3, 2) channel G is NaN", 1, dir);
+  expectRefused(with("diffuse", dir + "/nan.exr"), "diffuse " + dir + "/nan.exr: pixel (3, 2) channel G is NaN", 1,
+                dir);
   std::vector<float> inf(size_t(W) * H, 0.5f);
   inf[size_t(5) * W + 7] = INFINITY;
   writeExrOrDie(dir + "/inf.exr", W, H, 1, inf);
@@ -205,7 +209,8 @@ TEST(ConvertCli, BadParametersAreRefused) {
       {s + " --depth-kind log --near 1 --far 10", "--depth-kind must be linear, inverse or disparity, got 'log'"},
       {s + " --near 1 --far 10 --frobnicate", "unknown flag '--frobnicate'"},
       {s + " --near 1 --far 10 --wb", "--wb needs a value"},
-      {"--specular '" + in.specular + "' --depth '" + in.depth + "' --near 1 --far 10", "missing required flag --diffuse"},
+      {"--specular '" + in.specular + "' --depth '" + in.depth + "' --near 1 --far 10",
+       "missing required flag --diffuse"},
       {s + " --far 10", "missing required flag --near"},
   };
   for (const Case& c : cases) expectRefused(c.args, c.message, 2, dir);

@@ -61,7 +61,8 @@ TEST(DemoConstraints, MalformedFilesAreRefusedAndChangeNothing) {
       {R"({"version": 1, "constraints": [{"position": [1, 2, 3], "strength": 1, "falloff": 0}]})", "falloff"},
       {R"({"version": 1, "constraints": [{"position": [1, 2, 3], "strength": 1, "falloff": -1}]})", "falloff"},
       {R"({"version": 1, "constraints": [{"position": [1, 2, 3], "strength": 1}]})", "falloff"},
-      {R"({"version": 1, "constraints": [{"position": [1, 2, 3], "strength": 1, "falloff": 1, "h": 2}]})", "unknown key"},
+      {R"({"version": 1, "constraints": [{"position": [1, 2, 3], "strength": 1, "falloff": 1, "h": 2}]})",
+       "unknown key"},
       {R"({"version": 1, "constraints": [3]})", "object"},
       {many, "at most 256"},
   };
@@ -92,8 +93,8 @@ TEST(DemoConstraints, AnchorsProjectBackToTheirPixel) {
     EXPECT_NEAR(back.x, x, 1e-2f);
     EXPECT_NEAR(back.y, y, 1e-2f);
     EXPECT_NEAR(back.viewDepth, 0.05f / depth, 1e-3f * back.viewDepth);
-    EXPECT_TRUE(anchorVisible(back, depth, 0.05f));           // on the surface it was placed on
-    EXPECT_FALSE(anchorVisible(back, depth * 1.5f, 0.05f));   // a surface a third nearer hides it
+    EXPECT_TRUE(anchorVisible(back, depth, 0.05f));          // on the surface it was placed on
+    EXPECT_FALSE(anchorVisible(back, depth * 1.5f, 0.05f));  // a surface a third nearer hides it
   }
   // Behind the camera: not on screen.
   EXPECT_FALSE(projectAnchor(glm::vec3(world * glm::vec4(0, 0, 2, 1)), world, proj, 320, 180).onScreen);
@@ -104,7 +105,7 @@ TEST(DemoConstraints, EditsUndoInSteps) {
   ASSERT_TRUE(s.add({{0, 0, 0}, 1.0f, 1e-3f}));
   ASSERT_TRUE(s.add({{1, 0, 0}, 1.0f, 1e-3f}));
   for (int i = 0; i < 100; ++i) s.changeStrength(0.25f);  // one scroll run
-  EXPECT_EQ(s.anchors()[1].strength, 16.0f);                // clamped to |h| <= 16
+  EXPECT_EQ(s.anchors()[1].strength, 16.0f);              // clamped to |h| <= 16
   s.scaleFalloff(1e9f);
   EXPECT_EQ(s.anchors()[1].falloff, kMaxFalloff);
   ASSERT_TRUE(s.undo());  // the eps change

@@ -38,9 +38,10 @@ int run(const fs::path& dir, const std::string& args, std::string& log, bool xvf
   // Under xvfb-run the demo's own exit code is written to run.rc: xvfb-run sometimes fails its
   // own clean-up when several servers start at once (-j2) and then exits 5 whatever the demo did.
   const std::string demo = "'" + kDemo + "' " + args;
-  const std::string body = xvfb ? "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c \"" + demo + "; echo \\$? > run.rc\"" : demo;
-  const std::string cmd = "cd '" + dir.string() + "' && rm -f run.rc && LUSTER_VALIDATION=1 timeout 300 " + body +
-                          " > run.log 2>&1";
+  const std::string body =
+      xvfb ? "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c \"" + demo + "; echo \\$? > run.rc\"" : demo;
+  const std::string cmd =
+      "cd '" + dir.string() + "' && rm -f run.rc && LUSTER_VALIDATION=1 timeout 300 " + body + " > run.log 2>&1";
   const int status = std::system(cmd.c_str());
   log = luster::test::readText(dir / "run.log");
   if (xvfb) {
@@ -54,10 +55,10 @@ int run(const fs::path& dir, const std::string& args, std::string& log, bool xvf
 bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1 && command -v Xvfb > /dev/null 2>&1") == 0; }
 
 // ./luster installs xvfb and xauth, so in CI (CI set) a missing Xvfb is a failure, not a skip.
-#define REQUIRE_XVFB()                                                                               \
-  if (!haveXvfb()) {                                                                                 \
+#define REQUIRE_XVFB()                                                                                         \
+  if (!haveXvfb()) {                                                                                           \
     if (std::getenv("CI")) FAIL() << "xvfb-run/Xvfb not installed in CI (./luster deps installs xvfb, xauth)"; \
-    GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped";       \
+    GTEST_SKIP() << "xvfb-run/Xvfb not installed (Debian: xvfb, xauth): window tests skipped";                 \
   }
 
 /// Max and >1-LSB share of |a - b| over RGB bytes; false when sizes differ.
@@ -99,7 +100,8 @@ TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".png" && e.path().extension() != ".exr") continue;
     ++files;
-    EXPECT_EQ(luster::test::readText(e.path()), luster::test::readText(b / name)) << name << " differs between two runs";
+    EXPECT_EQ(luster::test::readText(e.path()), luster::test::readText(b / name))
+        << name << " differs between two runs";
   }
   EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
 }
@@ -111,11 +113,14 @@ TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
   ASSERT_EQ(run(h, "--headless" + kCommon + " --out .", log), 0) << log;
   // Frame 2 of 3 (the last) in each view that has a headless counterpart; window = canvas size,
   // so window pixels are output pixels (no scaling) and --no-ui leaves the panel out.
-  const std::vector<std::pair<std::string, std::string>> views = {
-      {"anaglyph", "frame_0002_anaglyph.png"}, {"sbs", "frame_0002_sbs.png"}, {"left", "left.png"}, {"right", "right.png"}};
+  const std::vector<std::pair<std::string, std::string>> views = {{"anaglyph", "frame_0002_anaglyph.png"},
+                                                                  {"sbs", "frame_0002_sbs.png"},
+                                                                  {"left", "left.png"},
+                                                                  {"right", "right.png"}};
   for (const auto& [view, ref] : views) {
     const fs::path d = outDir("viewer_" + view);
-    ASSERT_EQ(run(d, "--view " + view + kCommon + " --quit-after 3 --no-ui --screenshot shot.png", log, true), 0) << log;
+    ASSERT_EQ(run(d, "--view " + view + kCommon + " --quit-after 3 --no-ui --screenshot shot.png", log, true), 0)
+        << log;
     EXPECT_NE(log.find("presented 3 frames"), std::string::npos) << log;
     int maxDiff = 0;
     double over1 = 0;
@@ -138,7 +143,8 @@ TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
   std::string log;
   // 13 views (5 images + 8 maps) x 3 frames on the performance path, the panel on, a resize
   // after frame 5.
-  const int rc = run(d, "--view-cycle 3 --quit-after 42 --resize-at 5 300x200" + kCommon + " --screenshot shot.png", log, true);
+  const int rc =
+      run(d, "--view-cycle 3 --quit-after 42 --resize-at 5 300x200" + kCommon + " --screenshot shot.png", log, true);
   ASSERT_EQ(rc, 0) << (rc == 3 ? "validation errors:\n" : "") << log;
   EXPECT_NE(log.find("presented 42 frames"), std::string::npos) << log;
   EXPECT_NE(log.find("final window 300x200"), std::string::npos) << log;
@@ -146,7 +152,8 @@ TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
   EXPECT_GT(spread(d / "shot.png"), 0.03);
   // The two-view references (no maps: the view shows its "performance path only" colour).
   for (const char* method : {"two-view-physical", "two-view-microdisparity"}) {
-    ASSERT_EQ(run(d, std::string("--method ") + method + " --view-cycle 2 --quit-after 12" + kCommon, log, true), 0) << log;
+    ASSERT_EQ(run(d, std::string("--method ") + method + " --view-cycle 2 --quit-after 12" + kCommon, log, true), 0)
+        << log;
   }
 }
 
@@ -155,7 +162,8 @@ TEST(DemoViewer, ConstraintFilesLoadOrAreRefused) {
   const fs::path d = outDir("viewer_constraints");
   std::ofstream(d / "good.json") << R"({"version": 1, "constraints": [
       {"position": [0, 1, 0], "strength": 4, "falloff": 0.002}, {"position": [1, 0.5, -1], "strength": -2, "falloff": 0.01}]})";
-  std::ofstream(d / "bad.json") << R"({"version": 1, "constraints": [{"position": [0, 1, 0], "strength": 40, "falloff": 0.002}]})";
+  std::ofstream(d / "bad.json")
+      << R"({"version": 1, "constraints": [{"position": [0, 1, 0], "strength": 40, "falloff": 0.002}]})";
   std::string log;
   ASSERT_EQ(run(d, "--constraints good.json --quit-after 3" + kCommon + " --screenshot shot.png", log, true), 0) << log;
   EXPECT_NE(log.find("loaded 2 constraints"), std::string::npos) << log;
@@ -169,7 +177,8 @@ TEST(DemoViewer, AClickPlacesAnAnchorOnTheSurfaceUnderIt) {
   const fs::path d = outDir("viewer_click");
   std::string log;
   // Frame 1 of 3 follows the walkthrough at t = 0.5; the click reads that frame's cyclopean depth.
-  ASSERT_EQ(run(d, "--click-at 1 70,50 --constraints placed.json --save-at-exit --quit-after 3" + kCommon, log, true), 0)
+  ASSERT_EQ(run(d, "--click-at 1 70,50 --constraints placed.json --save-at-exit --quit-after 3" + kCommon, log, true),
+            0)
       << log;
   std::vector<luster::demo::Anchor> anchors;
   std::string error;

@@ -24,9 +24,13 @@ inline bool renderAndRead(engine::Device& dev, engine::GBufferPass& pass, engine
   if (dev.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, targets, view); }) < 0.0) return false;
   std::string err;
   const VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-  struct Item { const engine::Image* image; engine::FloatImage* out; } items[4] = {
-      {&targets.depth, &out.depth}, {&targets.normal, &out.normal},
-      {&targets.diffuse, &out.diffuse}, {&targets.specular, &out.specular}};
+  struct Item {
+    const engine::Image* image;
+    engine::FloatImage* out;
+  } items[4] = {{&targets.depth, &out.depth},
+                {&targets.normal, &out.normal},
+                {&targets.diffuse, &out.diffuse},
+                {&targets.specular, &out.specular}};
   for (auto& it : items) {
     std::vector<uint8_t> bytes;
     if (!engine::readbackImage(dev, *it.image, layout, bytes)) return false;

@@ -58,9 +58,9 @@ TEST(EngineDevice, BufferAndImageRoundTrip) {
     const uint32_t w = 8, h = 4;
     std::vector<uint8_t> texels(w * h * 4);
     for (size_t i = 0; i < texels.size(); ++i) texels[i] = uint8_t(i * 7);
-    Image img = createImage(*dev, w, h, VK_FORMAT_R8G8B8A8_UNORM,
-                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 3);
+    Image img =
+        createImage(*dev, w, h, VK_FORMAT_R8G8B8A8_UNORM,
+                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 3);
     ASSERT_TRUE(img.image);
     ASSERT_TRUE(uploadImage(*dev, img, texels.data(), texels.size()));
     std::vector<uint8_t> back;

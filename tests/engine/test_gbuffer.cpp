@@ -24,10 +24,12 @@ constexpr float kPlaneHalf = 6.0f;
 
 /// Appends a triangle wound counter-clockwise as seen from the side `outward` points to.
 void addTriangle(Mesh& m, uint32_t a, uint32_t b, uint32_t c, const glm::vec3& outward) {
-  const glm::vec3 n = glm::cross(m.vertices[b].position - m.vertices[a].position,
-                                 m.vertices[c].position - m.vertices[a].position);
-  if (glm::dot(n, outward) >= 0.0f) m.indices.insert(m.indices.end(), {a, b, c});
-  else m.indices.insert(m.indices.end(), {a, c, b});
+  const glm::vec3 n =
+      glm::cross(m.vertices[b].position - m.vertices[a].position, m.vertices[c].position - m.vertices[a].position);
+  if (glm::dot(n, outward) >= 0.0f)
+    m.indices.insert(m.indices.end(), {a, b, c});
+  else
+    m.indices.insert(m.indices.end(), {a, c, b});
 }
 
 Mesh makeSphere(int segments, int rings) {
@@ -47,7 +49,7 @@ Mesh makeSphere(int segments, int rings) {
     for (int s = 0; s < segments; ++s) {
       const uint32_t a = uint32_t(r * (segments + 1) + s), b = a + 1, c = a + uint32_t(segments + 1), d = c + 1;
       const glm::vec3 out = m.vertices[a].normal + m.vertices[d].normal;
-      if (r != 0) addTriangle(m, a, c, b, out);          // skip the degenerate pole triangles
+      if (r != 0) addTriangle(m, a, c, b, out);  // skip the degenerate pole triangles
       if (r != rings - 1) addTriangle(m, b, c, d, out);
     }
   m.boundsMin = glm::vec3(-kSphereRadius);
@@ -139,11 +141,17 @@ Hit castRay(const glm::vec3& o, const glm::vec3& d, float& t) {
   t = 1e30f;
   const glm::vec3 oc = o - kSphereCentre;
   const float b = glm::dot(oc, d), cc = glm::dot(oc, oc) - kSphereRadius * kSphereRadius, disc = b * b - cc;
-  if (disc > 0.0f && -b - std::sqrt(disc) > 0.0f) { t = -b - std::sqrt(disc); hit = Hit::Sphere; }
+  if (disc > 0.0f && -b - std::sqrt(disc) > 0.0f) {
+    t = -b - std::sqrt(disc);
+    hit = Hit::Sphere;
+  }
   if (d.y < 0.0f) {
     const float tp = -o.y / d.y;
     const glm::vec3 p = o + tp * d;
-    if (tp < t && std::abs(p.x) <= kPlaneHalf && std::abs(p.z) <= kPlaneHalf) { t = tp; hit = Hit::Plane; }
+    if (tp < t && std::abs(p.x) <= kPlaneHalf && std::abs(p.z) <= kPlaneHalf) {
+      t = tp;
+      hit = Hit::Plane;
+    }
   }
   return hit;
 }
@@ -163,11 +171,14 @@ bool interior(const TestCamera& c, uint32_t x, uint32_t y, Hit& hit) {
   if (x == 0 || y == 0 || x + 1 >= kW || y + 1 >= kH) return false;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
-      if (castRay(glm::vec3(c.world[3]), pixelRay(c, uint32_t(int(x) + dx), uint32_t(int(y) + dy)), t) != hit) return false;
+      if (castRay(glm::vec3(c.world[3]), pixelRay(c, uint32_t(int(x) + dx), uint32_t(int(y) + dy)), t) != hit)
+        return false;
   return true;
 }
 
-glm::vec3 rgb(const FloatImage& img, uint32_t x, uint32_t y) { return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)}; }
+glm::vec3 rgb(const FloatImage& img, uint32_t x, uint32_t y) {
+  return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)};
+}
 
 class EngineGBuffer : public ValidatedDeviceTest {
  protected:
@@ -276,7 +287,8 @@ TEST_F(EngineGBuffer, ShadingMatchesCpuBrdf) {
         for (int c = 0; c < 3; ++c) {
           const float rel = kRelTol[c];
           EXPECT_NEAR(gd[c], ref.diffuse[c], rel * ref.diffuse[c] + 2e-3f) << "diffuse " << x << "," << y << " c" << c;
-          EXPECT_NEAR(gs[c], ref.specular[c], rel * ref.specular[c] + 2e-3f) << "specular " << x << "," << y << " c" << c;
+          EXPECT_NEAR(gs[c], ref.specular[c], rel * ref.specular[c] + 2e-3f)
+              << "specular " << x << "," << y << " c" << c;
           maxRel[0][c] = std::max(maxRel[0][c], std::abs(gd[c] - ref.diffuse[c]) / (ref.diffuse[c] + 1e-2f));
           maxRel[1][c] = std::max(maxRel[1][c], std::abs(gs[c] - ref.specular[c]) / (ref.specular[c] + 1e-2f));
         }
@@ -292,7 +304,8 @@ TEST_F(EngineGBuffer, ShadingMatchesCpuBrdf) {
   for (uint32_t y = 0; y < kH; ++y)
     for (uint32_t x = 0; x < kW; ++x) {
       for (int c = 0; c < 3; ++c) {
-        ASSERT_EQ(g[0].diffuse.at(x, y, c), g[1].diffuse.at(x, y, c)) << "diffuse moved with the eye at " << x << "," << y;
+        ASSERT_EQ(g[0].diffuse.at(x, y, c), g[1].diffuse.at(x, y, c))
+            << "diffuse moved with the eye at " << x << "," << y;
         specDiff += std::abs(g[0].specular.at(x, y, c) - g[1].specular.at(x, y, c));
         specSum += g[0].specular.at(x, y, c);
       }

@@ -65,14 +65,16 @@ TEST_P(EngineScenes, RendersWithSaneTargets) {
     const float slack = 0.01f * glm::length(hi - lo) + 1e-3f;
     float farthest = 0.0f;
     for (int c = 0; c < 8; ++c)
-      farthest = std::max(farthest, glm::length(glm::vec3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z) - eye));
+      farthest = std::max(farthest,
+                          glm::length(glm::vec3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z) - eye));
     int covered = 0, badNormal = 0, badFacing = 0, outside = 0, badRadiance = 0;
     for (uint32_t y = 0; y < kH; ++y)
       for (uint32_t x = 0; x < kW; ++x) {
         const float d = g.depth.at(x, y, 0);
         ASSERT_TRUE(d >= 0.0f && d <= 1.0f) << "depth " << d << " at " << x << "," << y;
         for (const FloatImage* img : {&g.diffuse, &g.specular})
-          for (uint32_t c = 0; c < 3; ++c) badRadiance += !(std::isfinite(img->at(x, y, c)) && img->at(x, y, c) >= 0.0f);
+          for (uint32_t c = 0; c < 3; ++c)
+            badRadiance += !(std::isfinite(img->at(x, y, c)) && img->at(x, y, c) >= 0.0f);
         if (d == 0.0f) continue;  // sky
         ++covered;
         EXPECT_LE(kZNear / d, farthest + slack) << "farther than the bounds at " << x << "," << y;
@@ -104,7 +106,8 @@ INSTANTIATE_TEST_SUITE_P(Assets, EngineScenes,
                                            "primitives/primitives.gltf", "webxr-garage/garage.gltf"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string n = fs::path(param.param).stem().string();
-                           for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
 
@@ -156,12 +159,15 @@ TEST(EngineScenesSweep, SpecularPeakFallsWithRoughness) {
         if (d == 0.0f) continue;
         const float zDist = kZNear / d;
         const float nx = (float(x) + 0.5f) / float(w) * 2.0f - 1.0f, ny = (float(y) + 0.5f) / float(h) * 2.0f - 1.0f;
-        const glm::vec3 p(world * glm::vec4(nx / view.projection[0][0] * zDist, ny / view.projection[1][1] * zDist,
-                                            -zDist, 1.0f));
+        const glm::vec3 p(
+            world * glm::vec4(nx / view.projection[0][0] * zDist, ny / view.projection[1][1] * zDist, -zDist, 1.0f));
         for (const Instance& inst : scene.instances) {
           const Mesh& m = scene.meshes[size_t(inst.mesh)];
-          const glm::vec3 a(inst.transform * glm::vec4(m.boundsMin, 1.0f)), b(inst.transform * glm::vec4(m.boundsMax, 1.0f));
-          if (glm::any(glm::lessThan(p, glm::min(a, b) - 1e-3f)) || glm::any(glm::greaterThan(p, glm::max(a, b) + 1e-3f))) continue;
+          const glm::vec3 a(inst.transform * glm::vec4(m.boundsMin, 1.0f)),
+              b(inst.transform * glm::vec4(m.boundsMax, 1.0f));
+          if (glm::any(glm::lessThan(p, glm::min(a, b) - 1e-3f)) ||
+              glm::any(glm::greaterThan(p, glm::max(a, b) + 1e-3f)))
+            continue;
           if (m.material < 0) break;
           const Material& mat = scene.materials[size_t(m.material)];
           // Only the metal spheres' factor sweep is comparable. Below roughness 0.1 a point light's

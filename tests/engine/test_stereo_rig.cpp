@@ -72,7 +72,8 @@ TEST(EngineStereoRig, EyeMatricesShiftPointsByTheDisparity) {
     for (const Eye eye : {Eye::Left, Eye::Right}) {
       const glm::vec3 fromView(glm::inverse(eyeView(view, rig, eye))[3]);
       EXPECT_LT(glm::distance(fromView, eyePosition(world, rig, eye)), 1e-5f);
-      EXPECT_NEAR(glm::dot(fromView - pose.position, glm::vec3(world[0])), -eyeSign(eye) * 0.5f * rig.interaxial, 1e-5f);
+      EXPECT_NEAR(glm::dot(fromView - pose.position, glm::vec3(world[0])), -eyeSign(eye) * 0.5f * rig.interaxial,
+                  1e-5f);
     }
   }
   EXPECT_EQ(checked, 2 * 8 * 3);
@@ -171,7 +172,8 @@ TEST_F(EngineStereoRigRendered, FrontoParallelPlaneShiftsByTheDisparityInEachEye
     const ViewParams views[3] = {
         {view, proj, glm::vec3(cameraWorld[3])},
         {eyeView(view, rig, Eye::Left), eyeProjection(proj, rig, Eye::Left), eyePosition(cameraWorld, rig, Eye::Left)},
-        {eyeView(view, rig, Eye::Right), eyeProjection(proj, rig, Eye::Right), eyePosition(cameraWorld, rig, Eye::Right)}};
+        {eyeView(view, rig, Eye::Right), eyeProjection(proj, rig, Eye::Right),
+         eyePosition(cameraWorld, rig, Eye::Right)}};
     double edge[3] = {0.0, 0.0, 0.0};
     for (int v = 0; v < 3; ++v) {
       GBufferImages g;

@@ -105,8 +105,8 @@ class ByteReader {
   std::fprintf(stderr, "luster fuzz: invariant violated: %s\n", what);
   std::abort();
 }
-#define LUSTER_FUZZ_CHECK(cond) \
-  do {                          \
+#define LUSTER_FUZZ_CHECK(cond)                          \
+  do {                                                   \
     if (!(cond)) ::luster::fuzz::invariantFailed(#cond); \
   } while (0)
 

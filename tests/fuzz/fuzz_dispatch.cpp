@@ -52,9 +52,14 @@ H fakeHandle(uint32_t n) {
   return reinterpret_cast<H>(uintptr_t(0x10000) + uintptr_t(n) * 0x100);
 }
 
-const VkFormat kFormats[] = {VK_FORMAT_UNDEFINED, VK_FORMAT_D32_SFLOAT, VK_FORMAT_R32_SFLOAT,
-                             VK_FORMAT_R16G16_SNORM, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R16G16B16A16_SFLOAT,
-                             VK_FORMAT_B10G11R11_UFLOAT_PACK32, VK_FORMAT_R8G8B8A8_UNORM};
+const VkFormat kFormats[] = {VK_FORMAT_UNDEFINED,
+                             VK_FORMAT_D32_SFLOAT,
+                             VK_FORMAT_R32_SFLOAT,
+                             VK_FORMAT_R16G16_SNORM,
+                             VK_FORMAT_R32G32B32A32_SFLOAT,
+                             VK_FORMAT_R16G16B16A16_SFLOAT,
+                             VK_FORMAT_B10G11R11_UFLOAT_PACK32,
+                             VK_FORMAT_R8G8B8A8_UNORM};
 
 }  // namespace
 
@@ -113,9 +118,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   };
   d.commandBuffer = (flags & 4) ? VK_NULL_HANDLE : fakeHandle<VkCommandBuffer>(1);
   d.supersample = (flags & 8) ? in.u32() : 1u + (in.byte() & 1);
-  ImageRef* images[8] = {&d.depth, &d.normal, &d.diffuse, &d.specular,
+  ImageRef* images[8] = {&d.depth,      &d.normal,     &d.diffuse,    &d.specular,
                          &d.outputs[0], &d.outputs[1], &d.outputs[2], &d.outputs[3]};
-  const VkFormat declared[8] = {cd.depthFormat, cd.normalFormat, cd.colorFormat, cd.colorFormat,
+  const VkFormat declared[8] = {cd.depthFormat,  cd.normalFormat, cd.colorFormat,  cd.colorFormat,
                                 cd.outputFormat, cd.outputFormat, cd.outputFormat, cd.outputFormat};
   d.form = static_cast<OutputForm>((flags & 16) ? in.u32() : in.byte() % 5u);
   const uint32_t w = size16(cd.maxInputWidth), h = size16(cd.maxInputHeight);
@@ -210,13 +215,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   shader::LusterPrepareParams p{};
   std::string why;
   LUSTER_FUZZ_CHECK(deriveFrameConstants(frameInputs(*s.ctx[which], d), p, why));
-  const float constants[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity,
-                             p.wb, p.cmax, p.curvatureScale, p.edgeThreshold, p.wMax, p.outputPerInput};
+  const float constants[] = {p.qScale, p.qBias, p.qFar,           p.dispScale,     p.qZeroParallax, p.maxDisparity,
+                             p.wb,     p.cmax,  p.curvatureScale, p.edgeThreshold, p.wMax,          p.outputPerInput};
   for (float c : constants) {
     if (!std::isfinite(c)) {
-      std::fprintf(stderr, "accepted description with non-finite frame constants: qScale %g qBias %g qFar %g "
-                   "dispScale %g qZeroParallax %g (interaxial %g, z_c %g, m[0] %g, m[14] %g)\n", p.qScale, p.qBias,
-                   p.qFar, p.dispScale, p.qZeroParallax, d.stereo.interaxial, d.stereo.zeroParallaxDistance, m[0], m[14]);
+      std::fprintf(stderr,
+                   "accepted description with non-finite frame constants: qScale %g qBias %g qFar %g "
+                   "dispScale %g qZeroParallax %g (interaxial %g, z_c %g, m[0] %g, m[14] %g)\n",
+                   p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, d.stereo.interaxial,
+                   d.stereo.zeroParallaxDistance, m[0], m[14]);
       fuzz::invariantFailed("std::isfinite(frame constant)");
     }
   }

@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   luster::fuzz::countResult(ok, error);
   if (ok) {
     luster::fuzz::checkScene(scene);
-    for (const auto& k : walk.keys) LUSTER_FUZZ_CHECK(luster::fuzz::finite3(k.position) && luster::fuzz::finite3(k.target));
+    for (const auto& k : walk.keys)
+      LUSTER_FUZZ_CHECK(luster::fuzz::finite3(k.position) && luster::fuzz::finite3(k.target));
   } else {
     LUSTER_FUZZ_CHECK(!error.empty());
   }

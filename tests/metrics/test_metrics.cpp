@@ -19,7 +19,8 @@ namespace {
 struct Image {
   uint32_t w = 0, h = 0;
   std::vector<Rgba> px;
-  Image(uint32_t width, uint32_t height, Rgba fill = {0, 0, 0, 1}) : w(width), h(height), px(size_t(width) * height, fill) {}
+  Image(uint32_t width, uint32_t height, Rgba fill = {0, 0, 0, 1})
+      : w(width), h(height), px(size_t(width) * height, fill) {}
   Rgba& at(uint32_t x, uint32_t y) { return px[size_t(y) * w + x]; }
   ImageView view() const { return viewOf(px, w, h); }
 };
@@ -29,7 +30,8 @@ Image texture(uint32_t w, uint32_t h) {
   Image img(w, h);
   for (uint32_t y = 0; y < h; ++y)
     for (uint32_t x = 0; x < w; ++x) {
-      const float s = 0.45f + 0.25f * std::sin(0.7f * float(x)) * std::cos(0.45f * float(y)) + 0.01f * float((x * 7 + y * 3) % 11);
+      const float s =
+          0.45f + 0.25f * std::sin(0.7f * float(x)) * std::cos(0.45f * float(y)) + 0.01f * float((x * 7 + y * 3) % 11);
       img.at(x, y) = {s, 0.8f * s + 0.05f, 0.5f * s + 0.1f, 1.0f};
     }
   return img;
@@ -264,12 +266,12 @@ TEST(Ssim, SmallImagesClampTheWindow) {
 
 TEST(Highlight, MaskThresholdsLinearLuminance) {
   Image spec(3, 2);
-  spec.at(0, 0) = {0.2f, 0.0f, 0.0f, 1};   // Y = 0.0425       -> 0
-  spec.at(1, 0) = {0.0f, 0.2f, 0.0f, 1};   // Y = 0.143        -> 1
-  spec.at(2, 0) = {1.0f, 1.0f, 1.0f, 1};   // Y = 1            -> 1
+  spec.at(0, 0) = {0.2f, 0.0f, 0.0f, 1};     // Y = 0.0425       -> 0
+  spec.at(1, 0) = {0.0f, 0.2f, 0.0f, 1};     // Y = 0.143        -> 1
+  spec.at(2, 0) = {1.0f, 1.0f, 1.0f, 1};     // Y = 1            -> 1
   spec.at(0, 1) = {0.05f, 0.05f, 0.05f, 1};  // Y = 0.05       -> 0
-  spec.at(1, 1) = {0.0f, 0.0f, 1.3f, 1};   // Y = 0.0939       -> 0 (blue counts little)
-  spec.at(2, 1) = {0.0f, 0.0f, 1.5f, 1};   // Y = 0.108        -> 1
+  spec.at(1, 1) = {0.0f, 0.0f, 1.3f, 1};     // Y = 0.0939       -> 0 (blue counts little)
+  spec.at(2, 1) = {0.0f, 0.0f, 1.5f, 1};     // Y = 0.108        -> 1
   EXPECT_EQ(highlightMask(spec.view()), (Mask{0, 1, 1, 0, 0, 1}));
   EXPECT_EQ(highlightMask(spec.view(), 0.04f), (Mask{1, 1, 1, 1, 1, 1}));
   EXPECT_EQ(highlightMask(spec.view(), 2.0f), (Mask(6, 0)));

@@ -9,15 +9,15 @@
 namespace luster::test {
 
 struct Sphere {
-  float cx, cy, cz, r;     ///< view space (camera at the origin looking down -Z)
+  float cx, cy, cz, r;  ///< view space (camera at the origin looking down -Z)
   float albedo[3];
 };
 
 struct SyntheticScene {
   std::vector<Sphere> spheres;
-  bool floor = true;       ///< plane y = floorY (slanted in the image)
+  bool floor = true;  ///< plane y = floorY (slanted in the image)
   float floorY = -1.0f;
-  bool backWall = true;    ///< plane z = wallZ (fronto-parallel)
+  bool backWall = true;  ///< plane z = wallZ (fronto-parallel)
   float wallZ = -9.0f;
   float light[3] = {2.0f, 3.0f, 1.0f};  ///< point light, view space
   float shininess = 300.0f;             ///< Blinn-Phong exponent of the specular layer

@@ -213,7 +213,8 @@ TEST_F(GpuBehaviour, FrontoParallelPlaneShiftsByTheDocumentedDisparity) {
   for (float z : {1.5f, 7.0f}) {
     const cpu::Frame f = planarFrame(W, H, z);
     const engine::GpuFrameResult g = runGpu(f, s);
-    const float d = float(double(proj[0]) * W / 2.0 * s.stereo.interaxial / 2.0 * (1.0 / z - 1.0 / s.stereo.zeroParallaxDistance));
+    const float d =
+        float(double(proj[0]) * W / 2.0 * s.stereo.interaxial / 2.0 * (1.0 / z - 1.0 / s.stereo.zeroParallaxDistance));
     const size_t n = size_t(W) * H;
     for (uint32_t y = 0; y < H; ++y) {
       for (uint32_t x = 0; x < W; ++x) {
@@ -357,8 +358,8 @@ TEST_F(GpuOutputForms, TonemappedSrgbAnaglyphIsDuboisOfTonemappedEyes) {
   const engine::GpuFrameResult g = runGpu(frame, s, OutputForm::Anaglyph, OutputEncoding::TonemappedSrgb, 1.0f);
   for (size_t i = 0; i < refL.size(); ++i) {
     const cpu::Vec4 l = tonemappedSrgb(pair.outputs[0][i], 1.0f), r = tonemappedSrgb(pair.outputs[1][i], 1.0f);
-    const cpu::Vec3 a = cpu::anaglyphDubois({decode(l[0]), decode(l[1]), decode(l[2])},
-                                            {decode(r[0]), decode(r[1]), decode(r[2])});
+    const cpu::Vec3 a =
+        cpu::anaglyphDubois({decode(l[0]), decode(l[1]), decode(l[2])}, {decode(r[0]), decode(r[1]), decode(r[2])});
     expectNear(g.outputs[0][i], {encode(a[0]), encode(a[1]), encode(a[2]), std::min(l[3], r[3])}, 1e-3f,
                "sRGB anaglyph at " + std::to_string(i));
   }

@@ -49,8 +49,7 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
 
   engine::GpuFrameResult gpu;
   std::string error;
-  ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error),
-            Result::Success)
+  ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error), Result::Success)
       << error;
 
   const size_t n = size_t(W) * H;
@@ -67,16 +66,16 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
         at = i;
       }
     }
-    EXPECT_LE(worst, 1e-4f) << names[p] << " differs at x=" << at % W << " y=" << at / W
-                            << " gpu=" << plane(p)[at] << " cpu=" << (*cpuPlanes[p])[at];
+    EXPECT_LE(worst, 1e-4f) << names[p] << " differs at x=" << at % W << " y=" << at / W << " gpu=" << plane(p)[at]
+                            << " cpu=" << (*cpuPlanes[p])[at];
   }
   for (int e = 0; e < 2; ++e) {
     const float* g = plane(uint32_t(e == 0 ? DebugPlane::SourceLeft : DebugPlane::SourceRight));
     const std::vector<float>& r = e == 0 ? ref.sourceLeft : ref.sourceRight;
     size_t same = 0;
     for (size_t i = 0; i < n; ++i) same += std::fabs(g[i] - r[i]) <= 1e-3f ? 1 : 0;
-    EXPECT_GE(double(same) / double(n), 0.999) << (e == 0 ? "left" : "right") << " source choice agrees on "
-                                               << same << " of " << n;
+    EXPECT_GE(double(same) / double(n), 0.999)
+        << (e == 0 ? "left" : "right") << " source choice agrees on " << same << " of " << n;
   }
   const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
                                                 &ref.specularRight};
@@ -90,21 +89,20 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
   EXPECT_NEAR(double(gpu.statistics.holesRight), double(ref.holesRight), 1e-3 * double(n) + 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Modes, GpuVsCpu,
-    ::testing::Values(Case{DibrMode::Fast, 1, SpecularMode::OnSurface, 1},
-                      Case{DibrMode::Fast, 1, SpecularMode::Microdisparity, 1},
-                      Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 1},
-                      Case{DibrMode::Search, 16, SpecularMode::OnSurface, 1},
-                      Case{DibrMode::Exact, 1, SpecularMode::OnSurface, 1},
-                      Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 1},
-                      Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 2},
-                      Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 2}),
-    [](const ::testing::TestParamInfo<Case>& i) {
-      std::string s = name(i.param);
-      for (char& ch : s) ch = ch == '-' ? '_' : ch;
-      return s;
-    });
+INSTANTIATE_TEST_SUITE_P(Modes, GpuVsCpu,
+                         ::testing::Values(Case{DibrMode::Fast, 1, SpecularMode::OnSurface, 1},
+                                           Case{DibrMode::Fast, 1, SpecularMode::Microdisparity, 1},
+                                           Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 1},
+                                           Case{DibrMode::Search, 16, SpecularMode::OnSurface, 1},
+                                           Case{DibrMode::Exact, 1, SpecularMode::OnSurface, 1},
+                                           Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 1},
+                                           Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 2},
+                                           Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 2}),
+                         [](const ::testing::TestParamInfo<Case>& i) {
+                           std::string s = name(i.param);
+                           for (char& ch : s) ch = ch == '-' ? '_' : ch;
+                           return s;
+                         });
 
 }  // namespace
 }  // namespace luster::test

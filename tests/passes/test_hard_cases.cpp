@@ -13,8 +13,8 @@
 #include "synthetic.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace luster::test {
@@ -293,8 +293,7 @@ TEST_F(HardCases, InvalidNormalPixelItselfGetsNoMicrodisparity) {
   f.normal[bad[2]] = {1.0f, 0.0f, 0.0f};  // n_z = 0: grazing
   const Both b = runBoth(f, s);
   for (size_t i : bad) {
-    EXPECT_EQ(b.maps.w[i], 0.0f) << "CPU reference: pixel " << i << " with an invalid normal has w_c "
-                                 << b.maps.wc[i];
+    EXPECT_EQ(b.maps.w[i], 0.0f) << "CPU reference: pixel " << i << " with an invalid normal has w_c " << b.maps.wc[i];
     EXPECT_EQ(b.plane(kW)[i], 0.0f) << "GPU: pixel " << i << " with an invalid normal has w_c " << b.plane(kWc)[i];
   }
 }

@@ -54,7 +54,8 @@ class Lifecycle : public GpuTest {
     f.normal = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, in);
     f.diffuse = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, in);
     f.specular = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, in);
-    for (auto& o : f.out) o = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
+    for (auto& o : f.out)
+      o = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
     std::vector<float> depth(kW * kH, 0.5f);
     for (uint32_t i = 0; i < nanPixels; ++i) depth[i] = std::numeric_limits<float>::quiet_NaN();
     const std::vector<float> normal(kW * kH * 4, 0.0f), colour(kW * kH * 4, 0.25f);
@@ -89,7 +90,8 @@ class Lifecycle : public GpuTest {
   static void prepareImages(VkCommandBuffer cmd, Frame& f) {
     for (engine::Image& o : f.out) {
       engine::imageBarrier(cmd, o, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
-                           VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                           VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     }
   }
 

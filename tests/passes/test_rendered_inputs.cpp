@@ -67,7 +67,9 @@ struct Case {
 std::string caseName(const Case& c) {
   std::ostringstream s;
   s << (c.scene == SceneId::Default ? "default" : "garage") << "_t" << int(std::lround(c.t * 100.0f)) << "_"
-    << (c.mode == DibrMode::Fast ? "fast" : c.mode == DibrMode::Search ? "search" : "exact")
+    << (c.mode == DibrMode::Fast     ? "fast"
+        : c.mode == DibrMode::Search ? "search"
+                                     : "exact")
     << (c.mode == DibrMode::Search ? std::to_string(c.steps) : "")
     << (c.specular == SpecularMode::Microdisparity ? "_micro" : "_onsurface") << "_ss" << c.supersample;
   return s.str();
@@ -85,10 +87,10 @@ cpu::Vec3 decodeOctahedralRaw(float ex, float ey) {
 
 /// What the CPU side needs of one rendered G-buffer.
 struct Rendered {
-  cpu::Frame frame;                       // raw octahedral decode (what the shader computes)
+  cpu::Frame frame;                          // raw octahedral decode (what the shader computes)
   std::vector<cpu::Vec3> normalsNormalised;  // engine::decodeToRgba (normalised) for comparison
   float projection[16] = {};
-  uint32_t sky = 0;                       // pixels with depth 0
+  uint32_t sky = 0;  // pixels with depth 0
 };
 
 /// The scenes, loaded once per process (CPU data only).
@@ -185,7 +187,8 @@ class RenderedInputs : public GpuTest {
     std::memcpy(in.projection, &view.projection[0][0], sizeof(in.projection));
 
     engine::Image outs[4];
-    for (engine::Image& o : outs) o = engine::createImage(dev, kW, kH, kOut, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    for (engine::Image& o : outs)
+      o = engine::createImage(dev, kW, kH, kOut, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     engine::Buffer debug = engine::createBuffer(dev, debugMapsSize(wi, hi), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
 
     DispatchDesc d;
@@ -214,8 +217,9 @@ class RenderedInputs : public GpuTest {
     const double ms = dev.submitAndWait([&](VkCommandBuffer cmd) {
       gp.record(cmd, targets, view);
       for (engine::Image& o : outs) {
-        engine::imageBarrier(cmd, o, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                             VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        engine::imageBarrier(cmd, o, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                             VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+                             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
       }
       d.commandBuffer = cmd;
       result = recordDispatch(context_, d);
@@ -250,8 +254,9 @@ class RenderedInputs : public GpuTest {
     // The G-buffer as the sampler sees it.
     std::vector<uint8_t> db, nb, cb, sb;
     const VkImageLayout ro = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    ASSERT_TRUE(engine::readbackImage(dev, targets.depth, ro, db) && engine::readbackImage(dev, targets.normal, ro, nb) &&
-                engine::readbackImage(dev, targets.diffuse, ro, cb) && engine::readbackImage(dev, targets.specular, ro, sb));
+    ASSERT_TRUE(
+        engine::readbackImage(dev, targets.depth, ro, db) && engine::readbackImage(dev, targets.normal, ro, nb) &&
+        engine::readbackImage(dev, targets.diffuse, ro, cb) && engine::readbackImage(dev, targets.specular, ro, sb));
     std::string err;
     engine::FloatImage depth, normal, diffuse, specular;
     ASSERT_TRUE(engine::decodeToRgba(targets.depth.format, wi, hi, db, depth, err)) << err;
@@ -274,7 +279,8 @@ class RenderedInputs : public GpuTest {
       int16_t e[2];
       std::memcpy(e, nb.data() + size_t(i) * 4, 4);
       f.normal[i] = decodeOctahedralRaw(snorm16(e[0]), snorm16(e[1]));
-      in.normalsNormalised[i] = {normal.pixels[size_t(i) * 4], normal.pixels[size_t(i) * 4 + 1], normal.pixels[size_t(i) * 4 + 2]};
+      in.normalsNormalised[i] = {normal.pixels[size_t(i) * 4], normal.pixels[size_t(i) * 4 + 1],
+                                 normal.pixels[size_t(i) * 4 + 2]};
       for (int ch = 0; ch < 4; ++ch) {
         f.diffuse[i][size_t(ch)] = diffuse.pixels[size_t(i) * 4 + size_t(ch)];
         f.specular[i][size_t(ch)] = specular.pixels[size_t(i) * 4 + size_t(ch)];
@@ -384,11 +390,12 @@ TEST_P(RenderedVsCpu, MapsSourcesAndImagesMatch) {
     }
     RecordProperty(std::string(e == 0 ? "left" : "right") + "_source_agree", std::to_string(double(same) / double(n)));
     EXPECT_GE(double(same) / double(n), 0.999)
-        << (e == 0 ? "left" : "right") << " source choice agrees on " << same << " of " << n << "; first difference at x="
-        << firstAt % W << " y=" << firstAt / W << " gpu=" << (firstAt < n ? g[firstAt] : 0.0f)
-        << " cpu=" << (firstAt < n ? r[firstAt] : 0.0f);
+        << (e == 0 ? "left" : "right") << " source choice agrees on " << same << " of " << n
+        << "; first difference at x=" << firstAt % W << " y=" << firstAt / W
+        << " gpu=" << (firstAt < n ? g[firstAt] : 0.0f) << " cpu=" << (firstAt < n ? r[firstAt] : 0.0f);
   }
-  const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft, &ref.specularRight};
+  const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
+                                                &ref.specularRight};
   const char* outNames[4] = {"diffuse L", "diffuse R", "specular L", "specular R"};
   for (int i = 0; i < 4; ++i) {
     const double db = psnrSrgb(gpu.outputs[size_t(i)], *cpuImages[i]);
@@ -406,7 +413,8 @@ std::vector<Case> allCases() {
   const struct {
     SceneId id;
     float t;
-  } shots[] = {{SceneId::Default, 0.30f}, {SceneId::Default, 0.65f}, {SceneId::Garage, 0.10f}, {SceneId::Garage, 0.70f}};
+  } shots[] = {
+      {SceneId::Default, 0.30f}, {SceneId::Default, 0.65f}, {SceneId::Garage, 0.10f}, {SceneId::Garage, 0.70f}};
   for (const auto& shot : shots) {
     for (SpecularMode sp : {SpecularMode::OnSurface, SpecularMode::Microdisparity}) {
       v.push_back({shot.id, shot.t, DibrMode::Fast, 1, sp, 1});

@@ -123,8 +123,8 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
       {"diffuse size mismatch", [](DispatchDesc& d, auto&) { d.diffuse.height = 31; }, "diffuse"},
       {"output size mismatch", [](DispatchDesc& d, auto&) { d.outputs[1].width = 16; }, "outputs[1]"},
       {"side-by-side output not 2W", [](DispatchDesc& d, auto&) { d.form = OutputForm::SideBySide; }, "outputs[0]"},
-      {"specular format mismatch",
-       [](DispatchDesc& d, auto&) { d.specular.format = VK_FORMAT_R16G16B16A16_SFLOAT; }, "specular.format"},
+      {"specular format mismatch", [](DispatchDesc& d, auto&) { d.specular.format = VK_FORMAT_R16G16B16A16_SFLOAT; },
+       "specular.format"},
       {"depth format mismatch", [](DispatchDesc& d, auto&) { d.depth.format = VK_FORMAT_D32_SFLOAT; }, "depth.format"},
       {"null diffuse view", [](DispatchDesc& d, auto&) { d.diffuse.view = VK_NULL_HANDLE; }, "diffuse.view"},
       {"null output view", [](DispatchDesc& d, auto&) { d.outputs[0].view = VK_NULL_HANDLE; }, "outputs[0]"},
@@ -139,7 +139,8 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
        "supersample"},
       {"cmax 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.cmax = 0.0f; }, "cmax"},
       {"cmax negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.cmax = -1.0f; }, "cmax"},
-      {"edge threshold 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.edgeThreshold = 0.0f; }, "edgeThreshold"},
+      {"edge threshold 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.edgeThreshold = 0.0f; },
+       "edgeThreshold"},
       {"wb negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = -0.1f; }, "wb"},
       {"wb above kMaxShiftPx", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = kMaxShiftPx + 0.01f; }, "wb"},
       {"wb NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.wb = kNaN; }, "wb"},
@@ -160,8 +161,8 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
        },
        "projection"},
       {"negative focal length", [](DispatchDesc& d, auto&) { d.projection[0] = -d.projection[0]; }, "projection"},
-      {"projection vs depth convention",
-       [](DispatchDesc& d, auto&) { d.depthConvention = DepthConvention::Standard; }, "depthConvention"},
+      {"projection vs depth convention", [](DispatchDesc& d, auto&) { d.depthConvention = DepthConvention::Standard; },
+       "depthConvention"},
       {"depth convention 99", [](DispatchDesc& d, auto&) { d.depthConvention = DepthConvention(99); },
        "depthConvention"},
       {"constraintCount 257",
@@ -171,8 +172,8 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
          d.stereo.microdisparity.constraintCount = kMaxConstraints + 1;
        },
        "constraintCount"},
-      {"constraints null with a count",
-       [](DispatchDesc& d, auto&) { d.stereo.microdisparity.constraintCount = 3; }, "constraints"},
+      {"constraints null with a count", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.constraintCount = 3; },
+       "constraints"},
       {"NaN constraint position",
        [](DispatchDesc& d, std::vector<Constraint>& c) {
          c = {{1, 1, 1, 0.01f}, {kNaN, 1, 1, 0.01f}};
@@ -247,8 +248,8 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
     msgs_.all.clear();
     EXPECT_EQ(validateDispatch(ctx_, d), Result::InvalidArgument);
     ASSERT_EQ(msgs_.all.size(), 1u) << "exactly one message per failed call";
-    EXPECT_NE(msgs_.all[0].find(c.field), std::string::npos) << "message \"" << msgs_.all[0] << "\" should name "
-                                                             << c.field;
+    EXPECT_NE(msgs_.all[0].find(c.field), std::string::npos)
+        << "message \"" << msgs_.all[0] << "\" should name " << c.field;
   }
 }
 
@@ -286,9 +287,9 @@ TEST_F(Validation, InvalidRecordDispatchRecordsNothingAndTheContextStillWorks) {
   const cpu::Frame f = render(defaultScene(), 24, 16, proj);
   engine::GpuFrameResult out;
   std::string error;
-  EXPECT_EQ(runner().run(f, defaultSettings(proj), OutputForm::StereoPair, OutputEncoding::Linear, 1.0f, false, out,
-                         error),
-            Result::Success)
+  EXPECT_EQ(
+      runner().run(f, defaultSettings(proj), OutputForm::StereoPair, OutputEncoding::Linear, 1.0f, false, out, error),
+      Result::Success)
       << error;
 }
 
@@ -336,8 +337,8 @@ TEST_F(Validation, EveryInvalidContextArgumentIsRejectedAndNamed) {
     Context* out = reinterpret_cast<Context*>(uintptr_t(0x1));
     EXPECT_EQ(createContext(cd, &out), c.expected);
     ASSERT_EQ(msgs_.all.size(), 1u);
-    EXPECT_NE(msgs_.all[0].find(c.field), std::string::npos) << "message \"" << msgs_.all[0] << "\" should name "
-                                                             << c.field;
+    EXPECT_NE(msgs_.all[0].find(c.field), std::string::npos)
+        << "message \"" << msgs_.all[0] << "\" should name " << c.field;
     if (out != reinterpret_cast<Context*>(uintptr_t(0x1)) && out != nullptr) {
       ADD_FAILURE() << "a failed createContext returned a context";
       destroyContext(out);

@@ -50,7 +50,8 @@ std::string gltfError(const fs::path& path) {
 /// A PNG that is only a signature, an IHDR chunk and IEND (CRCs not checked by stb's header read).
 std::vector<uint8_t> pngHeader(uint32_t w, uint32_t h, uint8_t bitDepth = 8, uint8_t colorType = 6) {
   std::vector<uint8_t> b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
-  for (uint32_t v : {w, h}) for (int s = 24; s >= 0; s -= 8) b.push_back(uint8_t(v >> s));
+  for (uint32_t v : {w, h})
+    for (int s = 24; s >= 0; s -= 8) b.push_back(uint8_t(v >> s));
   b.insert(b.end(), {bitDepth, colorType, 0, 0, 0, 0, 0, 0, 0});
   b.insert(b.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82});
   return b;
@@ -62,7 +63,9 @@ std::string nested(size_t depth) { return std::string(depth, '[') + std::string(
 std::vector<uint8_t> glbWithJson(std::string text) {
   while (text.size() % 4) text.push_back(' ');
   std::vector<uint8_t> out;
-  auto u32 = [&out](uint32_t v) { for (int s = 0; s < 32; s += 8) out.push_back(uint8_t(v >> s)); };
+  auto u32 = [&out](uint32_t v) {
+    for (int s = 0; s < 32; s += 8) out.push_back(uint8_t(v >> s));
+  };
   u32(0x46546C67u);  // "glTF"
   u32(2);
   u32(uint32_t(12 + 8 + text.size()));
@@ -206,7 +209,10 @@ std::string imageError(const fs::path& path) {
 
 TEST(RobustnessLimits, ConvertPngSizeFromTheHeader) {
   const fs::path dir = freshDir();
-  struct Case { uint32_t w, h; const char* expect; } cases[] = {
+  struct Case {
+    uint32_t w, h;
+    const char* expect;
+  } cases[] = {
       {16385, 1, "over the limit of 16384 px per side"},
       {16384, 4097, "over the limit"},  // 16384 per side is fine, but over 64 Mpx
       {0, 5, "zero-size"},
@@ -234,7 +240,7 @@ TEST(RobustnessLimits, ConvertExrSizeFromTheHeader) {
   auto it = std::search(bytes.begin(), bytes.end(), key, key + sizeof(key));
   ASSERT_NE(it, bytes.end());
   const size_t at = size_t(it - bytes.begin()) + sizeof(key) + 4;  // + int32 attribute size
-  for (int32_t maxX : {16384, 100000, -5}) {  // 16385 px wide, far over, and an inverted window
+  for (int32_t maxX : {16384, 100000, -5}) {                       // 16385 px wide, far over, and an inverted window
     std::vector<char> b = bytes;
     std::memcpy(b.data() + at + 8, &maxX, 4);  // box2i: xMin, yMin, xMax, yMax
     writeBytes(dir / "p.exr", b.data(), b.size());

@@ -30,12 +30,16 @@ class ScopedEnv {
  public:
   ScopedEnv(const char* name, const std::optional<std::string>& value) : name_(name) {
     if (const char* old = std::getenv(name)) old_ = old;
-    if (value) ::setenv(name, value->c_str(), 1);
-    else ::unsetenv(name);
+    if (value)
+      ::setenv(name, value->c_str(), 1);
+    else
+      ::unsetenv(name);
   }
   ~ScopedEnv() {
-    if (old_) ::setenv(name_, old_->c_str(), 1);
-    else ::unsetenv(name_);
+    if (old_)
+      ::setenv(name_, old_->c_str(), 1);
+    else
+      ::unsetenv(name_);
   }
 
  private:
@@ -232,8 +236,10 @@ TEST(RobustnessVulkan, CreateContextSurvivesHostAllocationFailureAtEveryStep) {
   // expected here. Any other message (misuse on a failure path) fails the test.
   int oomReports = 0;
   for (const auto& m : dev->validationErrors()) {
-    if (m.find("VK_ERROR_OUT_OF_HOST_MEMORY") != std::string::npos && m.size() < 64) ++oomReports;
-    else ADD_FAILURE() << m;
+    if (m.find("VK_ERROR_OUT_OF_HOST_MEMORY") != std::string::npos && m.size() < 64)
+      ++oomReports;
+    else
+      ADD_FAILURE() << m;
   }
   std::printf("validation: %d out-of-host-memory reports, %zu other messages\n", oomReports,
               dev->validationErrors().size() - size_t(oomReports));

@@ -26,11 +26,11 @@ inline std::string sharedAssets() {
   return fs::is_directory(env, ec) ? std::string(env) : std::string();
 }
 
-#define LUSTER_REQUIRE_ASSETS(dir)                                                                     \
-  const std::string dir = ::luster::test::sharedAssets();                                              \
-  if ((dir).empty())                                                                                   \
-    GTEST_SKIP() << "shared assets not found: set LUSTER_ASSETS_DIR to the ../shared/assets folder (" \
-                 << "the CMake cache variable LUSTER_ASSETS_DIR sets it for ctest)"
+#define LUSTER_REQUIRE_ASSETS(dir)                                                                  \
+  const std::string dir = ::luster::test::sharedAssets();                                           \
+  if ((dir).empty())                                                                                \
+  GTEST_SKIP() << "shared assets not found: set LUSTER_ASSETS_DIR to the ../shared/assets folder (" \
+               << "the CMake cache variable LUSTER_ASSETS_DIR sets it for ctest)"
 
 /// A fresh, empty folder under the gtest temp dir, named after the running test.
 inline fs::path freshDir() { return freshTestDir("luster_scene_tests"); }
@@ -54,11 +54,17 @@ struct TinyGltf {
         {"nodes", {{{"mesh", 0}}}},
         {"meshes", {{{"name", "tri"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
         {"buffers", {{{"byteLength", bin.size()}}}},
-        {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
-                         {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
-        {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
-                        {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                       {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
+        {"bufferViews",
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+          {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
+        {"accessors",
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", 3},
+           {"type", "VEC3"},
+           {"min", {0, 0, 0}},
+           {"max", {1, 1, 0}}},
+          {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
     };
   }
 
@@ -83,7 +89,9 @@ struct TinyGltf {
     std::vector<uint8_t> b = bin;
     while (b.size() % 4) b.push_back(0);
     std::vector<uint8_t> out;
-    auto u32 = [&out](uint32_t v) { out.insert(out.end(), reinterpret_cast<uint8_t*>(&v), reinterpret_cast<uint8_t*>(&v) + 4); };
+    auto u32 = [&out](uint32_t v) {
+      out.insert(out.end(), reinterpret_cast<uint8_t*>(&v), reinterpret_cast<uint8_t*>(&v) + 4);
+    };
     u32(0x46546C67u);  // "glTF"
     u32(2);
     u32(static_cast<uint32_t>(12 + 8 + text.size() + 8 + b.size()));

@@ -63,7 +63,10 @@ TEST(SceneGltfGenerated, TransformsLightsAndCameras) {
   g.json["extensionsUsed"] = {"KHR_lights_punctual"};
   g.json["extensionsRequired"] = {"KHR_lights_punctual"};
   g.json["extensions"]["KHR_lights_punctual"]["lights"] = {
-      {{"type", "spot"}, {"intensity", 5.0}, {"color", {1, 0.5, 0.25}}, {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.5}}}}};
+      {{"type", "spot"},
+       {"intensity", 5.0},
+       {"color", {1, 0.5, 0.25}},
+       {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.5}}}}};
   g.json["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}}}}};
   // node 0: mirrored parent (scale -1 on x) with the mesh; child 1 carries the light, rotated
   // 90 degrees about +Y so its -Z direction becomes -X (then mirrored to +X); node 2: camera by matrix.
@@ -110,9 +113,8 @@ TEST(SceneGltfGenerated, SparseAccessorOverridesBaseValues) {
   g.json["buffers"][0]["byteLength"] = g.bin.size();
   g.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at}, {"byteLength", 1}});
   g.json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", at + 4}, {"byteLength", 12}});
-  g.json["accessors"][0]["sparse"] = {{"count", 1},
-                                      {"indices", {{"bufferView", 2}, {"componentType", 5121}}},
-                                      {"values", {{"bufferView", 3}}}};
+  g.json["accessors"][0]["sparse"] = {
+      {"count", 1}, {"indices", {{"bufferView", 2}, {"componentType", 5121}}}, {"values", {{"bufferView", 3}}}};
   const Scene s = expectLoads(g.writeGltf(dir, "sparse"));
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_FLOAT_EQ(s.meshes[0].boundsMax.y, 3.0f);
@@ -146,8 +148,8 @@ TEST(SceneGltfMalformed, BadJson) {
 TEST(SceneGltfMalformed, TruncatedGlbAtManyLengths) {
   const fs::path dir = luster::test::freshDir();
   const auto glb = TinyGltf().glb();
-  for (size_t cut : {size_t(0), size_t(3), size_t(11), size_t(12), size_t(19), size_t(20), size_t(40),
-                     glb.size() / 2, glb.size() - 20, glb.size() - 1}) {
+  for (size_t cut : {size_t(0), size_t(3), size_t(11), size_t(12), size_t(19), size_t(20), size_t(40), glb.size() / 2,
+                     glb.size() - 20, glb.size() - 1}) {
     const fs::path f = dir / ("cut" + std::to_string(cut) + ".glb");
     luster::test::writeBytes(f, glb.data(), cut);
     expectRefused(f, {});
@@ -265,7 +267,8 @@ TEST(SceneGltfMalformed, NodeCycleAndDepthLimit) {
   expectRefused(g.writeGltf(dir, "cycle"), {"node 0", "reached twice"});
   TinyGltf d;
   nlohmann::json nodes = nlohmann::json::array();
-  for (int i = 0; i < 300; ++i) nodes.push_back(i + 1 < 300 ? nlohmann::json{{"children", {i + 1}}} : nlohmann::json{{"mesh", 0}});
+  for (int i = 0; i < 300; ++i)
+    nodes.push_back(i + 1 < 300 ? nlohmann::json{{"children", {i + 1}}} : nlohmann::json{{"mesh", 0}});
   d.json["nodes"] = nodes;
   expectRefused(d.writeGltf(dir, "deep"), {"deeper than 256"});
 }

@@ -83,9 +83,12 @@ TEST(SceneDescription, MalformedDescriptionsNameTheJsonPath) {
   expectRefused(dir, R"({"items": [{"gltf": "tri.gltf", "scael": 2}]})", {"items[0]", "unknown key 'scael'"});
   expectRefused(dir, R"({"items": [{"builtin": "default"}], "colour": 1})", {"unknown key 'colour'"});
   expectRefused(dir, R"({"items": [{"gltf": "tri.gltf", "scale": -1}]})", {"items[0].scale", "> 0"});
-  expectRefused(dir, R"({"items": [{"gltf": "tri.gltf", "translate": [0, "1", 0]}]})", {"items[0].translate[1]", "number"});
-  expectRefused(dir, R"({"items": [{"builtin": "default"}, {"gltf": "missing.gltf"}]})", {"items[1].gltf", "missing.gltf"});
-  expectRefused(dir, R"({"items": [{"builtin": "default"}], "lights": [{"type": "point"}]})", {"lights[0]", "position"});
+  expectRefused(dir, R"({"items": [{"gltf": "tri.gltf", "translate": [0, "1", 0]}]})",
+                {"items[0].translate[1]", "number"});
+  expectRefused(dir, R"({"items": [{"builtin": "default"}, {"gltf": "missing.gltf"}]})",
+                {"items[1].gltf", "missing.gltf"});
+  expectRefused(dir, R"({"items": [{"builtin": "default"}], "lights": [{"type": "point"}]})",
+                {"lights[0]", "position"});
   expectRefused(dir, R"({"items": [{"builtin": "default"}], "lights": [{"type": "laser", "position": [0,0,0]}]})",
                 {"lights[0].type", "laser"});
   expectRefused(dir, R"({"items": [{"builtin": "default"}], "walkthrough": {"keys": [{"position": [0,1,0]}]}})",
@@ -94,7 +97,8 @@ TEST(SceneDescription, MalformedDescriptionsNameTheJsonPath) {
                 {"walkthrough.yfov_deg"});
   expectRefused(dir, R"({"items": []})", {"items", "1 to"});
   expectRefused(dir, R"({"items": [{"builtin": "default", "gltf": "tri.gltf"}]})", {"exactly one"});
-  expectRefused(dir, R"({"items": [{"builtin": "castle"}]})", {"items[0].builtin", "'castle'", "known: default, heavy"});
+  expectRefused(dir, R"({"items": [{"builtin": "castle"}]})",
+                {"items[0].builtin", "'castle'", "known: default, heavy"});
   expectRefused(dir, R"({"items": [{"gltf": "${HOME}/x.gltf"}]})", {"unknown variable"});
   expectRefused(dir, R"({"items": [ )", {"bad JSON"});
 }

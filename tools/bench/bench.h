@@ -16,18 +16,18 @@ struct Options {
   int errorFrames = 3;  ///< frames (spread over the path) whose images are compared
   std::string out = "out/bench";
   engine::DevicePreference device = engine::DevicePreference::Auto;
-  bool quick = false;  ///< fewer methods (one search step count, no supersampling of search)
+  bool quick = false;   ///< fewer methods (one search step count, no supersampling of search)
   int imageFrame = -1;  ///< frame whose stereo images are written (-1: the middle error frame)
   engine::StereoRig rig;
 };
 
 /// One method of the benchmark: a reference or a performance-path setting.
 struct MethodSpec {
-  std::string name;           ///< e.g. "dibr-exact-microdisparity", "two-view-physical", "copy-floor"
+  std::string name;  ///< e.g. "dibr-exact-microdisparity", "two-view-physical", "copy-floor"
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings settings;
-  std::string reference;      ///< the reference of the same highlight model ("" for references)
-  bool isReference = false;   ///< role == "reference"
+  std::string reference;     ///< the reference of the same highlight model ("" for references)
+  bool isReference = false;  ///< role == "reference"
   /// What the method is for (bench.json "role"):
   ///   "reference"   two-view-* error references (their frame times are reported, not compared);
   ///   "baseline"    two-view-render, the frame perf_over_two_view divides by;
@@ -46,8 +46,8 @@ struct ErrorSummary {
   std::string reference;
   double psnr = 0, ssim = 0, holePercent = 0;  ///< composite
   double diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
-  double physicalPsnr = 0;                     ///< composite against two-view-physical
-  double shiftMeanPx = 0, shiftMaxPx = 0;      ///< |w-bar| over highlight pixels, output px (NaN: none)
+  double physicalPsnr = 0;                 ///< composite against two-view-physical
+  double shiftMeanPx = 0, shiftMaxPx = 0;  ///< |w-bar| over highlight pixels, output px (NaN: none)
   int samples = 0;
   /// Per eye (index 0 left, 1 right), mean over the error frames: metric name -> value
   /// (composite/diffuse/specular PSNR and SSIM, highlight PSNR, holes, shift mean/max).

@@ -1,9 +1,9 @@
 // luster-bench: the frame-time benchmark. See docs/benchmark.md.
 #include "bench.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
     }
     if (!v) return fail(a + " needs a value (see --help)");
     ++i;
-    if (a == "--scene") o.scene = v;
-    else if (a == "--out") o.out = v;
+    if (a == "--scene")
+      o.scene = v;
+    else if (a == "--out")
+      o.out = v;
     else if (a == "--size") {
       unsigned w = 0, h = 0;
       if (std::sscanf(v, "%ux%u", &w, &h) != 2 || w < 8 || h < 8 || w > 4096 || h > 4096)
@@ -65,9 +67,12 @@ int main(int argc, char** argv) {
     } else if (a == "--image-frame") {
       if (!toInt(v, 0, 100000, o.imageFrame)) return fail("--image-frame must be a frame index");
     } else if (a == "--device") {
-      if (!std::strcmp(v, "cpu")) o.device = luster::engine::DevicePreference::Cpu;
-      else if (!std::strcmp(v, "gpu")) o.device = luster::engine::DevicePreference::Gpu;
-      else return fail("--device must be cpu or gpu");
+      if (!std::strcmp(v, "cpu"))
+        o.device = luster::engine::DevicePreference::Cpu;
+      else if (!std::strcmp(v, "gpu"))
+        o.device = luster::engine::DevicePreference::Gpu;
+      else
+        return fail("--device must be cpu or gpu");
     } else if (a == "--interaxial" || a == "--zero-parallax") {
       char* e = nullptr;
       const float f = std::strtof(v, &e);
@@ -90,8 +95,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-bench: %s\n", error.c_str());
     return 1;
   }
-  std::printf("luster-bench: wrote %s/bench.json; perf/two-view-render %.3f, reproject/floor %.3f, "
-              "passes/gbuffer %.3f\n",
-              o.out.c_str(), report.perfOverTwoView, report.reprojectOverFloor, report.passesOverGBuffer);
+  std::printf(
+      "luster-bench: wrote %s/bench.json; perf/two-view-render %.3f, reproject/floor %.3f, "
+      "passes/gbuffer %.3f\n",
+      o.out.c_str(), report.perfOverTwoView, report.reprojectOverFloor, report.passesOverGBuffer);
   return 0;
 }

@@ -60,14 +60,22 @@ int main(int argc, char** argv) {
   DevicePreference pref = DevicePreference::Auto;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--scene") scenePath = v;
-    else if (a == "--size") std::sscanf(v.c_str(), "%ux%u", &width, &height);
-    else if (a == "--frames") frames = std::atoi(v.c_str());
-    else if (a == "--repeats") repeats = std::atoi(v.c_str());
-    else if (a == "--only") filter = v;
-    else if (a == "--device") pref = v == "cpu" ? DevicePreference::Cpu : DevicePreference::Gpu;
+    if (a == "--scene")
+      scenePath = v;
+    else if (a == "--size")
+      std::sscanf(v.c_str(), "%ux%u", &width, &height);
+    else if (a == "--frames")
+      frames = std::atoi(v.c_str());
+    else if (a == "--repeats")
+      repeats = std::atoi(v.c_str());
+    else if (a == "--only")
+      filter = v;
+    else if (a == "--device")
+      pref = v == "cpu" ? DevicePreference::Cpu : DevicePreference::Gpu;
     else {
-      std::fprintf(stderr, "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] [--device cpu|gpu]\n");
+      std::fprintf(stderr,
+                   "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
+                   "[--device cpu|gpu]\n");
       return 2;
     }
   }
@@ -126,7 +134,8 @@ int main(int argc, char** argv) {
       s.rig = rig;
       s.supersample = ss;
       s.form = OutputForm::StereoPair;
-      dev->submitAndWait([&](VkCommandBuffer cmd) { renderer->record(cmd, Method::Performance, world, path.yfov, s, error); });
+      dev->submitAndWait(
+          [&](VkCommandBuffer cmd) { renderer->record(cmd, Method::Performance, world, path.yfov, s, error); });
     }
     for (int r = 0; r < repeats + 1; ++r) {
       for (size_t k = 0; k < vs.size(); ++k) {
@@ -174,8 +183,8 @@ int main(int argc, char** argv) {
     }
   }
   const double floorMs = median(vs[0].total), floorCpu = median(vs[0].cpu);
-  std::printf("%-26s %8s %8s %8s | %6s %6s %6s %6s | %8s %6s\n", "variant", "gpu ms", "p10", "p90", "total",
-              "prep", "warp+t", "repro", "cpu ms", "cpu/fl");
+  std::printf("%-26s %8s %8s %8s | %6s %6s %6s %6s | %8s %6s\n", "variant", "gpu ms", "p10", "p90", "total", "prep",
+              "warp+t", "repro", "cpu ms", "cpu/fl");
   for (auto& v : vs) {
     std::printf("%-26s %8.2f %8.2f %8.2f | %6.2f %6.2f %6.2f %6.2f | %8.2f %6.2f\n", v.name.c_str(), median(v.total),
                 pct(v.total, 0.1), pct(v.total, 0.9), median(v.total) / floorMs, median(v.pass[0]) / floorMs,

@@ -1,5 +1,5 @@
-// bench.json, bench.csv, bench.md (the tables of docs/benchmark.md) and the speed-against-error plot (SVG, written by hand: no plotting
-// dependency). PSNR of identical images is +inf; JSON has no infinity, so it is written as 999
+// bench.json, bench.csv, bench.md (the tables of docs/benchmark.md) and the speed-against-error plot (SVG, written by
+// hand: no plotting dependency). PSNR of identical images is +inf; JSON has no infinity, so it is written as 999
 // (metrics::finiteForJson), and NaN (no highlight pixels, no shift measured) as null.
 #include "bench.h"
 
@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-
 
 namespace fs = std::filesystem;
 
@@ -53,8 +52,9 @@ std::string json(const Report& r) {
     const ErrorSummary& e = m.error;
     o << "    {\"name\": " << quoted(m.spec.name) << ", \"role\": " << quoted(m.spec.role)
       << ", \"reference_method\": " << (m.spec.isReference ? "true" : "false")
-      << ",\n     \"frame_ms\": " << statsJson(m.frameMs) << ",\n     \"passes_ms\": {\"prepare\": "
-      << num(stats(m.prepareMs).median) << ", \"warp_tiles\": " << num(stats(m.warpTilesMs).median)
+      << ",\n     \"frame_ms\": " << statsJson(m.frameMs)
+      << ",\n     \"passes_ms\": {\"prepare\": " << num(stats(m.prepareMs).median)
+      << ", \"warp_tiles\": " << num(stats(m.warpTilesMs).median)
       << ", \"reproject\": " << num(stats(m.reprojectMs).median) << ", \"total\": " << num(stats(m.passTotalMs).median)
       << "},\n     \"error\": {\"reference\": " << quoted(e.reference) << ", \"psnr_db\": " << num(e.psnr)
       << ", \"ssim\": " << num(e.ssim) << ", \"hole_percent\": " << num(e.holePercent)
@@ -102,7 +102,11 @@ std::string csv(const Report& r) {
 // two-view-render baseline (compared with two-view-physical) is a black square. one-view-gbuffer
 // has no error and is not drawn.
 std::string svg(const Report& r) {
-  struct P { double x, y; std::string label; bool ref, baseline; };
+  struct P {
+    double x, y;
+    std::string label;
+    bool ref, baseline;
+  };
   std::vector<P> pts;
   for (const MethodResult& m : r.methods) {
     const double x = stats(m.frameMs).median;
@@ -122,29 +126,38 @@ std::string svg(const Report& r) {
   auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * (W - L - R); };
   auto Y = [&](double v) { return H - B - (v - y0) / (y1 - y0) * (H - T - B); };
   std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' font-size='11'>\n"
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='11'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << L << "' y='22' font-size='14'>" << r.scene
     << " — " << r.device << ", " << r.width << "x" << r.height << "</text>\n";
   o << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B << "' stroke='black'/>\n"
     << "<line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='" << H - B << "' stroke='black'/>\n";
   for (int i = 0; i <= 5; ++i) {
     const double xv = x0 + (x1 - x0) * i / 5, yv = y0 + (y1 - y0) * i / 5;
-    o << "<text x='" << X(xv) << "' y='" << H - B + 16 << "' text-anchor='middle'>" << int(std::round(xv)) << "</text>\n"
-      << "<text x='" << L - 8 << "' y='" << Y(yv) + 4 << "' text-anchor='end'>" << std::round(yv * 10) / 10 << "</text>\n";
+    o << "<text x='" << X(xv) << "' y='" << H - B + 16 << "' text-anchor='middle'>" << int(std::round(xv))
+      << "</text>\n"
+      << "<text x='" << L - 8 << "' y='" << Y(yv) + 4 << "' text-anchor='end'>" << std::round(yv * 10) / 10
+      << "</text>\n";
   }
-  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 18 << "' text-anchor='middle'>frame time, ms (median, wall: submit + wait)</text>\n"
-    << "<text transform='translate(18," << (T + H - B) / 2 << ") rotate(-90)' text-anchor='middle'>composite PSNR, dB "
+  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 18
+    << "' text-anchor='middle'>frame time, ms (median, wall: submit + wait)</text>\n"
+    << "<text transform='translate(18," << (T + H - B) / 2
+    << ") rotate(-90)' text-anchor='middle'>composite PSNR, dB "
        "(performance path: vs its reference; references: vs two-view-physical)</text>\n";
   int k = 0;
   for (const P& p : pts) {
-    const std::string colour = p.baseline ? "#000000" : p.ref ? "#c03030" : p.label.find("microdisparity") != std::string::npos ? "#2060c0" : "#30a050";
+    const std::string colour = p.baseline                                            ? "#000000"
+                               : p.ref                                               ? "#c03030"
+                               : p.label.find("microdisparity") != std::string::npos ? "#2060c0"
+                                                                                     : "#30a050";
     if (p.ref) {
       o << "<rect x='" << X(p.x) - 5 << "' y='" << Y(p.y) - 5 << "' width='10' height='10' fill='" << colour << "'/>\n";
     } else {
       o << "<circle cx='" << X(p.x) << "' cy='" << Y(p.y) << "' r='4' fill='" << colour << "'/>\n";
     }
     o << "<text x='" << X(p.x) + 7 << "' y='" << Y(p.y) + 3 << "' fill='" << colour << "'>" << ++k << "</text>\n";
-    o << "<text x='" << W - R + 16 << "' y='" << T + 14 * k << "' fill='" << colour << "'>" << k << " " << p.label << "</text>\n";
+    o << "<text x='" << W - R + 16 << "' y='" << T + 14 * k << "' fill='" << colour << "'>" << k << " " << p.label
+      << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();
@@ -172,16 +185,17 @@ std::string markdown(const Report& r) {
   for (const MethodResult& m : r.methods) {
     const Stats s = stats(m.frameMs);
     const ErrorSummary& e = m.error;
-    o << "| `" << m.spec.name << "` | " << m.spec.role << " | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–" << f(s.p90, 1) << ") | ";
+    o << "| `" << m.spec.name << "` | " << m.spec.role << " | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–"
+      << f(s.p90, 1) << ") | ";
     if (m.passTotalMs.empty()) {
       o << "– | ";
     } else {
       o << f(stats(m.prepareMs).median, 1) << " / " << f(stats(m.warpTilesMs).median, 1) << " / "
         << f(stats(m.reprojectMs).median, 1) << " | ";
     }
-    o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | " << f(e.diffusePsnr, 2, true)
-      << " | " << f(e.specularPsnr, 2, true) << " | " << f(e.highlightPsnr, 2, true) << " | " << f(e.physicalPsnr, 2, true) << " | "
-      << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
+    o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | "
+      << f(e.diffusePsnr, 2, true) << " | " << f(e.specularPsnr, 2, true) << " | " << f(e.highlightPsnr, 2, true)
+      << " | " << f(e.physicalPsnr, 2, true) << " | " << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
   }
   return o.str();
 }

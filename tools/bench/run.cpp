@@ -29,10 +29,14 @@ using metrics::Rgba;
 
 const char* modeName(DibrMode m, uint32_t steps, std::string& buf) {
   switch (m) {
-    case DibrMode::Fast: return "fast";
-    case DibrMode::Search: return (buf = "search" + std::to_string(steps)).c_str();
-    case DibrMode::Exact: return "exact";
-    case DibrMode::CopyFloor: return "copy-floor";
+    case DibrMode::Fast:
+      return "fast";
+    case DibrMode::Search:
+      return (buf = "search" + std::to_string(steps)).c_str();
+    case DibrMode::Exact:
+      return "exact";
+    case DibrMode::CopyFloor:
+      return "copy-floor";
   }
   return "?";
 }
@@ -55,7 +59,8 @@ struct Layers {
     for (int e = 0; e < 2; ++e) {
       composite[e].resize(size_t(w) * h);
       for (size_t i = 0; i < composite[e].size(); ++i) {
-        for (int c = 0; c < 3; ++c) composite[e][i][size_t(c)] = data[e][i * 4 + size_t(c)] + data[2 + e][i * 4 + size_t(c)];
+        for (int c = 0; c < 3; ++c)
+          composite[e][i][size_t(c)] = data[e][i * 4 + size_t(c)] + data[2 + e][i * 4 + size_t(c)];
         composite[e][i][3] = data[e][i * 4 + 3];
       }
     }
@@ -122,9 +127,12 @@ std::vector<MethodSpec> methodList(const Options& o) {
     s->settings.mode = DibrMode::CopyFloor;
     s->settings.specular = SpecularMode::OnSurface;
   }
-  struct ModeStep { DibrMode mode; uint32_t steps; };
-  std::vector<ModeStep> modes = {{DibrMode::Fast, 1}, {DibrMode::Search, 4}, {DibrMode::Search, 8},
-                                 {DibrMode::Search, 16}, {DibrMode::Exact, 1}};
+  struct ModeStep {
+    DibrMode mode;
+    uint32_t steps;
+  };
+  std::vector<ModeStep> modes = {
+      {DibrMode::Fast, 1}, {DibrMode::Search, 4}, {DibrMode::Search, 8}, {DibrMode::Search, 16}, {DibrMode::Exact, 1}};
   if (o.quick) modes = {{DibrMode::Fast, 1}, {DibrMode::Search, 8}, {DibrMode::Exact, 1}};
   for (const ModeStep& m : modes) {
     for (SpecularMode sp : {SpecularMode::OnSurface, SpecularMode::Microdisparity}) {
@@ -207,7 +215,8 @@ bool run(const Options& o, Report& report, std::string& error) {
   // ---- errors
   const std::vector<int> errorFrames = spreadFrames(o.frames, o.errorFrames);
   const int imageFrame = o.imageFrame >= 0 ? o.imageFrame : errorFrames[errorFrames.size() / 2];
-  engine::Buffer debug = createBuffer(*dev, debugMapsSize(2 * o.width, 2 * o.height), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  engine::Buffer debug =
+      createBuffer(*dev, debugMapsSize(2 * o.width, 2 * o.height), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   std::map<std::string, std::map<std::string, std::vector<double>>> samples;
   fs::create_directories(fs::path(o.out) / "images");
   for (int f : errorFrames) {
@@ -295,8 +304,9 @@ bool run(const Options& o, Report& report, std::string& error) {
         const float* planes = static_cast<const float*>(debug.mapped);
         for (int e = 0; e < 2; ++e) {
           const DebugPlane wbar = e == 0 ? DebugPlane::WbarLeft : DebugPlane::WbarRight;
-          const metrics::ShiftStats st = metrics::shiftOverMask(planes + debugPlaneOffset(wbar, g.width, g.height), mask,
-                                                                g.width, g.height, 1.0 / double(m.spec.settings.supersample));
+          const metrics::ShiftStats st =
+              metrics::shiftOverMask(planes + debugPlaneOffset(wbar, g.width, g.height), mask, g.width, g.height,
+                                     1.0 / double(m.spec.settings.supersample));
           smp["shift_mean"].push_back(st.meanAbs);
           smp["shift_max"].push_back(st.maxAbs);
           smp[std::string(e == 0 ? "left." : "right.") + "shift_mean_px"].push_back(st.meanAbs);

@@ -81,7 +81,8 @@ bool Runner::run(const PreparedSet& set, bool maps, RunResult& out, std::string&
     out.right = std::move(g.outputs[1]);
     if (maps) {
       out.maps.resize(8);
-      for (size_t p = 0; p < 8; ++p) out.maps[p].assign(g.debug.begin() + long(p * n), g.debug.begin() + long((p + 1) * n));
+      for (size_t p = 0; p < 8; ++p)
+        out.maps[p].assign(g.debug.begin() + long(p * n), g.debug.begin() + long((p + 1) * n));
     }
   }
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -159,8 +160,8 @@ bool writeOutputs(const std::string& dir, const RunResult& r, float exposure, bo
   if (dump) {
     for (size_t p = 0; p < 8 && p < r.maps.size(); ++p) {
       if (!engine::writeExrMap(base + kMapNames[p] + ".exr", W, H, r.maps[p], error)) return false;
-      if (previews && !engine::writePngDirect(base + "preview_" + kMapNames[p] + ".png",
-                                              mapPreview(W, H, r.maps[p], p), error))
+      if (previews &&
+          !engine::writePngDirect(base + "preview_" + kMapNames[p] + ".png", mapPreview(W, H, r.maps[p], p), error))
         return false;
     }
   }
@@ -249,8 +250,9 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
     const auto t0 = std::chrono::steady_clock::now();
     bool ok = false;
     if (e.paths.size() != 3 && e.paths.size() != 4) {
-      error = o.batch + " line " + std::to_string(e.line) + ": expected 3 or 4 file names (diffuse specular depth [normals]), got " +
-              std::to_string(e.paths.size()) + ".";
+      error = o.batch + " line " + std::to_string(e.line) +
+              ": expected 3 or 4 file names (diffuse specular depth [normals]), got " + std::to_string(e.paths.size()) +
+              ".";
     } else {
       const InputSet in{resolve(e.paths[0]), resolve(e.paths[1]), resolve(e.paths[2]),
                         e.paths.size() == 4 ? resolve(e.paths[3]) : std::string()};

@@ -19,9 +19,9 @@ extern const char* const kMapNames[8];
 
 struct RunResult {
   uint32_t width = 0, height = 0;
-  std::vector<cpu::Vec4> left, right;   ///< linear composite D + S, alpha = 1 - hole fraction
-  std::vector<std::vector<float>> maps; ///< 8 planes (kMapNames) when requested, W x H
-  double ms = 0.0;                      ///< time of the run (upload + dispatch + readback, or the CPU run)
+  std::vector<cpu::Vec4> left, right;    ///< linear composite D + S, alpha = 1 - hole fraction
+  std::vector<std::vector<float>> maps;  ///< 8 planes (kMapNames) when requested, W x H
+  double ms = 0.0;                       ///< time of the run (upload + dispatch + readback, or the CPU run)
 };
 
 /// Runs sets one after another on the CPU reference or on a Vulkan device (created on first use

@@ -156,9 +156,7 @@ bool checkFinite(const std::string& what, const engine::FloatImage& im, std::str
 
 }  // namespace
 
-float srgbDecode(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 bool readImageFile(const std::string& role, const std::string& path, LoadedImage& out, std::string& error) {
   const std::string what = role + " " + path;
@@ -195,8 +193,9 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
   if (!set.normals.empty() && !readImageFile("normals", set.normals, normals, error)) return false;
 
   // Channel layouts.
-  for (auto [role, path, im] : {std::tuple<const char*, const std::string*, const LoadedImage*>{"diffuse", &set.diffuse, &diffuse},
-                                {"specular", &set.specular, &specular}}) {
+  for (auto [role, path, im] :
+       {std::tuple<const char*, const std::string*, const LoadedImage*>{"diffuse", &set.diffuse, &diffuse},
+        {"specular", &set.specular, &specular}}) {
     const uint32_t c = im->image.channels;
     if (c != 1 && c != 3 && c != 4) {
       error = std::string(role) + " " + *path + " has " + std::to_string(c) +
@@ -216,12 +215,14 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
   }
   // Sizes.
   const uint32_t W = diffuse.image.width, H = diffuse.image.height;
-  for (auto [role, path, im] : {std::tuple<const char*, const std::string*, const LoadedImage*>{"specular", &set.specular, &specular},
-                                {"depth", &set.depth, &depth}, {"normals", &set.normals, &normals}}) {
+  for (auto [role, path, im] :
+       {std::tuple<const char*, const std::string*, const LoadedImage*>{"specular", &set.specular, &specular},
+        {"depth", &set.depth, &depth},
+        {"normals", &set.normals, &normals}}) {
     if (std::string(role) == "normals" && set.normals.empty()) continue;
     if (im->image.width != W || im->image.height != H) {
-      error = std::string(role) + " " + *path + " is " + sizeText(im->image.width, im->image.height) +
-              " but diffuse " + set.diffuse + " is " + sizeText(W, H) + ": all inputs must have the same size.";
+      error = std::string(role) + " " + *path + " is " + sizeText(im->image.width, im->image.height) + " but diffuse " +
+              set.diffuse + " is " + sizeText(W, H) + ": all inputs must have the same size.";
       return false;
     }
   }
@@ -230,17 +231,18 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
   // Depth values.
   const DepthKind kind = o.depthKind;
   if (kind == DepthKind::Disparity && depth.png) {
-    error = "depth " + set.depth + ": --depth-kind disparity needs a float EXR (signed disparities in pixels), not a PNG.";
+    error =
+        "depth " + set.depth + ": --depth-kind disparity needs a float EXR (signed disparities in pixels), not a PNG.";
     return false;
   }
   for (size_t i = 0; i < n; ++i) {
     const float v = depth.image.pixels[i];
     const bool bad = kind == DepthKind::Disparity ? std::fabs(v) > kMaxDisparityPx : (v < 0.0f || v > 1.0f);
     if (bad) {
-      error = "depth " + set.depth + ": pixel (" + std::to_string(i % W) + ", " + std::to_string(i / W) + ") is " +
-              fmt(v) +
-              (kind == DepthKind::Disparity ? ", outside the disparity limit [-512, 512] px."
-                                            : ", outside [0, 1] (linear and inverse depth maps hold values in [0, 1]).");
+      error =
+          "depth " + set.depth + ": pixel (" + std::to_string(i % W) + ", " + std::to_string(i / W) + ") is " + fmt(v) +
+          (kind == DepthKind::Disparity ? ", outside the disparity limit [-512, 512] px."
+                                        : ", outside [0, 1] (linear and inverse depth maps hold values in [0, 1]).");
       return false;
     }
   }

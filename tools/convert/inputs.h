@@ -30,10 +30,10 @@ bool readImageFile(const std::string& role, const std::string& path, LoadedImage
 
 /// The camera the set is rendered with and the numbers derived from it (reported by the tool).
 struct Camera {
-  float hfovRad = 0, fPx = 0;      ///< focal length in output pixels (= m[0][0] * W / 2)
-  float znear = 0;                 ///< the projection's near plane (depth = znear / z)
+  float hfovRad = 0, fPx = 0;  ///< focal length in output pixels (= m[0][0] * W / 2)
+  float znear = 0;             ///< the projection's near plane (depth = znear / z)
   float interaxial = 0, zeroParallax = 0;
-  float maxAbsDisparityPx = 0;     ///< over the image's pixels
+  float maxAbsDisparityPx = 0;  ///< over the image's pixels
 };
 
 /// Everything the library needs for one set.

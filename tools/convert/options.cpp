@@ -114,20 +114,31 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     if (a == "--help" || a == "-h") {
       o.help = true;
       return true;
-    } else if (a == "--diffuse") ok = path(o.diffuse);
-    else if (a == "--specular") ok = path(o.specular);
-    else if (a == "--depth") ok = path(o.depth);
-    else if (a == "--normals") ok = path(o.normals);
-    else if (a == "--batch") ok = path(o.batch);
-    else if (a == "--out") ok = path(o.out);
-    else if (a == "--constraints") ok = path(o.constraintsFile);
-    else if (a == "--make-example") ok = path(o.makeExample);
+    } else if (a == "--diffuse")
+      ok = path(o.diffuse);
+    else if (a == "--specular")
+      ok = path(o.specular);
+    else if (a == "--depth")
+      ok = path(o.depth);
+    else if (a == "--normals")
+      ok = path(o.normals);
+    else if (a == "--batch")
+      ok = path(o.batch);
+    else if (a == "--out")
+      ok = path(o.out);
+    else if (a == "--constraints")
+      ok = path(o.constraintsFile);
+    else if (a == "--make-example")
+      ok = path(o.makeExample);
     else if (a == "--depth-kind") {
       ok = value(v);
       if (ok) {
-        if (v == "linear") o.depthKind = DepthKind::Linear;
-        else if (v == "inverse") o.depthKind = DepthKind::Inverse;
-        else if (v == "disparity") o.depthKind = DepthKind::Disparity;
+        if (v == "linear")
+          o.depthKind = DepthKind::Linear;
+        else if (v == "inverse")
+          o.depthKind = DepthKind::Inverse;
+        else if (v == "disparity")
+          o.depthKind = DepthKind::Disparity;
         else {
           error = "--depth-kind must be linear, inverse or disparity, got '" + v + "'.";
           return false;
@@ -136,9 +147,12 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     } else if (a == "--mode") {
       ok = value(v);
       if (ok) {
-        if (v == "fast") o.mode = DibrMode::Fast;
-        else if (v == "search") o.mode = DibrMode::Search;
-        else if (v == "exact") o.mode = DibrMode::Exact;
+        if (v == "fast")
+          o.mode = DibrMode::Fast;
+        else if (v == "search")
+          o.mode = DibrMode::Search;
+        else if (v == "exact")
+          o.mode = DibrMode::Exact;
         else {
           error = "--mode must be fast, search or exact, got '" + v + "'.";
           return false;
@@ -147,19 +161,32 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     } else if (a == "--steps") {
       ok = value(v) && parseUint(a, v, o.steps, error);
       stepsSet = true;
-    } else if (a == "--near") ok = optNumber(o.nearZ);
-    else if (a == "--far") ok = optNumber(o.farZ);
-    else if (a == "--zero-parallax") ok = optNumber(o.zeroParallax);
-    else if (a == "--max-disparity") ok = optNumber(o.maxDisparity);
-    else if (a == "--interaxial") ok = optNumber(o.interaxial);
-    else if (a == "--hfov") ok = number(o.hfovDeg);
-    else if (a == "--wb") ok = number(o.wb);
-    else if (a == "--cmax") ok = number(o.cmax);
-    else if (a == "--edge-threshold") ok = number(o.edgeThreshold);
-    else if (a == "--exposure") ok = number(o.exposure);
-    else if (a == "--cpu") o.cpu = true;
-    else if (a == "--dump") o.dump = true;
-    else if (a == "--dump-previews") o.dumpPreviews = true;
+    } else if (a == "--near")
+      ok = optNumber(o.nearZ);
+    else if (a == "--far")
+      ok = optNumber(o.farZ);
+    else if (a == "--zero-parallax")
+      ok = optNumber(o.zeroParallax);
+    else if (a == "--max-disparity")
+      ok = optNumber(o.maxDisparity);
+    else if (a == "--interaxial")
+      ok = optNumber(o.interaxial);
+    else if (a == "--hfov")
+      ok = number(o.hfovDeg);
+    else if (a == "--wb")
+      ok = number(o.wb);
+    else if (a == "--cmax")
+      ok = number(o.cmax);
+    else if (a == "--edge-threshold")
+      ok = number(o.edgeThreshold);
+    else if (a == "--exposure")
+      ok = number(o.exposure);
+    else if (a == "--cpu")
+      o.cpu = true;
+    else if (a == "--dump")
+      o.dump = true;
+    else if (a == "--dump-previews")
+      o.dumpPreviews = true;
     else {
       error = "unknown flag '" + a + "' (see --help).";
       return false;
@@ -181,7 +208,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     }
   } else {
     for (auto [flag, value] : {std::pair<const char*, const std::string*>{"--diffuse", &o.diffuse},
-                               {"--specular", &o.specular}, {"--depth", &o.depth}}) {
+                               {"--specular", &o.specular},
+                               {"--depth", &o.depth}}) {
       if (value->empty()) {
         error = std::string("missing required flag ") + flag + " FILE (or use --batch LIST).";
         return false;
@@ -193,8 +221,10 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     return false;
   }
   if (o.depthKind == DepthKind::Disparity) {
-    for (auto [flag, set] : {std::pair<const char*, bool>{"--near", bool(o.nearZ)}, {"--far", bool(o.farZ)},
-                             {"--zero-parallax", bool(o.zeroParallax)}, {"--max-disparity", bool(o.maxDisparity)},
+    for (auto [flag, set] : {std::pair<const char*, bool>{"--near", bool(o.nearZ)},
+                             {"--far", bool(o.farZ)},
+                             {"--zero-parallax", bool(o.zeroParallax)},
+                             {"--max-disparity", bool(o.maxDisparity)},
                              {"--interaxial", bool(o.interaxial)}}) {
       if (set) {
         error = std::string(flag) + " has no meaning with --depth-kind disparity (the file holds the disparities).";

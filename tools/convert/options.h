@@ -13,8 +13,8 @@ namespace luster::convert {
 enum class DepthKind { Linear, Inverse, Disparity };
 
 /// Limits on input images (documented in docs/convert.md).
-constexpr uint32_t kMaxImageSide = 16384;          ///< the library's own maximum per side
-constexpr uint64_t kMaxImagePixels = 1ull << 26;   ///< 64 Mpx: ~7 GB of frame + outputs in memory
+constexpr uint32_t kMaxImageSide = 16384;         ///< the library's own maximum per side
+constexpr uint64_t kMaxImagePixels = 1ull << 26;  ///< 64 Mpx: ~7 GB of frame + outputs in memory
 /// Largest per-eye disparity, in pixels (the library's maxDisparityPx ceiling).
 constexpr float kMaxDisparityPx = 512.0f;
 
@@ -25,10 +25,10 @@ struct Options {
   std::string out;
   // Depth interpretation and camera.
   DepthKind depthKind = DepthKind::Linear;
-  std::optional<float> nearZ, farZ;        ///< linear / inverse
-  std::optional<float> zeroParallax;       ///< z_c; default 2 / (1/near + 1/far)
-  std::optional<float> maxDisparity;       ///< P, px; default kDefaultMaxDisparity
-  std::optional<float> interaxial;         ///< b, the units of near/far
+  std::optional<float> nearZ, farZ;   ///< linear / inverse
+  std::optional<float> zeroParallax;  ///< z_c; default 2 / (1/near + 1/far)
+  std::optional<float> maxDisparity;  ///< P, px; default kDefaultMaxDisparity
+  std::optional<float> interaxial;    ///< b, the units of near/far
   float hfovDeg = 60.0f;
   // Microdisparity and reprojection.
   float wb = 1.5f, cmax = 0.03f, edgeThreshold = 0.02f;

@@ -38,8 +38,7 @@ void chunk(std::vector<uint8_t>& file, const char* type, const std::vector<uint8
 
 bool writePng16(const std::string& path, uint32_t width, uint32_t height, uint32_t channels,
                 const std::vector<uint16_t>& values, std::string& error) {
-  if (width == 0 || height == 0 || channels < 1 || channels > 4 ||
-      values.size() != size_t(width) * height * channels) {
+  if (width == 0 || height == 0 || channels < 1 || channels > 4 || values.size() != size_t(width) * height * channels) {
     error = "writePng16: " + path + ": bad image size or channel count.";
     return false;
   }

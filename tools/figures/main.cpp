@@ -83,8 +83,8 @@ bool parseFloats(const char* s, float* out, int n) {
 
 /// Everything one performance-path frame gives back.
 struct Run {
-  std::vector<float> layers[4];  // diffuse L, R, specular L, R (RGBA, W x H)
-  std::vector<float> debug;      // 10 planes of W x H (ss = 1)
+  std::vector<float> layers[4];    // diffuse L, R, specular L, R (RGBA, W x H)
+  std::vector<float> debug;        // 10 planes of W x H (ss = 1)
   std::vector<float> left, right;  // composites D + S
 };
 
@@ -108,8 +108,10 @@ int parseArguments(int argc, char** argv, Options& o) {
     if (!v) return fail(a + " needs a value (see --help)");
     ++i;
     float f[4];
-    if (a == "--out") o.out = v;
-    else if (a == "--scene") o.scene = v;
+    if (a == "--out")
+      o.out = v;
+    else if (a == "--scene")
+      o.scene = v;
     else if (a == "--t") {
       if (!parseFloats(v, f, 1) || f[0] < 0.0f || f[0] > 1.0f) return fail("--t must be in [0,1]");
       o.t = f[0];
@@ -119,9 +121,12 @@ int parseArguments(int argc, char** argv, Options& o) {
         return fail("--size must be WxH with sides in 64..4096");
       o.width = w, o.height = h;
     } else if (a == "--device") {
-      if (!std::strcmp(v, "cpu")) o.device = DevicePreference::Cpu;
-      else if (!std::strcmp(v, "gpu")) o.device = DevicePreference::Gpu;
-      else return fail("--device must be cpu or gpu");
+      if (!std::strcmp(v, "cpu"))
+        o.device = DevicePreference::Cpu;
+      else if (!std::strcmp(v, "gpu"))
+        o.device = DevicePreference::Gpu;
+      else
+        return fail("--device must be cpu or gpu");
     } else if (a == "--interaxial" || a == "--zero-parallax" || a == "--exposure") {
       if (!parseFloats(v, f, 1) || f[0] < 0.0f || (a != "--interaxial" && f[0] <= 0.0f))
         return fail(a + " must be a finite number (>= 0; zero-parallax and exposure > 0)");
@@ -143,11 +148,16 @@ int parseArguments(int argc, char** argv, Options& o) {
         return fail("--crop must be NAME=X,Y,W,H");
       const Rect r{int(f[0]), int(f[1]), int(f[2]), int(f[3])};
       const std::string name = s.substr(0, eq);
-      if (name == "spheres-small") o.smallSphere = r;
-      else if (name == "spheres-large") o.largeSphere = r;
-      else if (name == "edge") o.edge = r;
-      else if (name == "constraints") o.constraint = r;
-      else return fail("--crop NAME must be spheres-small, spheres-large, edge or constraints");
+      if (name == "spheres-small")
+        o.smallSphere = r;
+      else if (name == "spheres-large")
+        o.largeSphere = r;
+      else if (name == "edge")
+        o.edge = r;
+      else if (name == "constraints")
+        o.constraint = r;
+      else
+        return fail("--crop NAME must be spheres-small, spheres-large, edge or constraints");
     } else {
       return fail("unknown option '" + a + "' (see --help)");
     }
@@ -165,7 +175,10 @@ void scaleDefaultsToSize(Options& o) {
     o.constraints = {{262.0f * sx, 178.0f * sy, 1.0f, 1.0f / (30.0f * 30.0f * sx * sx)},
                      {466.0f * sx, 135.0f * sy, -2.0f, 1.0f / (40.0f * 40.0f * sx * sx)}};
   }
-  auto scaled = [&](Rect r) { return Rect{int(float(r.x) * sx), int(float(r.y) * sy), std::max(1, int(float(r.w) * sx)), std::max(1, int(float(r.h) * sy))}; };
+  auto scaled = [&](Rect r) {
+    return Rect{int(float(r.x) * sx), int(float(r.y) * sy), std::max(1, int(float(r.w) * sx)),
+                std::max(1, int(float(r.h) * sy))};
+  };
   o.smallSphere = scaled(o.smallSphere);
   o.largeSphere = scaled(o.largeSphere);
   if (o.edge.w > 0) o.edge = scaled(o.edge);
@@ -213,7 +226,8 @@ bool renderRun(Session& session, SpecularMode sp, MicrodisparitySettings md, Run
   bool ok = true;
   if (session.dev->submitAndWait([&](VkCommandBuffer cmd) {
         ok = session.renderer->record(cmd, Method::Performance, session.world, session.yfov, s, error);
-      }) < 0.0 || !ok)
+      }) < 0.0 ||
+      !ok)
     return false;
   if (!session.renderer->readLayers(out.layers)) {
     error = "reading the layers back failed";
@@ -280,9 +294,13 @@ Rect findEdgeCrop(const Options& o, const Runs& runs, const FloatImage& spe) {
     for (uint32_t x = 0; x < W; ++x) {
       const size_t i = size_t(y) * W + x;
       const float lum = 0.2126f * spe.pixels[i * 4] + 0.7152f * spe.pixels[i * 4 + 1] + 0.0722f * spe.pixels[i * 4 + 2];
-      const double v = double(std::max(plane(runs.microNoWe, DebugPlane::W, n)[i] - plane(runs.microPlain, DebugPlane::W, n)[i], 0.0f)) * std::min(lum, 4.0f);
+      const double v =
+          double(std::max(plane(runs.microNoWe, DebugPlane::W, n)[i] - plane(runs.microPlain, DebugPlane::W, n)[i],
+                          0.0f)) *
+          std::min(lum, 4.0f);
       integral[size_t(y + 1) * (W + 1) + x + 1] = v + integral[size_t(y) * (W + 1) + x + 1] +
-                                                  integral[size_t(y + 1) * (W + 1) + x] - integral[size_t(y) * (W + 1) + x];
+                                                  integral[size_t(y + 1) * (W + 1) + x] -
+                                                  integral[size_t(y) * (W + 1) + x];
     }
   double best = -1.0;
   Rect edge;
@@ -311,7 +329,8 @@ Rgb overviewWithMarks(const Options& o, const Rgb& centreImg) {
 Rgb holesOverCentre(const Run& micro, const Rgb& centreImg, size_t n) {
   Rgb holes = centreImg;
   for (size_t i = 0; i < n; ++i) {
-    const bool hl = plane(micro, DebugPlane::HoleLeft, n)[i] > 0.5f, hr = plane(micro, DebugPlane::HoleRight, n)[i] > 0.5f;
+    const bool hl = plane(micro, DebugPlane::HoleLeft, n)[i] > 0.5f,
+               hr = plane(micro, DebugPlane::HoleRight, n)[i] > 0.5f;
     float* p = holes.p.data() + i * 3;
     for (int c = 0; c < 3; ++c) p[c] *= 0.35f;
     if (hl) p[0] = 1.0f;
@@ -351,18 +370,20 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
 
   // Crops: rows of [on-surface | microdisparity (all weights) | microdisparity without the weight],
   // anaglyphs on top and the w map below; zoomed so that a row is at most 640 px wide.
-  auto zoomFor = [&](Rect r, int panels) { return std::max(1, std::min(6, (640 - 4 * (panels - 1)) / (panels * r.w))); };
+  auto zoomFor = [&](Rect r, int panels) {
+    return std::max(1, std::min(6, (640 - 4 * (panels - 1)) / (panels * r.w)));
+  };
   auto cropRow = [&](const std::vector<const Rgb*>& imgs, Rect r) {
     std::vector<Rgb> p;
     p.reserve(imgs.size());
     for (const Rgb* im : imgs) p.push_back(crop(*im, r, zoomFor(r, int(imgs.size()))));
     return hstack(p);
   };
-  const Rgb cropSpheres = vstack({cropRow({&anaOn, &anaPlain, &anaNoWc}, o.smallSphere),
-                                  cropRow({&centreImg, &wPlain, &wNoWc}, o.smallSphere),
-                                  cropRow({&anaOn, &anaPlain, &anaNoWc}, o.largeSphere),
-                                  cropRow({&centreImg, &wPlain, &wNoWc}, o.largeSphere)});
-  const Rgb cropEdge = vstack({cropRow({&anaOn, &anaPlain, &anaNoWe}, o.edge), cropRow({&centreImg, &wPlain, &wNoWe}, o.edge)});
+  const Rgb cropSpheres = vstack(
+      {cropRow({&anaOn, &anaPlain, &anaNoWc}, o.smallSphere), cropRow({&centreImg, &wPlain, &wNoWc}, o.smallSphere),
+       cropRow({&anaOn, &anaPlain, &anaNoWc}, o.largeSphere), cropRow({&centreImg, &wPlain, &wNoWc}, o.largeSphere)});
+  const Rgb cropEdge =
+      vstack({cropRow({&anaOn, &anaPlain, &anaNoWe}, o.edge), cropRow({&centreImg, &wPlain, &wNoWe}, o.edge)});
   // The constraints: [no constraints | with constraints], anaglyph and w, around each constraint.
   std::vector<Rgb> constraintRows;
   for (const Constraint& c : o.constraints) {
@@ -374,7 +395,8 @@ std::vector<Figure> makeFigures(const Options& o, const Runs& runs, const FloatI
   const int k = o.reduce;
   return {
       {"cyclopean.png", reduce(overviewWithMarks(o, centreImg), k)},
-      {"specular.png", reduce(tonemapped(std::vector<float>(spe.pixels.begin(), spe.pixels.end()), W, H, o.exposure), k)},
+      {"specular.png",
+       reduce(tonemapped(std::vector<float>(spe.pixels.begin(), spe.pixels.end()), W, H, o.exposure), k)},
       {"wc.png", reduce(heat(plane(micro, DebugPlane::Wc, n), W, H, 0.0f, 1.0f), k)},
       {"we.png", reduce(heat(plane(micro, DebugPlane::We, n), W, H, 0.0f, 1.0f), k)},
       {"wa.png", reduce(heat(logWa.data(), W, H, -2.0f, 2.0f), k)},
@@ -400,14 +422,16 @@ void printCaptionNumbers(const Options& o, const Runs& runs) {
     double s = 0;
     int count = 0;
     for (int y = std::max(c.y, 0); y < std::min(c.y + c.h, int(H)); ++y)
-      for (int x = std::max(c.x, 0); x < std::min(c.x + c.w, int(W)); ++x, ++count) s += plane(r, DebugPlane::W, n)[size_t(y) * W + size_t(x)];
+      for (int x = std::max(c.x, 0); x < std::min(c.x + c.w, int(W)); ++x, ++count)
+        s += plane(r, DebugPlane::W, n)[size_t(y) * W + size_t(x)];
     return count ? s / count : 0.0;
   };
-  std::printf("mean w (output px): small-sphere crop %.3f (without w_c %.3f), large-sphere crop %.3f (without w_c %.3f), "
-              "edge crop %.3f (without w_e %.3f)\n",
-              meanW(runs.microPlain, o.smallSphere), meanW(runs.microNoWc, o.smallSphere),
-              meanW(runs.microPlain, o.largeSphere), meanW(runs.microNoWc, o.largeSphere),
-              meanW(runs.microPlain, o.edge), meanW(runs.microNoWe, o.edge));
+  std::printf(
+      "mean w (output px): small-sphere crop %.3f (without w_c %.3f), large-sphere crop %.3f (without w_c %.3f), "
+      "edge crop %.3f (without w_e %.3f)\n",
+      meanW(runs.microPlain, o.smallSphere), meanW(runs.microNoWc, o.smallSphere),
+      meanW(runs.microPlain, o.largeSphere), meanW(runs.microNoWc, o.largeSphere), meanW(runs.microPlain, o.edge),
+      meanW(runs.microNoWe, o.edge));
 }
 
 int failWith(const std::string& message) {

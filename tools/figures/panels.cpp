@@ -1,7 +1,7 @@
 #include "panels.h"
 
-#include "io/image_io.h"
 #include <luster/display.h>
+#include "io/image_io.h"
 #include "metrics/metrics.h"
 
 #include <luster/reference.h>

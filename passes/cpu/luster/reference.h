@@ -26,10 +26,10 @@ using Vec4 = std::array<float, 4>;
 /// One cyclopean frame at input resolution, row-major, top row first.
 struct Frame {
   uint32_t width = 0, height = 0;
-  std::vector<float> depth;   ///< width * height
-  std::vector<Vec3> normal;   ///< view space, decoded
-  std::vector<Vec4> diffuse;  ///< linear
-  std::vector<Vec4> specular; ///< linear
+  std::vector<float> depth;    ///< width * height
+  std::vector<Vec3> normal;    ///< view space, decoded
+  std::vector<Vec4> diffuse;   ///< linear
+  std::vector<Vec4> specular;  ///< linear
 };
 
 /// The subset of DispatchDesc the algorithm depends on (no Vulkan handles).
@@ -51,11 +51,11 @@ struct Settings {
 /// passes/src/frame_constants.cpp from the same formulas).
 struct FrameConstants {
   float qScale = 0, qBias = 0, qFar = 0;  ///< q = 1/z = depth * qScale + qBias
-  float dispScale = 0;       ///< input px per unit of q: f_px(input) * b / 2
-  float qZeroParallax = 0;   ///< 1 / z_c
-  float maxDisparity = 0;    ///< input px
-  float wb = 0, wMax = 0;    ///< input px
-  int searchRadius = 0;      ///< ceil(wMax)
+  float dispScale = 0;                    ///< input px per unit of q: f_px(input) * b / 2
+  float qZeroParallax = 0;                ///< 1 / z_c
+  float maxDisparity = 0;                 ///< input px
+  float wb = 0, wMax = 0;                 ///< input px
+  int searchRadius = 0;                   ///< ceil(wMax)
 };
 
 /// Validates the projection and derives the constants. false: `error` names the problem.
@@ -75,7 +75,7 @@ void computeMaps(const Frame& frame, const Settings& settings, const FrameConsta
 /// Per 8x8 tile: the disparity range [lo, hi] an eye sample of that tile must search.
 struct TileRanges {
   uint32_t tilesX = 0, tilesY = 0;
-  std::vector<float> tileMin, tileMax;  ///< disparity over the tile's own pixels
+  std::vector<float> tileMin, tileMax;      ///< disparity over the tile's own pixels
   std::vector<std::array<float, 4>> range;  ///< (loLeft, hiLeft, loRight, hiRight)
 };
 
@@ -90,8 +90,8 @@ struct EyeSample {
 };
 
 /// Source selection and colour for eye sign g (+1 left, -1 right) at eye sample (x, y).
-EyeSample reprojectSample(const Frame& frame, const Maps& maps, const TileRanges& tiles,
-                          const Settings& settings, int g, int x, int y);
+EyeSample reprojectSample(const Frame& frame, const Maps& maps, const TileRanges& tiles, const Settings& settings,
+                          int g, int x, int y);
 
 /// Output images at W x H (input / supersample): per eye, diffuse and specular (linear, alpha =
 /// 1 - hole fraction), plus the per-sample source and hole maps at input resolution.

@@ -74,11 +74,11 @@ uint32_t version();
 /// Result of every call. Nothing is recorded or created when the result is not Success.
 enum class Result : int32_t {
   Success = 0,
-  InvalidArgument,      ///< a description field is out of range, null, non-finite or mismatched
-  UnsupportedFormat,    ///< a format is not in the supported lists below, or lacks a needed feature
-  UnsupportedDevice,    ///< the device lacks Vulkan 1.3 or VK_KHR_push_descriptor
-  OutOfDeviceMemory,    ///< an allocation of the library's own resources failed
-  VulkanError,          ///< any other Vulkan failure while creating the context's objects
+  InvalidArgument,    ///< a description field is out of range, null, non-finite or mismatched
+  UnsupportedFormat,  ///< a format is not in the supported lists below, or lacks a needed feature
+  UnsupportedDevice,  ///< the device lacks Vulkan 1.3 or VK_KHR_push_descriptor
+  OutOfDeviceMemory,  ///< an allocation of the library's own resources failed
+  VulkanError,        ///< any other Vulkan failure while creating the context's objects
 };
 
 /// A short English name of the result, e.g. "InvalidArgument".
@@ -158,8 +158,8 @@ struct ContextDesc {
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
   /// Vulkan 1.3 with VK_KHR_push_descriptor and the shaderStorageImageWriteWithoutFormat feature enabled.
   VkDevice device = VK_NULL_HANDLE;
-  uint32_t maxInputWidth = 0;        ///< largest W_in any dispatch will use, 1..16384
-  uint32_t maxInputHeight = 0;       ///< largest H_in, 1..16384
+  uint32_t maxInputWidth = 0;   ///< largest W_in any dispatch will use, 1..16384
+  uint32_t maxInputHeight = 0;  ///< largest H_in, 1..16384
   VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
   VkFormat normalFormat = VK_FORMAT_R16G16_SNORM;
   NormalEncoding normalEncoding = NormalEncoding::Octahedral;
@@ -227,15 +227,15 @@ struct DispatchDesc {
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   ImageRef normal, diffuse, specular;  ///< same size as depth
   ImageRef outputs[4];                 ///< see OutputForm for how many and which sizes
-  float projection[16] = {};    ///< centre camera, column-major, Vulkan clip space (see contract)
+  float projection[16] = {};           ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
-  StereoParams stereo;                 ///< the rig and the microdisparity settings
+  StereoParams stereo;  ///< the rig and the microdisparity settings
   DibrMode mode = DibrMode::Exact;
-  uint32_t searchSteps = 8;            ///< Search mode: 1..64
+  uint32_t searchSteps = 8;  ///< Search mode: 1..64
   SpecularMode specularMode = SpecularMode::Microdisparity;
   OutputForm form = OutputForm::StereoPair;
   OutputEncoding encoding = OutputEncoding::Linear;
-  float exposure = 1.0f;               ///< TonemappedSrgb only, > 0
+  float exposure = 1.0f;  ///< TonemappedSrgb only, > 0
   /// Optional: a buffer (STORAGE_BUFFER usage, >= debugMapsSize(W_in, H_in) bytes from the offset,
   /// offset a multiple of 256) receiving the DebugPlane planes of W_in * H_in floats each, row-major:
   /// w_c, w_e, w_a, w, wbar_L, wbar_R (centre view, input px), hole_L, hole_R, source_L, source_R
@@ -302,7 +302,7 @@ struct Statistics {
   uint32_t nonFinite = 0;         ///< input pixels with a non-finite depth (treated as the far plane)
   uint32_t holesLeft = 0;         ///< left-eye samples filled from the background (Exact mode)
   uint32_t holesRight = 0;
-  uint32_t outOfRange = 0;        ///< eye samples with no candidate in range (clamped sources)
+  uint32_t outOfRange = 0;  ///< eye samples with no candidate in range (clamped sources)
 };
 
 struct Context;  ///< opaque
