@@ -3,7 +3,7 @@
 // All images are linear RGBA float, row-major, top row first. Every display-space metric first
 // applies the same display transform as the PNG writer (engine/io/image_io.h,
 // writePngTonemapped): x * exposure -> luster_tonemap (ACES fit) -> luster_srgb_encode, per RGB
-// channel, in float with the functions of shaders/luster_shared.h. So a PSNR or SSIM number
+// channel, in float with the functions of luster/display.h. So a PSNR or SSIM number
 // describes the error in the pictures a person actually looks at, and highlight errors (where
 // the tonemap compresses) are not over-weighted the way linear-radiance MSE would weight them.
 //

@@ -56,11 +56,9 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
 
   const uint32_t ss = s.supersample ? s.supersample : 1;
   const uint32_t wo = wi / ss, ho = hi / ss;
-  uint32_t count = 1, ow = wo, oh = ho;
-  if (form == OutputForm::Layers) count = 4;
-  if (form == OutputForm::StereoPair) count = 2;
-  if (form == OutputForm::SideBySide) ow = 2 * wo;
-  if (form == OutputForm::TopBottom) oh = 2 * ho;
+  const uint32_t count = outputCount(form);
+  uint32_t ow = 0, oh = 0;
+  outputExtent(form, wo, ho, ow, oh);
   std::vector<Image> outs(count);
   for (Image& o : outs) {
     o = createImage(device_, std::max(ow, 1u), std::max(oh, 1u), VK_FORMAT_R32G32B32A32_SFLOAT,

@@ -111,7 +111,7 @@ bool run(const Frame& frame, const Settings& settings, Maps& maps, StereoResult&
 Vec4 composite(const Vec4& diffuse, const Vec4& specular);
 /// Dubois least-squares red-cyan anaglyph of two display-linear colours.
 Vec3 anaglyphDubois(const Vec3& left, const Vec3& right);
-/// Exposure, ACES fit, sRGB encoding (same functions as the shaders, from luster_shared.h).
+/// Exposure, ACES fit, sRGB encoding (same functions as the shaders, from luster/display.h).
 Vec4 encodeSrgb(const Vec4& linear, float exposure);
 
 }  // namespace luster::cpu
