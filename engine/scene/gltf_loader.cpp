@@ -2,6 +2,7 @@
 #include "scene/gltf_loader.h"
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_checks.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_materials.h"
 #include "scene/mesh_utils.h"
@@ -44,16 +45,6 @@ struct Ctx {
     warnedOnce[key] = true;
   }
 };
-
-std::string label(const std::string& kind, int index, const std::string& name) {
-  return kind + " " + std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
-}
-
-bool finiteAll(const std::vector<double>& v) {
-  for (double d : v)
-    if (!std::isfinite(d)) return false;
-  return true;
-}
 
 // Reads an optional attribute of `components` floats with the vertex count `n`.
 // Non-finite values are let through for the caller to repair (real exporters write NaN

@@ -1,5 +1,6 @@
 // Luster engine: glTF materials and textures -> Scene (see gltf_materials.h).
 #include "scene/gltf_materials.h"
+#include "scene/gltf_checks.h"
 
 #include "scene/gltf_loader.h"
 
@@ -24,16 +25,6 @@ struct MatCtx {
     if (warnings) warnings->push_back(w);
   }
 };
-
-std::string label(const std::string& kind, int index, const std::string& name) {
-  return kind + " " + std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
-}
-
-bool finiteAll(const std::vector<double>& v) {
-  for (double d : v)
-    if (!std::isfinite(d)) return false;
-  return true;
-}
 
 // Converts image `source` into a scene texture (cached per colour space).
 bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where, int& out, std::string& err) {
