@@ -245,8 +245,9 @@ struct DispatchDesc {
   VkDeviceSize debugMapsOffset = 0;
   /// Optional: a timestamp query pool with kTimestampCount queries from firstTimestamp, reset by
   /// the application. The library writes: [0] start, [1] after prepare, [2] after warpmap + tiles,
-  /// [3] after reproject (CopyFloor: [1] = [2] = [0]). Differences times timestampPeriod give the
-  /// per-pass GPU times.
+  /// [3] after reproject (a pass the frame does not run leaves its interval empty: CopyFloor and
+  /// on-surface frames with interaxial 0 run reproject alone). Differences times timestampPeriod
+  /// give the per-pass GPU times.
   VkQueryPool timestamps = VK_NULL_HANDLE;
   uint32_t firstTimestamp = 0;
   /// Which statistics slot this frame writes (< ContextDesc::maxFramesInFlight); e.g. the frame
@@ -299,7 +300,8 @@ inline VkDeviceSize debugMapsSize(uint32_t inputWidth, uint32_t inputHeight) {
 /// Counters of one frame slot's most recent dispatch, once its command buffer has completed.
 struct Statistics {
   uint32_t clampedDisparity = 0;  ///< input pixels whose |disparity| exceeded maxDisparityPx
-  uint32_t nonFinite = 0;         ///< input pixels with a non-finite depth (treated as the far plane)
+  uint32_t nonFinite = 0;         ///< input pixels with a non-finite depth (treated as the far plane); counted by
+                                  ///< prepare, so 0 for frames that skip it (CopyFloor, on-surface with interaxial 0)
   uint32_t holesLeft = 0;         ///< left-eye samples filled from the background (Exact mode)
   uint32_t holesRight = 0;
   uint32_t outOfRange = 0;  ///< eye samples with no candidate in range (clamped sources)
