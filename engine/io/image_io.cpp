@@ -214,7 +214,17 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
     FreeEXRHeader(&header);  // a failed parse may leave custom attributes allocated (found by fuzz_images)
     return false;
   }
-  for (int c = 0; c < header.num_channels; ++c) header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
+  // Only half and float channels are read (as float). tinyexr asserts instead of failing when a
+  // UINT channel is asked for as float, so refuse those first (found by fuzz_images).
+  for (int c = 0; c < header.num_channels; ++c) {
+    if (header.pixel_types[c] != TINYEXR_PIXELTYPE_HALF && header.pixel_types[c] != TINYEXR_PIXELTYPE_FLOAT) {
+      error = "Could not read " + path + ": channel " + std::string(header.channels[c].name) +
+              " is not a half or float channel (32-bit unsigned integer channels are not supported).";
+      FreeEXRHeader(&header);
+      return false;
+    }
+    header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
+  }
   EXRImage exr;
   InitEXRImage(&exr);
   if (LoadEXRImageFromFile(&exr, &header, path.c_str(), &err) != TINYEXR_SUCCESS) {
