@@ -58,25 +58,48 @@ int main(int argc, char** argv) {
   uint32_t width = 1280, height = 720;
   int frames = 3, repeats = 3;
   DevicePreference pref = DevicePreference::Auto;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--scene")
+  const char* usage =
+      "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
+      "[--device cpu|gpu]\n";
+  auto fail = [&](const std::string& why) {
+    std::fprintf(stderr, "luster-passes-bench: %s\n%s", why.c_str(), usage);
+    return 2;
+  };
+  auto count = [](const std::string& v, int& out) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (!end || *end || n < 1 || n > 1000) return false;
+    out = int(n);
+    return true;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    if (i + 1 >= argc) return fail(a + " needs a value");
+    const std::string v = argv[++i];
+    if (a == "--scene") {
       scenePath = v;
-    else if (a == "--size")
-      std::sscanf(v.c_str(), "%ux%u", &width, &height);
-    else if (a == "--frames")
-      frames = std::atoi(v.c_str());
-    else if (a == "--repeats")
-      repeats = std::atoi(v.c_str());
-    else if (a == "--only")
+    } else if (a == "--size") {
+      unsigned w = 0, h = 0;
+      char extra = 0;
+      if (std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w < 8 || h < 8 || w > 4096 || h > 4096)
+        return fail("--size must be WxH with sides in 8..4096");
+      width = w;
+      height = h;
+    } else if (a == "--frames") {
+      if (!count(v, frames)) return fail("--frames must be an integer in 1..1000");
+    } else if (a == "--repeats") {
+      if (!count(v, repeats)) return fail("--repeats must be an integer in 1..1000");
+    } else if (a == "--only") {
       filter = v;
-    else if (a == "--device")
+    } else if (a == "--device") {
+      if (v != "cpu" && v != "gpu") return fail("--device must be cpu or gpu");
       pref = v == "cpu" ? DevicePreference::Cpu : DevicePreference::Gpu;
-    else {
-      std::fprintf(stderr,
-                   "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
-                   "[--device cpu|gpu]\n");
-      return 2;
+    } else {
+      return fail("unknown option '" + a + "'");
     }
   }
   std::string error;
@@ -191,5 +214,10 @@ int main(int argc, char** argv) {
                 median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
+  if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
+    std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),
+                 dev->validationErrors().empty() ? "" : dev->validationErrors()[0].c_str());
+    return 3;
+  }
   return 0;
 }
