@@ -59,9 +59,14 @@ struct Context {
 FrameInputs frameInputs(const Context& c, const DispatchDesc& d);
 
 Result validateContextDesc(const ContextDesc& desc, std::string& error);
-/// Checks every field; on success `constants` holds the frame's derived constants (derived once).
-Result validateDispatchDesc(const Context& c, const DispatchDesc& d, shader::LusterPrepareParams& constants,
-                            std::string& error);
+/// What validation finds out about a dispatch, so recording never derives or looks it up again.
+struct ValidatedDispatch {
+  shader::LusterPrepareParams constants{};  ///< the frame's derived constants
+  VkPipeline reproject = VK_NULL_HANDLE;    ///< the variant's reproject pipeline
+};
+
+/// Checks every field; on success `out` holds the frame's constants and pipeline.
+Result validateDispatchDesc(const Context& c, const DispatchDesc& d, ValidatedDispatch& out, std::string& error);
 
 /// The reproject pipeline of a variant; `identity` for its interaxial = 0 twin.
 ReprojectKey reprojectKey(const VariantDesc& v, bool identity);

@@ -80,8 +80,8 @@ struct Push {
 Result validateDispatch(const Context* c, const DispatchDesc& d) {
   if (!c) return Result::InvalidArgument;
   std::string error;
-  LusterPrepareParams constants{};
-  Result r = validateDispatchDesc(*c, d, constants, error);
+  ValidatedDispatch checked;
+  Result r = validateDispatchDesc(*c, d, checked, error);
   if (r != Result::Success) c->message(r, error);
   return r;
 }
@@ -158,15 +158,15 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
 Result recordDispatch(Context* c, const DispatchDesc& d) {
   if (!c) return Result::InvalidArgument;
   std::string error;
-  LusterPrepareParams pp{};
-  Result r = validateDispatchDesc(*c, d, pp, error);
+  ValidatedDispatch checked;
+  Result r = validateDispatchDesc(*c, d, checked, error);
   if (r != Result::Success) {
     c->message(r, error);
     return r;
   }
   const FramePlan f = planFrame(d);
-  // Validation checked the variant was created; nothing is compiled here.
-  const VkPipeline reproject = findReprojectPipeline(*c, reprojectKey(variantOf(d), f.identity));
+  const LusterPrepareParams& pp = checked.constants;
+  const VkPipeline reproject = checked.reproject;  // created up front; nothing is compiled here
   const VkDeviceSize statsOffset = d.frameSlot * c->statsStride;
 
   const VkCommandBuffer cmd = d.commandBuffer;

@@ -156,8 +156,7 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
   return c.result;
 }
 
-Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::LusterPrepareParams& p,
-                            std::string& error) {
+Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, ValidatedDispatch& out, std::string& error) {
   Checker c{error};
   const ContextDesc& cd = ctx.desc;
   c.require(d.commandBuffer != VK_NULL_HANDLE, "DispatchDesc.commandBuffer is null");
@@ -234,7 +233,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
   c.require(d.frameSlot < cd.maxFramesInFlight, "DispatchDesc.frameSlot must be < ContextDesc.maxFramesInFlight");
   if (c.result != Result::Success) return c.result;
-  if (!findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.stereo.interaxial == 0.0f))) {
+  out.reproject = findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.stereo.interaxial == 0.0f));
+  if (!out.reproject) {
     return c.fail(Result::InvalidArgument,
                   "the dispatch's variant (DispatchDesc mode, searchSteps, specularMode, form, encoding, supersample, "
                   "debugMaps) is not declared in ContextDesc.variants; declare it or call createVariants first"),
@@ -242,7 +242,7 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, shader::L
   }
 
   std::string why;
-  if (!deriveFrameConstants(frameInputs(ctx, d), p, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
+  if (!deriveFrameConstants(frameInputs(ctx, d), out.constants, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
   return c.result;
 }
 
