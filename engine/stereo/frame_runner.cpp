@@ -6,13 +6,7 @@
 
 namespace luster::engine {
 
-void FrameRunner::onMessage(Result, const char* message, void* user) {
-  static_cast<FrameRunner*>(user)->lastMessage_ = message;
-}
-
-std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
-                                                 float maxDisparityPx, std::string& error) {
-  std::unique_ptr<FrameRunner> r(new FrameRunner(device));
+ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint32_t maxHeight) {
   ContextDesc cd;
   cd.physicalDevice = device.physicalDevice();
   cd.device = device.device();
@@ -23,6 +17,17 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   cd.normalEncoding = NormalEncoding::XyzSigned;
   cd.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
   cd.outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  return cd;
+}
+
+void FrameRunner::onMessage(Result, const char* message, void* user) {
+  static_cast<FrameRunner*>(user)->lastMessage_ = message;
+}
+
+std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
+                                                 float maxDisparityPx, std::string& error) {
+  std::unique_ptr<FrameRunner> r(new FrameRunner(device));
+  ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();

@@ -31,6 +31,11 @@ struct GpuFrameResult {
                              ///< the work itself, much less sensitive to a busy machine
 };
 
+/// A context description for in-memory frames at exact float formats (R32 depth, RGBA32F XyzSigned
+/// normals, RGBA32F colour and outputs): what FrameRunner uses, and what tests that drive the
+/// library directly start from.
+ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint32_t maxHeight);
+
 class FrameRunner {
  public:
   /// Creates a pass context for inputs up to maxWidth x maxHeight. nullptr + error on failure.

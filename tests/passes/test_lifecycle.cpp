@@ -31,16 +31,7 @@ struct Frame {
 class Lifecycle : public GpuTest {
  protected:
   ContextDesc contextDesc() {
-    ContextDesc cd;
-    cd.physicalDevice = device_->physicalDevice();
-    cd.device = device_->device();
-    cd.maxInputWidth = kW;
-    cd.maxInputHeight = kH;
-    cd.depthFormat = VK_FORMAT_R32_SFLOAT;
-    cd.normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    cd.normalEncoding = NormalEncoding::XyzSigned;
-    cd.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    cd.outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    ContextDesc cd = engine::exactFloatContextDesc(*device_, kW, kH);
     cd.onMessage = &Messages::callback;
     cd.messageUser = &msgs_;
     return cd;

@@ -50,16 +50,7 @@ class Validation : public GpuTest {
   }
 
   ContextDesc baseContext() {
-    ContextDesc cd;
-    cd.physicalDevice = device_->physicalDevice();
-    cd.device = device_->device();
-    cd.maxInputWidth = 64;
-    cd.maxInputHeight = 64;
-    cd.depthFormat = VK_FORMAT_R32_SFLOAT;
-    cd.normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    cd.normalEncoding = NormalEncoding::XyzSigned;
-    cd.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    cd.outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    ContextDesc cd = engine::exactFloatContextDesc(*device_, 64, 64);
     cd.onMessage = &Messages::callback;
     cd.messageUser = &msgs_;
     return cd;
