@@ -242,7 +242,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   }
 
   std::string why;
-  if (!deriveFrameConstants(frameInputs(ctx, d), out.constants, why)) c.fail(Result::InvalidArgument, "DispatchDesc." + why);
+  if (!deriveFrameConstants(frameInputs(ctx, d), out.constants, why))
+    c.fail(Result::InvalidArgument, "DispatchDesc." + why);
   return c.result;
 }
 
