@@ -55,6 +55,7 @@ LUSTER_CONST uint LUSTER_SPEC_MICRODISPARITY = 5;   // 0 on-surface, 1 microdisp
 LUSTER_CONST uint LUSTER_SPEC_NORMAL_ENCODING = 6;  // LUSTER_NORMALS_*
 LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
+LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -87,6 +88,7 @@ LUSTER_CONST uint LUSTER_BIND_PREPARE_TILES = 4;        // uint[] tile min/max, 
 LUSTER_CONST uint LUSTER_BIND_PREPARE_STATS = 5;        // uint[] LusterStats
 LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6;  // vec4[] constraints (x, y, h, eps)
 LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_PREPARE_ROUGHNESS = 8;    // sampler2D, nearest (the depth view when absent)
 // warpmap.comp
 LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
 LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)
@@ -128,7 +130,9 @@ LUSTER_CONST uint LUSTER_DEBUG_HOLE_L = 6;  // per eye sample (input resolution)
 LUSTER_CONST uint LUSTER_DEBUG_HOLE_R = 7;
 LUSTER_CONST uint LUSTER_DEBUG_SOURCE_L = 8;  // per eye sample: the chosen source x (sigma), input px
 LUSTER_CONST uint LUSTER_DEBUG_SOURCE_R = 9;
-LUSTER_CONST uint LUSTER_DEBUG_PLANES = 10;
+LUSTER_CONST uint LUSTER_DEBUG_WG = 10;  // glossiness term (1 without a roughness input)
+LUSTER_CONST uint LUSTER_DEBUG_WZ = 11;  // distance fade (1 with the fade off)
+LUSTER_CONST uint LUSTER_DEBUG_PLANES = 12;
 
 // ---------------------------------------------------------------------------
 // Push constants
@@ -154,6 +158,13 @@ struct LusterPrepareParams {
   float outputPerInput;  // 1 / supersample (constraint positions are in output px)
   float invInputWidth;   // 1 / inputWidth (texture coordinates of the depth gathers)
   float invInputHeight;
+  // w_z = smoothstep(t), t = clamp(q * fadeScale + fadeBias, 0, 1): 1 up to the fade distance z_f,
+  // 0 from 2 z_f on (fadeScale = 2 z_f, fadeBias = -1). Off: fadeScale = 0, fadeBias = 1 (w_z = 1 exactly).
+  float fadeScale;
+  float fadeBias;
+  // w_g = glossFloor + (1 - glossFloor) / sqrt(1 + roughness^4 * glossInvKnee4) (roughness input only).
+  float glossInvKnee4;  // 1 / glossRoughness^4
+  float glossFloor;
   float _pad0;
   float _pad1;
 };

@@ -1,6 +1,7 @@
 #include "stereo/frame_runner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <ctime>
 
@@ -29,6 +30,7 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   std::unique_ptr<FrameRunner> r(new FrameRunner(device));
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
+  cd.roughnessFormat = VK_FORMAT_R8_UNORM;  // frames with a roughness plane upload it as R8 (k / 255 is exact)
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);
@@ -58,6 +60,18 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
             uploadImage(device_, normal, normals.data(), n * 16) &&
             uploadImage(device_, diffuse, f.diffuse.data(), n * 16) &&
             uploadImage(device_, specular, f.specular.data(), n * 16);
+  // Optional roughness, quantised to R8_UNORM (values k / 255 reach the GPU unchanged).
+  const bool rough = !f.roughness.empty();
+  Image roughness{};
+  if (rough) {
+    roughness = createImage(device_, wi, hi, VK_FORMAT_R8_UNORM, inUsage);
+    std::vector<uint8_t> bytes(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const float r = std::isfinite(f.roughness[i]) ? std::min(std::max(f.roughness[i], 0.0f), 1.0f) : 1.0f;
+      bytes[i] = uint8_t(std::lround(r * 255.0f));
+    }
+    ok = ok && uploadImage(device_, roughness, bytes.data(), n);
+  }
 
   const uint32_t ss = s.supersample ? s.supersample : 1;
   const uint32_t wo = wi / ss, ho = hi / ss;
@@ -80,6 +94,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   d.normal = {normal.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   d.diffuse = {diffuse.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   d.specular = {specular.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
+  if (rough) d.roughness = {roughness.view, VK_FORMAT_R8_UNORM, wi, hi};
   for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
   std::memcpy(d.projection, s.projection, sizeof(d.projection));
   d.depthConvention = s.depthConvention;
@@ -189,6 +204,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   }
   for (Image& o : outs) destroyImage(device_, o);
   for (Image* im : {&depth, &normal, &diffuse, &specular}) destroyImage(device_, *im);
+  if (rough) destroyImage(device_, roughness);
   if (debugMaps) destroyBuffer(device_, debug);
   return result;
 }

@@ -49,6 +49,10 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   k.wb = p.wb;
   k.wMax = p.wMax;
   k.searchRadius = int(std::ceil(k.wMax));
+  k.fadeScale = p.fadeScale;
+  k.fadeBias = p.fadeBias;
+  k.glossInvKnee4 = p.glossInvKnee4;
+  k.glossFloor = p.glossFloor;
   return true;
 }
 
@@ -62,6 +66,9 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
   out.we.assign(n, 0.0f);
   out.wa.assign(n, 1.0f);
   out.w.assign(n, 0.0f);
+  out.wg.assign(n, 1.0f);
+  out.wz.assign(n, 0.0f);
+  const bool rough = !f.roughness.empty();
   out.wbarLeft.assign(n, 0.0f);
   out.wbarRight.assign(n, 0.0f);
   out.clamped = out.nonFinite = 0;
@@ -125,8 +132,25 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       sum = std::min(std::max(sum, -kMaxConstraintStrength), kMaxConstraintStrength);
       const float wa = std::exp2(sum);
 
+      // w_z: smoothstep in q, 1 up to the fade distance, 0 from twice it; exactly 1 when off.
+      const float t = std::min(std::max(q[i] * k.fadeScale + k.fadeBias, 0.0f), 1.0f);
+      const float wz = t * t * (3.0f - 2.0f * t);
+
+      // w_g: glossiness from the perceptual roughness (alpha = r^2), only with the input.
+      float wg = 1.0f;
+      if (rough) {
+        float r = f.roughness[i];
+        r = finite(r) ? std::min(std::max(r, 0.0f), 1.0f) : 1.0f;
+        const float r2 = r * r;
+        wg = k.glossFloor + (1.0f - k.glossFloor) / std::sqrt(1.0f + r2 * r2 * k.glossInvKnee4);
+      }
+
       float w = k.wb * wc * we * wa;
+      if (rough) w *= wg;
+      w *= wz;
       w = finite(w) ? std::min(std::max(w, 0.0f), k.wMax) : 0.0f;
+      out.wg[i] = wg;
+      out.wz[i] = wz;
       out.wc[i] = wc;
       out.we[i] = we;
       out.wa[i] = wa;

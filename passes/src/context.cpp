@@ -139,7 +139,8 @@ Result createObjects(Context& c) {
                   {LUSTER_BIND_PREPARE_TILES, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_STATS, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr},
-                  {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr}},
+                  {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr},
+                  {LUSTER_BIND_PREPARE_ROUGHNESS, SMP, N}},
                  sizeof(LusterPrepareParams), c.prepareLayout, c.preparePipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
@@ -176,10 +177,17 @@ Result createObjects(Context& c) {
   const uint32_t enc = uint32_t(c.desc.normalEncoding);
   for (uint32_t dbg = 0; dbg < 2; ++dbg) {
     for (uint32_t weights = 0; weights < 2; ++weights) {
-      c.prepare[weights][dbg] =
-          makePipeline(c, c.prepareModule, c.preparePipeLayout,
-                       {{LUSTER_SPEC_NORMAL_ENCODING, enc}, {LUSTER_SPEC_DEBUG, dbg}, {LUSTER_SPEC_WEIGHTS, weights}});
-      if (!c.prepare[weights][dbg]) return Result::VulkanError;
+      // w_g is a spec constant: frames without a roughness input run the pipeline without it.
+      const uint32_t roughVariants = weights != 0 && c.desc.roughnessFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
+      for (uint32_t rough = 0; rough < roughVariants; ++rough) {
+        VkPipeline& pipe = c.prepare[weights][dbg][rough];
+        pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                            {{LUSTER_SPEC_NORMAL_ENCODING, enc},
+                             {LUSTER_SPEC_DEBUG, dbg},
+                             {LUSTER_SPEC_WEIGHTS, weights},
+                             {LUSTER_SPEC_ROUGHNESS, rough}});
+        if (!pipe) return Result::VulkanError;
+      }
     }
     c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
     if (!c.warp[dbg]) return Result::VulkanError;
@@ -361,9 +369,10 @@ void destroyContext(Context* c) {
   const VkDevice dev = c->desc.device;
   const VkAllocationCallbacks* a = c->desc.allocator;
   for (auto& [key, pipe] : c->reproject) vkDestroyPipeline(dev, pipe, a);
-  for (VkPipeline p :
-       {c->prepare[0][0], c->prepare[0][1], c->prepare[1][0], c->prepare[1][1], c->warp[0], c->warp[1], c->tiles})
-    vkDestroyPipeline(dev, p, a);
+  for (auto& byWeights : c->prepare)
+    for (auto& byDebug : byWeights)
+      for (VkPipeline p : byDebug) vkDestroyPipeline(dev, p, a);  // null handles are ignored
+  for (VkPipeline p : {c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);
   for (VkPipelineLayout l : {c->preparePipeLayout, c->warpPipeLayout, c->tilesPipeLayout, c->reprojectPipeLayout})

@@ -29,6 +29,20 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
     error = "projection does not match depthConvention (1/z must be positive and larger at the near plane)";
     return false;
   }
+  // The glossiness and distance terms' settings (checked here so the CPU reference refuses them too).
+  const MicrodisparitySettings& md = d.stereo.microdisparity;
+  if (!(std::isfinite(md.glossRoughness) && md.glossRoughness > 0.0f)) {
+    error = "stereo.microdisparity.glossRoughness must be finite and > 0";
+    return false;
+  }
+  if (!(md.glossFloor >= 0.0f && md.glossFloor <= 1.0f)) {  // also false for NaN
+    error = "stereo.microdisparity.glossFloor must be in [0, 1]";
+    return false;
+  }
+  if (!(std::isfinite(md.fadeDistance) && md.fadeDistance >= 0.0f)) {
+    error = "stereo.microdisparity.fadeDistance must be finite and >= 0 (0: derived from zeroParallaxDistance)";
+    return false;
+  }
   const uint32_t ss = d.supersample;
   const float fss = float(ss);
   p.inputWidth = int(d.inputWidth);
@@ -49,12 +63,23 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p.outputPerInput = 1.0f / fss;
   p.invInputWidth = 1.0f / float(d.inputWidth);
   p.invInputHeight = 1.0f / float(d.inputHeight);
+  // w_z: t = clamp(q * fadeScale + fadeBias, 0, 1) is 1 at q = 1/z_f and 0 at q = 1/(2 z_f).
+  const float zFade = md.fadeDistance > 0.0f ? md.fadeDistance : kFadeZeroParallaxMultiple * d.stereo.zeroParallaxDistance;
+  p.fadeScale = md.distanceFade ? 2.0f * zFade : 0.0f;
+  p.fadeBias = md.distanceFade ? -1.0f : 1.0f;
+  const float knee2 = md.glossRoughness * md.glossRoughness;
+  p.glossInvKnee4 = 1.0f / (knee2 * knee2);
+  p.glossFloor = md.glossFloor;
+  p._pad0 = p._pad1 = 0.0f;
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
-  const float derived[] = {p.qScale, p.qBias, p.qFar, p.dispScale, p.qZeroParallax, p.maxDisparity, p.wb, p.wMax};
+  const float derived[] = {p.qScale, p.qBias,     p.qFar,         p.dispScale,
+                           p.qZeroParallax, p.maxDisparity, p.wb, p.wMax, p.fadeScale, p.glossInvKnee4};
   for (float v : derived) {
     if (!std::isfinite(v)) {
-      error = "projection, interaxial or zeroParallaxDistance give a non-finite derived constant (overflow)";
+      error =
+          "projection, interaxial, zeroParallaxDistance, fadeDistance or glossRoughness give a non-finite derived "
+          "constant (overflow)";
       return false;
     }
   }

@@ -199,7 +199,13 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, statsOffset, c->statsStride);
     p.buffer(LUSTER_BIND_PREPARE_CONSTRAINTS, c->buffer, c->constraints);
     p.buffer(LUSTER_BIND_PREPARE_DEBUG, debugBuffer, debugOffset, debugSize);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[f.weights ? 1 : 0][f.debug]);
+    // Without a roughness input the binding repeats the depth view: the pipeline never reads it.
+    const bool rough = f.weights && d.roughness.view != VK_NULL_HANDLE;
+    if (rough)
+      p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.roughness.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    else
+      p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.depth.view, d.depthLayout);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
     vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);

@@ -9,10 +9,12 @@
 
 namespace luster::shader {
 
-static_assert(sizeof(LusterPrepareParams) == 80, "LusterPrepareParams: 20 scalars");
+static_assert(sizeof(LusterPrepareParams) == 96, "LusterPrepareParams: 24 scalars");
 static_assert(offsetof(LusterPrepareParams, qScale) == 16, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, outputPerInput) == 60, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, invInputWidth) == 64, "LusterPrepareParams layout");
+static_assert(offsetof(LusterPrepareParams, fadeScale) == 72, "LusterPrepareParams layout");
+static_assert(offsetof(LusterPrepareParams, glossFloor) == 84, "LusterPrepareParams layout");
 static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
 static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
 static_assert(sizeof(LusterReprojectParams) == 32, "LusterReprojectParams layout");
@@ -28,7 +30,8 @@ static_assert(LUSTER_DEBUG_PLANES == uint32_t(DebugPlane::Count) && LUSTER_DEBUG
                   LUSTER_DEBUG_HOLE_L == uint32_t(DebugPlane::HoleLeft) &&
                   LUSTER_DEBUG_HOLE_R == uint32_t(DebugPlane::HoleRight) &&
                   LUSTER_DEBUG_SOURCE_L == uint32_t(DebugPlane::SourceLeft) &&
-                  LUSTER_DEBUG_SOURCE_R == uint32_t(DebugPlane::SourceRight),
+                  LUSTER_DEBUG_SOURCE_R == uint32_t(DebugPlane::SourceRight) &&
+                  LUSTER_DEBUG_WG == uint32_t(DebugPlane::Wg) && LUSTER_DEBUG_WZ == uint32_t(DebugPlane::Wz),
               "DebugPlane is the shader's LUSTER_DEBUG_* order");
 // The public limits restate the shader header's: tie them so neither can drift.
 static_assert(kMaxConstraints == LUSTER_MAX_CONSTRAINTS, "kMaxConstraints");

@@ -137,6 +137,9 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
              {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM})) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat is not one of the supported output formats");
   }
+  if (!oneOf(d.roughnessFormat, {VK_FORMAT_UNDEFINED, VK_FORMAT_R8_UNORM, VK_FORMAT_R16_SFLOAT})) {
+    c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat must be VK_FORMAT_UNDEFINED, R8_UNORM or R16_SFLOAT");
+  }
   if (c.result != Result::Success) return c.result;
 
   // The device must actually support what the passes do with each format.
@@ -153,6 +156,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat cannot be sampled with linear filtering on this device");
   if (!(features(d.outputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
+  if (d.roughnessFormat != VK_FORMAT_UNDEFINED && !(features(d.roughnessFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat cannot be sampled on this device");
   return c.result;
 }
 
@@ -174,6 +179,11 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   checkImage(c, d.normal, "DispatchDesc.normal", cd.normalFormat, wi, hi);
   checkImage(c, d.diffuse, "DispatchDesc.diffuse", cd.colorFormat, wi, hi);
   checkImage(c, d.specular, "DispatchDesc.specular", cd.colorFormat, wi, hi);
+  if (d.roughness.view != VK_NULL_HANDLE) {  // optional
+    if (c.require(cd.roughnessFormat != VK_FORMAT_UNDEFINED,
+                  "DispatchDesc.roughness is given but ContextDesc.roughnessFormat is VK_FORMAT_UNDEFINED"))
+      checkImage(c, d.roughness, "DispatchDesc.roughness", cd.roughnessFormat, wi, hi);
+  }
   c.require(d.depthLayout == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL ||
                 d.depthLayout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
                 d.depthLayout == VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL ||

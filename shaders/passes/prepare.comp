@@ -11,10 +11,12 @@ layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
+layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_NORMAL) uniform sampler2D luster_normal;
+layout(set = 0, binding = LUSTER_BIND_PREPARE_ROUGHNESS) uniform sampler2D luster_roughness;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DISP, std430) writeonly buffer Disp { float luster_disp[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_WEIGHT, std430) writeonly buffer Weight { float luster_weight[]; };
 // [0, n): ordered min per tile then per tile row; [n, 2n): ordered max. n = tiles + tile rows.
@@ -44,6 +46,8 @@ void main() {
       luster_debug[LUSTER_DEBUG_WE * plane + i] = r.we;
       luster_debug[LUSTER_DEBUG_WA * plane + i] = r.wa;
       luster_debug[LUSTER_DEBUG_W * plane + i] = r.w;
+      luster_debug[LUSTER_DEBUG_WG * plane + i] = r.wg;
+      luster_debug[LUSTER_DEBUG_WZ * plane + i] = r.wz;
     }
   }
   // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup.

@@ -230,6 +230,29 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
        "exposure"},
       {"debugMapsOffset 100", [](DispatchDesc& d, auto&) { d.debugMapsOffset = 100; }, "debugMapsOffset"},
       {"depth layout GENERAL", [](DispatchDesc& d, auto&) { d.depthLayout = VK_IMAGE_LAYOUT_GENERAL; }, "depthLayout"},
+      // The glossiness and distance terms (docs/passes.md).
+      {"roughness without a context format", [view](DispatchDesc& d, auto&) { d.roughness = {view, VK_FORMAT_R8_UNORM, kW, kH}; },
+       "roughnessFormat"},
+      {"glossRoughness 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = 0.0f; },
+       "glossRoughness"},
+      {"glossRoughness negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = -0.3f; },
+       "glossRoughness"},
+      {"glossRoughness NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = kNaN; },
+       "glossRoughness"},
+      {"glossFloor negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossFloor = -0.01f; },
+       "glossFloor"},
+      {"glossFloor above 1", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossFloor = 1.5f; }, "glossFloor"},
+      {"glossFloor NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossFloor = kNaN; }, "glossFloor"},
+      {"fadeDistance negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.fadeDistance = -1.0f; },
+       "fadeDistance"},
+      {"fadeDistance NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.fadeDistance = kNaN; },
+       "fadeDistance"},
+      {"fadeDistance Inf",
+       [](DispatchDesc& d, auto&) {
+         d.stereo.microdisparity.distanceFade = true;
+         d.stereo.microdisparity.fadeDistance = kInf;
+       },
+       "fadeDistance"},
   };
   for (const DispatchCase& c : cases) {
     SCOPED_TRACE(c.name);
@@ -319,6 +342,8 @@ TEST_F(Validation, EveryInvalidContextArgumentIsRejectedAndNamed) {
        Result::UnsupportedFormat, "colorFormat"},
       {"output format B8G8R8A8 sRGB", [](ContextDesc& c) { c.outputFormat = VK_FORMAT_B8G8R8A8_SRGB; },
        Result::UnsupportedFormat, "outputFormat"},
+      {"roughness format R32", [](ContextDesc& c) { c.roughnessFormat = VK_FORMAT_R32_SFLOAT; },
+       Result::UnsupportedFormat, "roughnessFormat"},
   };
   for (const ContextCase& c : cases) {
     SCOPED_TRACE(c.name);

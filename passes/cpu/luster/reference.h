@@ -30,6 +30,8 @@ struct Frame {
   std::vector<Vec3> normal;    ///< view space, decoded
   std::vector<Vec4> diffuse;   ///< linear
   std::vector<Vec4> specular;  ///< linear
+  /// Optional perceptual roughness (what DispatchDesc::roughness samples to); empty: absent (no w_g).
+  std::vector<float> roughness;
 };
 
 /// The subset of DispatchDesc the algorithm depends on (no Vulkan handles).
@@ -56,6 +58,8 @@ struct FrameConstants {
   float maxDisparity = 0;                 ///< input px
   float wb = 0, wMax = 0;                 ///< input px
   int searchRadius = 0;                   ///< ceil(wMax)
+  float fadeScale = 0, fadeBias = 1;      ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
+  float glossInvKnee4 = 0, glossFloor = 0;  ///< w_g = floor + (1 - floor) / sqrt(1 + r^4 * invKnee4)
 };
 
 /// Validates the projection and derives the constants. false: `error` names the problem.
@@ -66,6 +70,7 @@ struct Maps {
   uint32_t width = 0, height = 0;
   std::vector<float> disparity;  ///< left-eye disparity d, input px (right eye: -d)
   std::vector<float> wc, we, wa, w;
+  std::vector<float> wg, wz;  ///< glossiness term (1 without roughness), distance term (1 with the fade off)
   std::vector<float> wbarLeft, wbarRight;
   uint32_t clamped = 0, nonFinite = 0;
 };

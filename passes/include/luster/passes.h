@@ -50,6 +50,11 @@
 //   projection's near plane: metres if the scene is in metres).
 // Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
 //   background). The `fast` and `search` modes do not detect holes (alpha 1).
+// Roughness (DispatchDesc::roughness, optional). Sampled image, same size as depth, R8_UNORM or
+//   R16_SFLOAT as ContextDesc::roughnessFormat declares: PERCEPTUAL roughness as glTF defines it
+//   (GGX alpha = roughness^2), in the red channel; values are clamped to [0, 1], non-finite reads as
+//   1 (the most reduced shift, never 0). Given, w gets the glossiness term w_g (docs/passes.md);
+//   absent, w is exactly what it is without the term.
 // Microdisparity units. w_b and the documented clamp are in OUTPUT pixels; constraint positions in
 //   output pixels (pixel centres at +0.5); eps in 1 / output px^2.
 // ===============================================================================
@@ -165,6 +170,9 @@ struct ContextDesc {
   NormalEncoding normalEncoding = NormalEncoding::Octahedral;
   VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  ///< diffuse and specular
   VkFormat outputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  /// Optional roughness input (DispatchDesc::roughness): VK_FORMAT_R8_UNORM or VK_FORMAT_R16_SFLOAT.
+  /// VK_FORMAT_UNDEFINED (the default): dispatches give none, and no roughness pipelines are made.
+  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;
   /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
   /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
   float maxDisparityPx = 128.0f;
@@ -200,7 +208,19 @@ struct MicrodisparitySettings {
   float edgeThreshold = 0.02f;  ///< edge if |laplacian(1/z)| > edgeThreshold * (1/z); > 0; scale-free
   const Constraint* constraints = nullptr;
   uint32_t constraintCount = 0;  ///< <= kMaxConstraints
+  /// Glossiness term w_g (only when DispatchDesc::roughness is given):
+  /// w_g = glossFloor + (1 - glossFloor) / sqrt(1 + (roughness / glossRoughness)^4), i.e. the
+  /// threshold ratio of a GGX highlight whose lobe width grows with alpha = roughness^2 (docs/passes.md).
+  float glossRoughness = 0.3f;  ///< perceptual roughness where the highlight stops counting as sharp; finite, > 0
+  float glossFloor = 0.25f;     ///< the shift kept by the blurriest highlight, in [0, 1]
+  /// Distance fade w_z: 1 up to fadeDistance, a smoothstep in 1/z to 0 at 2 * fadeDistance.
+  bool distanceFade = false;  ///< false: w_z = 1 (w exactly as without the term)
+  float fadeDistance = 0.0f;  ///< view-space units, finite, >= 0; 0: kFadeZeroParallaxMultiple * z_c
 };
+
+/// The default fade distance of the distance term, as a multiple of the zero-parallax distance z_c
+/// (MicrodisparitySettings::fadeDistance = 0): scale-free, so it works at any scene scale.
+constexpr float kFadeZeroParallaxMultiple = 4.0f;
 
 /// The stereo rig and the microdisparity settings of a frame: everything about the stereo effect
 /// that is not an image, a handle or the camera. Handle-free, so the CPU reference, the engine and
@@ -226,6 +246,9 @@ struct DispatchDesc {
   ImageRef depth;            ///< its size is the input size W_in x H_in (<= the context's maxima)
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   ImageRef normal, diffuse, specular;  ///< same size as depth
+  /// Optional perceptual roughness (see the contract), same size as depth, format
+  /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
+  ImageRef roughness;
   ImageRef outputs[4];                 ///< see OutputForm for how many and which sizes
   float projection[16] = {};           ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
@@ -282,7 +305,9 @@ enum class DebugPlane : uint32_t {
   HoleRight = 7,
   SourceLeft = 8,
   SourceRight = 9,
-  Count = 10,
+  Wg = 10,
+  Wz = 11,
+  Count = 12,
 };
 /// Index of the first float of `plane` in a debug-map buffer of a W_in x H_in input.
 inline size_t debugPlaneOffset(DebugPlane plane, uint32_t inputWidth, uint32_t inputHeight) {

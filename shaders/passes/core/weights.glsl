@@ -1,6 +1,7 @@
 // Luster core: disparity and the microdisparity weights of one centre pixel (paper section 3).
 // Needs: LusterPrepareParams P; sampler2D luster_depth, luster_normal; constraint buffer
-// luster_constraints[]; spec constant LUSTER_NORMAL_ENC.
+// luster_constraints[]; spec constants LUSTER_NORMAL_ENC, LUSTER_ROUGHNESS (with sampler2D
+// luster_roughness).
 #ifndef LUSTER_WEIGHTS_GLSL
 #define LUSTER_WEIGHTS_GLSL
 
@@ -29,7 +30,7 @@ struct LusterWeights {
   float disparity;  // left eye, input px, clamped
   bool clamped;
   bool nonFinite;
-  float wc, we, wa, w;
+  float wc, we, wa, wg, wz, w;
 };
 
 // Disparity (left eye, input px) of one depth value, clamped to the search limit.
@@ -45,7 +46,7 @@ LusterWeights luster_disparity_only(ivec2 p) {
   float depth = texelFetch(luster_depth, p, 0).r;
   r.nonFinite = !luster_finite(depth);
   r.disparity = luster_disparity_of(depth, r.clamped);
-  r.wc = r.we = r.wa = r.w = 0.0;
+  r.wc = r.we = r.wa = r.wg = r.wz = r.w = 0.0;
   return r;
 }
 
@@ -84,7 +85,23 @@ LusterWeights luster_weights(ivec2 p) {
   }
   r.wa = exp2(clamp(s, -LUSTER_MAX_CONSTRAINT_STRENGTH, LUSTER_MAX_CONSTRAINT_STRENGTH));
 
+  // w_z: smoothstep in q from 1 at the fade distance to 0 at twice it; exactly 1 when off
+  // (fadeScale 0, fadeBias 1), so a frame without the fade multiplies by 1.0.
+  float t = clamp(q * P.fadeScale + P.fadeBias, 0.0, 1.0);
+  r.wz = t * t * (3.0 - 2.0 * t);
+
+  // w_g: the glossiness term of the roughness input (the spec constant removes it otherwise).
+  r.wg = 1.0;
+  if (LUSTER_ROUGHNESS != 0u) {
+    float rough = texelFetch(luster_roughness, p, 0).r;
+    rough = luster_finite(rough) ? clamp(rough, 0.0, 1.0) : 1.0;
+    float r2 = rough * rough;
+    r.wg = P.glossFloor + (1.0 - P.glossFloor) / sqrt(1.0 + r2 * r2 * P.glossInvKnee4);
+  }
+
   float w = P.wb * r.wc * r.we * r.wa;
+  if (LUSTER_ROUGHNESS != 0u) w *= r.wg;
+  w *= r.wz;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
   r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
   return r;
