@@ -93,12 +93,22 @@ bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options
       !writePngTonemapped((dir / "composite_preview.png").string(), composite, o.exposure, error)) {
     return false;
   }
+  {  // the roughness target (R8_UNORM): what the glossiness term w_g reads with --gloss
+    std::vector<uint8_t> bytes;
+    if (!readbackImage(dev, t.roughness, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) || bytes.size() < depth.size()) {
+      error = "reading back the G-buffer's roughness target failed.";
+      return false;
+    }
+    std::vector<float> rough(depth.size());
+    for (size_t k = 0; k < rough.size(); ++k) rough[k] = float(bytes[k]) / 255.0f;
+    if (!engine::writeExrMap((dir / "roughness.exr").string(), w, h, rough, error)) return false;
+  }
   if (!debug.mapped) return true;  // the maps exist for the performance path only
-  const char* planes[8] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
   const float* base = static_cast<const float*>(debug.mapped);
-  for (int p = 0; p < 8; ++p) {
-    std::vector<float> v(base + size_t(p) * w * h, base + size_t(p + 1) * w * h);
-    if (!engine::writeExrMap((dir / (std::string(planes[p]) + ".exr")).string(), w, h, v, error)) return false;
+  for (int k = 0; k < kMapCount; ++k) {  // the viewer's maps: w_c .. hole_R, w_g, w_z
+    const float* plane = base + debugPlaneOffset(kMapPlanes[k], w, h);
+    std::vector<float> v(plane, plane + size_t(w) * h);
+    if (!engine::writeExrMap((dir / (std::string(kMapNames[k]) + ".exr")).string(), w, h, v, error)) return false;
   }
   return true;
 }

@@ -18,7 +18,8 @@ const char* kHelp =
     "  --scene FILE            .gltf, .glb or scene description .json (default: the built-in scene)\n"
     "  --size WxH              output size per eye (default 1280x720)\n"
     "  --dump DIR              write the last frame's inputs (depth, normal, diffuse, specular) and maps\n"
-    "                          (w_c, w_e, w_a, w, wbar_L, wbar_R, hole_L, hole_R) as float EXR\n"
+    "                          (w_c, w_e, w_a, w, wbar_L, wbar_R, hole_L, hole_R, w_g, w_z) as float EXR,\n"
+    "                          and the roughness target as roughness.exr\n"
     "  --device cpu|gpu        lavapipe or a GPU (default: $LUSTER_DEVICE, else a GPU if any)\n"
     "  --method M              perf (default) | two-view-physical | two-view-on-surface | two-view-microdisparity\n"
     "  --mode fast|search|exact  DIBR mode of the performance path (default exact)\n"
@@ -28,12 +29,16 @@ const char* kHelp =
     "  --interaxial B          eye separation, scene units (default 0.065)\n"
     "  --zero-parallax Z       zero-parallax distance, scene units (default 3)\n"
     "  --wb PX --cmax C --edge-threshold T   microdisparity settings (defaults 1.5, 0.03, 0.02)\n"
+    "  --gloss                 hand the G-buffer's roughness to the passes: glossiness term w_g\n"
+    "  --gloss-roughness R --gloss-floor F   its knee and floor (defaults 0.3, 0.25)\n"
+    "  --fade                  distance fade w_z from 4 x the zero-parallax distance (to 8 x)\n"
+    "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
     "  --help                  this text\n"
     "Viewer options:\n"
     "  --view V                anaglyph (default) | sbs | tb | left | right | w_c | w_e | w_a | w | wbar_L | wbar_R\n"
-    "                          | hole_L | hole_R (maps: performance path only)\n"
+    "                          | hole_L | hole_R | w_g | w_z (maps: performance path only)\n"
     "  --constraints FILE      artistic constraints (default <scene>.constraints.json beside the scene)\n"
     "  --free                  start walking freely       --pause   start paused\n"
     "  --no-ui                 hide the control panel     --no-vsync  MAILBOX/IMMEDIATE if offered\n"
@@ -45,7 +50,7 @@ const char* kHelp =
     "  --save-at-exit          save the constraints file when the viewer exits (automation)\n"
     "Viewer keys:\n"
     "  1-6 anaglyph / side-by-side / top-bottom / left / right / map;  M next map (w_c w_e w_a w wbar_L wbar_R hole_L "
-    "hole_R)\n"
+    "hole_R w_g w_z)\n"
     "  G highlight: physical / on-surface / microdisparity;  T two-view reference <-> performance path\n"
     "  B DIBR fast / search / exact;  X supersampling 1 <-> 2;  H panel;  P screenshot;  Esc quit\n"
     "  F free walk <-> walkthrough;  W A S D Q E move (Shift faster), right mouse button held: look\n"
@@ -162,16 +167,26 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (!number(o.stereo.rig.microdisparity.cmax, 1e-6f, 1e6f)) return false;
     } else if (a == "--edge-threshold") {
       if (!number(o.stereo.rig.microdisparity.edgeThreshold, 1e-6f, 1e6f)) return false;
+    } else if (a == "--gloss") {
+      o.stereo.roughness = true;
+    } else if (a == "--gloss-roughness") {
+      if (!number(o.stereo.rig.microdisparity.glossRoughness, 1e-3f, 1e3f)) return false;
+    } else if (a == "--gloss-floor") {
+      if (!number(o.stereo.rig.microdisparity.glossFloor, 0.0f, 1.0f)) return false;
+    } else if (a == "--fade") {
+      o.stereo.rig.microdisparity.distanceFade = true;
+    } else if (a == "--fade-distance") {
+      if (!number(o.stereo.rig.microdisparity.fadeDistance, 0.0f, 1e9f)) return false;
+      o.stereo.rig.microdisparity.distanceFade = true;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
     } else if (a == "--view") {
       if (!value()) return false;
       static const char* const kViews[] = {"anaglyph", "sbs", "tb", "left", "right"};
-      static const char* const kMaps[] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
       bool found = false;
       for (int k = 0; k < 5 && !found; ++k) found = std::strcmp(v, kViews[k]) == 0 && ((o.view = k), true);
-      for (int k = 0; k < 8 && !found; ++k)
-        found = std::strcmp(v, kMaps[k]) == 0 && ((o.view = 5), (o.mapPlane = k), true);
+      for (int k = 0; k < kMapCount && !found; ++k)
+        found = std::strcmp(v, kMapNames[k]) == 0 && ((o.view = 5), (o.mapPlane = k), true);
       if (!found)
         return error = "--view must be anaglyph, sbs, tb, left, right or a map name, not '" + std::string(v) + "'.",
                false;

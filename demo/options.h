@@ -23,7 +23,7 @@ struct Options {
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map
-  int mapPlane = 0;        ///< LUSTER_DEBUG_* plane shown by view 5
+  int mapPlane = 0;        ///< index into kMapNames / kMapPlanes of the map shown by view 5
   int quitAfter = 0;       ///< exit after presenting N frames (0: run until closed)
   std::string screenshot;  ///< PNG of the last presented frame (read back from the swapchain)
   int viewCycle = 0;       ///< automation: switch to the next view mode every N presented frames
@@ -38,6 +38,14 @@ struct Options {
   float clickX = 0, clickY = 0;
   bool saveAtExit = false;  ///< automation: write the constraints file when the viewer exits
 };
+
+/// The debug maps the viewer shows and --view names, in the M key's order, and their DebugPlane.
+inline constexpr int kMapCount = 10;
+inline constexpr const char* kMapNames[kMapCount] = {"w_c",    "w_e",    "w_a", "w",  "wbar_L",
+                                                     "wbar_R", "hole_L", "hole_R", "w_g", "w_z"};
+inline constexpr DebugPlane kMapPlanes[kMapCount] = {
+    DebugPlane::Wc,       DebugPlane::We,        DebugPlane::Wa, DebugPlane::W,  DebugPlane::WbarLeft,
+    DebugPlane::WbarRight, DebugPlane::HoleLeft, DebugPlane::HoleRight, DebugPlane::Wg, DebugPlane::Wz};
 
 extern const char* kHelp;
 

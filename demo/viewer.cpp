@@ -272,7 +272,7 @@ void Viewer::setDisplayParams(const FramePlan& plan) {
   const uint32_t ss = plan.ss;
   const VkExtent2D ext = window_->extent();
   pp_.view = int(s_.view);
-  pp_.plane = s_.mapPlane;
+  pp_.plane = int(kMapPlanes[s_.mapPlane % kMapCount]);
   pp_.outW = int(o_.width), pp_.outH = int(o_.height);
   pp_.inW = int(o_.width * ss), pp_.inH = int(o_.height * ss);
   pp_.hasMaps = plan.wantMaps ? 1 : 0;

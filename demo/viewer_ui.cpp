@@ -43,15 +43,14 @@ void ViewerState::say(const std::string& text) {
 
 const char* viewName(engine::DisplayView v, int plane) {
   static const char* const kViews[] = {"anaglyph", "side-by-side", "top-bottom", "left eye", "right eye"};
-  static const char* const kMaps[] = {"w_c", "w_e", "w_a", "w", "wbar_L", "wbar_R", "hole_L", "hole_R"};
-  return v == engine::DisplayView::Map ? kMaps[plane & 7] : kViews[int(v)];
+  return v == engine::DisplayView::Map ? kMapNames[plane % kMapCount] : kViews[int(v)];
 }
 
 void nextViewInCycle(ViewerState& s) {
   if (s.view != engine::DisplayView::Map) {
     s.view = engine::DisplayView(int(s.view) + 1);
     if (s.view == engine::DisplayView::Map) s.mapPlane = 0;
-  } else if (++s.mapPlane == 8) {
+  } else if (++s.mapPlane == kMapCount) {
     s.view = engine::DisplayView::Anaglyph;
     s.mapPlane = 0;
   }
@@ -94,7 +93,7 @@ void handleKey(ViewerState& s, int key, int mods) {
       s.quit = true;
       break;
     case GLFW_KEY_M:
-      if (s.view == engine::DisplayView::Map) s.mapPlane = (s.mapPlane + 1) % 8;
+      if (s.view == engine::DisplayView::Map) s.mapPlane = (s.mapPlane + 1) % kMapCount;
       s.view = engine::DisplayView::Map;
       break;
     case GLFW_KEY_G:
@@ -161,9 +160,9 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   ImGui::Combo("view (1-6)", &view, views, 6);
   s.view = engine::DisplayView(view);
   if (s.view == engine::DisplayView::Map) {
-    const char* maps[] = {"w_c",    "w_e",   "w_a (as s = log2)", "w", "wbar_L (signed)", "wbar_R (signed)",
-                          "hole_L", "hole_R"};
-    ImGui::Combo("map (M)", &s.mapPlane, maps, 8);
+    const char* maps[kMapCount] = {"w_c",    "w_e",    "w_a (as s = log2)", "w",   "wbar_L (signed)",
+                                   "wbar_R (signed)", "hole_L", "hole_R", "w_g (gloss)", "w_z (distance fade)"};
+    ImGui::Combo("map (M)", &s.mapPlane, maps, kMapCount);
     if (!s.mapsAvailable()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "maps need the performance path (T)");
   }
   int h = int(s.highlight);
@@ -185,6 +184,14 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   ImGui::SliderFloat("c_max", &s.stereo.rig.microdisparity.cmax, 0.001f, 0.3f, "%.4f", ImGuiSliderFlags_Logarithmic);
   ImGui::SliderFloat("edge threshold", &s.stereo.rig.microdisparity.edgeThreshold, 0.001f, 0.3f, "%.4f",
                      ImGuiSliderFlags_Logarithmic);
+  ImGui::Checkbox("glossiness term w_g", &s.stereo.roughness);
+  if (s.stereo.roughness) {
+    ImGui::SliderFloat("gloss knee (roughness)", &s.stereo.rig.microdisparity.glossRoughness, 0.05f, 1.0f, "%.2f");
+    ImGui::SliderFloat("gloss floor", &s.stereo.rig.microdisparity.glossFloor, 0.0f, 1.0f, "%.2f");
+  }
+  ImGui::Checkbox("distance fade w_z", &s.stereo.rig.microdisparity.distanceFade);
+  if (s.stereo.rig.microdisparity.distanceFade)
+    ImGui::SliderFloat("fade distance (0: 4 z_c)", &s.stereo.rig.microdisparity.fadeDistance, 0.0f, 100.0f, "%.2f");
   ImGui::SliderFloat("interaxial", &s.stereo.rig.interaxial, 0.0f, 0.3f, "%.4f");
   ImGui::SliderFloat("zero parallax", &s.stereo.rig.zeroParallaxDistance, 0.2f, 30.0f, "%.2f",
                      ImGuiSliderFlags_Logarithmic);

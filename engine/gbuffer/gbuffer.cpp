@@ -90,7 +90,7 @@ struct GBufferPass::Impl {
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward) const {
-    return {device->device(), layout, forward, kNormalFormat, radiance, kForwardFormat, kDepthFormat};
+    return {device->device(), layout, forward, kNormalFormat, radiance, kForwardFormat, kDepthFormat, kRoughnessFormat};
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
   void drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width, uint32_t height) const;
@@ -309,6 +309,7 @@ GBufferTargets GBufferPass::createTargets(uint32_t width, uint32_t height) {
   t.normal = createImage(dev, width, height, kNormalFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.diffuse = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.specular = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
+  t.roughness = createImage(dev, width, height, kRoughnessFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.viewParams = createBuffer(dev, sizeof(LusterEngView),
                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   return t;
@@ -321,6 +322,7 @@ void GBufferPass::destroyTargets(GBufferTargets& t) {
   destroyImage(dev, t.normal);
   destroyImage(dev, t.diffuse);
   destroyImage(dev, t.specular);
+  destroyImage(dev, t.roughness);
   destroyBuffer(dev, t.viewParams);
   t = GBufferTargets{};
 }
@@ -431,7 +433,7 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   Impl& p = *impl_;
   p.updateView(cmd, t.viewParams, params);
   // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
     imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
   depthToAttachment(cmd, t.depth);
@@ -441,14 +443,14 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   VkClearValue far{};
   far.depthStencil = {0.0f, 0};  // reversed-Z: 0 is infinitely far
   const VkImageLayout attachment = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  VkRenderingAttachmentInfo color[3] = {clearedAttachment(t.normal, attachment, black),
-                                        clearedAttachment(t.diffuse, attachment, black),
-                                        clearedAttachment(t.specular, attachment, black)};
+  VkRenderingAttachmentInfo color[4] = {
+      clearedAttachment(t.normal, attachment, black), clearedAttachment(t.diffuse, attachment, black),
+      clearedAttachment(t.specular, attachment, black), clearedAttachment(t.roughness, attachment, black)};
   VkRenderingAttachmentInfo depth = clearedAttachment(t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {t.width, t.height}};
   ri.layerCount = 1;
-  ri.colorAttachmentCount = 3;
+  ri.colorAttachmentCount = 4;
   ri.pColorAttachments = color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
@@ -456,7 +458,7 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular})
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
     imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
                  kReadAccess);

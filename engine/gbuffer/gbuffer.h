@@ -8,6 +8,8 @@
 //                                  (0,0,1): recognise sky by depth == 0, never by the normal
 //   diffuse   B10G11R11_UFLOAT     linear HDR radiance, view independent (falls back to RGBA16F)
 //   specular  B10G11R11_UFLOAT     linear HDR radiance shaded from ViewParams::shadingEye
+//   roughness R8_UNORM             perceptual (glTF) roughness of the shading, for the glossiness
+//                                  term w_g of the passes (DispatchDesc::roughness); sky = 0
 // After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
 // to compute and fragment sampled reads and to transfer reads.
 //
@@ -36,6 +38,7 @@ struct ViewParams {
 struct GBufferTargets {
   uint32_t width = 0, height = 0;
   Image depth, normal, diffuse, specular;
+  Image roughness;  ///< R8_UNORM perceptual roughness (kRoughnessFormat)
   Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
 };
 
@@ -68,6 +71,7 @@ class GBufferPass {
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
   static constexpr VkFormat kForwardFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kRoughnessFormat = VK_FORMAT_R8_UNORM;
 
  private:
   GBufferPass() = default;

@@ -64,11 +64,11 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
-  VkPipelineColorBlendAttachmentState cb[3] = {};
+  VkPipelineColorBlendAttachmentState cb[4] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
-  // The forward variant has one colour target; its shader's locations 1 and 2 are never written
+  // The forward variant has one colour target; its shader's locations 1 to 3 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.forward ? 1u : 3u;
+  const uint32_t colorCount = g.forward ? 1u : 4u;
   VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cbs.attachmentCount = colorCount;
   cbs.pAttachments = cb;
@@ -77,7 +77,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dy.dynamicStateCount = 4;
   dy.pDynamicStates = dyn;
-  const VkFormat gbufferFormats[3] = {g.normalFormat, g.radianceFormat, g.radianceFormat};
+  const VkFormat gbufferFormats[4] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat};
   VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rci.colorAttachmentCount = colorCount;
   rci.pColorAttachmentFormats = g.forward ? &g.forwardFormat : gbufferFormats;

@@ -1,7 +1,7 @@
 // Luster engine: the graphics pipelines of the G-buffer pass (gbuffer.vert + gbuffer.frag).
 //
 // Two variants of one shader pair, chosen by the fragment shader's LUSTER_ENG_SPEC_FORWARD
-// specialization constant: the G-buffer (normal, diffuse, specular colour targets) and the
+// specialization constant: the G-buffer (normal, diffuse, specular, roughness colour targets) and the
 // forward variant (one colour target, diffuse + specular). Everything else (vertex input, depth
 // test, dynamic state, layout) is shared, so both rasterise the same fragments.
 #pragma once
@@ -20,6 +20,7 @@ struct GBufferPipelineDesc {
   VkFormat radianceFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour targets 1 and 2
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

@@ -43,13 +43,14 @@ struct StereoRenderer::Impl {
     return t;
   }
 
-  DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t, OutputForm form) const {
+  DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t, OutputForm form, bool roughness) const {
     DispatchDesc d;
     d.commandBuffer = cmd;
     d.depth = ref(t.depth);
     d.normal = ref(t.normal);
     d.diffuse = ref(t.diffuse);
     d.specular = ref(t.specular);
+    if (roughness) d.roughness = ref(t.roughness);  // the glossiness term w_g
     d.form = form == OutputForm::StereoPair ? OutputForm::StereoPair : OutputForm::Layers;
     return d;
   }
@@ -86,6 +87,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   cd.normalEncoding = NormalEncoding::Octahedral;
   cd.colorFormat = m.gbuffer->radianceFormat();
   cd.outputFormat = kLayerFormat;
+  cd.roughnessFormat = GBufferPass::kRoughnessFormat;
   cd.onMessage = &Impl::onMessage;
   cd.messageUser = &m;
   const Result res = createContext(cd, &m.passes);
@@ -171,7 +173,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     const uint32_t ss = s.supersample == 2 ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
     m.gbuffer->record(cmd, t, {view, proj, centreEye});
-    DispatchDesc d = m.baseDesc(cmd, t, s.form);
+    DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
     d.supersample = ss;
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
     std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
@@ -192,7 +194,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
-      DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form);
+      DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form, s.roughness);
       std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
       d.stereo = s.rig;
       d.stereo.interaxial = 0.0f;

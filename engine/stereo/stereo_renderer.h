@@ -52,6 +52,9 @@ struct StereoSettings {
   /// Optional debug-map buffer for the performance path (see DispatchDesc::debugMaps): its planes
   /// are at the cyclopean input size s*W x s*H.
   VkBuffer debugMaps = VK_NULL_HANDLE;
+  /// Hand the G-buffer's roughness target to the passes (DispatchDesc::roughness): w gets the
+  /// glossiness term w_g (settings in rig.microdisparity). false: no roughness input, no w_g.
+  bool roughness = false;
 };
 
 /// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.

@@ -26,6 +26,7 @@ layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = fa
 layout(location = 0) out vec4 outColor0;
 layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
 layout(location = 2) out vec4 outSpecular;
+layout(location = 3) out vec4 outRoughness;  // R8_UNORM: perceptual roughness (the passes' w_g input)
 
 const float PI = 3.14159265358979;
 
@@ -125,4 +126,5 @@ void main() {
   outColor0 = vec4(luster_eng_oct_encode(normalize(mat3(view.view) * N)), 0.0, 0.0);
   outDiffuse = vec4(diffuse, 1.0);
   outSpecular = vec4(specular, 1.0);
+  outRoughness = vec4(roughness, 0.0, 0.0, 0.0);
 }
