@@ -165,8 +165,11 @@ struct LusterPrepareParams {
   // w_g = glossFloor + (1 - glossFloor) / sqrt(1 + roughness^4 * glossInvKnee4) (roughness input only).
   float glossInvKnee4;  // 1 / glossRoughness^4
   float glossFloor;
+  // w_c: the angular quantisation of the normal format (rad). An error dn of the normal moves the
+  // slope g = tan(angle) by (1 + g^2) dn, so |h| below slopeNoise * (1 + (g_l^2 + g_r^2) / 2) is noise
+  // and is not counted (0 for 32-bit float normals: h exactly the paper's).
+  float slopeNoise;
   float _pad0;
-  float _pad1;
 };
 
 struct LusterWarpParams {

@@ -33,6 +33,7 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   in.supersample = s.supersample;
   in.maxDisparityPx = s.maxDisparityPx;
   in.stereo = s.stereo;
+  in.normalFormat = s.normalFormat;
   in.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
   shader::LusterPrepareParams p{};
   static thread_local std::string message;  // *error points here until the next call on this thread
@@ -53,6 +54,7 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   k.fadeBias = p.fadeBias;
   k.glossInvKnee4 = p.glossInvKnee4;
   k.glossFloor = p.glossFloor;
+  k.slopeNoise = p.slopeNoise;
   return true;
 }
 
@@ -110,8 +112,12 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       // w_c: curvature from the horizontal derivative of the slope, per output pixel.
       // The pixel's own normal must be valid too, though h_x does not read it.
       const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
-      const float h = (gr - gl) * 0.5f * float(s.supersample);
-      const bool ownOk = finite(g[i]) && std::fabs(g[i]) < kMaxOwnSlope;
+      // |h| less what the normal format's quantisation can cause: (1 + g^2) per radian of error.
+      const float noiseL = k.slopeNoise * (1.0f + gl * gl), noiseR = k.slopeNoise * (1.0f + gr * gr);
+      const float h = std::max(std::fabs((gr - gl) * 0.5f) - 0.5f * (noiseL + noiseR), 0.0f) * float(s.supersample);
+      // Edge-on pixel, unless it and its neighbours share one slope (a plane through the view axis).
+      const bool planar = std::fabs(g[i] - gl) <= noiseL && std::fabs(gr - g[i]) <= noiseR;
+      const bool ownOk = finite(g[i]) && (planar || std::fabs(g[i]) < kMaxOwnSlope);
       const float wc = ownOk && finite(h)
                            ? std::min(std::max(1.0f - std::fabs(h) / s.stereo.microdisparity.cmax, 0.0f), 1.0f)
                            : 0.0f;

@@ -5,6 +5,30 @@
 
 namespace luster {
 
+float normalQuantisation(VkFormat f) {
+  // Two quantisation steps of the encoded components (octahedral coordinates or xyz in [-1, 1]):
+  // the octahedral map stretches angles by up to ~2 against its coordinates, xyz decoding by ~1.
+  switch (f) {
+    case VK_FORMAT_R8G8_SNORM:
+    case VK_FORMAT_R8G8B8A8_SNORM:
+      return 2.0f / 127.0f;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+      return 4.0f / 255.0f;
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+      return 4.0f / 1023.0f;
+    case VK_FORMAT_R16G16_SNORM:
+    case VK_FORMAT_R16G16B16A16_SNORM:
+      return 2.0f / 32767.0f;
+    case VK_FORMAT_R16G16B16A16_UNORM:
+      return 4.0f / 65535.0f;
+    case VK_FORMAT_R16G16_SFLOAT:
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+      return 2.0f / 2048.0f;  // half floats: 11 significant bits near 1
+    default:
+      return 0.0f;  // 32-bit floats: exact for this purpose
+  }
+}
+
 bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, std::string& error) {
   const float* m = d.projection;  // m[col * 4 + row]
   for (int i = 0; i < 16; ++i) {
@@ -70,7 +94,8 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   const float knee2 = md.glossRoughness * md.glossRoughness;
   p.glossInvKnee4 = 1.0f / (knee2 * knee2);
   p.glossFloor = md.glossFloor;
-  p._pad0 = p._pad1 = 0.0f;
+  p.slopeNoise = normalQuantisation(d.normalFormat);
+  p._pad0 = 0.0f;
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
   const float derived[] = {p.qScale, p.qBias,     p.qFar,         p.dispScale,

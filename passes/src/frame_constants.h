@@ -20,7 +20,12 @@ struct FrameInputs {
   uint32_t supersample = 1;
   float maxDisparityPx = 128.0f;  ///< output px (the context's value)
   StereoParams stereo;            ///< the constraints themselves are not read, only their count
+  /// The normal input's format: its quantisation sets the curvature noise floor (slopeNoise).
+  VkFormat normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 };
+
+/// Angular quantisation (rad) of a normal format: about two steps of its encoding; 0 for 32-bit floats.
+float normalQuantisation(VkFormat normalFormat);
 
 /// false with `error` naming the problem (a projection that is not a perspective matrix in the
 /// documented layout, or a derived constant that overflows).

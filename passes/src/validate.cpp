@@ -65,6 +65,7 @@ FrameInputs frameInputs(const Context& c, const DispatchDesc& d) {
   in.supersample = d.supersample;
   in.maxDisparityPx = c.desc.maxDisparityPx;
   in.stereo = d.stereo;
+  in.normalFormat = c.desc.normalFormat;
   return in;
 }
 

@@ -1,6 +1,7 @@
 // The glossiness term w_g (roughness input) and the distance fade w_z (docs/passes.md, "Beyond the
 // paper"): their shape on the CPU reference, GPU = CPU, and that frames without them keep exactly
-// the maps they had before the terms existed.
+// the maps they had before the terms existed. Also the two rules that keep w_c stable over time:
+// planes through the view axis are not edge-on, and the normal format's quantisation is not curvature.
 #include "gpu_fixture.h"
 #include "synthetic.h"
 
@@ -153,6 +154,50 @@ TEST(GlossAndFade, AbsentInputsAndDefaultsKeepTodaysMapsBitForBit) {
   for (size_t i = 0; i < m.w.size(); ++i) ASSERT_TRUE(sameBits(m.w[i], m2.w[i])) << "pixel " << i;
   EXPECT_EQ(m.wbarLeft, m2.wbarLeft);
   EXPECT_EQ(m.wbarRight, m2.wbarRight);
+}
+
+TEST(StableCurvature, APlaneThroughTheViewAxisKeepsItsShift) {
+  // A corridor wall seen straight down the corridor: n = (1, 0, 0) in view space, n_z = 0, so its
+  // slope is at the 1e4 clamp on every pixel. It is a plane (the slope does not change), so w_c = 1;
+  // a single such pixel among facing ones stays edge-on (w_c = 0).
+  cpu::Settings s = planeSettings();
+  cpu::Frame f = planarFrame(16, 8, 3.0f);
+  for (auto& n : f.normal) n = {1.0f, 0.0f, 0.0f};
+  cpu::FrameConstants k;
+  const char* why = nullptr;
+  ASSERT_TRUE(cpu::deriveConstants(s, f.width, k, &why)) << why;
+  cpu::Maps m;
+  cpu::computeMaps(f, s, k, m);
+  for (size_t i = 0; i < m.wc.size(); ++i) EXPECT_EQ(m.wc[i], 1.0f) << i;
+  cpu::Frame one = planarFrame(16, 8, 3.0f);
+  one.normal[4 * 16 + 8] = {1.0f, 0.0f, 0.0f};
+  cpu::computeMaps(one, s, k, m);
+  EXPECT_EQ(m.wc[4 * 16 + 8], 0.0f) << "an isolated edge-on pixel is a silhouette";
+}
+
+TEST(StableCurvature, OneQuantisationStepOfTheNormalIsNotCurvature) {
+  // A plane seen at a grazing angle (n_z = 0.01, slope ~100) whose normals step by one
+  // quantisation step of R16G16_SNORM octahedral (3e-5 rad): exact slopes differ by (1 + g^2) 3e-5
+  // ~ 0.3 per pixel, ten times c_max. Declared as R16G16_SNORM normals, that is noise: w_c = 1.
+  // Declared as exact floats (no noise floor) the same normals read as curvature: w_c = 0.
+  cpu::Settings s = planeSettings();
+  cpu::Frame f = planarFrame(16, 8, 3.0f);
+  const float a0 = std::atan2(1.0f, 0.01f);
+  for (size_t i = 0; i < f.normal.size(); ++i) {
+    const float a = a0 + ((i % 16) / 2 % 2 ? 3e-5f : 0.0f);  // pairs of columns, so x - 1 and x + 1 differ
+    f.normal[i] = {std::sin(a), 0.0f, std::cos(a)};
+  }
+  auto wcAt = [&](VkFormat format) {
+    s.normalFormat = format;
+    cpu::FrameConstants k;
+    const char* why = nullptr;
+    EXPECT_TRUE(cpu::deriveConstants(s, f.width, k, &why)) << why;
+    cpu::Maps m;
+    cpu::computeMaps(f, s, k, m);
+    return m.wc[4 * 16 + 8];
+  };
+  EXPECT_EQ(wcAt(VK_FORMAT_R16G16_SNORM), 1.0f);
+  EXPECT_EQ(wcAt(VK_FORMAT_R32G32B32A32_SFLOAT), 0.0f);
 }
 
 class GlossFadeGpu : public GpuTest {};

@@ -308,6 +308,7 @@ class RenderedInputs : public GpuTest {
     s.stereo.microdisparity.cmax = 0.1f;
     // One raising and one lowering constraint (output px), so w_a is exercised away from 1.
     s.constraints = {{0.3f * kW, 0.55f * kH, 1.0f, 2e-3f}, {0.72f * kW, 0.5f * kH, -1.5f, 1.5e-3f}};
+    s.normalFormat = engine::GBufferPass::kNormalFormat;  // the curvature noise floor of the G-buffer's normals
     return s;
   }
 

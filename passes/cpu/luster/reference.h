@@ -47,6 +47,9 @@ struct Settings {
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;
   SpecularMode specular = SpecularMode::Microdisparity;
+  /// The format the normals were stored in before decoding (ContextDesc::normalFormat on the GPU):
+  /// its quantisation is the curvature noise floor. Decoded exact floats: R32G32B32A32_SFLOAT (0).
+  VkFormat normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 };
 
 /// Derived per-frame constants (the host side of the GPU path derives the same numbers in
@@ -60,6 +63,7 @@ struct FrameConstants {
   int searchRadius = 0;                   ///< ceil(wMax)
   float fadeScale = 0, fadeBias = 1;      ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
   float glossInvKnee4 = 0, glossFloor = 0;  ///< w_g = floor + (1 - floor) / sqrt(1 + r^4 * invKnee4)
+  float slopeNoise = 0;                     ///< w_c's noise floor (rad), from Settings::normalFormat
 };
 
 /// Validates the projection and derives the constants. false: `error` names the problem.

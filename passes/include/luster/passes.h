@@ -29,8 +29,11 @@
 //   the viewer), encoded as ContextDesc::normalEncoding says. Zero or non-finite normals are
 //   allowed: they mean "infinite curvature" and the pixel and its two horizontal neighbours get no
 //   microdisparity. The slope n_x / n_z is taken with |n_z| >= 1e-4 |n|, so an edge-on silhouette
-//   gets w_c = 0 while a floor seen level (n_x = n_z = 0) has slope 0. Front- and back-facing
-//   normals are handled alike (the slope does not depend on the normal's sign).
+//   gets w_c = 0 while a floor seen level (n_x = n_z = 0) has slope 0, and a pixel whose slope
+//   equals both neighbours' (a plane through the view axis, e.g. a corridor wall) is not edge-on.
+//   Slope differences that the quantisation of ContextDesc::normalFormat can cause are not counted
+//   as curvature (none for 32-bit float normals). Front- and back-facing normals are handled alike
+//   (the slope does not depend on the normal's sign).
 // Diffuse, specular (DispatchDesc::diffuse, ::specular). Sampled images, LINEAR radiance (HDR),
 //   same size as depth. The specular layer must be shaded from the centre (cyclopean) eye.
 //   A non-finite colour texel is read as 0: it darkens only the eye samples that interpolate it

@@ -67,8 +67,15 @@ LusterWeights luster_weights(ivec2 p) {
   bool okL = luster_slope(p + ivec2(-1, 0), gl);
   bool okR = luster_slope(p + ivec2(1, 0), gr);
   bool okC = luster_slope(p, gc);
-  float h = (gr - gl) * 0.5 * P.curvatureScale;
-  okC = okC && abs(gc) < LUSTER_MAX_OWN_SLOPE;  // the pixel itself seen edge-on
+  // |h| less the slope error the normal format's quantisation can cause: a slope g = tan(angle)
+  // moves by (1 + g^2) per radian of normal error (docs/passes.md, "Temporal behaviour").
+  float noiseL = P.slopeNoise * (1.0 + gl * gl), noiseR = P.slopeNoise * (1.0 + gr * gr);
+  float h = max(abs((gr - gl) * 0.5) - 0.5 * (noiseL + noiseR), 0.0) * P.curvatureScale;
+  // The pixel itself seen edge-on, unless it and both neighbours have the same slope (within the
+  // noise): then it is a plane through the view axis (a corridor wall seen straight on), which is
+  // smooth in screen space; only a slope that changes there is a silhouette.
+  bool planar = abs(gc - gl) <= noiseL && abs(gr - gc) <= noiseR;
+  okC = okC && (planar || abs(gc) < LUSTER_MAX_OWN_SLOPE);
   r.wc = (okL && okR && okC && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
 
   // w_e: 3x3 Laplacian of 1/z, relative to 1/z (zero on planes, independent of scene scale).
