@@ -56,6 +56,7 @@ LUSTER_CONST uint LUSTER_SPEC_NORMAL_ENCODING = 6;  // LUSTER_NORMALS_*
 LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
+LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the distance fade w_z
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -159,7 +160,7 @@ struct LusterPrepareParams {
   float invInputWidth;   // 1 / inputWidth (texture coordinates of the depth gathers)
   float invInputHeight;
   // w_z = smoothstep(t), t = clamp(q * fadeScale + fadeBias, 0, 1): 1 up to the fade distance z_f,
-  // 0 from 2 z_f on (fadeScale = 2 z_f, fadeBias = -1). Off: fadeScale = 0, fadeBias = 1 (w_z = 1 exactly).
+  // 0 from 2 z_f on (fadeScale = 2 z_f, fadeBias = -1); only with LUSTER_SPEC_FADE (off: 0 and 1).
   float fadeScale;
   float fadeBias;
   // w_g = glossFloor + (1 - glossFloor) / sqrt(1 + roughness^4 * glossInvKnee4) (roughness input only).

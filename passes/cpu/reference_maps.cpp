@@ -71,6 +71,7 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
   out.wg.assign(n, 1.0f);
   out.wz.assign(n, 0.0f);
   const bool rough = !f.roughness.empty();
+  const bool fade = s.stereo.microdisparity.distanceFade;
   out.wbarLeft.assign(n, 0.0f);
   out.wbarRight.assign(n, 0.0f);
   out.clamped = out.nonFinite = 0;
@@ -138,9 +139,12 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       sum = std::min(std::max(sum, -kMaxConstraintStrength), kMaxConstraintStrength);
       const float wa = std::exp2(sum);
 
-      // w_z: smoothstep in q, 1 up to the fade distance, 0 from twice it; exactly 1 when off.
-      const float t = std::min(std::max(q[i] * k.fadeScale + k.fadeBias, 0.0f), 1.0f);
-      const float wz = t * t * (3.0f - 2.0f * t);
+      // w_z: smoothstep in q, 1 up to the fade distance, 0 from twice it (only with the fade on).
+      float wz = 1.0f;
+      if (fade) {
+        const float t = std::min(std::max(q[i] * k.fadeScale + k.fadeBias, 0.0f), 1.0f);
+        wz = t * t * (3.0f - 2.0f * t);
+      }
 
       // w_g: glossiness from the perceptual roughness (alpha = r^2), only with the input.
       float wg = 1.0f;
@@ -153,7 +157,7 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
 
       float w = k.wb * wc * we * wa;
       if (rough) w *= wg;
-      w *= wz;
+      if (fade) w *= wz;
       w = finite(w) ? std::min(std::max(w, 0.0f), k.wMax) : 0.0f;
       out.wg[i] = wg;
       out.wz[i] = wz;

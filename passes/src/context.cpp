@@ -177,16 +177,21 @@ Result createObjects(Context& c) {
   const uint32_t enc = uint32_t(c.desc.normalEncoding);
   for (uint32_t dbg = 0; dbg < 2; ++dbg) {
     for (uint32_t weights = 0; weights < 2; ++weights) {
-      // w_g is a spec constant: frames without a roughness input run the pipeline without it.
+      // w_g and w_z are spec constants: frames without a roughness input or without the fade run
+      // the pipeline without them (the same code as before the terms existed).
       const uint32_t roughVariants = weights != 0 && c.desc.roughnessFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
+      const uint32_t fadeVariants = weights != 0 ? 2 : 1;
       for (uint32_t rough = 0; rough < roughVariants; ++rough) {
-        VkPipeline& pipe = c.prepare[weights][dbg][rough];
-        pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
-                            {{LUSTER_SPEC_NORMAL_ENCODING, enc},
-                             {LUSTER_SPEC_DEBUG, dbg},
-                             {LUSTER_SPEC_WEIGHTS, weights},
-                             {LUSTER_SPEC_ROUGHNESS, rough}});
-        if (!pipe) return Result::VulkanError;
+        for (uint32_t fade = 0; fade < fadeVariants; ++fade) {
+          VkPipeline& pipe = c.prepare[weights][dbg][rough][fade];
+          pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                              {{LUSTER_SPEC_NORMAL_ENCODING, enc},
+                               {LUSTER_SPEC_DEBUG, dbg},
+                               {LUSTER_SPEC_WEIGHTS, weights},
+                               {LUSTER_SPEC_ROUGHNESS, rough},
+                               {LUSTER_SPEC_FADE, fade}});
+          if (!pipe) return Result::VulkanError;
+        }
       }
     }
     c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
@@ -371,7 +376,8 @@ void destroyContext(Context* c) {
   for (auto& [key, pipe] : c->reproject) vkDestroyPipeline(dev, pipe, a);
   for (auto& byWeights : c->prepare)
     for (auto& byDebug : byWeights)
-      for (VkPipeline p : byDebug) vkDestroyPipeline(dev, p, a);  // null handles are ignored
+      for (auto& byRough : byDebug)
+        for (VkPipeline p : byRough) vkDestroyPipeline(dev, p, a);  // null handles are ignored
   for (VkPipeline p : {c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);

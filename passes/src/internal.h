@@ -39,8 +39,9 @@ struct Context {
                    tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
   VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
                  reprojectModule = VK_NULL_HANDLE;
-  // prepare[weights][debug][roughness] (roughness pipelines only with ContextDesc::roughnessFormat), warp[debug]
-  VkPipeline prepare[2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
+  // prepare[weights][debug][roughness][fade] (roughness pipelines only with ContextDesc::roughnessFormat,
+  // roughness and fade only where weights are computed), warp[debug]
+  VkPipeline prepare[2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
   std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
 
   VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates

@@ -205,7 +205,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
       p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.roughness.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     else
       p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.depth.view, d.depthLayout);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0]);
+    const bool fade = f.weights && d.stereo.microdisparity.distanceFade;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
     vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);

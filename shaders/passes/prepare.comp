@@ -12,6 +12,7 @@ layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC =
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
 layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
+layout(constant_id = LUSTER_SPEC_FADE) const uint LUSTER_FADE = 0;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;

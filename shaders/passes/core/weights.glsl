@@ -1,7 +1,7 @@
 // Luster core: disparity and the microdisparity weights of one centre pixel (paper section 3).
 // Needs: LusterPrepareParams P; sampler2D luster_depth, luster_normal; constraint buffer
 // luster_constraints[]; spec constants LUSTER_NORMAL_ENC, LUSTER_ROUGHNESS (with sampler2D
-// luster_roughness).
+// luster_roughness), LUSTER_FADE.
 #ifndef LUSTER_WEIGHTS_GLSL
 #define LUSTER_WEIGHTS_GLSL
 
@@ -92,10 +92,13 @@ LusterWeights luster_weights(ivec2 p) {
   }
   r.wa = exp2(clamp(s, -LUSTER_MAX_CONSTRAINT_STRENGTH, LUSTER_MAX_CONSTRAINT_STRENGTH));
 
-  // w_z: smoothstep in q from 1 at the fade distance to 0 at twice it; exactly 1 when off
-  // (fadeScale 0, fadeBias 1), so a frame without the fade multiplies by 1.0.
-  float t = clamp(q * P.fadeScale + P.fadeBias, 0.0, 1.0);
-  r.wz = t * t * (3.0 - 2.0 * t);
+  // w_z: smoothstep in q from 1 at the fade distance to 0 at twice it (the spec constant removes
+  // it for frames without the fade).
+  r.wz = 1.0;
+  if (LUSTER_FADE != 0u) {
+    float t = clamp(q * P.fadeScale + P.fadeBias, 0.0, 1.0);
+    r.wz = t * t * (3.0 - 2.0 * t);
+  }
 
   // w_g: the glossiness term of the roughness input (the spec constant removes it otherwise).
   r.wg = 1.0;
@@ -108,7 +111,7 @@ LusterWeights luster_weights(ivec2 p) {
 
   float w = P.wb * r.wc * r.we * r.wa;
   if (LUSTER_ROUGHNESS != 0u) w *= r.wg;
-  w *= r.wz;
+  if (LUSTER_FADE != 0u) w *= r.wz;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
   r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
   return r;
