@@ -95,7 +95,8 @@ bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options
   }
   {  // the roughness target (R8_UNORM): what the glossiness term w_g reads with --gloss
     std::vector<uint8_t> bytes;
-    if (!readbackImage(dev, t.roughness, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) || bytes.size() < depth.size()) {
+    if (!readbackImage(dev, t.roughness, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) ||
+        bytes.size() < depth.size()) {
       error = "reading back the G-buffer's roughness target failed.";
       return false;
     }

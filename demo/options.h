@@ -41,10 +41,10 @@ struct Options {
 
 /// The debug maps the viewer shows and --view names, in the M key's order, and their DebugPlane.
 inline constexpr int kMapCount = 10;
-inline constexpr const char* kMapNames[kMapCount] = {"w_c",    "w_e",    "w_a", "w",  "wbar_L",
+inline constexpr const char* kMapNames[kMapCount] = {"w_c",    "w_e",    "w_a",    "w",   "wbar_L",
                                                      "wbar_R", "hole_L", "hole_R", "w_g", "w_z"};
 inline constexpr DebugPlane kMapPlanes[kMapCount] = {
-    DebugPlane::Wc,       DebugPlane::We,        DebugPlane::Wa, DebugPlane::W,  DebugPlane::WbarLeft,
+    DebugPlane::Wc,        DebugPlane::We,       DebugPlane::Wa,        DebugPlane::W,  DebugPlane::WbarLeft,
     DebugPlane::WbarRight, DebugPlane::HoleLeft, DebugPlane::HoleRight, DebugPlane::Wg, DebugPlane::Wz};
 
 extern const char* kHelp;

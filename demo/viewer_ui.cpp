@@ -160,8 +160,9 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   ImGui::Combo("view (1-6)", &view, views, 6);
   s.view = engine::DisplayView(view);
   if (s.view == engine::DisplayView::Map) {
-    const char* maps[kMapCount] = {"w_c",    "w_e",    "w_a (as s = log2)", "w",   "wbar_L (signed)",
-                                   "wbar_R (signed)", "hole_L", "hole_R", "w_g (gloss)", "w_z (distance fade)"};
+    const char* maps[kMapCount] = {
+        "w_c",    "w_e",         "w_a (as s = log2)",  "w", "wbar_L (signed)", "wbar_R (signed)", "hole_L",
+        "hole_R", "w_g (gloss)", "w_z (distance fade)"};
     ImGui::Combo("map (M)", &s.mapPlane, maps, kMapCount);
     if (!s.mapsAvailable()) ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "maps need the performance path (T)");
   }

@@ -38,7 +38,7 @@ struct ViewParams {
 struct GBufferTargets {
   uint32_t width = 0, height = 0;
   Image depth, normal, diffuse, specular;
-  Image roughness;  ///< R8_UNORM perceptual roughness (kRoughnessFormat)
+  Image roughness;    ///< R8_UNORM perceptual roughness (kRoughnessFormat)
   Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
 };
 

@@ -88,7 +88,8 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p.invInputWidth = 1.0f / float(d.inputWidth);
   p.invInputHeight = 1.0f / float(d.inputHeight);
   // w_z: t = clamp(q * fadeScale + fadeBias, 0, 1) is 1 at q = 1/z_f and 0 at q = 1/(2 z_f).
-  const float zFade = md.fadeDistance > 0.0f ? md.fadeDistance : kFadeZeroParallaxMultiple * d.stereo.zeroParallaxDistance;
+  const float zFade =
+      md.fadeDistance > 0.0f ? md.fadeDistance : kFadeZeroParallaxMultiple * d.stereo.zeroParallaxDistance;
   p.fadeScale = md.distanceFade ? 2.0f * zFade : 0.0f;
   p.fadeBias = md.distanceFade ? -1.0f : 1.0f;
   const float knee2 = md.glossRoughness * md.glossRoughness;
@@ -98,8 +99,8 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p._pad0 = 0.0f;
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
-  const float derived[] = {p.qScale, p.qBias,     p.qFar,         p.dispScale,
-                           p.qZeroParallax, p.maxDisparity, p.wb, p.wMax, p.fadeScale, p.glossInvKnee4};
+  const float derived[] = {p.qScale,       p.qBias, p.qFar, p.dispScale, p.qZeroParallax,
+                           p.maxDisparity, p.wb,    p.wMax, p.fadeScale, p.glossInvKnee4};
   for (float v : derived) {
     if (!std::isfinite(v)) {
       error =

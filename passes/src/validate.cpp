@@ -139,7 +139,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat is not one of the supported output formats");
   }
   if (!oneOf(d.roughnessFormat, {VK_FORMAT_UNDEFINED, VK_FORMAT_R8_UNORM, VK_FORMAT_R16_SFLOAT})) {
-    c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat must be VK_FORMAT_UNDEFINED, R8_UNORM or R16_SFLOAT");
+    c.fail(Result::UnsupportedFormat,
+           "ContextDesc.roughnessFormat must be VK_FORMAT_UNDEFINED, R8_UNORM or R16_SFLOAT");
   }
   if (c.result != Result::Success) return c.result;
 

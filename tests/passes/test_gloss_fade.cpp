@@ -233,10 +233,11 @@ TEST_F(GlossFadeGpu, GlossAndFadeMapsMatchTheReference) {
               Result::Success)
         << error;
     const size_t n = size_t(W) * H;
-    const std::pair<DebugPlane, const std::vector<float>*> planes[] = {
-        {DebugPlane::Wg, &maps.wg},        {DebugPlane::Wz, &maps.wz},
-        {DebugPlane::W, &maps.w},          {DebugPlane::WbarLeft, &maps.wbarLeft},
-        {DebugPlane::WbarRight, &maps.wbarRight}};
+    const std::pair<DebugPlane, const std::vector<float>*> planes[] = {{DebugPlane::Wg, &maps.wg},
+                                                                       {DebugPlane::Wz, &maps.wz},
+                                                                       {DebugPlane::W, &maps.w},
+                                                                       {DebugPlane::WbarLeft, &maps.wbarLeft},
+                                                                       {DebugPlane::WbarRight, &maps.wbarRight}};
     size_t faded = 0, reduced = 0;
     for (const auto& [plane, cpuPlane] : planes) {
       const float* g = gpu.debug.data() + debugPlaneOffset(plane, W, H);
@@ -262,8 +263,7 @@ TEST_F(GlossFadeGpu, WithoutTheInputsTheGpuMapIsTodaysProductExactly) {
   s.constraints = {{30.0f, 20.0f, 1.0f, 0.01f}};
   engine::GpuFrameResult gpu;
   std::string error;
-  ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error),
-            Result::Success)
+  ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error), Result::Success)
       << error;
   const float wb = s.stereo.microdisparity.wb, wMax = kMaxShiftPx;  // ss = 1: input px = output px
   auto plane = [&](DebugPlane p) { return gpu.debug.data() + debugPlaneOffset(p, W, H); };

@@ -231,7 +231,10 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
       {"debugMapsOffset 100", [](DispatchDesc& d, auto&) { d.debugMapsOffset = 100; }, "debugMapsOffset"},
       {"depth layout GENERAL", [](DispatchDesc& d, auto&) { d.depthLayout = VK_IMAGE_LAYOUT_GENERAL; }, "depthLayout"},
       // The glossiness and distance terms (docs/passes.md).
-      {"roughness without a context format", [view](DispatchDesc& d, auto&) { d.roughness = {view, VK_FORMAT_R8_UNORM, kW, kH}; },
+      {"roughness without a context format",
+       [view](DispatchDesc& d, auto&) {
+         d.roughness = {view, VK_FORMAT_R8_UNORM, kW, kH};
+       },
        "roughnessFormat"},
       {"glossRoughness 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = 0.0f; },
        "glossRoughness"},
@@ -245,8 +248,7 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
       {"glossFloor NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossFloor = kNaN; }, "glossFloor"},
       {"fadeDistance negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.fadeDistance = -1.0f; },
        "fadeDistance"},
-      {"fadeDistance NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.fadeDistance = kNaN; },
-       "fadeDistance"},
+      {"fadeDistance NaN", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.fadeDistance = kNaN; }, "fadeDistance"},
       {"fadeDistance Inf",
        [](DispatchDesc& d, auto&) {
          d.stereo.microdisparity.distanceFade = true;

@@ -142,6 +142,9 @@ bool measureScene(const Options& o, const std::string& scene, std::vector<Row>& 
   if (!ok) return false;
 
   const uint32_t W = s.width, H = s.height;
+  std::filesystem::create_directories(o.out);
+  const std::string base = std::filesystem::path(scene).stem().string();
+  writePlanePng(o.out + "/" + base + "_wg.png", microGloss, DebugPlane::Wg, W, H);
   const glm::mat4 proj = engine::perspectiveReversedZ(s.path.yfov, float(W) / float(H), kZNear);
   const float dispScale = proj[0][0] * float(W) * 0.5f * st.rig.interaxial * 0.5f;
   std::vector<Object> objects = findObjects(depth, W, H);
@@ -220,8 +223,8 @@ void writeSvg(const std::string& path, const std::vector<Row>& rows, const float
     << "<text transform='translate(16," << (mt + h - mb) / 2
     << ") rotate(-90)' text-anchor='middle'>highlight disparity vs surface (output px, behind +)</text>\n";
   const char* colours[kSeries] = {"#d62728", "#7f7f7f", "#1f77b4", "#2ca02c", "#1f77b4", "#2ca02c"};
-  const char* names[kSeries] = {"physical (two-view)",  "on-surface",           "microdisparity",
-                                "microdisparity + w_g", "  same, w_c off",      "  same + w_g, w_c off"};
+  const char* names[kSeries] = {"physical (two-view)",  "on-surface",      "microdisparity",
+                                "microdisparity + w_g", "  same, w_c off", "  same + w_g, w_c off"};
   for (const Row& r : rows) {
     const float v[kSeries] = {r.physical, 0.0f, r.micro, r.microGloss, r.microNoWc, r.microGlossNoWc};
     for (int c : {0, 2, 3}) {
@@ -232,13 +235,18 @@ void writeSvg(const std::string& path, const std::vector<Row>& rows, const float
   }
   for (int c = 0; c < kSeries; ++c) {
     f << "<polyline fill='none' stroke-width='2' stroke='" << colours[c] << "'"
-      << (c == 1 ? " stroke-dasharray='4 3'" : c >= 4 ? " stroke-dasharray='2 2'" : "") << " points='";
+      << (c == 1   ? " stroke-dasharray='4 3'"
+          : c >= 4 ? " stroke-dasharray='2 2'"
+                   : "")
+      << " points='";
     for (int b = 0; b < bins; ++b)
       if (binCount[b] > 0) f << X((float(b) + 0.5f) / float(bins)) << "," << Y(binMean[b][c]) << " ";
     f << "'/>\n<line x1='" << w - mr + 12 << "' x2='" << w - mr + 32 << "' y1='" << mt + 12 + 18 * c << "' y2='"
       << mt + 12 + 18 * c << "' stroke-width='2' stroke='" << colours[c] << "'"
-      << (c == 1 ? " stroke-dasharray='4 3'" : c >= 4 ? " stroke-dasharray='2 2'" : "") << "/><text x='"
-      << w - mr + 36 << "' y='" << mt + 16 + 18 * c << "'>" << names[c] << "</text>\n";
+      << (c == 1   ? " stroke-dasharray='4 3'"
+          : c >= 4 ? " stroke-dasharray='2 2'"
+                   : "")
+      << "/><text x='" << w - mr + 36 << "' y='" << mt + 16 + 18 * c << "'>" << names[c] << "</text>\n";
   }
   f << "</svg>\n";
 }
@@ -278,9 +286,10 @@ int runHighlights(const Options& opts) {
     for (int c = 0; c < kSeries; ++c) values[b][c].push_back(v[c]);
     ++count[b];
   }
-  std::printf("| roughness | objects | physical | two-view on-surface - perf on-surface | microdisparity | "
-              "microdisparity + w_g | microdisparity, w_c off | + w_g, w_c off |\n"
-              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf(
+      "| roughness | objects | physical | two-view on-surface - perf on-surface | microdisparity | "
+      "microdisparity + w_g | microdisparity, w_c off | + w_g, w_c off |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (int b = 0; b < kBins; ++b) {
     if (!count[b]) continue;
     for (int c = 0; c < kSeries; ++c) {

@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -44,9 +45,8 @@ bool renderFrame(Session& s, engine::Method method, const engine::StereoSettings
   const bool perf = method == engine::Method::Performance;
   st.debugMaps = perf ? s.debug.buffer : VK_NULL_HANDLE;
   bool ok = true;
-  if (s.dev->submitAndWait([&](VkCommandBuffer cmd) {
-        ok = s.renderer->record(cmd, method, world, s.path.yfov, st, error);
-      }) < 0.0 ||
+  if (s.dev->submitAndWait(
+          [&](VkCommandBuffer cmd) { ok = s.renderer->record(cmd, method, world, s.path.yfov, st, error); }) < 0.0 ||
       !ok) {
     if (error.empty()) error = "submitting the frame failed";
     return false;
@@ -85,6 +85,15 @@ bool readCentre(Session& s, std::vector<float>& depth, std::vector<float>& rough
     specularLum[i] = 0.2126f * sp.pixels[i * 4] + 0.7152f * sp.pixels[i * 4 + 1] + 0.0722f * sp.pixels[i * 4 + 2];
   }
   return true;
+}
+
+bool writePlanePng(const std::string& path, const Frame& f, DebugPlane plane, uint32_t W, uint32_t H) {
+  const size_t n = size_t(W) * H;
+  engine::FloatImage img{W, H, 3, std::vector<float>(n * 3)};
+  const float* p = f.debug.data() + debugPlaneOffset(plane, W, H);
+  for (size_t i = 0; i < n * 3; ++i) img.pixels[i] = std::min(std::max(p[i / 3], 0.0f), 1.0f);
+  std::string error;
+  return engine::writePngDirect(path, img, error);
 }
 
 }  // namespace luster::gloss

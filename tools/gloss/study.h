@@ -18,8 +18,8 @@ struct Options {
   std::string out = "out/gloss";
   uint32_t width = 640, height = 360;
   engine::DevicePreference device = engine::DevicePreference::Auto;
-  int frames = 60;  ///< temporal: frames along the walkthrough (the demo's default)
-  float t = 0.0f;   ///< highlights: walkthrough time of the frame measured
+  int frames = 60;                        ///< temporal: frames along the walkthrough (the demo's default)
+  float t = 0.0f;                         ///< highlights: walkthrough time of the frame measured
   MicrodisparitySettings microdisparity;  ///< temporal: the settings measured (--cmax)
 };
 
@@ -48,6 +48,9 @@ bool renderFrame(Session& s, engine::Method method, const engine::StereoSettings
 /// The cyclopean G-buffer of the last performance frame: depth (reversed-Z) and roughness.
 bool readCentre(Session& s, std::vector<float>& depth, std::vector<float>& roughness, std::vector<float>& specularLum,
                 std::string& error);
+
+/// Writes one debug plane of `f` as a grey PNG (values clamped to [0, 1]).
+bool writePlanePng(const std::string& path, const Frame& f, DebugPlane plane, uint32_t width, uint32_t height);
 
 int runHighlights(const Options& o);
 int runTemporal(const Options& o);

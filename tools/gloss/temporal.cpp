@@ -77,6 +77,17 @@ int runTemporal(const Options& o) {
   int worstFrame = -1;
   engine::FloatImage worstA, worstB;
   Sample prev, cur;
+  {  // the distance fade on the first frame, from 4 scene units (the default 4 z_c = 12 lies beyond the
+     // default corridor's end), for docs/passes.md
+    engine::StereoSettings fade = st;
+    fade.rig.microdisparity.distanceFade = true;
+    fade.rig.microdisparity.fadeDistance = 4.0f;
+    Frame fr;
+    if (renderFrame(s, engine::Method::Performance, fade, s.path.at(0.0f).world(), fr, error)) {
+      std::filesystem::create_directories(o.out);
+      writePlanePng(o.out + "/wz.png", fr, DebugPlane::Wz, W, H);
+    }
+  }
   if (!capture(0, prev)) {
     std::fprintf(stderr, "luster-gloss-study: %s\n", error.c_str());
     return 1;
@@ -186,12 +197,14 @@ int runTemporal(const Options& o) {
   std::printf("temporal: %d frames at %ux%u, %zu smooth pixel pairs, %zu eye samples with a shift\n", o.frames, W, H,
               smoothPixels, changes.size());
   std::printf("|w-bar(t+1) - w-bar(t)| output px: mean %.4f, p50 %.4f, p90 %.4f, p99 %.4f, p99.9 %.4f, max %.4f\n",
-              sum / double(changes.size()), double(pct(0.5)), double(pct(0.9)), double(pct(0.99)),
-              double(pct(0.999)), double(changes.back()));
-  std::printf("changes > 0.25 px: %zu (%.2f %%); of them the pixel's own w_c changed by > 0.25: %.1f %%, an edge "
-              "(w_e = 0) within 4 px along the row: %.1f %%\n",
-              large, 100.0 * double(large) / double(changes.size()), 100.0 * double(largeWc) / double(std::max<size_t>(large, 1)),
-              100.0 * double(largeEdgeNear) / double(std::max<size_t>(large, 1)));
+              sum / double(changes.size()), double(pct(0.5)), double(pct(0.9)), double(pct(0.99)), double(pct(0.999)),
+              double(changes.back()));
+  std::printf(
+      "changes > 0.25 px: %zu (%.2f %%); of them the pixel's own w_c changed by > 0.25: %.1f %%, an edge "
+      "(w_e = 0) within 4 px along the row: %.1f %%\n",
+      large, 100.0 * double(large) / double(changes.size()),
+      100.0 * double(largeWc) / double(std::max<size_t>(large, 1)),
+      100.0 * double(largeEdgeNear) / double(std::max<size_t>(large, 1)));
   return 0;
 }
 

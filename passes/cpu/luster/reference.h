@@ -55,13 +55,13 @@ struct Settings {
 /// Derived per-frame constants (the host side of the GPU path derives the same numbers in
 /// passes/src/frame_constants.cpp from the same formulas).
 struct FrameConstants {
-  float qScale = 0, qBias = 0, qFar = 0;  ///< q = 1/z = depth * qScale + qBias
-  float dispScale = 0;                    ///< input px per unit of q: f_px(input) * b / 2
-  float qZeroParallax = 0;                ///< 1 / z_c
-  float maxDisparity = 0;                 ///< input px
-  float wb = 0, wMax = 0;                 ///< input px
-  int searchRadius = 0;                   ///< ceil(wMax)
-  float fadeScale = 0, fadeBias = 1;      ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
+  float qScale = 0, qBias = 0, qFar = 0;    ///< q = 1/z = depth * qScale + qBias
+  float dispScale = 0;                      ///< input px per unit of q: f_px(input) * b / 2
+  float qZeroParallax = 0;                  ///< 1 / z_c
+  float maxDisparity = 0;                   ///< input px
+  float wb = 0, wMax = 0;                   ///< input px
+  int searchRadius = 0;                     ///< ceil(wMax)
+  float fadeScale = 0, fadeBias = 1;        ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
   float glossInvKnee4 = 0, glossFloor = 0;  ///< w_g = floor + (1 - floor) / sqrt(1 + r^4 * invKnee4)
   float slopeNoise = 0;                     ///< w_c's noise floor (rad), from Settings::normalFormat
 };

@@ -252,8 +252,8 @@ struct DispatchDesc {
   /// Optional perceptual roughness (see the contract), same size as depth, format
   /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
   ImageRef roughness;
-  ImageRef outputs[4];                 ///< see OutputForm for how many and which sizes
-  float projection[16] = {};           ///< centre camera, column-major, Vulkan clip space (see contract)
+  ImageRef outputs[4];        ///< see OutputForm for how many and which sizes
+  float projection[16] = {};  ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   StereoParams stereo;  ///< the rig and the microdisparity settings
   DibrMode mode = DibrMode::Exact;
