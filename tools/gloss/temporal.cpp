@@ -104,7 +104,7 @@ int runTemporal(const Options& o) {
         if (!(cur.depth[i] > 0.0f)) continue;
         bool flat = true;
         for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) flat = flat && cur.we[size_t(int(i) + dy * int(W) + dx)] == 1.0f;
+          for (int dx = -1; dx <= 1; ++dx) flat = flat && cur.we[size_t(int(y) + dy) * W + size_t(int(x) + dx)] == 1.0f;
         if (!flat) continue;
         // Pixel centre -> NDC (Vulkan: y down) -> world -> the earlier frame's pixel.
         const glm::vec4 clip((float(x) + 0.5f) / float(W) * 2.0f - 1.0f, (float(y) + 0.5f) / float(H) * 2.0f - 1.0f,
@@ -156,14 +156,13 @@ int runTemporal(const Options& o) {
     if (large - largeBefore > worstCount) {
       worstCount = large - largeBefore;
       worstFrame = f;
-      engine::FloatImage a{W, H, 3, std::vector<float>(n * 3)}, b = a;
+      worstA = {W, H, 3, std::vector<float>(n * 3)};
+      worstB = worstA;
       for (size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) {
-          a.pixels[i * 3 + size_t(c)] = prev.wc[i];
-          b.pixels[i * 3 + size_t(c)] = cur.wc[i];
+        for (size_t c = 0; c < 3; ++c) {
+          worstA.pixels[i * 3 + c] = prev.wc[i];
+          worstB.pixels[i * 3 + c] = cur.wc[i];
         }
-      worstA = std::move(a);
-      worstB = std::move(b);
     }
     largeBefore = large;
     std::swap(prev, cur);
