@@ -206,7 +206,7 @@ TEST(ConvertCli, BadParametersAreRefused) {
       {s + " --near 1 --far 10 --max-disparity 0", "--max-disparity must be in (0, 512] px, got 0"},
       {s + " --near 1 --far 10 --max-disparity 600", "--max-disparity must be in (0, 512]"},
       {s + " --near 1 --far 10 --mode slow", "--mode must be fast, search or exact, got 'slow'"},
-      {s + " --depth-kind log --near 1 --far 10", "--depth-kind must be linear, inverse or disparity, got 'log'"},
+      {s + " --depth-kind log --near 1 --far 10", "--depth-kind must be linear, inverse, disparity or metric, got 'log'"},
       {s + " --near 1 --far 10 --frobnicate", "unknown flag '--frobnicate'"},
       {s + " --near 1 --far 10 --wb", "--wb needs a value"},
       {"--specular '" + in.specular + "' --depth '" + in.depth + "' --near 1 --far 10",

@@ -4,12 +4,23 @@ find_package(tinyexr CONFIG REQUIRED)        # header checks before decoding (si
 find_package(nlohmann_json REQUIRED)         # --constraints FILE
 find_path(LUSTER_CONVERT_STB_INCLUDE stb/stb_image.h REQUIRED)
 find_library(LUSTER_CONVERT_STB_LIB stb REQUIRED)
+find_package(JPEG REQUIRED)                  # libjpeg-turbo (Debian libjpeg62-turbo-dev): MPO and JPS
 
 # Everything but main(): the tests link it to call the steps in-process.
 add_library(luster_convert_lib STATIC
   options.cpp
+  usage.cpp
+  constraints.cpp
+  image_files.cpp
   inputs.cpp
+  layers.cpp
+  checks.cpp
+  runner.cpp
+  outputs.cpp
+  formats.cpp
+  jpeg.cpp
   convert.cpp
+  batch.cpp
   png16.cpp
   example.cpp
 )
@@ -17,7 +28,7 @@ target_include_directories(luster_convert_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(luster_convert_lib SYSTEM PRIVATE ${LUSTER_CONVERT_STB_INCLUDE})
 target_link_libraries(luster_convert_lib
   PUBLIC luster_stereo luster_image_io luster::reference
-  PRIVATE tinyexr::tinyexr nlohmann_json::nlohmann_json ${LUSTER_CONVERT_STB_LIB})
+  PRIVATE tinyexr::tinyexr nlohmann_json::nlohmann_json JPEG::JPEG ${LUSTER_CONVERT_STB_LIB})
 luster_target_warnings(luster_convert_lib)
 
 add_executable(luster-convert main.cpp)

@@ -22,6 +22,8 @@ struct RunResult {
   std::vector<cpu::Vec4> left, right;    ///< linear composite D + S, alpha = 1 - hole fraction
   std::vector<std::vector<float>> maps;  ///< 8 planes (kMapNames) when requested, W x H
   double ms = 0.0;                       ///< time of the run (upload + dispatch + readback, or the CPU run)
+  /// Percentage of eye pixels that are disocclusion holes (mean of 1 - alpha over both eyes).
+  double holePercent() const;
 };
 
 /// Runs sets one after another on the CPU reference or on a Vulkan device (created on first use
@@ -42,10 +44,30 @@ class Runner {
   std::string deviceError_;
 };
 
-/// Writes left/right .exr and .png, sbs.png, anaglyph.png (and the maps with `dump`) into `dir`,
-/// creating it. Every file is written atomically (tmp + rename).
-bool writeOutputs(const std::string& dir, const RunResult& r, float exposure, bool dump, bool previews,
+/// The names of the files one set writes into its folder (formats named after `stem` with
+/// --player-names), in the order writeOutputs writes them.
+std::vector<std::string> outputFileNames(const Options& o, const std::string& stem);
+
+/// Writes left/right .exr and .png, sbs.png, anaglyph.png, the maps with --dump and the --formats
+/// files into `dir`, creating it. Every file is written atomically (tmp + rename).
+bool writeOutputs(const std::string& dir, const RunResult& r, const Options& o, const std::string& stem,
                   std::string& error);
+
+/// What converting one set gave (for the progress line, the summary and --report).
+struct SetOutcome {
+  bool ok = false;
+  std::string error;                  ///< why it failed
+  std::string description;            ///< size, focal length, rig, largest disparity
+  double ms = 0.0;                    ///< the whole set: reading, running and writing
+  float largestDisparityPx = 0.0f;    ///< over the image (Camera::maxAbsDisparityPx)
+  double holePercent = 0.0;           ///< RunResult::holePercent
+  std::vector<std::string> warnings;  ///< PreparedSet::warnings
+};
+
+/// Reads and validates `in`, runs it and writes its outputs into `outDir` (formats named after
+/// `stem` with --player-names). Nothing is written unless the set was valid and ran.
+SetOutcome convertSet(const Options& o, const std::vector<Constraint>& constraints, const InputSet& in,
+                      const std::string& outDir, const std::string& stem, Runner& runner);
 
 /// One set from o.diffuse etc. Returns the exit status (0, or 1 after printing the reason).
 int runSingle(const Options& o, const std::vector<Constraint>& constraints, Runner& runner);

@@ -1,15 +1,12 @@
 #include "inputs.h"
 
+#include "layers.h"
 #include "stereo.h"
-
-#include <stb/stb_image.h>
-#include <tinyexr.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <tuple>
 
@@ -25,173 +22,60 @@ std::string fmt(double v) {
 
 std::string sizeText(uint64_t w, uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-bool checkSize(const std::string& what, uint64_t w, uint64_t h, std::string& error) {
-  if (w == 0 || h == 0) {
-    error = what + " is a zero-size image (" + sizeText(w, h) + ").";
-    return false;
-  }
-  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {
-    error = what + " is " + sizeText(w, h) + ", over the limit of " + std::to_string(kMaxImageSide) +
-            " px per side and " + std::to_string(kMaxImagePixels) + " pixels (64 Mpx).";
-    return false;
-  }
-  return true;
+/// Warnings for a rig no viewer would want (the numbers are still valid for the library).
+void warnAbsurdRig(uint32_t W, uint32_t H, const Camera& cam, std::vector<std::string>& warnings) {
+  if (W < 16 || H < 16)
+    warnings.push_back("the image is only " + sizeText(W, H) +
+                       " px: too small for a stereo pair to mean anything (the focal length is " + fmt(cam.fPx) +
+                       " px, so the derived interaxial is " + fmt(cam.interaxial) + ")");
+  if (cam.interaxial > cam.zeroParallax)
+    warnings.push_back("the derived interaxial " + fmt(cam.interaxial) + " is larger than the zero-parallax distance " +
+                       fmt(cam.zeroParallax) +
+                       " (a rig wider than its screen is far: extreme hyperstereo); check --max-disparity, "
+                       "--interaxial and the depth range");
 }
 
-bool readPngFile(const std::string& what, const std::string& path, LoadedImage& out, std::string& error) {
-  // The size from the IHDR chunk first, so zero-size and huge images get a clear message
-  // before any decoding (and before stb's own, terser limits).
-  {
-    std::ifstream in(path, std::ios::binary);
-    unsigned char head[24] = {};
-    in.read(reinterpret_cast<char*>(head), 24);
-    if (in.gcount() < 24 || std::memcmp(head + 12, "IHDR", 4) != 0) {
-      error = what + " is not a readable PNG (no IHDR header: truncated or corrupt).";
-      return false;
-    }
-    auto be32 = [&](int o) {
-      return (uint64_t(head[o]) << 24) | (uint64_t(head[o + 1]) << 16) | (uint64_t(head[o + 2]) << 8) | head[o + 3];
-    };
-    if (!checkSize(what, be32(16), be32(20), error)) return false;
-  }
-  int w = 0, h = 0, comp = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &comp)) {
-    const char* why = stbi_failure_reason();
-    error = what + " is not a readable PNG (" + (why ? why : "unknown error") + ").";
-    return false;
-  }
-  if (!checkSize(what, uint64_t(std::max(w, 0)), uint64_t(std::max(h, 0)), error)) return false;
-  const bool is16 = stbi_is_16_bit(path.c_str()) != 0;
-  const size_t n = size_t(w) * size_t(h) * size_t(comp);
-  // The float pixels are sized only after stb decoded the file, so that a tiny truncated PNG
-  // claiming a huge size does not allocate for it first.
-  int w2 = 0, h2 = 0, c2 = 0;
-  if (is16) {
-    stbi_us* data = stbi_load_16(path.c_str(), &w2, &h2, &c2, 0);
-    if (data && w2 == w && h2 == h && c2 == comp) {
-      out.image.pixels.resize(n);
-      for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 65535.0f;
-    }
-    stbi_image_free(data);
-    if (!data) w2 = 0;
-  } else {
-    stbi_uc* data = stbi_load(path.c_str(), &w2, &h2, &c2, 0);
-    if (data && w2 == w && h2 == h && c2 == comp) {
-      out.image.pixels.resize(n);
-      for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 255.0f;
-    }
-    stbi_image_free(data);
-    if (!data) w2 = 0;
-  }
-  if (w2 != w || h2 != h || c2 != comp) {
-    const char* why = stbi_failure_reason();
-    error = what + " could not be decoded: truncated or corrupt PNG (" + (why ? why : "unknown error") + ").";
-    return false;
-  }
-  out.png = true;
-  out.bitDepth = is16 ? 16 : 8;
-  out.image.width = uint32_t(w);
-  out.image.height = uint32_t(h);
-  out.image.channels = uint32_t(comp);
-  return true;
-}
-
-bool readExrFile(const std::string& what, const std::string& path, LoadedImage& out, std::string& error) {
-  EXRVersion version;
-  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) {
-    error = what + " is not a readable OpenEXR file.";
-    return false;
-  }
-  if (version.multipart || version.tiled || version.non_image) {
-    error = what + ": multipart, tiled and deep EXR files are not supported.";
-    return false;
-  }
-  EXRHeader header;
-  InitEXRHeader(&header);
-  const char* err = nullptr;
-  if (ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
-    std::string why = err ? err : "unknown error";
-    while (!why.empty() && (why.back() == '\n' || why.back() == '.' || why.back() == ' ')) why.pop_back();
-    error = what + " could not be decoded: truncated or corrupt EXR header (" + why + ").";
-    if (err) FreeEXRErrorMessage(err);
-    FreeEXRHeader(&header);  // a failed parse may leave custom attributes allocated (found by fuzz_images)
-    return false;
-  }
-  const int64_t w = int64_t(header.data_window.max_x) - header.data_window.min_x + 1;
-  const int64_t h = int64_t(header.data_window.max_y) - header.data_window.min_y + 1;
-  FreeEXRHeader(&header);
-  if (!checkSize(what, uint64_t(std::max<int64_t>(w, 0)), uint64_t(std::max<int64_t>(h, 0)), error)) return false;
-  std::string why;
-  if (!engine::readExr(path, out.image, why)) {
-    why.erase(std::remove(why.begin(), why.end(), '\n'), why.end());
-    while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
-    error = what + " could not be decoded: truncated or corrupt EXR (" + why + ").";
-    return false;
-  }
-  out.png = false;
-  out.bitDepth = 32;
-  return true;
-}
-
-const char* channelName(uint32_t channels, uint32_t c) {
-  static const char* rgba[4] = {"R", "G", "B", "A"};
-  if (channels == 1) return "Y";
-  return rgba[c];
-}
-
-bool checkFinite(const std::string& what, const engine::FloatImage& im, std::string& error) {
-  for (uint32_t y = 0; y < im.height; ++y)
-    for (uint32_t x = 0; x < im.width; ++x)
-      for (uint32_t c = 0; c < im.channels; ++c) {
-        const float v = im.at(x, y, c);
-        if (!std::isfinite(v)) {
-          error = what + ": pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
-                  channelName(im.channels, c) + " is " + (std::isnan(v) ? "NaN" : "Inf") +
-                  "; luster-convert refuses non-finite inputs rather than sanitising them.";
-          return false;
-        }
-      }
-  return true;
-}
+bool buildSet(const Options& o, const std::vector<Constraint>& constraints, const InputSet& set, float hfovDeg,
+              const LoadedImage& diffuse, const LoadedImage& specular, const LoadedImage& depth,
+              const LoadedImage& normals, PreparedSet& out, std::string& error);
 
 }  // namespace
 
-float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-
-bool readImageFile(const std::string& role, const std::string& path, LoadedImage& out, std::string& error) {
-  const std::string what = role + " " + path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = what + " cannot be opened (missing or unreadable).";
-    return false;
-  }
-  unsigned char magic[8] = {};
-  in.read(reinterpret_cast<char*>(magic), 8);
-  const std::streamsize got = in.gcount();
-  in.close();
-  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  static const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
-  bool ok = false;
-  if (got == 8 && std::memcmp(magic, png, 8) == 0) {
-    ok = readPngFile(what, path, out, error);
-  } else if (got >= 4 && std::memcmp(magic, exr, 4) == 0) {
-    ok = readExrFile(what, path, out, error);
-  } else {
-    error = what + " is neither a PNG nor an OpenEXR file" + (got < 8 ? " (it is empty or truncated)." : ".");
-    return false;
-  }
-  if (!ok) return false;
-  return checkFinite(what, out.image, error);
+std::vector<std::string> InputSet::files() const {
+  std::vector<std::string> f;
+  for (const std::string* p : {&diffuse, &specular, &depth, &normals, &layers})
+    if (!p->empty()) f.push_back(*p);
+  return f;
 }
 
 bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, const InputSet& set, PreparedSet& out,
                 std::string& error) {
   LoadedImage diffuse, specular, depth, normals;
-  if (!readImageFile("diffuse", set.diffuse, diffuse, error)) return false;
-  if (!readImageFile("specular", set.specular, specular, error)) return false;
-  if (!readImageFile("depth", set.depth, depth, error)) return false;
-  if (!set.normals.empty() && !readImageFile("normals", set.normals, normals, error)) return false;
+  InputSet names = set;  // for messages: a multi-layer EXR's passes are named after the file
+  float hfovDeg = o.hfovDeg;
+  const bool metric = o.depthKind == DepthKind::Metric || !set.layers.empty();
+  if (!set.layers.empty()) {
+    if (o.depthKind != DepthKind::Metric) {
+      error = "--layers " + set.layers + ": a renderer's depth pass is metric; add --depth-kind metric.";
+      return false;
+    }
+    if (!loadLayerSet(o, set.layers, diffuse, specular, depth, normals, hfovDeg, out.warnings, error)) return false;
+    names = {set.layers + " (diffuse passes)", set.layers + " (glossy passes)", set.layers + " (depth pass)",
+             normals.image.pixels.empty() ? std::string() : set.layers + " (Normal pass)", set.layers};
+  } else {
+    if (!readImageFile("diffuse", set.diffuse, diffuse, error)) return false;
+    if (!readImageFile("specular", set.specular, specular, error)) return false;
+    if (!readImageFile("depth", set.depth, depth, error, metric)) return false;
+    if (!set.normals.empty() && !readImageFile("normals", set.normals, normals, error)) return false;
+  }
+  return buildSet(o, constraints, names, hfovDeg, diffuse, specular, depth, normals, out, error);
+}
 
+namespace {
+
+bool buildSet(const Options& o, const std::vector<Constraint>& constraints, const InputSet& set, float hfovDeg,
+              const LoadedImage& diffuse, const LoadedImage& specular, const LoadedImage& depth,
+              const LoadedImage& normals, PreparedSet& out, std::string& error) {
   // Channel layouts.
   for (auto [role, path, im] :
        {std::tuple<const char*, const std::string*, const LoadedImage*>{"diffuse", &set.diffuse, &diffuse},
@@ -235,21 +119,41 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
         "depth " + set.depth + ": --depth-kind disparity needs a float EXR (signed disparities in pixels), not a PNG.";
     return false;
   }
+  const float sky = o.skyDepth ? *o.skyDepth : kDefaultSkyDepth;
+  double zMin = INFINITY, zMax = 0.0;  // metric: the range of the non-sky pixels
   for (size_t i = 0; i < n; ++i) {
     const float v = depth.image.pixels[i];
-    const bool bad = kind == DepthKind::Disparity ? std::fabs(v) > kMaxDisparityPx : (v < 0.0f || v > 1.0f);
+    bool bad = false;
+    const char* why = "";
+    if (kind == DepthKind::Disparity) {
+      bad = std::fabs(v) > kMaxDisparityPx;
+      why = ", outside the disparity limit [-512, 512] px.";
+    } else if (kind == DepthKind::Metric) {
+      bad = !(v > 0.0f);
+      why = ", not a positive view distance (metric depth is the view-space z in scene units, > 0).";
+      if (!bad && v < sky) {
+        zMin = std::min(zMin, double(v));
+        zMax = std::max(zMax, double(v));
+      }
+    } else {
+      bad = v < 0.0f || v > 1.0f;
+      why = ", outside [0, 1] (linear and inverse depth maps hold values in [0, 1]).";
+    }
     if (bad) {
-      error =
-          "depth " + set.depth + ": pixel (" + std::to_string(i % W) + ", " + std::to_string(i / W) + ") is " + fmt(v) +
-          (kind == DepthKind::Disparity ? ", outside the disparity limit [-512, 512] px."
-                                        : ", outside [0, 1] (linear and inverse depth maps hold values in [0, 1]).");
+      error = "depth " + set.depth + ": pixel (" + std::to_string(i % W) + ", " + std::to_string(i / W) + ") is " +
+              fmt(v) + why;
       return false;
     }
+  }
+  if (kind == DepthKind::Metric && !(zMax > 0.0)) {
+    error = "depth " + set.depth + ": every pixel is sky (at or beyond --sky-depth " + fmt(sky) +
+            "); there is nothing to give depth to.";
+    return false;
   }
 
   // Camera: reversed-Z infinite perspective with the given horizontal field of view.
   Camera cam;
-  cam.hfovRad = o.hfovDeg * 3.14159265358979323846f / 180.0f;
+  cam.hfovRad = hfovDeg * 3.14159265358979323846f / 180.0f;
   const float aspect = float(W) / float(H);
   const float yfov = 2.0f * std::atan(std::tan(0.5f * cam.hfovRad) / aspect);
   std::vector<double> q(n);  // 1/z per pixel
@@ -266,10 +170,19 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
     cam.interaxial = float(2.0 * k / double(cam.fPx));
     std::memcpy(out.settings.projection, &m[0][0], sizeof(out.settings.projection));
   } else {
-    const double zn = *o.nearZ, zf = *o.farZ;
+    // Metric: znear is the nearest pixel (so the library's depth znear / z stays in [0, 1]) and
+    // the sky (q = 0) sits at infinity, where reversed-Z puts it.
+    const double zn = kind == DepthKind::Metric ? zMin : double(*o.nearZ);
+    const double zf = kind == DepthKind::Metric ? std::max(zMax, zMin * (1.0 + 1e-6)) : double(*o.farZ);
     for (size_t i = 0; i < n; ++i) {
       const double v = depth.image.pixels[i];
-      q[i] = kind == DepthKind::Linear ? 1.0 / (zn + v * (zf - zn)) : 1.0 / zf + v * (1.0 / zn - 1.0 / zf);
+      if (kind == DepthKind::Metric) {
+        const bool isSky = v >= double(sky);
+        cam.skyPixels += isSky ? 1 : 0;
+        q[i] = isSky ? 0.0 : 1.0 / v;
+      } else {
+        q[i] = kind == DepthKind::Linear ? 1.0 / (zn + v * (zf - zn)) : 1.0 / zf + v * (1.0 / zn - 1.0 / zf);
+      }
     }
     cam.znear = float(zn);
     cam.zeroParallax = o.zeroParallax ? *o.zeroParallax : float(2.0 / (1.0 / zn + 1.0 / zf));
@@ -295,8 +208,10 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
       cam.maxAbsDisparityPx = maxAbs > 1e-12 ? float(P) : 0.0f;
     }
   }
+  warnAbsurdRig(W, H, cam, out.warnings);
 
   cpu::Frame& f = out.frame;
+  f = cpu::Frame{};
   f.width = W;
   f.height = H;
   f.depth.resize(n);
@@ -341,7 +256,12 @@ bool prepareSet(const Options& o, const std::vector<Constraint>& constraints, co
   s.searchSteps = o.steps;
   s.specular = SpecularMode::Microdisparity;
   out.camera = cam;
+  if (cam.skyPixels > 0)
+    out.warnings.insert(out.warnings.begin(), std::to_string(cam.skyPixels) + " sky pixels (depth >= " + fmt(sky) +
+                                                  " or +inf) placed at infinity");
   return true;
 }
+
+}  // namespace
 
 }  // namespace luster::convert

@@ -1,12 +1,9 @@
 #include "options.h"
 
-#include <nlohmann/json.hpp>
-
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace luster::convert {
@@ -44,42 +41,37 @@ std::string fmt(float v) {
   return s.str();
 }
 
+bool parseFormats(const std::string& text, std::vector<Format>& out, std::string& error) {
+  out.clear();
+  std::string name;
+  std::istringstream list(text);
+  while (std::getline(list, name, ',')) {
+    size_t k = 0;
+    while (k < size_t(Format::Count) && name != kFormatNames[k]) ++k;
+    if (k == size_t(Format::Count)) {
+      error = "--formats: unknown format '" + name + "' (half-sbs, half-tb, cross, mpo, jps).";
+      return false;
+    }
+    if (std::find(out.begin(), out.end(), Format(k)) != out.end()) {
+      error = "--formats names '" + name + "' twice.";
+      return false;
+    }
+    out.push_back(Format(k));
+  }
+  if (out.empty() || text.back() == ',') {
+    error = "--formats needs a comma-separated list (half-sbs, half-tb, cross, mpo, jps), got '" + text + "'.";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-std::string usage() {
-  return R"(luster-convert: diffuse + specular layers and a depth map to a stereo pair with
-highlight microdisparity (Templin et al. 2012, the 2D-to-3D use case). See docs/convert.md.
-
-Inputs (one set, or --batch):
-  --diffuse FILE        diffuse layer: PNG 8/16-bit (sRGB-encoded) or EXR (linear); 1, 3 or 4 channels
-  --specular FILE       specular layer, same formats and size as --diffuse
-  --depth FILE          depth map, 1 channel: 16-bit (or 8-bit) PNG or EXR
-  --normals FILE        optional view-space normals: PNG (n*0.5+0.5) or EXR (signed); 3 or 4 channels.
-                        Without it: the constant normal (0,0,1), as in the paper
-  --batch LIST          text file, one set per line: diffuse specular depth [normals]; '#' comments
-Depth and camera:
-  --depth-kind K        linear | inverse | disparity (default linear)
-  --near Z --far Z      view-distance range of the depth map (linear, inverse: required there)
-  --zero-parallax Z     distance of the screen plane (default 2 / (1/near + 1/far))
-  --max-disparity P     largest per-eye shift in the image, px, (0, 512] (default 8)
-  --interaxial B        eye separation in the units of near/far (instead of --max-disparity)
-  --hfov DEG            horizontal field of view, (0, 180) (default 60)
-Microdisparity and reprojection:
-  --wb PX               basic highlight shift w_b, output px, [0, 4] (default 1.5)
-  --cmax C              curvature cut-off c_max > 0 (default 0.03)
-  --edge-threshold T    depth-edge threshold > 0 (default 0.02)
-  --constraints FILE    JSON {"constraints": [{"x":..,"y":..,"h":..,"eps":..}]}, output px
-  --mode M              fast | search | exact (default exact)
-  --steps N             search steps, 1..64 (default 8)
-  --cpu                 run the CPU reference instead of the GPU library
-Outputs:
-  --out DIR             left.exr right.exr left.png right.png sbs.png anaglyph.png
-  --dump                also w_c.exr w_e.exr w_a.exr w.exr wbar_L.exr wbar_R.exr hole_L.exr hole_R.exr
-  --exposure E          exposure of the PNGs, > 0 (default 1)
-  --help                this text
-Exit status: 0 success, 1 a set failed (bad input, or the run failed), 2 bad command line.
-)";
-}
+const char* const kFormatNames[size_t(Format::Count)] = {"half-sbs", "half-tb", "cross", "mpo", "jps"};
+const char* const kFormatFiles[size_t(Format::Count)] = {"sbs_half.png", "tb_half.png", "cross.png", "stereo.mpo",
+                                                         "stereo.jps"};
+const char* const kFormatPlayerSuffixes[size_t(Format::Count)] = {"_Half_SBS.png", "_Half_TB.png", "_RL.png",
+                                                                  "_MPO.mpo", "_RL.jps"};
 
 bool parseOptions(const std::vector<std::string>& args, Options& o, std::string& error) {
   o = Options{};
@@ -122,6 +114,20 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
       ok = path(o.depth);
     else if (a == "--normals")
       ok = path(o.normals);
+    else if (a == "--layers")
+      ok = path(o.layers);
+    else if (a == "--camera-json")
+      ok = path(o.cameraJson);
+    else if (a == "--report")
+      ok = path(o.report);
+    else if (a == "--formats")
+      ok = value(v) && parseFormats(v, o.formats, error);
+    else if (a == "--force")
+      o.force = true;
+    else if (a == "--player-names")
+      o.playerNames = true;
+    else if (a == "--sky-depth")
+      ok = optNumber(o.skyDepth);
     else if (a == "--batch")
       ok = path(o.batch);
     else if (a == "--out")
@@ -139,8 +145,10 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
           o.depthKind = DepthKind::Inverse;
         else if (v == "disparity")
           o.depthKind = DepthKind::Disparity;
+        else if (v == "metric")
+          o.depthKind = DepthKind::Metric;
         else {
-          error = "--depth-kind must be linear, inverse or disparity, got '" + v + "'.";
+          error = "--depth-kind must be linear, inverse, disparity or metric, got '" + v + "'.";
           return false;
         }
       }
@@ -171,8 +179,10 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
       ok = optNumber(o.maxDisparity);
     else if (a == "--interaxial")
       ok = optNumber(o.interaxial);
-    else if (a == "--hfov")
+    else if (a == "--hfov") {
       ok = number(o.hfovDeg);
+      o.hfovSet = true;
+    }
     else if (a == "--wb")
       ok = number(o.wb);
     else if (a == "--cmax")
@@ -201,9 +211,15 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     error = "missing required flag --out DIR.";
     return false;
   }
+  const bool files = !o.diffuse.empty() || !o.specular.empty() || !o.depth.empty() || !o.normals.empty();
   if (!o.batch.empty()) {
-    if (!o.diffuse.empty() || !o.specular.empty() || !o.depth.empty() || !o.normals.empty()) {
-      error = "--batch cannot be combined with --diffuse, --specular, --depth or --normals.";
+    if (files || !o.layers.empty()) {
+      error = "--batch cannot be combined with --diffuse, --specular, --depth, --normals or --layers.";
+      return false;
+    }
+  } else if (!o.layers.empty()) {
+    if (files) {
+      error = "--layers replaces --diffuse, --specular, --depth and --normals: give either.";
       return false;
     }
   } else {
@@ -211,10 +227,39 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
                                {"--specular", &o.specular},
                                {"--depth", &o.depth}}) {
       if (value->empty()) {
-        error = std::string("missing required flag ") + flag + " FILE (or use --batch LIST).";
+        error = std::string("missing required flag ") + flag + " FILE (or use --layers FILE.exr or --batch LIST).";
         return false;
       }
     }
+  }
+  if (!o.cameraJson.empty() && o.layers.empty() && o.batch.empty()) {
+    error = "--camera-json applies only to --layers (or a --batch of multi-layer EXRs).";
+    return false;
+  }
+  if (!o.report.empty() && o.batch.empty()) {
+    error = "--report applies only to --batch.";
+    return false;
+  }
+  if (o.force && o.batch.empty()) {
+    error = "--force applies only to --batch (a single set is always converted).";
+    return false;
+  }
+  // A multi-layer EXR's depth pass is the renderer's Z: metric (the default there).
+  const bool kindSet = std::find(args.begin(), args.end(), "--depth-kind") != args.end();
+  if (!o.layers.empty()) {
+    if (kindSet && o.depthKind != DepthKind::Metric) {
+      error = "--layers reads the renderer's depth pass as metric depth; --depth-kind must be metric there.";
+      return false;
+    }
+    o.depthKind = DepthKind::Metric;
+  }
+  if (o.skyDepth && o.depthKind != DepthKind::Metric) {
+    error = "--sky-depth applies only to --depth-kind metric (and --layers).";
+    return false;
+  }
+  if (o.skyDepth && !(*o.skyDepth > 0.0f)) {
+    error = "--sky-depth must be > 0, got " + fmt(*o.skyDepth) + ".";
+    return false;
   }
   if (o.maxDisparity && o.interaxial) {
     error = "--max-disparity and --interaxial are alternatives: give one.";
@@ -231,7 +276,15 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         return false;
       }
     }
-  } else {
+  } else if (o.depthKind == DepthKind::Metric) {
+    for (auto [flag, set] : {std::pair<const char*, bool>{"--near", bool(o.nearZ)}, {"--far", bool(o.farZ)}}) {
+      if (set) {
+        error = std::string(flag) + " has no meaning with --depth-kind metric (the file holds the view distances).";
+        return false;
+      }
+    }
+  }
+  if (o.depthKind != DepthKind::Disparity && o.depthKind != DepthKind::Metric) {
     if (!o.nearZ || !o.farZ) {
       error = std::string("missing required flag ") + (o.nearZ ? "--far" : "--near") +
               " (needed by --depth-kind linear and inverse).";
@@ -245,6 +298,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
       error = "--far must be > --near (" + fmt(*o.nearZ) + "), got " + fmt(*o.farZ) + ".";
       return false;
     }
+  }
+  if (o.depthKind != DepthKind::Disparity) {
     if (o.zeroParallax && !(*o.zeroParallax > 0.0f)) {
       error = "--zero-parallax must be > 0, got " + fmt(*o.zeroParallax) + ".";
       return false;
@@ -285,76 +340,6 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
   if (stepsSet && o.mode != DibrMode::Search) {
     error = "--steps applies only to --mode search.";
     return false;
-  }
-  return true;
-}
-
-bool loadConstraints(const std::string& path, std::vector<Constraint>& out, std::string& error) {
-  out.clear();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "Could not open the constraints file " + path + ".";
-    return false;
-  }
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    error = "The constraints file " + path + " is not valid JSON: " + e.what();
-    return false;
-  }
-  if (!j.is_object() || !j.contains("constraints") || !j["constraints"].is_array()) {
-    error = "The constraints file " + path + " must hold {\"constraints\": [ ... ]}.";
-    return false;
-  }
-  const auto& list = j["constraints"];
-  if (list.size() > kMaxConstraints) {
-    error = "The constraints file " + path + " holds " + std::to_string(list.size()) + " constraints; at most " +
-            std::to_string(kMaxConstraints) + " are allowed.";
-    return false;
-  }
-  for (size_t i = 0; i < list.size(); ++i) {
-    const auto& c = list[i];
-    const std::string where = path + ": constraint " + std::to_string(i);
-    if (!c.is_object()) {
-      error = where + " is not an object.";
-      return false;
-    }
-    for (const auto& item : c.items()) {
-      if (item.key() != "x" && item.key() != "y" && item.key() != "h" && item.key() != "eps") {
-        error = where + " has an unknown key '" + item.key() + "' (x, y, h, eps).";
-        return false;
-      }
-    }
-    Constraint k;
-    auto get = [&](const char* key, float& dst, bool required) {
-      if (!c.contains(key)) {
-        if (required) error = where + " lacks \"" + key + "\".";
-        return !required;
-      }
-      if (!c[key].is_number() || !std::isfinite(c[key].get<double>())) {
-        error = where + ": \"" + key + "\" must be a finite number.";
-        return false;
-      }
-      const double v = c[key].get<double>();
-      if (std::fabs(v) > double(std::numeric_limits<float>::max())) {  // would become +-Inf as a float
-        error = where + ": \"" + key + "\" must be a finite number within float range.";
-        return false;
-      }
-      dst = float(v);
-      return true;
-    };
-    if (!get("x", k.x, true) || !get("y", k.y, true) || !get("h", k.strength, true) || !get("eps", k.falloff, false))
-      return false;
-    if (std::fabs(k.strength) > luster::kMaxConstraintStrength) {
-      error = where + ": \"h\" must be in [-16, 16], got " + fmt(k.strength) + ".";
-      return false;
-    }
-    if (!(k.falloff > 0.0f)) {
-      error = where + ": \"eps\" must be > 0, got " + fmt(k.falloff) + ".";
-      return false;
-    }
-    out.push_back(k);
   }
   return true;
 }

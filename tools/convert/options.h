@@ -10,22 +10,40 @@
 
 namespace luster::convert {
 
-enum class DepthKind { Linear, Inverse, Disparity };
+enum class DepthKind { Linear, Inverse, Disparity, Metric };
+
+/// Extra output formats (--formats), each a file in the set's output folder.
+enum class Format : uint32_t { HalfSbs, HalfTb, Cross, Mpo, Jps, Count };
+/// The --formats names ("half-sbs", ...) and their files ("sbs_half.png", ...), by Format.
+extern const char* const kFormatNames[size_t(Format::Count)];
+extern const char* const kFormatFiles[size_t(Format::Count)];
+/// The suffixed names written with --player-names (`<stem>_Half_SBS.png`, ...), by Format.
+extern const char* const kFormatPlayerSuffixes[size_t(Format::Count)];
 
 /// Limits on input images (documented in docs/convert.md).
 constexpr uint32_t kMaxImageSide = 16384;         ///< the library's own maximum per side
 constexpr uint64_t kMaxImagePixels = 1ull << 26;  ///< 64 Mpx: ~7 GB of frame + outputs in memory
 /// Largest per-eye disparity, in pixels (the library's maxDisparityPx ceiling).
 constexpr float kMaxDisparityPx = 512.0f;
+/// Metric depth at or beyond which a pixel is sky (Cycles writes 1e10 for the background).
+constexpr float kDefaultSkyDepth = 1.0e9f;
 
 struct Options {
   // One input set, or a batch list.
   std::string diffuse, specular, depth, normals;
+  std::string layers;      ///< --layers FILE.exr: a renderer's multi-layer EXR instead of the four files
+  std::string cameraJson;  ///< --camera-json FILE: world-to-view matrix and hfov for --layers
   std::string batch;
   std::string out;
+  std::vector<Format> formats;  ///< --formats, in the order given, no repeats
+  bool playerNames = false;     ///< --player-names: name the formats with the suffixes players detect
+  bool force = false;           ///< --force: convert batch sets whose outputs are up to date too
+  std::string report;           ///< --report FILE: the batch summary as JSON
   // Depth interpretation and camera.
   DepthKind depthKind = DepthKind::Linear;
   std::optional<float> nearZ, farZ;   ///< linear / inverse
+  std::optional<float> skyDepth;      ///< metric: values >= it (and +inf) are sky; default kDefaultSkyDepth
+  bool hfovSet = false;               ///< --hfov given (else --camera-json's, or 60)
   std::optional<float> zeroParallax;  ///< z_c; default 2 / (1/near + 1/far)
   std::optional<float> maxDisparity;  ///< P, px; default kDefaultMaxDisparity
   std::optional<float> interaxial;    ///< b, the units of near/far
