@@ -128,8 +128,8 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
 
   const size_t total = entries.size();
   size_t converted = 0, skipped = 0, failedCount = 0;
-  size_t ran = 0;          // sets actually run (not skipped, not malformed)
-  double convertMs = 0.0;  // their time, for the per-set time and the ETA
+  // The per-set time and the ETA come from the converted sets (failed ones usually stop early).
+  double convertMs = 0.0;
   nlohmann::json report = nlohmann::json::array();
   std::vector<std::string> failures;
   for (size_t k = 0; k < total; ++k) {
@@ -148,8 +148,7 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
     } else {
       r = convertSet(o, constraints, e.in, dir, e.name, runner);
       status = r.ok ? "ok" : "failed";
-      convertMs += r.ms;
-      ++ran;
+      if (r.ok) convertMs += r.ms;
     }
     item["status"] = status;
     if (status == "skipped") {
@@ -171,7 +170,7 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
     }
     if (!r.warnings.empty()) item["warnings"] = r.warnings;
     for (const std::string& w : r.warnings) std::printf("\n    warning: %s", w.c_str());
-    const double perSet = ran ? convertMs / double(ran) : 0.0;
+    const double perSet = converted ? convertMs / double(converted) : 0.0;
     std::printf("\n        %s %zu/%zu sets done, %.0f ms per set, ETA %s\n", bar(k + 1, total).c_str(), k + 1, total,
                 perSet, clock(perSet * double(total - k - 1) / 1000.0).c_str());
     std::fflush(stdout);

@@ -136,6 +136,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
       ok = path(o.constraintsFile);
     else if (a == "--make-example")
       ok = path(o.makeExample);
+    else if (a == "--mpo-info")
+      ok = path(o.mpoInfo);
     else if (a == "--depth-kind") {
       ok = value(v);
       if (ok) {
@@ -204,7 +206,7 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     if (!ok) return false;
   }
 
-  if (!o.makeExample.empty()) return true;  // writes the example inputs; nothing else needed
+  if (!o.makeExample.empty() || !o.mpoInfo.empty()) return true;  // writes the example inputs; nothing else needed
 
   // Required flags and combinations.
   if (o.out.empty()) {

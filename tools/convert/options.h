@@ -58,6 +58,7 @@ struct Options {
   bool dump = false;
   bool dumpPreviews = false;  ///< hidden: --dump-previews (PNG previews of the maps, for the docs)
   std::string makeExample;    ///< hidden: --make-example DIR (writes the example scene's inputs)
+  std::string mpoInfo;        ///< hidden: --mpo-info FILE (prints an MPO's MP index, for the docs)
   bool help = false;
 };
 
