@@ -55,9 +55,8 @@ TEST(ConvertInputs, AnOutputNeverReplacesAnInput) {
   fs::rename(f.specular, out + "/right.exr");
   const std::vector<uint8_t> before = readBytes(out + "/left.exr");
   const std::string camera = " --near 1 --far 4 --cpu --out '" + out + "'";
-  ToolRun r = runTool("--diffuse '" + out + "/left.exr' --specular '" + out + "/right.exr' --depth '" + f.depth + "'" +
-                          camera,
-                      dir);
+  ToolRun r = runTool(
+      "--diffuse '" + out + "/left.exr' --specular '" + out + "/right.exr' --depth '" + f.depth + "'" + camera, dir);
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("the output " + out + "/left.exr would replace the input " + out + "/left.exr (diffuse)"),
             std::string::npos)
@@ -194,10 +193,10 @@ TEST(ConvertInputs, MetricDepthMatchesTheEquivalentLinearDepth) {
   convert::PreparedSet sl, sm;
   std::string err;
   const std::vector<std::string> rig = {"--interaxial", "0.5", "--zero-parallax", "2.5", "--out", dir + "/o"};
-  std::vector<std::string> al = {"--diffuse", lin.diffuse, "--specular", lin.specular, "--depth", lin.depth,
-                                 "--near",    "1",         "--far",      "4"};
-  std::vector<std::string> am = {"--diffuse", met.diffuse, "--specular", met.specular, "--depth", met.depth,
-                                 "--depth-kind", "metric"};
+  std::vector<std::string> al = {"--diffuse", lin.diffuse, "--specular", lin.specular, "--depth",
+                                 lin.depth,   "--near",    "1",          "--far",      "4"};
+  std::vector<std::string> am = {"--diffuse", met.diffuse, "--specular",   met.specular,
+                                 "--depth",   met.depth,   "--depth-kind", "metric"};
   al.insert(al.end(), rig.begin(), rig.end());
   am.insert(am.end(), rig.begin(), rig.end());
   ASSERT_TRUE(convert::prepareSet(parse(al), {}, {lin.diffuse, lin.specular, lin.depth}, sl, err)) << err;

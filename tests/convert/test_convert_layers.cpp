@@ -15,16 +15,18 @@ namespace luster::test {
 namespace {
 
 constexpr uint32_t W = 20, H = 12;
-const std::array<const char*, 9> kPasses = {"DiffCol", "DiffDir", "DiffInd", "GlossCol", "GlossDir",
+const std::array<const char*, 9> kPasses = {"DiffCol",  "DiffDir", "DiffInd", "GlossCol", "GlossDir",
                                             "GlossInd", "Emit",    "Normal",  "Depth"};
 
 /// A rotation about y by 30 degrees (world to view) and its transpose (view to world).
 const double kC = std::cos(0.5235987755982988), kS = std::sin(0.5235987755982988);
-const std::array<float, 16> kWorldToView = {float(kC), 0, float(-kS), 0, 0, 1, 0, 0, float(kS), 0, float(kC), 0,
-                                            0,         0, 0,          1};
+const std::array<float, 16> kWorldToView = {float(kC), 0, float(-kS), 0, 0, 1, 0, 0,
+                                            float(kS), 0, float(kC),  0, 0, 0, 0, 1};
 
 /// The value of pass p, component c at pixel i (distinct everywhere so that a mix-up shows).
-float passValue(size_t p, size_t c, size_t i) { return 0.05f + 0.01f * float(p) + 0.003f * float(c) + 0.0004f * float(i); }
+float passValue(size_t p, size_t c, size_t i) {
+  return 0.05f + 0.01f * float(p) + 0.003f * float(c) + 0.0004f * float(i);
+}
 
 /// The view-space normal at pixel i (unit, facing the camera), and the world-space one written.
 std::array<float, 3> viewNormal(size_t i) {
@@ -112,8 +114,8 @@ TEST(ConvertLayers, BlenderMultiLayerExrIsCombinedAndNormalsRotated) {
   writeCameraJson(dir + "/camera.json");
   convert::PreparedSet set;
   std::string err;
-  ASSERT_TRUE(prepare({"--layers", dir + "/render.exr", "--camera-json", dir + "/camera.json", "--out", dir + "/o"},
-                      set, err))
+  ASSERT_TRUE(
+      prepare({"--layers", dir + "/render.exr", "--camera-json", dir + "/camera.json", "--out", dir + "/o"}, set, err))
       << err;
   expectCombined(set, true);
   EXPECT_NEAR(set.camera.hfovRad, 50.0 * M_PI / 180.0, 1e-6);  // the camera file's hfov_deg
@@ -136,7 +138,8 @@ TEST(ConvertLayers, CommonChannelNamingVariantsAreAccepted) {
   writeCameraJson(dir + "/camera.json");
   struct Variant {
     const char *prefix, *depth;
-  } variants[] = {{"", "Depth.Z"}, {"RenderLayer.", "RenderLayer.Z.Z"}, {"ViewLayer.", "Z"}, {"Layer 1.", "Layer 1.Depth.V"}};
+  } variants[] = {
+      {"", "Depth.Z"}, {"RenderLayer.", "RenderLayer.Z.Z"}, {"ViewLayer.", "Z"}, {"Layer 1.", "Layer 1.Depth.V"}};
   for (const Variant& v : variants) {
     const std::string path = dir + "/v.exr";
     writeBlenderExr(path, v.prefix, v.depth);
@@ -207,14 +210,13 @@ TEST(ConvertLayers, LayersConvertLikeTheEquivalentSeparateFiles) {
   writeExrOrDie(dir + "/z.exr", W, H, 1, z);
   writeExrOrDie(dir + "/n.exr", W, H, 3, nrm);
   const std::string common = " --max-disparity 2 --cpu";
-  ToolRun a = runTool("--layers '" + dir + "/render.exr' --camera-json '" + dir + "/camera.json' --out '" + dir +
-                          "/a'" + common,
-                      dir);
+  ToolRun a = runTool(
+      "--layers '" + dir + "/render.exr' --camera-json '" + dir + "/camera.json' --out '" + dir + "/a'" + common, dir);
   ASSERT_EQ(a.rc, 0) << a.err;
-  ToolRun b = runTool("--diffuse '" + dir + "/d.exr' --specular '" + dir + "/s.exr' --depth '" + dir +
-                          "/z.exr' --normals '" + dir + "/n.exr' --depth-kind metric --hfov 50 --out '" + dir + "/b'" +
-                          common,
-                      dir);
+  ToolRun b =
+      runTool("--diffuse '" + dir + "/d.exr' --specular '" + dir + "/s.exr' --depth '" + dir + "/z.exr' --normals '" +
+                  dir + "/n.exr' --depth-kind metric --hfov 50 --out '" + dir + "/b'" + common,
+              dir);
   ASSERT_EQ(b.rc, 0) << b.err;
   const auto la = readRgba(dir + "/a/left.exr"), lb = readRgba(dir + "/b/left.exr");
   const auto ra = readRgba(dir + "/a/right.exr"), rb = readRgba(dir + "/b/right.exr");

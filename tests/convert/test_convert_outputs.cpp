@@ -207,8 +207,8 @@ TEST(ConvertBatch, ResumesAndReports) {
   fs::last_write_time(dir + "/in/scene.exr", fs::file_time_type::clock::now() + std::chrono::seconds(5));
   r = runTool(cmd, dir);
   EXPECT_NE(r.out.find("batch: 2 of 3 sets converted, 1 failed, 0 skipped"), std::string::npos) << r.out;
-  fs::last_write_time(dir + "/in/scene.exr", fs::last_write_time(dir + "/out/1_scene/left.exr") -
-                                                 std::chrono::seconds(60));
+  fs::last_write_time(dir + "/in/scene.exr",
+                      fs::last_write_time(dir + "/out/1_scene/left.exr") - std::chrono::seconds(60));
   fs::remove(dir + "/out/2_scene/stereo.mpo");
   r = runTool(cmd, dir);
   EXPECT_NE(r.out.find("[1/3] 1_scene ... skipped"), std::string::npos) << r.out;

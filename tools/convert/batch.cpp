@@ -116,8 +116,8 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
   for (const Entry& e : entries)
     for (const NamedPath& p : namedInputs(e.in)) allInputs.push_back({e.name + " " + p.role, p.path});
   for (size_t k = 0; k < entries.size() && error.empty(); ++k) {
-    const std::vector<std::string> extra = k == 0 && !o.report.empty() ? std::vector<std::string>{o.report}
-                                                                        : std::vector<std::string>{};
+    const std::vector<std::string> extra =
+        k == 0 && !o.report.empty() ? std::vector<std::string>{o.report} : std::vector<std::string>{};
     const std::string dir = (fs::path(o.out) / entries[k].name).string();
     checkOutputsSpareInputs(allInputs, dir, outputFileNames(o, entries[k].name), extra, error);
   }
@@ -176,12 +176,12 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
     std::fflush(stdout);
     report.push_back(item);
   }
-  std::printf("batch: %zu of %zu sets converted, %zu failed, %zu skipped (up to date)\n", converted, total,
-              failedCount, skipped);
+  std::printf("batch: %zu of %zu sets converted, %zu failed, %zu skipped (up to date)\n", converted, total, failedCount,
+              skipped);
   for (const std::string& f : failures) std::printf("  failed %s\n", f.c_str());
   int rc = failures.empty() ? 0 : 1;
   if (!o.report.empty()) {
-    const nlohmann::json doc = {{"converted", converted}, {"failed", failedCount}, {"skipped", skipped},
+    const nlohmann::json doc = {{"converted", converted}, {"failed", failedCount},         {"skipped", skipped},
                                 {"total", total},         {"device", runner.deviceName()}, {"sets", report}};
     if (!engine::writeTextAtomic(o.report, doc.dump(2) + "\n", error)) {
       std::fprintf(stderr, "luster-convert: error: %s\n", error.c_str());

@@ -50,8 +50,8 @@ bool writeExample(const std::string& dir, std::string& error) {
   const double kYaw = 25.0 * 3.14159265358979323846 / 180.0, cy = std::cos(kYaw), sy = std::sin(kYaw);
   const auto toWorld = [&](V n) { return V{cy * n.x + sy * n.z, n.y, -sy * n.x + cy * n.z}; };
   std::vector<NamedChannel> layers;
-  const char* kPasses[][2] = {{"DiffCol", "RGB"}, {"DiffDir", "RGB"}, {"DiffInd", "RGB"}, {"GlossCol", "RGB"},
-                              {"GlossDir", "RGB"}, {"GlossInd", "RGB"}, {"Emit", "RGB"},     {"Normal", "XYZ"},
+  const char* kPasses[][2] = {{"DiffCol", "RGB"},  {"DiffDir", "RGB"},  {"DiffInd", "RGB"}, {"GlossCol", "RGB"},
+                              {"GlossDir", "RGB"}, {"GlossInd", "RGB"}, {"Emit", "RGB"},    {"Normal", "XYZ"},
                               {"Combined", "RGB"}, {"Depth", "Z"}};
   for (const auto& p : kPasses)
     for (const char* c = p[1]; *c; ++c)
@@ -90,13 +90,13 @@ bool writeExample(const std::string& dir, std::string& error) {
       }
       const V nw = toWorld(n);
       for (size_t c = 0; c < 3; ++c) {
-        layer(0, c)[i] = float(dr[c]);                        // DiffCol: albedo
-        layer(1, c)[i] = float(0.85 * ndl);                   // DiffDir
-        layer(2, c)[i] = 0.12f;                               // DiffInd: ambient
-        layer(3, c)[i] = float(std::min(ks, 1.0));            // GlossCol
-        layer(4, c)[i] = float(spec / std::min(ks, 1.0));     // GlossDir
+        layer(0, c)[i] = float(dr[c]);                                 // DiffCol: albedo
+        layer(1, c)[i] = float(0.85 * ndl);                            // DiffDir
+        layer(2, c)[i] = 0.12f;                                        // DiffInd: ambient
+        layer(3, c)[i] = float(std::min(ks, 1.0));                     // GlossCol
+        layer(4, c)[i] = float(spec / std::min(ks, 1.0));              // GlossDir
         layer(7, c)[i] = float(c == 0 ? nw.x : c == 1 ? nw.y : nw.z);  // Normal (world)
-        layer(8, c)[i] = float(dr[c] * (0.85 * ndl + 0.12) + spec);   // Combined
+        layer(8, c)[i] = float(dr[c] * (0.85 * ndl + 0.12) + spec);    // Combined
       }
       layers.back().values[i] = float(t);  // Depth.Z: planar view distance
       normals[i * 3 + 0] = float(n.x * 0.5 + 0.5);
@@ -118,8 +118,8 @@ bool writeExample(const std::string& dir, std::string& error) {
   if (!engine::writePngDirect(base + "normals.png", im, error)) return false;
   if (!writePng16(base + "depth.png", W, H, 1, depth, error)) return false;
   // world_to_view = the inverse rotation (the camera sits at the world origin).
-  const std::array<float, 16> worldToView = {float(cy), 0, float(-sy), 0, 0, 1, 0, 0, float(sy), 0, float(cy), 0,
-                                             0,         0, 0,          1};
+  const std::array<float, 16> worldToView = {float(cy), 0, float(-sy), 0, 0, 1, 0, 0,
+                                             float(sy), 0, float(cy),  0, 0, 0, 0, 1};
   if (!writeLayersExr(base + "scene.exr", W, H, layers, nullptr, error)) return false;
   std::ostringstream json;
   json << "{\n  \"world_to_view\": [";

@@ -78,9 +78,7 @@ std::vector<uint8_t> displayRgb(const engine::FloatImage& linear, float exposure
   return rgb;
 }
 
-engine::FloatImage halfWidth(const engine::FloatImage& im) {
-  return resizeAxis(im, true, std::max(1u, im.width / 2));
-}
+engine::FloatImage halfWidth(const engine::FloatImage& im) { return resizeAxis(im, true, std::max(1u, im.width / 2)); }
 engine::FloatImage halfHeight(const engine::FloatImage& im) {
   return resizeAxis(im, false, std::max(1u, im.height / 2));
 }
@@ -105,7 +103,8 @@ bool writeFormat(Format f, const std::string& path, const engine::FloatImage& le
         return false;
       return writeFileAtomic(path, buildMpo(l, r), error);
     }
-    case Format::Count: break;
+    case Format::Count:
+      break;
   }
   error = "unknown output format";
   return false;

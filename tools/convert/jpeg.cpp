@@ -207,9 +207,7 @@ struct Tiff {
     const uint8_t* p = &f[base + off];
     return little ? (uint32_t(p[1]) << 8 | p[0]) : get16(p);
   }
-  uint32_t u32(size_t off) const {
-    return little ? (u16(off + 2) << 16 | u16(off)) : (u16(off) << 16 | u16(off + 2));
-  }
+  uint32_t u32(size_t off) const { return little ? (u16(off + 2) << 16 | u16(off)) : (u16(off) << 16 | u16(off + 2)); }
   bool has(size_t off, size_t n) const { return base + off + n <= f.size(); }
 };
 

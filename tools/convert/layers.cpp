@@ -2,8 +2,8 @@
 
 #include "options.h"
 
-#include <nlohmann/json.hpp>
 #include <tinyexr.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -26,13 +26,15 @@ std::string canonicalPass(const std::string& name) {
   std::string k;
   for (char ch : name)
     if (ch != ' ' && ch != '_') k += char(std::tolower(static_cast<unsigned char>(ch)));
-  static const std::map<std::string, std::string> kAliases = {
-      {"diffcol", "DiffCol"},   {"diffusecolor", "DiffCol"},     {"diffdir", "DiffDir"},
-      {"diffusedirect", "DiffDir"}, {"diffind", "DiffInd"},      {"diffuseindirect", "DiffInd"},
-      {"glosscol", "GlossCol"}, {"glossycolor", "GlossCol"},     {"glossdir", "GlossDir"},
-      {"glossydirect", "GlossDir"}, {"glossind", "GlossInd"},    {"glossyindirect", "GlossInd"},
-      {"depth", "Depth"},       {"z", "Depth"},                  {"normal", "Normal"},
-      {"emit", "Emit"},         {"emission", "Emit"}};
+  static const std::map<std::string, std::string> kAliases = {{"diffcol", "DiffCol"},   {"diffusecolor", "DiffCol"},
+                                                              {"diffdir", "DiffDir"},   {"diffusedirect", "DiffDir"},
+                                                              {"diffind", "DiffInd"},   {"diffuseindirect", "DiffInd"},
+                                                              {"glosscol", "GlossCol"}, {"glossycolor", "GlossCol"},
+                                                              {"glossdir", "GlossDir"}, {"glossydirect", "GlossDir"},
+                                                              {"glossind", "GlossInd"}, {"glossyindirect", "GlossInd"},
+                                                              {"depth", "Depth"},       {"z", "Depth"},
+                                                              {"normal", "Normal"},     {"emit", "Emit"},
+                                                              {"emission", "Emit"}};
   const auto it = kAliases.find(k);
   return it == kAliases.end() ? std::string() : it->second;
 }
@@ -42,14 +44,19 @@ int componentIndex(const std::string& c) {
   if (c.size() != 1) return -1;
   switch (std::toupper(static_cast<unsigned char>(c[0]))) {
     case 'R':
-    case 'X': return 0;
+    case 'X':
+      return 0;
     case 'G':
-    case 'Y': return 1;
+    case 'Y':
+      return 1;
     case 'B':
-    case 'Z': return 2;
+    case 'Z':
+      return 2;
     case 'A':
-    case 'W': return 3;
-    default: return -1;
+    case 'W':
+      return 3;
+    default:
+      return -1;
   }
 }
 
@@ -164,7 +171,7 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
     std::string layer = dot2 == std::string::npos ? std::string() : rest.substr(0, dot2);
     std::string pass = canonicalPass(dot2 == std::string::npos ? rest : rest.substr(dot2 + 1));
     if (rest.empty() && canonicalPass(name) == "Depth") pass = "Depth";  // a bare "Z" channel
-    if (pass.empty()) continue;                                            // Combined, AO, ... unused
+    if (pass.empty()) continue;                                          // Combined, AO, ... unused
     Pass& p = layers[layer][pass];
     const int k = componentIndex(component);
     if (k >= 0 && p.channel[size_t(k)] < 0) p.channel[size_t(k)] = c;
@@ -174,13 +181,13 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
   for (const auto& [layer, passes] : layers)
     if (passes.count("DiffCol")) candidates.push_back(layer);
   if (candidates.empty()) {
-    error = what + " has no DiffCol pass (channels like \"ViewLayer.DiffCol.R\"); enable the Diffuse and Glossy "
+    error = what +
+            " has no DiffCol pass (channels like \"ViewLayer.DiffCol.R\"); enable the Diffuse and Glossy "
             "Color/Direct/Indirect and Z passes in the renderer.";
     return false;
   }
   out.viewLayer = candidates[0];
-  if (candidates.size() > 1)
-    out.notes.push_back("several view layers hold passes; using '" + out.viewLayer + "'");
+  if (candidates.size() > 1) out.notes.push_back("several view layers hold passes; using '" + out.viewLayer + "'");
   std::map<std::string, Pass> passes = layers[out.viewLayer];
   if (!passes.count("Depth") && layers.count("") && layers[""].count("Depth")) passes["Depth"] = layers[""]["Depth"];
   for (const auto& [name, p] : passes) out.passes.push_back(name);
@@ -233,7 +240,8 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
     for (int k = 0; k < 3; ++k) {
       out.diffuse.image.pixels[i * 3 + size_t(k)] =
           rgb("DiffCol", i, k) * (rgb("DiffDir", i, k) + rgb("DiffInd", i, k)) + rgb("Emit", i, k);
-      out.specular.image.pixels[i * 3 + size_t(k)] = rgb("GlossCol", i, k) * (rgb("GlossDir", i, k) + rgb("GlossInd", i, k));
+      out.specular.image.pixels[i * 3 + size_t(k)] =
+          rgb("GlossCol", i, k) * (rgb("GlossDir", i, k) + rgb("GlossInd", i, k));
       if (normals) out.normals.image.pixels[i * 3 + size_t(k)] = rgb("Normal", i, k);
     }
     out.depth.image.pixels[i] = z[i];
@@ -262,7 +270,8 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
 
 bool writeLayersExr(const std::string& path, uint32_t width, uint32_t height, std::vector<NamedChannel> channels,
                     const std::array<float, 16>* worldToView, std::string& error) {
-  std::sort(channels.begin(), channels.end(), [](const NamedChannel& a, const NamedChannel& b) { return a.name < b.name; });
+  std::sort(channels.begin(), channels.end(),
+            [](const NamedChannel& a, const NamedChannel& b) { return a.name < b.name; });
   const size_t n = size_t(width) * height;
   std::vector<EXRChannelInfo> info(channels.size());
   std::vector<int> types(channels.size(), TINYEXR_PIXELTYPE_FLOAT);

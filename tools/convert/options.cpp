@@ -184,8 +184,7 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     else if (a == "--hfov") {
       ok = number(o.hfovDeg);
       o.hfovSet = true;
-    }
-    else if (a == "--wb")
+    } else if (a == "--wb")
       ok = number(o.wb);
     else if (a == "--cmax")
       ok = number(o.cmax);
