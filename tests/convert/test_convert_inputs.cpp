@@ -25,7 +25,8 @@ Files writeSet(const std::string& dir, const std::string& stem, const std::vecto
   for (size_t i = 0; i < size_t(W) * H; ++i) {
     d[i * 3 + 0] = (i % W) < W / 2 ? 0.2f : 0.8f;
     d[i * 3 + 1] = 0.4f;
-    d[i * 3 + 2] = float(i / W) / float(H);
+    const size_t row = i / W;
+    d[i * 3 + 2] = float(row) / float(H);
   }
   s[(size_t(8) * W + 6) * 3 + 1] = 3.0f;
   writeExrOrDie(f.diffuse, W, H, 3, d);

@@ -75,7 +75,7 @@ void writeCameraJson(const std::string& path, const std::string& hfov = "50") {
   j << "{\"world_to_view\": [";
   for (int r = 0; r < 4; ++r) {
     j << (r ? ", [" : "[");
-    for (int c = 0; c < 4; ++c) j << (c ? ", " : "") << kWorldToView[size_t(r * 4 + c)];
+    for (int c = 0; c < 4; ++c) j << (c ? ", " : "") << kWorldToView[size_t(r) * 4 + size_t(c)];
     j << "]";
   }
   j << "], \"hfov_deg\": " << hfov << "}";

@@ -115,12 +115,12 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
   if (!o.cameraJson.empty()) allInputs.push_back({"--camera-json", o.cameraJson});
   for (const Entry& e : entries)
     for (const NamedPath& p : namedInputs(e.in)) allInputs.push_back({e.name + " " + p.role, p.path});
-  for (size_t k = 0; k < entries.size() && error.empty(); ++k) {
-    const std::vector<std::string> extra =
-        k == 0 && !o.report.empty() ? std::vector<std::string>{o.report} : std::vector<std::string>{};
-    const std::string dir = (fs::path(o.out) / entries[k].name).string();
-    checkOutputsSpareInputs(allInputs, dir, outputFileNames(o, entries[k].name), extra, error);
-  }
+  std::vector<std::string> allOutputs;
+  if (!o.report.empty()) allOutputs.push_back(o.report);
+  for (const Entry& e : entries)
+    for (const std::string& n : outputFileNames(o, e.name))
+      allOutputs.push_back((fs::path(o.out) / e.name / n).string());
+  checkOutputsSpareInputs(allInputs, o.out, {}, allOutputs, error);
   if (!error.empty() || !checkOutputFolder(o.out, error)) {
     std::fprintf(stderr, "luster-convert: error: %s\n", error.c_str());
     return 1;

@@ -1,9 +1,11 @@
 #include "checks.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 namespace luster::convert {
 
@@ -18,10 +20,12 @@ fs::path resolved(const std::string& p) {
   return ec ? fs::absolute(p).lexically_normal() : r;
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
-  if (resolved(a) == resolved(b)) return true;
-  std::error_code ec;
-  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;  // hard links
+/// A file's identity (device, inode) when it exists: equal for hard links to one file.
+bool fileId(const std::string& p, std::pair<uint64_t, uint64_t>& id) {
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0) return false;
+  id = {uint64_t(st.st_dev), uint64_t(st.st_ino)};
+  return true;
 }
 
 }  // namespace
@@ -46,15 +50,27 @@ bool checkInputsExist(const std::vector<NamedPath>& inputs, std::string& error) 
 bool checkOutputsSpareInputs(const std::vector<NamedPath>& inputs, const std::string& dir,
                              const std::vector<std::string>& names, const std::vector<std::string>& extra,
                              std::string& error) {
+  // Each path is resolved once (a batch of many sets compares every output with every input).
+  std::map<std::string, size_t> byPath;
+  std::map<std::pair<uint64_t, uint64_t>, size_t> byId;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    byPath.emplace(resolved(inputs[k].path).string(), k);
+    std::pair<uint64_t, uint64_t> id;
+    if (fileId(inputs[k].path, id)) byId.emplace(id, k);
+  }
   std::vector<std::string> outputs = extra;
   for (const std::string& n : names) outputs.push_back((fs::path(dir) / n).string());
-  for (const std::string& out : outputs)
-    for (const NamedPath& in : inputs)
-      if (sameFile(out, in.path)) {
-        error = "the output " + out + " would replace the input " + in.path + " (" + in.role +
-                "); choose another --out folder or move the input: luster-convert never overwrites its inputs.";
-        return false;
-      }
+  for (const std::string& out : outputs) {
+    auto hit = byPath.find(resolved(out).string());
+    size_t k = hit == byPath.end() ? inputs.size() : hit->second;
+    std::pair<uint64_t, uint64_t> id;
+    if (k == inputs.size() && fileId(out, id) && byId.count(id)) k = byId[id];
+    if (k < inputs.size()) {
+      error = "the output " + out + " would replace the input " + inputs[k].path + " (" + inputs[k].role +
+              "); choose another --out folder or move the input: luster-convert never overwrites its inputs.";
+      return false;
+    }
+  }
   return true;
 }
 

@@ -125,7 +125,7 @@ bool writeExample(const std::string& dir, std::string& error) {
   json << "{\n  \"world_to_view\": [";
   for (int r = 0; r < 4; ++r) {
     json << (r ? ",\n                    [" : "[");
-    for (int c = 0; c < 4; ++c) json << (c ? ", " : "") << worldToView[size_t(r * 4 + c)];
+    for (int c = 0; c < 4; ++c) json << (c ? ", " : "") << worldToView[size_t(r) * 4 + size_t(c)];
     json << "]";
   }
   json << "],\n  \"hfov_deg\": 60\n}\n";

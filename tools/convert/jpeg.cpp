@@ -90,7 +90,7 @@ bool encodeJpeg(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgb
   cinfo.err = jpeg_std_error(&err.base);
   err.base.error_exit = onError;
   unsigned char* buffer = nullptr;
-  unsigned long size = 0;  // NOLINT(google-runtime-int): libjpeg's type
+  unsigned long size = 0;
   if (setjmp(err.jump)) {
     jpeg_destroy_compress(&cinfo);
     std::free(buffer);
@@ -129,7 +129,7 @@ bool decodeJpeg(const uint8_t* data, size_t size, uint32_t& width, uint32_t& hei
     return false;
   }
   jpeg_create_decompress(&cinfo);
-  jpeg_mem_src(&cinfo, data, static_cast<unsigned long>(size));  // NOLINT(google-runtime-int)
+  jpeg_mem_src(&cinfo, data, static_cast<unsigned long>(size));
   jpeg_read_header(&cinfo, TRUE);
   cinfo.out_color_space = JCS_RGB;
   jpeg_start_decompress(&cinfo);

@@ -72,7 +72,7 @@ bool readM44(const EXRHeader& header, LayerCamera& cam) {
     float m[16];
     std::memcpy(m, at.value, 64);
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) cam.worldToView[size_t(r * 4 + c)] = m[c * 4 + r];  // Imath: row vectors
+      for (int c = 0; c < 4; ++c) cam.worldToView[size_t(r) * 4 + size_t(c)] = m[c * 4 + r];  // Imath: row vectors
     cam.source = "the EXR header's worldToCamera";
     return true;
   }
@@ -302,7 +302,7 @@ bool writeLayersExr(const std::string& path, uint32_t width, uint32_t height, st
   EXRAttribute attribute;
   if (worldToView) {
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) m44[c * 4 + r] = (*worldToView)[size_t(r * 4 + c)];
+      for (int c = 0; c < 4; ++c) m44[c * 4 + r] = (*worldToView)[size_t(r) * 4 + size_t(c)];
     std::memset(&attribute, 0, sizeof(attribute));
     std::snprintf(attribute.name, sizeof(attribute.name), "worldToCamera");
     std::snprintf(attribute.type, sizeof(attribute.type), "m44f");
