@@ -179,6 +179,11 @@ TEST(ConvertBatch, ResumesAndReports) {
   EXPECT_NE(r.out.find("1/3 sets done"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ms per set, ETA 0:0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("batch: 2 of 3 sets converted, 1 failed, 0 skipped"), std::string::npos) << r.out;
+  // The summary lists every set: its time, largest disparity and holes, or why it failed.
+  EXPECT_NE(r.out.find("\n  ok      1_scene: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" ms, largest disparity 6.00 px, holes "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  ok      2_scene: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  failed 3_bad: diffuse"), std::string::npos) << r.out;
   nlohmann::json rep = nlohmann::json::parse(readText(dir + "/report.json"));
   ASSERT_EQ(rep["sets"].size(), 3u);
   EXPECT_EQ(rep["converted"], 2);
@@ -200,6 +205,7 @@ TEST(ConvertBatch, ResumesAndReports) {
   EXPECT_NE(r.out.find("[1/3] 1_scene ... skipped (up to date"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[2/3] 2_scene ... skipped"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("batch: 0 of 3 sets converted, 1 failed, 2 skipped"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  skipped 1_scene: outputs newer than its inputs"), std::string::npos) << r.out;
   EXPECT_EQ(fs::last_write_time(dir + "/out/1_scene/left.exr"), mtime);
   rep = nlohmann::json::parse(readText(dir + "/report.json"));
   EXPECT_EQ(rep["sets"][0]["status"], "skipped");

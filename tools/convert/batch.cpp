@@ -131,7 +131,7 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
   // The per-set time and the ETA come from the converted sets (failed ones usually stop early).
   double convertMs = 0.0;
   nlohmann::json report = nlohmann::json::array();
-  std::vector<std::string> failures;
+  std::vector<std::string> failures, summary;  // summary: one line per set, in order
   for (size_t k = 0; k < total; ++k) {
     const Entry& e = entries[k];
     const std::string dir = (fs::path(o.out) / e.name).string();
@@ -154,10 +154,13 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
     if (status == "skipped") {
       ++skipped;
       std::printf("skipped (up to date; --force converts it again)");
+      summary.push_back("  skipped " + e.name + ": outputs newer than its inputs");
     } else if (status == "ok") {
       ++converted;
       std::printf("ok (%ld ms; largest disparity %s px, holes %s %%)", std::lround(r.ms),
                   fixed(r.largestDisparityPx, 2).c_str(), fixed(r.holePercent, 2).c_str());
+      summary.push_back("  ok      " + e.name + ": " + std::to_string(std::lround(r.ms)) + " ms, largest disparity " +
+                        fixed(r.largestDisparityPx, 2) + " px, holes " + fixed(r.holePercent, 2) + " %");
       item["ms"] = r.ms;
       item["largest_disparity_px"] = r.largestDisparityPx;
       item["hole_percent"] = r.holePercent;
@@ -165,6 +168,7 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
       ++failedCount;
       std::printf("FAILED: %s", r.error.c_str());
       failures.push_back(e.name + ": " + r.error);
+      summary.push_back("  failed " + failures.back());
       item["error"] = r.error;
       if (r.ms > 0.0) item["ms"] = r.ms;
     }
@@ -178,7 +182,7 @@ int runBatch(const Options& o, const std::vector<Constraint>& constraints, Runne
   }
   std::printf("batch: %zu of %zu sets converted, %zu failed, %zu skipped (up to date)\n", converted, total, failedCount,
               skipped);
-  for (const std::string& f : failures) std::printf("  failed %s\n", f.c_str());
+  for (const std::string& line : summary) std::printf("%s\n", line.c_str());
   int rc = failures.empty() ? 0 : 1;
   if (!o.report.empty()) {
     const nlohmann::json doc = {{"converted", converted}, {"failed", failedCount},         {"skipped", skipped},
