@@ -1,4 +1,5 @@
 // luster-convert: the --constraints JSON file.
+#include "inputs.h"
 #include "options.h"
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@ std::string fmt(float v) {
 
 bool loadConstraints(const std::string& path, std::vector<Constraint>& out, std::string& error) {
   out.clear();
+  if (!checkInputPath("the constraints file", path, error)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "Could not open the constraints file " + path + ".";
