@@ -116,7 +116,7 @@ TEST(ConvertInputs, FoldersAndInputsAreCheckedBeforeAnyWork) {
                   "' --near 1 --far 4 --out '" + dir + "/o'",
               dir);
   EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("diffuse " + dir + "/adir is a directory, not an image file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("diffuse " + dir + "/adir is a directory, not a file"), std::string::npos) << r.err;
   EXPECT_TRUE(noFiles(dir + "/o"));
   r = runTool("--layers '" + dir + "/adir' --out '" + dir + "/o'", dir);
   EXPECT_NE(r.err.find("--layers " + dir + "/adir is a directory"), std::string::npos) << r.err;

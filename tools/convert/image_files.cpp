@@ -157,7 +157,7 @@ bool checkInputPath(const std::string& role, const std::string& path, std::strin
     return false;
   }
   if (st.type() == std::filesystem::file_type::directory) {
-    error = role + " " + path + " is a directory, not an image file.";
+    error = role + " " + path + " is a directory, not a file.";
     return false;
   }
   if (ec || st.type() != std::filesystem::file_type::regular) {
