@@ -1,6 +1,7 @@
 #include "stereo/stereo_renderer.h"
 
 #include "io/image_io.h"
+#include "stereo/peer_reproject.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -11,6 +12,7 @@ namespace {
 
 constexpr VkFormat kLayerFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr uint32_t kQueries = 2 * kTimestampCount;
+constexpr float kMaxDisparityPx = 128.0f;  // the library context's clamp, which the peers share
 
 void layerBarrier(VkCommandBuffer cmd, const Image& img, VkImageLayout from, VkPipelineStageFlags2 srcStage,
                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
@@ -29,6 +31,8 @@ struct StereoRenderer::Impl {
   GBufferTargets eyes[2];
   Image layers[4];
   Image scratch[2];  // outputs a reference dispatch must have but does not keep
+  Image warpedSpecular[2];  // peers with microdisparity: each eye's centre-space warped specular
+  std::unique_ptr<PeerReprojectPass> peers;
   bool layersReady = false;
   luster::Context* passes = nullptr;
   VkQueryPool queries = VK_NULL_HANDLE;
@@ -43,6 +47,19 @@ struct StereoRenderer::Impl {
     return t;
   }
 
+  bool dispatch(const DispatchDesc& d, std::string& error) {
+    message.clear();
+    // Variants are created on first use, outside recordDispatch (which never compiles).
+    const VariantDesc v = variantOf(d);
+    Result r = createVariants(passes, &v, 1);
+    if (r == Result::Success) r = recordDispatch(passes, d);
+    if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + message;
+    return r == Result::Success;
+  }
+
+  bool recordPeer(VkCommandBuffer cmd, PeerKind kind, const glm::mat4& view, const glm::mat4& proj,
+                  const glm::vec3& centreEye, const StereoSettings& s, std::string& error);
+
   DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t, OutputForm form) const {
     DispatchDesc d;
     d.commandBuffer = cmd;
@@ -54,6 +71,59 @@ struct StereoRenderer::Impl {
     return d;
   }
 };
+
+// A peer on the cyclopean G-buffer (1x). With microdisparity, the library's b = 0 dispatch first
+// writes each eye's centre-space warped specular spec(sigma + wbar(sigma)); reprojecting that by
+// depth composes to what Luster's passes do, so the peer's time includes Luster's warp cost.
+// Timestamps: set 0 the peer's passes, set 1 the b = 0 dispatch.
+bool StereoRenderer::Impl::recordPeer(VkCommandBuffer cmd, PeerKind kind, const glm::mat4& view,
+                                      const glm::mat4& proj, const glm::vec3& centreEye, const StereoSettings& s,
+                                      std::string& error) {
+  if (s.supersample != 1) {
+    error = "the peer methods run at 1x only (StereoSettings::supersample must be 1)";
+    return false;
+  }
+  GBufferTargets& t = centreTargets(1);
+  gbuffer->record(cmd, t, {view, proj, centreEye});
+  PeerDispatch pd;
+  pd.kind = kind;
+  pd.stereoPair = s.form == OutputForm::StereoPair;
+  pd.width = width;
+  pd.height = height;
+  pd.depth = {t.depth.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  pd.diffuse = {t.diffuse.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  pd.specular[0] = pd.specular[1] = {t.specular.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  if (s.specular == SpecularMode::Microdisparity) {
+    DispatchDesc d = baseDesc(cmd, t, OutputForm::Layers);
+    std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
+    d.stereo = s.rig;
+    d.stereo.interaxial = 0.0f;
+    d.mode = DibrMode::Exact;
+    d.specularMode = SpecularMode::Microdisparity;
+    d.outputs[0] = ref(scratch[0]);  // the b = 0 diffuse is the centre view: not kept
+    d.outputs[1] = ref(scratch[1]);
+    d.outputs[2] = ref(warpedSpecular[0]);
+    d.outputs[3] = ref(warpedSpecular[1]);
+    d.timestamps = queries;
+    d.firstTimestamp = kTimestampCount;
+    d.debugMaps = s.debugMaps;
+    if (!dispatch(d, error)) return false;
+    for (int e = 0; e < 2; ++e) {
+      layerBarrier(cmd, warpedSpecular[e], VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+      pd.specular[e] = {warpedSpecular[e].view, VK_IMAGE_LAYOUT_GENERAL};
+    }
+  }
+  for (int i = 0; i < 4; ++i) pd.outputs[i] = layers[i].view;
+  std::memcpy(pd.projection, &proj[0][0], sizeof(pd.projection));
+  pd.rig = s.rig;
+  pd.maxDisparityPx = kMaxDisparityPx;
+  pd.timestamps = queries;
+  pd.firstTimestamp = 0;
+  lastStampSets = s.specular == SpecularMode::Microdisparity ? 2 : 1;
+  return peers->record(cmd, pd, error);
+}
 
 std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Scene& scene, uint32_t width,
                                                        uint32_t height, std::string& error) {
@@ -75,6 +145,9 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
     m.layers[i] =
         createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
   for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
+  for (Image& s : m.warpedSpecular) s = createImage(device, width, height, kLayerFormat, usage);
+  m.peers = PeerReprojectPass::create(device, error);
+  if (!m.peers) return nullptr;
 
   ContextDesc cd;
   cd.physicalDevice = device.physicalDevice();
@@ -86,6 +159,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   cd.normalEncoding = NormalEncoding::Octahedral;
   cd.colorFormat = m.gbuffer->radianceFormat();
   cd.outputFormat = kLayerFormat;
+  cd.maxDisparityPx = kMaxDisparityPx;
   cd.onMessage = &Impl::onMessage;
   cd.messageUser = &m;
   const Result res = createContext(cd, &m.passes);
@@ -111,6 +185,8 @@ StereoRenderer::~StereoRenderer() {
   if (m.queries) vkDestroyQueryPool(m.device->device(), m.queries, nullptr);
   for (Image& l : m.layers) destroyImage(*m.device, l);
   for (Image& s : m.scratch) destroyImage(*m.device, s);
+  for (Image& s : m.warpedSpecular) destroyImage(*m.device, s);
+  m.peers.reset();
   if (m.gbuffer) {
     for (GBufferTargets& t : m.cyclopean) {
       if (t.width) m.gbuffer->destroyTargets(t);
@@ -130,7 +206,8 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   // writers (compute stores, or the two-view-render baseline's colour attachment writes).
   const VkAccessFlags2 anyRead = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
   const VkAccessFlags2 anyWrite = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1]}) {
+  for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1],
+                     &m.warpedSpecular[0], &m.warpedSpecular[1]}) {
     layerBarrier(cmd, *img, m.layersReady ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | anyWrite : 0,
                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -139,15 +216,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   vkCmdResetQueryPool(cmd, m.queries, 0, kQueries);
   m.lastStampSets = 0;
 
-  auto dispatch = [&](DispatchDesc& d) {
-    m.message.clear();
-    // Variants are created on first use, outside recordDispatch (which never compiles).
-    const VariantDesc v = variantOf(d);
-    Result r = createVariants(m.passes, &v, 1);
-    if (r == Result::Success) r = recordDispatch(m.passes, d);
-    if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + m.message;
-    return r == Result::Success;
-  };
+  auto dispatch = [&](DispatchDesc& d) { return m.dispatch(d, error); };
 
   if (method == Method::TwoViewRender || method == Method::OneViewGBuffer) {
     if (method == Method::OneViewGBuffer) {
@@ -167,8 +236,13 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     }
     return true;
   }
-  if (method == Method::Performance) {
-    const uint32_t ss = s.supersample == 2 ? 2 : 1;
+  if (method == Method::PeerCryEngine || method == Method::PeerInsomniac16) {
+    if (!m.recordPeer(cmd, method == Method::PeerCryEngine ? PeerKind::CryEngine : PeerKind::Insomniac16, view, proj,
+                      centreEye, s, error))
+      return false;
+  } else if (method == Method::Performance || method == Method::Identity) {
+    const bool identity = method == Method::Identity;
+    const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
     m.gbuffer->record(cmd, t, {view, proj, centreEye});
     DispatchDesc d = m.baseDesc(cmd, t, s.form);
@@ -179,6 +253,12 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     d.mode = s.mode;
     d.searchSteps = s.searchSteps;
     d.specularMode = s.specular;
+    if (identity) {
+      // b = 0, on-surface: the library writes the centre view's layers to both eyes unchanged.
+      d.stereo.interaxial = 0.0f;
+      d.mode = DibrMode::Exact;
+      d.specularMode = SpecularMode::OnSurface;
+    }
     d.timestamps = m.queries;
     d.debugMaps = s.debugMaps;
     m.lastStampSets = 1;

@@ -17,6 +17,15 @@
 //                   no G-buffer split, no library dispatch. Its composite is TwoViewPhysical's.
 //   OneViewGBuffer  the cyclopean G-buffer alone (the raster part of the performance path); no
 //                   output is written.
+//
+// The field's baselines (engine/stereo/peer_reproject.h), on the same cyclopean G-buffer as the
+// performance path, at 1x, in both forms:
+//   PeerCryEngine   CryENGINE 3 post stereo; settings.specular OnSurface reprojects the cyclopean
+//                   specular with the diffuse, Microdisparity first runs the library's b = 0
+//                   dispatch (Layers) for each eye's centre-space warped specular and reprojects that.
+//   PeerInsomniac16 Insomniac's 16-step scanline march (specular as for PeerCryEngine).
+//   Identity        the centre view shown to both eyes: the performance path with interaxial 0,
+//                   specular on-surface (the library's b = 0 copy).
 #pragma once
 
 #include "gbuffer/gbuffer.h"
@@ -37,6 +46,9 @@ enum class Method {
   TwoViewMicrodisparity,
   TwoViewRender,
   OneViewGBuffer,
+  PeerCryEngine,
+  PeerInsomniac16,
+  Identity,
 };
 
 /// The knobs of one stereo frame.

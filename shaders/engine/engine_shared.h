@@ -133,6 +133,55 @@ struct LusterEngPresentParams {
   float shiftScale;        // |w|, |wbar| (input px) drawn at full colour
 };
 
+// ---------------------------------------------------------------------------
+// Peer reprojection (engine/stereo/peer_reproject.h, peer_range.comp + peer_reproject.comp): the
+// field's published post-process stereo methods, run by the benchmark next to Luster's passes.
+// Not part of luster::passes. Disparity from depth by the library's formulas (luster/passes.h):
+// q = 1/z = clamp(depth, 0, 1) * qScale + qBias (non-finite depth: qFar), left-eye disparity
+// d = clamp(dispScale * (q - qZeroParallax), -maxDisparity, maxDisparity), eye g (+1 left, -1
+// right) sees centre pixel sigma at sigma + g * d(sigma).
+// ---------------------------------------------------------------------------
+LUSTER_ENG_CONST uint LUSTER_ENG_PEER_WG = 8;  // 8x8 invocations per workgroup (both passes)
+
+// Specialization constants of peer_reproject.comp.
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_PEER_KIND = 0;  // LUSTER_ENG_PEER_*
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_PEER_PAIR = 1;  // 0: four layers (D_L, D_R, S_L, S_R); 1: composites L, R
+
+LUSTER_ENG_CONST uint LUSTER_ENG_PEER_CRYENGINE = 0;  // 4 taps at fixed fractions of the max separation
+LUSTER_ENG_CONST uint LUSTER_ENG_PEER_INSOMNIAC = 1;  // uniform steps over the frame's range, first crossing
+LUSTER_ENG_CONST uint LUSTER_ENG_PEER_KIND_COUNT = 2;
+LUSTER_ENG_CONST uint LUSTER_ENG_PEER_INSOMNIAC_STEPS = 16;  // samples of the Insomniac search
+
+// peer_range.comp: the frame's disparity range (min, max), ordered-float uints (atomicMin/Max).
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_RANGE_DEPTH = 0;  // sampler2D (texelFetch)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_RANGE_OUT = 1;    // buffer uint[2]
+// peer_reproject.comp
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_DEPTH = 0;       // sampler2D (texelFetch)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_DIFFUSE = 1;     // sampler2D (texelFetch)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_SPECULAR_L = 2;  // sampler2D: the specular the left eye reprojects
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_SPECULAR_R = 3;  // sampler2D: the right eye's
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_RANGE = 4;       // readonly buffer uint[2] from peer_range.comp
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_OUT0 = 5;        // image2D: diffuse L, or composite L
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_OUT1 = 6;        // image2D: diffuse R, or composite R
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_OUT2 = 7;        // image2D: specular L (layers only)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_PEER_OUT3 = 8;        // image2D: specular R (layers only)
+
+// Push constants of both peer passes (8 scalars, 32 bytes, no padding).
+struct LusterEngPeerParams {
+  int width;  // input = output size (peers run at 1x)
+  int height;
+  float qScale;  // q = 1/z = depth * qScale + qBias
+  float qBias;
+  float qFar;           // q of a non-finite depth (the far plane)
+  float dispScale;      // f_px * b / 2
+  float qZeroParallax;  // 1 / z_c
+  float maxDisparity;   // px, the context's clamp
+};
+
+// Ordered encoding of a float as a uint whose unsigned order is the float's order.
+LUSTER_ENG_INLINE uint luster_eng_order_bits(uint u) { return (u & 0x80000000u) != 0u ? ~u : (u | 0x80000000u); }
+LUSTER_ENG_INLINE uint luster_eng_unorder_bits(uint e) { return (e & 0x80000000u) != 0u ? (e & 0x7FFFFFFFu) : ~e; }
+
 #ifdef __cplusplus
 }  // namespace luster::engine::shader
 #undef LUSTER_ENG_CONST
