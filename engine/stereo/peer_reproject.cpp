@@ -198,12 +198,12 @@ bool PeerReprojectPass::record(VkCommandBuffer cmd, const PeerDispatch& pd, std:
   // The range buffer: after the previous frame's reads, cleared to (+max, 0) in ordered encoding.
   if (m.rangeUsed) {
     bufferBarrier(cmd, m.range.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                  VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   }
   m.rangeUsed = true;
   vkCmdFillBuffer(cmd, m.range.buffer, 0, 4, 0xFFFFFFFFu);
   vkCmdFillBuffer(cmd, m.range.buffer, 4, 4, 0u);
-  bufferBarrier(cmd, m.range.buffer, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+  bufferBarrier(cmd, m.range.buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 

@@ -33,7 +33,9 @@ struct MethodSpec {
   ///   "baseline"    two-view-render, the frame perf_over_two_view divides by;
   ///   "performance" dibr-*, the performance path;
   ///   "floor"       copy-floor, the performance path's lower bound (G-buffer + a copy);
-  ///   "component"   one-view-gbuffer, one part of a frame (no images, no errors).
+  ///   "component"   one-view-gbuffer, one part of a frame (no images, no errors);
+  ///   "peer"        the field's baselines (peer-cryengine[-microdisparity], peer-insomniac16) and
+  ///                 identity (the centre view to both eyes), tools/bench/peers.cpp.
   std::string role = "performance";
 };
 
@@ -73,9 +75,15 @@ struct Report {
   /// Library pass time (timestamps total) of dibr-exact-microdisparity over the frame time of one
   /// cyclopean G-buffer raster (one-view-gbuffer), medians.
   double passesOverGBuffer = 0;
+  /// PSNR(dibr-exact-on-surface) - PSNR(peer-cryengine), whole image, same reference (NaN: either missing).
+  double exactGainOverCryengineDb = 0;
 };
 
 std::vector<MethodSpec> methodList(const Options& o);
+/// Appends the peer methods (role "peer", tools/bench/peers.cpp) to `list`.
+void addPeerMethods(const Options& o, std::vector<MethodSpec>& list);
+/// ratios.exact_gain_over_cryengine_db.whole of a report whose errors are measured.
+double exactGainOverCryengineDb(const Report& r);
 /// Runs everything; prints progress; false with `error` on failure.
 bool run(const Options& o, Report& report, std::string& error);
 Stats stats(std::vector<double> v);

@@ -77,7 +77,10 @@ std::string json(const Report& r) {
     << ", \"perf_over_two_view_render\": " << num(r.perfOverTwoViewRender)
     << ", \"perf_over_two_view_microdisparity\": " << num(r.perfOverTwoViewMicrodisparity)
     << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor)
-    << ", \"passes_over_gbuffer\": " << num(r.passesOverGBuffer) << "}\n}\n";
+    << ", \"passes_over_gbuffer\": " << num(r.passesOverGBuffer)
+    // edge_band stays null here: it is filled from the region metrics (edge band) once those land.
+    << ", \"exact_gain_over_cryengine_db\": {\"whole\": " << num(r.exactGainOverCryengineDb)
+    << ", \"edge_band\": null}}\n}\n";
   return o.str();
 }
 
@@ -99,13 +102,13 @@ std::string csv(const Report& r) {
 
 // Frame time (x) against composite PSNR to the method's own reference (y). References are drawn
 // as squares at the PSNR they get against two-view-physical, so the plot shows both curves; the
-// two-view-render baseline (compared with two-view-physical) is a black square. one-view-gbuffer
-// has no error and is not drawn.
+// two-view-render baseline (compared with two-view-physical) is a black square, the peers (role
+// "peer") are orange circles. one-view-gbuffer has no error and is not drawn.
 std::string svg(const Report& r) {
   struct P {
     double x, y;
     std::string label;
-    bool ref, baseline;
+    bool ref, baseline, peer;
   };
   std::vector<P> pts;
   for (const MethodResult& m : r.methods) {
@@ -113,7 +116,7 @@ std::string svg(const Report& r) {
     const double y = m.spec.isReference ? m.error.physicalPsnr : m.error.psnr;
     const bool baseline = m.spec.role == "baseline";
     if (std::isfinite(x) && std::isfinite(y) && y < 500)
-      pts.push_back({x, y, m.spec.name, m.spec.isReference || baseline, baseline});
+      pts.push_back({x, y, m.spec.name, m.spec.isReference || baseline, baseline, m.spec.role == "peer"});
   }
   const double W = 900, H = 560, L = 70, R = 260, T = 40, B = 60;
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
@@ -148,6 +151,7 @@ std::string svg(const Report& r) {
   for (const P& p : pts) {
     const std::string colour = p.baseline                                            ? "#000000"
                                : p.ref                                               ? "#c03030"
+                               : p.peer                                              ? "#d08000"
                                : p.label.find("microdisparity") != std::string::npos ? "#2060c0"
                                                                                      : "#30a050";
     if (p.ref) {
@@ -178,7 +182,8 @@ std::string markdown(const Report& r) {
     << r.frames << " frames (frame 0 warm-up). perf_over_two_view = " << f(r.perfOverTwoView, 3)
     << " (dibr-exact-microdisparity over the two-view-render baseline; over two-view-microdisparity: "
     << f(r.perfOverTwoViewMicrodisparity, 3) << "), reproject_over_floor = " << f(r.reprojectOverFloor, 2)
-    << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2) << ".\n\n";
+    << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2)
+    << ", exact_gain_over_cryengine_db.whole = " << f(r.exactGainOverCryengineDb, 2) << " dB.\n\n";
   o << "| method | role | frame ms median (p10–p90) | passes ms: prepare / warp+tiles / reproject | PSNR dB | SSIM | "
        "holes % | diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";

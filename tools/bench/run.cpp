@@ -127,6 +127,7 @@ std::vector<MethodSpec> methodList(const Options& o) {
     s->settings.mode = DibrMode::CopyFloor;
     s->settings.specular = SpecularMode::OnSurface;
   }
+  addPeerMethods(o, list);
   struct ModeStep {
     DibrMode mode;
     uint32_t steps;
@@ -382,6 +383,7 @@ bool run(const Options& o, Report& report, std::string& error) {
     report.perfOverTwoViewMicrodisparity = stats(exact->frameMs).median / stats(twoViewMicro->frameMs).median;
   if (exact && floor) report.reprojectOverFloor = stats(exact->passTotalMs).median / stats(floor->passTotalMs).median;
   if (exact && gbuffer) report.passesOverGBuffer = stats(exact->passTotalMs).median / stats(gbuffer->frameMs).median;
+  report.exactGainOverCryengineDb = exactGainOverCryengineDb(report);
   return true;
 }
 
