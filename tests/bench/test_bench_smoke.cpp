@@ -1,8 +1,8 @@
 // A short smoke run of luster-bench: the report is complete, every error is finite, the references
 // compared with themselves give infinite PSNR (written as 999) and zero holes, the two-view-render
 // baseline reproduces two-view-physical's composite, the ratios are the documented quotients of
-// the medians, and with b = 0 every single-sampled performance-path mode reproduces its reference
-// exactly. No assertion on times.
+// the medians, and with b = 0 every single-sampled performance-path mode and every peer reproduces
+// its reference exactly. No assertion on times.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -48,7 +48,8 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   EXPECT_EQ(j["width"], 96);
   EXPECT_EQ(j["height"], 54);
   std::set<std::string> names;
-  std::map<std::string, double> median, passes;
+  std::map<std::string, double> median, passes, psnr;
+  std::map<std::string, std::string> reference;
   for (const auto& m : j["methods"]) {
     const std::string name = m["name"];
     names.insert(name);
@@ -62,11 +63,13 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
     ASSERT_TRUE(m["role"].is_string()) << name;
     const std::string role = m["role"];
     EXPECT_TRUE(role == "reference" || role == "baseline" || role == "performance" || role == "floor" ||
-                role == "component")
+                role == "component" || role == "peer")
         << name << " role " << role;
     EXPECT_EQ(m["reference_method"] == true, role == "reference") << name;
     const auto& e = m["error"];
     EXPECT_TRUE(e["reference"].is_string()) << name;
+    if (e["reference"].is_string()) reference[name] = e["reference"];
+    if (e["psnr_db"].is_number()) psnr[name] = e["psnr_db"];
     if (role == "component") {  // one-view-gbuffer: no images, nothing compared
       EXPECT_TRUE(e["psnr_db"].is_null()) << name;
       EXPECT_EQ(e["frames_compared"], 0) << name;
@@ -103,7 +106,8 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   }
   for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "two-view-render",
                                "one-view-gbuffer", "copy-floor", "dibr-fast-on-surface", "dibr-search8-microdisparity",
-                               "dibr-exact-microdisparity", "dibr-exact-microdisparity-ss2"}) {
+                               "dibr-exact-microdisparity", "dibr-exact-microdisparity-ss2", "identity",
+                               "peer-cryengine", "peer-cryengine-microdisparity", "peer-insomniac16"}) {
     EXPECT_EQ(names.count(required), 1u) << required;
   }
   const auto& r = j["ratios"];
@@ -119,6 +123,17 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   EXPECT_TRUE(near(r["perf_over_two_view_microdisparity"], median[exact] / median["two-view-microdisparity"])) << r;
   EXPECT_TRUE(near(r["reproject_over_floor"], passes[exact] / passes["copy-floor"])) << r;
   EXPECT_TRUE(near(r["passes_over_gbuffer"], passes[exact] / median["one-view-gbuffer"])) << r;
+  // Luster's exact mode over CryENGINE's post stereo, both against two-view-on-surface. The edge
+  // band is null until the region metrics fill it.
+  const auto& gain = r["exact_gain_over_cryengine_db"];
+  ASSERT_TRUE(gain.is_object()) << r;
+  ASSERT_TRUE(gain["whole"].is_number()) << r;
+  EXPECT_TRUE(gain["edge_band"].is_null() || gain["edge_band"].is_number()) << r;
+  EXPECT_TRUE(near(gain["whole"], psnr["dibr-exact-on-surface"] - psnr["peer-cryengine"])) << r;
+  EXPECT_EQ(reference["peer-cryengine"], "two-view-on-surface");
+  EXPECT_EQ(reference["peer-cryengine-microdisparity"], "two-view-microdisparity");
+  EXPECT_EQ(reference["peer-insomniac16"], "two-view-on-surface");
+  EXPECT_EQ(reference["identity"], "two-view-on-surface");
 }
 
 TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {
@@ -130,10 +145,12 @@ TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {
   int checked = 0;
   for (const auto& m : j["methods"]) {
     const std::string name = m["name"];
-    if (name.rfind("dibr-", 0) != 0 || name.find("-ss2") != std::string::npos) continue;
+    // The peers and the identity too: with every disparity 0 their one fetch is the own texel.
+    const bool peer = m["role"] == "peer";
+    if ((name.rfind("dibr-", 0) != 0 && !peer) || name.find("-ss2") != std::string::npos) continue;
     EXPECT_EQ(double(m["error"]["psnr_db"]), 999.0) << name;
     EXPECT_EQ(double(m["error"]["hole_percent"]), 0.0) << name;
     ++checked;
   }
-  EXPECT_GE(checked, 6);
+  EXPECT_GE(checked, 10);
 }
