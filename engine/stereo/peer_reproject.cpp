@@ -187,8 +187,8 @@ bool PeerReprojectPass::record(VkCommandBuffer cmd, const PeerDispatch& pd, std:
     error = "peer dispatch: " + error;
     return false;
   }
-  LusterEngPeerParams params{int(pd.width), int(pd.height), k.qScale, k.qBias, k.qFar, k.dispScale, k.qZeroParallax,
-                             k.maxDisparity};
+  LusterEngPeerParams params{int(pd.width), int(pd.height), k.qScale,        k.qBias,
+                             k.qFar,        k.dispScale,    k.qZeroParallax, k.maxDisparity};
 
   auto stamp = [&](uint32_t i) {
     if (pd.timestamps)

@@ -55,12 +55,12 @@ struct PeerDispatch {
   uint32_t width = 0, height = 0;
   PeerInput depth;  ///< centre-view depth (any sampled depth or R32 format, luster/passes.h conventions)
   PeerInput diffuse;
-  PeerInput specular[2];         ///< what the left [0] and right [1] eye reproject
-  VkImageView outputs[4] = {};   ///< storage images, RGBA; outputs[2..3] unused with stereoPair
-  float projection[16] = {};     ///< centre camera, column-major (luster/passes.h)
+  PeerInput specular[2];        ///< what the left [0] and right [1] eye reproject
+  VkImageView outputs[4] = {};  ///< storage images, RGBA; outputs[2..3] unused with stereoPair
+  float projection[16] = {};    ///< centre camera, column-major (luster/passes.h)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
-  StereoParams rig;              ///< interaxial and zero-parallax distance (microdisparity unused)
-  float maxDisparityPx = 128.0f; ///< the disparity clamp (the library context's maxDisparityPx)
+  StereoParams rig;               ///< interaxial and zero-parallax distance (microdisparity unused)
+  float maxDisparityPx = 128.0f;  ///< the disparity clamp (the library context's maxDisparityPx)
   /// Optional: timestamps [first] start, [first + 1] after the range pass, [first + 2] = [first + 1]
   /// (no tile pass), [first + 3] after the reprojection (the library's four-stamp layout).
   VkQueryPool timestamps = VK_NULL_HANDLE;

@@ -30,7 +30,7 @@ struct StereoRenderer::Impl {
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
   GBufferTargets eyes[2];
   Image layers[4];
-  Image scratch[2];  // outputs a reference dispatch must have but does not keep
+  Image scratch[2];         // outputs a reference dispatch must have but does not keep
   Image warpedSpecular[2];  // peers with microdisparity: each eye's centre-space warped specular
   std::unique_ptr<PeerReprojectPass> peers;
   bool layersReady = false;
@@ -76,9 +76,8 @@ struct StereoRenderer::Impl {
 // writes each eye's centre-space warped specular spec(sigma + wbar(sigma)); reprojecting that by
 // depth composes to what Luster's passes do, so the peer's time includes Luster's warp cost.
 // Timestamps: set 0 the peer's passes, set 1 the b = 0 dispatch.
-bool StereoRenderer::Impl::recordPeer(VkCommandBuffer cmd, PeerKind kind, const glm::mat4& view,
-                                      const glm::mat4& proj, const glm::vec3& centreEye, const StereoSettings& s,
-                                      std::string& error) {
+bool StereoRenderer::Impl::recordPeer(VkCommandBuffer cmd, PeerKind kind, const glm::mat4& view, const glm::mat4& proj,
+                                      const glm::vec3& centreEye, const StereoSettings& s, std::string& error) {
   if (s.supersample != 1) {
     error = "the peer methods run at 1x only (StereoSettings::supersample must be 1)";
     return false;

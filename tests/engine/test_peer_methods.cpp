@@ -29,8 +29,8 @@ bool render(Device& dev, StereoRenderer& r, Method m, SpecularMode sp, float int
   s.rig.interaxial = interaxial;
   std::string err;
   bool ok = false;
-  if (dev.submitAndWait([&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(0.14f).world(), path.yfov, s, err); }) <
-          0.0 ||
+  if (dev.submitAndWait(
+          [&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(0.14f).world(), path.yfov, s, err); }) < 0.0 ||
       !ok) {
     ADD_FAILURE() << err;
     return false;

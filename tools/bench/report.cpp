@@ -76,8 +76,8 @@ std::string json(const Report& r) {
   o << "  ],\n  \"ratios\": {\"perf_over_two_view\": " << num(r.perfOverTwoView)
     << ", \"perf_over_two_view_render\": " << num(r.perfOverTwoViewRender)
     << ", \"perf_over_two_view_microdisparity\": " << num(r.perfOverTwoViewMicrodisparity)
-    << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor)
-    << ", \"passes_over_gbuffer\": " << num(r.passesOverGBuffer)
+    << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor) << ", \"passes_over_gbuffer\": "
+    << num(r.passesOverGBuffer)
     // edge_band stays null here: it is filled from the region metrics (edge band) once those land.
     << ", \"exact_gain_over_cryengine_db\": {\"whole\": " << num(r.exactGainOverCryengineDb)
     << ", \"edge_band\": null}}\n}\n";
