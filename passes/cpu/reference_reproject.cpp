@@ -31,31 +31,41 @@ struct Row {
   float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
   float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
   int H = 1;
-  // Linear interpolation along the row from its two texels (clamp-to-edge), each sanitised before
-  // the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
-  Vec4 lerpRow(const std::vector<Vec4>& v, float s) const {
-    s = std::min(std::max(s, 0.0f), float(W - 1));
+  // Weight of texel floor(s) + 1 in a row fetch at s (luster_side_weight): linear on a surface,
+  // the texel whose disparity is nearer rho alone across a depth discontinuity.
+  float sideWeight(float s, float rho) const {
+    const float i0 = std::floor(s);
+    const float d0 = d(int(i0)), d1 = d(int(i0) + 1);
+    const float side = std::fabs(d1 - rho) < std::fabs(d0 - rho) ? 1.0f : 0.0f;
+    return std::fabs(d1 - d0) >= kStretchLimit ? side : s - i0;
+  }
+  // Blend of the row's two texels at s (clamp-to-edge) with weight t on the second, each sanitised
+  // before the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
+  Vec4 lerpRow(const std::vector<Vec4>& v, float s, float t) const {
     const int i0 = int(std::floor(s));
-    const float t = s - float(i0);
     const Vec4 a = sanitize(v[size_t(y) * W + clampi(i0, 0, W - 1)]);
     const Vec4 b = sanitize(v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)]);
     Vec4 r{};
     for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
     return r;
   }
-  float lerpScalar(const std::vector<float>& v, float s) const {
-    s = std::min(std::max(s, 0.0f), float(W - 1));
+  float lerpScalar(const std::vector<float>& v, float s, float t) const {
     const int i0 = int(std::floor(s));
-    const float t = s - float(i0);
     const float a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
     const float b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
     return a + (b - a) * t;
   }
 };
 
+// What a selection decides: the source and the disparity of the selected surface (the side every
+// fetch keeps at a depth discontinuity).
+struct Selection {
+  float rho = 0.0f;
+};
+
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
 // for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
-void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
+void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
   const float s0 = x - float(g) * hi, s1 = x - float(g) * lo;
   // A segment [a, a+1] can cover x only for a <= floor(max) (beyond it both ends map past x); the
   // -1 below the minimum reaches the stretched segment whose far end lies on the range's edge.
@@ -65,7 +75,11 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   const bool pastBorder = aLo < -1 || aHi > r.W - 1;
   const int count = aMax - aMin + 1;
   bool haveFallback = false;
-  float fallback = 0.0f;
+  // The first disocclusion met: its background end (index, eye position, disparity) and the
+  // direction away from the foreground, along which the fill mirrors the background.
+  float fillIdx = 0.0f, fillPos = 0.0f, fillD = 0.0f, fillDir = 0.0f;
+  // The last discontinuity passed before it: the mirror stops there (never another object's texels).
+  float lastCut = g > 0 ? -1e30f : 1e30f;
   for (int k = 0; k < count; ++k) {
     const int a = g > 0 ? aMin + k : aMax - k;
     const float d0 = r.d(a), d1 = r.d(a + 1);
@@ -74,6 +88,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       if (f0 <= x && x <= f1) {
         out.source = float(a) + (x - f0) / (f1 - f0);
         out.hole = out.source < 0.0f || out.source > float(r.W - 1);
+        sel.rho = float(g) * (x - out.source);
         return;
       }
     } else {
@@ -87,52 +102,73 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         if (lo0 <= x && x <= hi0) {
           out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
           out.hole = out.source < 0.0f || out.source > float(r.W - 1);
+          sel.rho = float(g) * (x - out.source);  // this end's own d: the fetch keeps its side
           return;
         }
       }
       if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
         // A disocclusion: fill from the background (the farther end, smaller d).
         haveFallback = true;
-        fallback = float(clampi(d0 < d1 ? a : a + 1, 0, r.W - 1));
+        const bool bgIsA = d0 < d1;
+        fillIdx = float(bgIsA ? a : a + 1);
+        fillPos = bgIsA ? f0 : f1;
+        fillD = bgIsA ? d0 : d1;
+        fillDir = bgIsA ? -1.0f : 1.0f;
       }
+      if (!haveFallback) lastCut = float(a);
     }
   }
   out.hole = true;
   if (haveFallback) {
-    out.source = fallback;
+    // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
+    // position): the background's texture continues into the hole, from background texels only.
+    const float mirrored = fillIdx + fillDir * (std::fabs(x - fillPos) - 1.0f);
+    out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
+    sel.rho = fillD;
   } else {
     out.outOfRange = !pastBorder;
-    out.source = std::min(std::max(x - float(g) * r.d(int(x)), 0.0f), float(r.W - 1));
+    const float dEdge = r.d(int(x));
+    out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
+    sel.rho = dEdge;
   }
 }
 
 // Search: march a "ray" of candidate disparities from hi down to lo (POM-style) and stop at the
 // first sample whose own disparity reaches the ray; refine with one secant step.
-void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t steps, EyeSample& out) {
+// A bracket across a depth discontinuity takes the hit surface's own mapping instead of the secant,
+// which would land between the two surfaces (a ramp of mixed colour through the disocclusion).
+void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t steps, EyeSample& out,
+                  Selection& sel) {
   const float delta = (hi - lo) / float(steps);
-  float prevSigma = 0.0f, prevPhi = 0.0f;
+  float prevSigma = 0.0f, prevPhi = 0.0f, prevD = 0.0f;
   for (uint32_t k = 0; k <= steps; ++k) {
     const float ray = hi - float(k) * delta;
     const float sigma = x - float(g) * ray;
-    const float phi = r.dNearest(sigma) - ray;
+    const float dHit = r.dNearest(sigma);
+    const float phi = dHit - ray;
     if (phi >= 0.0f) {
       if (k == 0) {
         out.source = sigma;
+      } else if (std::fabs(dHit - prevD) >= kStretchLimit) {
+        out.source = x - float(g) * dHit;
       } else {
         const float t = prevPhi / (prevPhi - phi);
         out.source = prevSigma + (sigma - prevSigma) * t;
       }
+      sel.rho = float(g) * (x - out.source);
       return;
     }
     prevSigma = sigma;
     prevPhi = phi;
+    prevD = dHit;
   }
   out.outOfRange = true;
   out.source = prevSigma;
+  sel.rho = float(g) * (x - out.source);
 }
 
 // Fast: CryENGINE-style. Four disparity taps across the range, keep the nearest (largest d).
-void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
+void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
   const float c[4] = {0.0f, 1.0f / 3.0f, 2.0f / 3.0f, 1.0f};
   float best = -1e30f;
   for (float cj : c) {
@@ -140,6 +176,7 @@ void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out
     best = std::max(best, r.dNearest(x - float(g) * t));
   }
   out.source = x - float(g) * best;
+  sel.rho = best;
 }
 
 }  // namespace
@@ -151,15 +188,16 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   const float lo = g > 0 ? range[0] : range[2];
   const float hi = g > 0 ? range[1] : range[3];
   EyeSample out;
+  Selection sel;
   switch (s.mode) {
     case DibrMode::Exact:
-      selectExact(r, g, float(x), lo, hi, out);
+      selectExact(r, g, float(x), lo, hi, out, sel);
       break;
     case DibrMode::Search:
-      selectSearch(r, g, float(x), lo, hi, s.searchSteps, out);
+      selectSearch(r, g, float(x), lo, hi, s.searchSteps, out, sel);
       break;
     case DibrMode::Fast:
-      selectFast(r, g, float(x), lo, hi, out);
+      selectFast(r, g, float(x), lo, hi, out, sel);
       break;
     case DibrMode::CopyFloor:
       out.source = float(x);
@@ -168,12 +206,14 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
       return out;
   }
   out.source = std::min(std::max(out.source, 0.0f), float(r.W - 1));
-  out.diffuse = r.lerpRow(f.diffuse, out.source);
-  float u = out.source;
+  const float w = r.sideWeight(out.source, sel.rho);
+  out.diffuse = r.lerpRow(f.diffuse, out.source, w);
+  float u = out.source, wu = w;
   if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
-    u += r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source);
+    u = std::min(std::max(u + r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source, w), 0.0f), float(r.W - 1));
+    wu = r.sideWeight(u, sel.rho);  // the warped fetch keeps the selected surface's side too
   }
-  out.specular = r.lerpRow(f.specular, u);
+  out.specular = r.lerpRow(f.specular, u, wu);
   return out;
 }
 

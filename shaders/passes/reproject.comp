@@ -37,20 +37,20 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debu
 #include "core/dibr.glsl"
 #include "core/present.glsl"
 
-// Linear interpolation along the row at continuous x = s (texel centres at integers) from the two
-// texels of the row, each sanitised before the blend: a non-finite texel darkens only the samples
-// whose footprint it is in, never a neighbouring row (a hardware linear sample would touch it).
-vec4 luster_fetch_row(sampler2D t, float s, int y) {
+// Interpolation along the row at continuous x = s (texel centres at integers) from the two texels
+// of the row with weight f on the second (luster_side_weight: linear on a surface, one side at a
+// depth discontinuity), each sanitised before the blend: a non-finite texel darkens only the
+// samples whose footprint it is in, never a neighbouring row (a hardware linear sample would).
+vec4 luster_fetch_row(sampler2D t, float s, float f, int y) {
   int i0 = int(floor(s));
-  float f = s - float(i0);
   vec4 a = luster_sanitize(texelFetch(t, ivec2(clamp(i0, 0, P.inputWidth - 1), y), 0));
   vec4 b = luster_sanitize(texelFetch(t, ivec2(clamp(i0 + 1, 0, P.inputWidth - 1), y), 0));
   return a + (b - a) * f;
 }
 
-float luster_wbar_at(int g, float s) {
+// w-bar at s with the fetch weight t of the diffuse fetch at s (the same two texels, the same side).
+float luster_wbar_at(int g, float s, float t) {
   int i0 = int(floor(s));
-  float t = s - float(i0);
   vec2 a = luster_wbar[luster_row + clamp(i0, 0, P.inputWidth - 1)];
   vec2 b = luster_wbar[luster_row + clamp(i0 + 1, 0, P.inputWidth - 1)];
   vec2 v = a + (b - a) * t;
@@ -62,10 +62,14 @@ float luster_wbar_at(int g, float s) {
 void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 sAcc, inout float holeAcc,
                        inout uint outOfRange) {
   LusterSource src = luster_select(g, p.x, range.x, range.y);
-  dAcc += luster_fetch_row(luster_diffuse, src.sigma, p.y);
-  float u = src.sigma;
-  if (LUSTER_MICRO != 0u) u = clamp(u + luster_wbar_at(g, src.sigma), 0.0, float(P.inputWidth - 1));
-  sAcc += luster_fetch_row(luster_specular, u, p.y);
+  float w = luster_side_weight(src.sigma, src.rho);
+  dAcc += luster_fetch_row(luster_diffuse, src.sigma, w, p.y);
+  float u = src.sigma, wu = w;
+  if (LUSTER_MICRO != 0u) {
+    u = clamp(u + luster_wbar_at(g, src.sigma, w), 0.0, float(P.inputWidth - 1));
+    wu = luster_side_weight(u, src.rho);  // the warped fetch keeps the selected surface's side too
+  }
+  sAcc += luster_fetch_row(luster_specular, u, wu, p.y);
   holeAcc += src.hole ? 1.0 : 0.0;
   outOfRange += src.outOfRange ? 1u : 0u;
   if (LUSTER_DEBUG != 0u) {
@@ -105,8 +109,10 @@ void main() {
           if (LUSTER_MICRO != 0u) {
             vec2 wb = luster_wbar[luster_row + p.x];
             float xs = float(p.x), last = float(P.inputWidth - 1);
-            sEye[0] += luster_fetch_row(luster_specular, clamp(xs + wb.x, 0.0, last), p.y);
-            sEye[1] += luster_fetch_row(luster_specular, clamp(xs + wb.y, 0.0, last), p.y);
+            // b = 0 has no disparity map; the warp stops at edges anyway (w = 0 there), so linear.
+            float uL = clamp(xs + wb.x, 0.0, last), uR = clamp(xs + wb.y, 0.0, last);
+            sEye[0] += luster_fetch_row(luster_specular, uL, fract(uL), p.y);
+            sEye[1] += luster_fetch_row(luster_specular, uR, fract(uR), p.y);
           } else {
             vec4 sc = luster_sanitize(texelFetch(luster_specular, p, 0));
             sEye[0] += sc; sEye[1] += sc;

@@ -10,7 +10,8 @@
 #include "core/common.glsl"
 
 struct LusterSource {
-  float sigma;
+  float sigma;  // continuous source x in the centre row
+  float rho;    // disparity of the selected surface: decides the side of a fetch at a discontinuity
   bool hole;
   bool outOfRange;
 };
@@ -19,6 +20,18 @@ int luster_row;  // index of the current row's first element in luster_disp
 
 float luster_d(int x) { return luster_disp[luster_row + clamp(x, 0, P.inputWidth - 1)]; }
 float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
+
+// Weight of texel floor(s) + 1 in a row fetch at s. On one surface (|d1 - d0| below the stretch
+// limit the selection uses) it is the linear weight; across a depth discontinuity the fetch takes
+// the texel on the selected side only, the one whose disparity is nearer rho: colour is never
+// blended across a depth edge (that blend is the ghost contour beside silhouettes and the grey of
+// thin rods). A select, not a branch: every lane runs the same two loads.
+float luster_side_weight(float s, float rho) {
+  float i0 = floor(s);
+  float d0 = luster_d(int(i0)), d1 = luster_d(int(i0) + 1);
+  float side = abs(d1 - rho) < abs(d0 - rho) ? 1.0 : 0.0;
+  return abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX ? side : s - i0;
+}
 
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
 // every lane runs the loop body until the slowest lane is done, so the body is kept to one load and
@@ -35,7 +48,12 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
   int count = aMax - aMin + 1;
   bool haveFallback = false;
-  float fallback = 0.0;
+  // The disocclusion the scan meets first: its background end (index, eye position, disparity) and
+  // the direction away from the foreground, along which the fill mirrors the background.
+  float fillIdx = 0.0, fillPos = 0.0, fillD = 0.0, fillDir = 0.0;
+  // The last discontinuity the scan passed before it: the mirror stops there, so it never reaches
+  // the texels of another object (one select per step, no load).
+  float lastCut = g > 0 ? -1e30 : 1e30;
   // The winning segment: kind 0 = a continuous segment, 1 = pixel a's half footprint, 2 = pixel
   // a+1's half footprint (across a depth discontinuity each end keeps the half pixel of its own
   // footprint at its own disparity, so thin objects keep their width).
@@ -68,19 +86,32 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     }
     if (!haveFallback && !cont && min(f0, f1) <= x && x <= max(f0, f1)) {
       haveFallback = true;  // a disocclusion: fill from the background (smaller d)
-      fallback = float(clamp(d0 < d1 ? a : a + 1, 0, P.inputWidth - 1));
+      bool bgIsA = d0 < d1;
+      fillIdx = float(bgIsA ? a : a + 1);
+      fillPos = bgIsA ? f0 : f1;
+      fillD = bgIsA ? d0 : d1;
+      fillDir = bgIsA ? -1.0 : 1.0;
     }
+    lastCut = (!cont && !haveFallback) ? float(a) : lastCut;
     a += g;
   }
   if (kind >= 0) {
     r.sigma = kind == 0 ? float(a) + (x - f0) / (f1 - f0) : (kind == 1 ? float(a) + (x - f0) : float(a + 1) - (f1 - x));
+    r.rho = fg * (x - r.sigma);  // d0 for kind 1, d1 for kind 2: the fetch keeps that texel's side
     r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
     r.outOfRange = false;
     return r;
   }
   r.hole = true;
   r.outOfRange = !haveFallback && !pastBorder;
-  r.sigma = haveFallback ? fallback : clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
+  // The fill mirrors the background about the edge of its end pixel's footprint (half a pixel past
+  // its eye position): the hole shows the background texture beside it, continuous at the seam,
+  // drawn from background texels only (rho = the background's d keeps every fetch on its side).
+  float dEdge = luster_d(int(x));
+  float mirrored = fillIdx + fillDir * (abs(x - fillPos) - 1.0);
+  mirrored = g > 0 ? max(mirrored, lastCut + 1.0) : min(mirrored, lastCut);
+  r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
+  r.rho = haveFallback ? fillD : dEdge;
   return r;
 }
 
@@ -90,20 +121,28 @@ LusterSource luster_select_search(int g, float x, float lo, float hi) {
   r.outOfRange = false;
   float fg = float(g);
   float delta = (hi - lo) / float(LUSTER_STEPS);
-  float prevSigma = 0.0, prevPhi = 0.0;
+  float prevSigma = 0.0, prevPhi = 0.0, prevD = 0.0;
   for (uint k = 0u; k <= LUSTER_STEPS; ++k) {
     float ray = hi - float(k) * delta;
     float sigma = x - fg * ray;
-    float phi = luster_d_nearest(sigma) - ray;
+    float dHit = luster_d_nearest(sigma);
+    float phi = dHit - ray;
     if (phi >= 0.0) {
-      r.sigma = k == 0u ? sigma : prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
+      // A bracket across a depth discontinuity: the secant would land between the two surfaces
+      // (a ramp of mixed colour through the disocclusion); take the hit surface's own mapping.
+      bool cut = k != 0u && abs(dHit - prevD) >= LUSTER_STRETCH_LIMIT_PX;
+      float secant = prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
+      r.sigma = k == 0u ? sigma : (cut ? x - fg * dHit : secant);
+      r.rho = fg * (x - r.sigma);
       return r;
     }
     prevSigma = sigma;
     prevPhi = phi;
+    prevD = dHit;
   }
   r.outOfRange = true;
   r.sigma = prevSigma;
+  r.rho = fg * (x - r.sigma);
   return r;
 }
 
@@ -117,6 +156,7 @@ LusterSource luster_select_fast(int g, float x, float lo, float hi) {
     best = max(best, luster_d_nearest(x - float(g) * t));
   }
   r.sigma = x - float(g) * best;
+  r.rho = best;
   return r;
 }
 
@@ -125,7 +165,7 @@ LusterSource luster_select(int g, int x, float lo, float hi) {
   if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_SEARCH) r = luster_select_search(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_FAST) r = luster_select_fast(g, float(x), lo, hi);
-  else { r.sigma = float(x); r.hole = false; r.outOfRange = false; }
+  else { r.sigma = float(x); r.rho = 0.0; r.hole = false; r.outOfRange = false; }
   r.sigma = clamp(r.sigma, 0.0, float(P.inputWidth - 1));
   return r;
 }
