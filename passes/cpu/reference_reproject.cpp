@@ -61,6 +61,7 @@ struct Row {
 // fetch keeps at a depth discontinuity).
 struct Selection {
   float rho = 0.0f;
+  float w = 0.0f;  ///< exact only: weight of texel floor(source) + 1, known from the scan
 };
 
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
@@ -89,6 +90,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         out.source = float(a) + (x - f0) / (f1 - f0);
         out.hole = out.source < 0.0f || out.source > float(r.W - 1);
         sel.rho = float(g) * (x - out.source);
+        sel.w = out.source - std::floor(out.source);  // one surface: a linear blend
         return;
       }
     } else {
@@ -102,7 +104,9 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         if (lo0 <= x && x <= hi0) {
           out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
           out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-          sel.rho = float(g) * (x - out.source);  // this end's own d: the fetch keeps its side
+          sel.rho = float(g) * (x - out.source);
+          // This end's own texel alone (no blend across the discontinuity): a, or a+1.
+          sel.w = isA || out.source >= float(a + 1) ? 0.0f : 1.0f;
           return;
         }
       }
@@ -122,7 +126,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   if (haveFallback) {
     // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
     // position): the background's texture continues into the hole, from background texels only.
-    const float mirrored = fillIdx + fillDir * (std::fabs(x - fillPos) - 1.0f);
+    const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
     out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
     sel.rho = fillD;
   } else {
@@ -131,6 +135,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
     sel.rho = dEdge;
   }
+  sel.w = out.source - std::floor(out.source);  // inside the background's run: a linear blend
 }
 
 // Search: march a "ray" of candidate disparities from hi down to lo (POM-style) and stop at the
@@ -205,13 +210,18 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
       out.specular = sanitize(f.specular[size_t(y) * r.W + x]);
       return out;
   }
-  out.source = std::min(std::max(out.source, 0.0f), float(r.W - 1));
-  const float w = r.sideWeight(out.source, sel.rho);
+  const float clamped = std::min(std::max(out.source, 0.0f), float(r.W - 1));
+  // Exact knows the side from its scan; fast and search read the two disparities around the source.
+  const float w =
+      s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped, sel.rho);
+  out.source = clamped;
   out.diffuse = r.lerpRow(f.diffuse, out.source, w);
   float u = out.source, wu = w;
   if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
     u = std::min(std::max(u + r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source, w), 0.0f), float(r.W - 1));
-    wu = r.sideWeight(u, sel.rho);  // the warped fetch keeps the selected surface's side too
+    // w-bar = 0 on the texel a discontinuous fetch keeps (w = 0 on both texels of a depth edge), so
+    // u == source keeps its side; elsewhere u stays on the source's surface and blends linearly.
+    wu = u == out.source ? w : u - std::floor(u);
   }
   out.specular = r.lerpRow(f.specular, u, wu);
   return out;

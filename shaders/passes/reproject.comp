@@ -62,12 +62,14 @@ float luster_wbar_at(int g, float s, float t) {
 void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 sAcc, inout float holeAcc,
                        inout uint outOfRange) {
   LusterSource src = luster_select(g, p.x, range.x, range.y);
-  float w = luster_side_weight(src.sigma, src.rho);
-  dAcc += luster_fetch_row(luster_diffuse, src.sigma, w, p.y);
-  float u = src.sigma, wu = w;
+  dAcc += luster_fetch_row(luster_diffuse, src.sigma, src.w, p.y);
+  float u = src.sigma, wu = src.w;
   if (LUSTER_MICRO != 0u) {
-    u = clamp(u + luster_wbar_at(g, src.sigma, w), 0.0, float(P.inputWidth - 1));
-    wu = luster_side_weight(u, src.rho);  // the warped fetch keeps the selected surface's side too
+    u = clamp(u + luster_wbar_at(g, src.sigma, src.w), 0.0, float(P.inputWidth - 1));
+    // w = 0 on both texels of a depth edge, so w-bar = 0 on the side a discontinuous fetch keeps:
+    // u == sigma and the specular keeps the same texel; elsewhere u stays on sigma's surface
+    // (x + w-bar(x) never passes a w = 0 texel) and blends linearly.
+    wu = u == src.sigma ? src.w : u - floor(u);
   }
   sAcc += luster_fetch_row(luster_specular, u, wu, p.y);
   holeAcc += src.hole ? 1.0 : 0.0;

@@ -12,6 +12,7 @@
 struct LusterSource {
   float sigma;  // continuous source x in the centre row
   float rho;    // disparity of the selected surface: decides the side of a fetch at a discontinuity
+  float w;      // weight of texel floor(sigma) + 1 in the fetch at sigma (luster_side_weight)
   bool hole;
   bool outOfRange;
 };
@@ -97,7 +98,10 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   }
   if (kind >= 0) {
     r.sigma = kind == 0 ? float(a) + (x - f0) / (f1 - f0) : (kind == 1 ? float(a) + (x - f0) : float(a + 1) - (f1 - x));
-    r.rho = fg * (x - r.sigma);  // d0 for kind 1, d1 for kind 2: the fetch keeps that texel's side
+    r.rho = fg * (x - r.sigma);
+    // The segment kind tells the side with no load: a continuous segment blends its two texels; a
+    // half footprint across a discontinuity fetches its own texel alone (a for 1, a+1 for 2).
+    r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(a + 1) ? 0.0 : 1.0);
     r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
     r.outOfRange = false;
     return r;
@@ -108,41 +112,44 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // its eye position): the hole shows the background texture beside it, continuous at the seam,
   // drawn from background texels only (rho = the background's d keeps every fetch on its side).
   float dEdge = luster_d(int(x));
-  float mirrored = fillIdx + fillDir * (abs(x - fillPos) - 1.0);
+  float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
   mirrored = g > 0 ? max(mirrored, lastCut + 1.0) : min(mirrored, lastCut);
   r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
   r.rho = haveFallback ? fillD : dEdge;
+  r.w = r.sigma - floor(r.sigma);  // inside the background's run: a linear blend
   return r;
 }
 
 LusterSource luster_select_search(int g, float x, float lo, float hi) {
   LusterSource r;
   r.hole = false;
-  r.outOfRange = false;
   float fg = float(g);
   float delta = (hi - lo) / float(LUSTER_STEPS);
   float prevSigma = 0.0, prevPhi = 0.0, prevD = 0.0;
-  for (uint k = 0u; k <= LUSTER_STEPS; ++k) {
-    float ray = hi - float(k) * delta;
-    float sigma = x - fg * ray;
-    float dHit = luster_d_nearest(sigma);
-    float phi = dHit - ray;
-    if (phi >= 0.0) {
-      // A bracket across a depth discontinuity: the secant would land between the two surfaces
-      // (a ramp of mixed colour through the disocclusion); take the hit surface's own mapping.
-      bool cut = k != 0u && abs(dHit - prevD) >= LUSTER_STRETCH_LIMIT_PX;
-      float secant = prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
-      r.sigma = k == 0u ? sigma : (cut ? x - fg * dHit : secant);
-      r.rho = fg * (x - r.sigma);
-      return r;
+  float sigma = 0.0, phi = -1.0, dHit = 0.0;
+  uint k = 0u;
+  // The loop only finds the hit; the refinement runs once after it (loop body: one load).
+  for (; k <= LUSTER_STEPS; ++k) {
+    if (k != 0u) {
+      prevSigma = sigma;
+      prevPhi = phi;
+      prevD = dHit;
     }
-    prevSigma = sigma;
-    prevPhi = phi;
-    prevD = dHit;
+    float ray = hi - float(k) * delta;
+    sigma = x - fg * ray;
+    dHit = luster_d_nearest(sigma);
+    phi = dHit - ray;
+    if (phi >= 0.0) break;
   }
-  r.outOfRange = true;
-  r.sigma = prevSigma;
+  bool found = phi >= 0.0;
+  // A bracket across a depth discontinuity: the secant would land between the two surfaces (a ramp
+  // of mixed colour through the disocclusion); it takes the hit surface's own mapping instead.
+  bool cut = abs(dHit - prevD) >= LUSTER_STRETCH_LIMIT_PX;
+  float secant = prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
+  r.sigma = !found ? sigma : (k == 0u ? sigma : (cut ? x - fg * dHit : secant));
+  r.outOfRange = !found;
   r.rho = fg * (x - r.sigma);
+  r.w = 0.0;  // set by luster_select (two loads)
   return r;
 }
 
@@ -157,6 +164,7 @@ LusterSource luster_select_fast(int g, float x, float lo, float hi) {
   }
   r.sigma = x - float(g) * best;
   r.rho = best;
+  r.w = 0.0;  // set by luster_select (two loads)
   return r;
 }
 
@@ -165,8 +173,11 @@ LusterSource luster_select(int g, int x, float lo, float hi) {
   if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_SEARCH) r = luster_select_search(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_FAST) r = luster_select_fast(g, float(x), lo, hi);
-  else { r.sigma = float(x); r.rho = 0.0; r.hole = false; r.outOfRange = false; }
-  r.sigma = clamp(r.sigma, 0.0, float(P.inputWidth - 1));
+  else { r.sigma = float(x); r.rho = 0.0; r.w = 0.0; r.hole = false; r.outOfRange = false; }
+  float clamped = clamp(r.sigma, 0.0, float(P.inputWidth - 1));
+  // Exact knows the side from its scan; fast and search read the two disparities around sigma.
+  r.w = LUSTER_MODE == LUSTER_MODE_EXACT ? (clamped != r.sigma ? 0.0 : r.w) : luster_side_weight(clamped, r.rho);
+  r.sigma = clamped;
   return r;
 }
 
