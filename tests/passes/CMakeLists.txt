@@ -26,6 +26,10 @@ if(LUSTER_BUILD_ENGINE)
     SOURCES test_hard_cases.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
+  luster_add_test(passes_silhouette_tests
+    SOURCES test_silhouettes.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
   luster_add_test(passes_validation_tests
     SOURCES test_validation.cpp
     LIBS luster_pass_test_support
