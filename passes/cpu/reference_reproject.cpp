@@ -31,13 +31,12 @@ struct Row {
   float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
   float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
   int H = 1;
-  // Weight of texel floor(s) + 1 in a row fetch at s (luster_side_weight): linear on a surface,
-  // the texel whose disparity is nearer rho alone across a depth discontinuity.
-  float sideWeight(float s, float rho) const {
-    const float i0 = std::floor(s);
+  // Weight of texel floor(s) + 1 in a row fetch at s (luster_side_weight): linear on a surface;
+  // across a depth discontinuity the texel whose one-pixel footprint holds the sample, alone.
+  float sideWeight(float s) const {
+    const float i0 = std::floor(s), t = s - i0;
     const float d0 = d(int(i0)), d1 = d(int(i0) + 1);
-    const float side = std::fabs(d1 - rho) < std::fabs(d0 - rho) ? 1.0f : 0.0f;
-    return std::fabs(d1 - d0) >= kStretchLimit ? side : s - i0;
+    return std::fabs(d1 - d0) >= kStretchLimit ? (t >= 0.5f ? 1.0f : 0.0f) : t;
   }
   // Blend of the row's two texels at s (clamp-to-edge) with weight t on the second, each sanitised
   // before the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
@@ -57,11 +56,10 @@ struct Row {
   }
 };
 
-// What a selection decides: the source and the disparity of the selected surface (the side every
-// fetch keeps at a depth discontinuity).
+// What exact mode's scan knows besides the source: the weight of texel floor(source) + 1 in the
+// fetch, i.e. which side of a discontinuity the sample is on (fast and search read it from d).
 struct Selection {
-  float rho = 0.0f;
-  float w = 0.0f;  ///< exact only: weight of texel floor(source) + 1, known from the scan
+  float w = 0.0f;
 };
 
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
@@ -76,9 +74,9 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   const bool pastBorder = aLo < -1 || aHi > r.W - 1;
   const int count = aMax - aMin + 1;
   bool haveFallback = false;
-  // The first disocclusion met: its background end (index, eye position, disparity) and the
+  // The first disocclusion met: its background end (index, eye position) and the
   // direction away from the foreground, along which the fill mirrors the background.
-  float fillIdx = 0.0f, fillPos = 0.0f, fillD = 0.0f, fillDir = 0.0f;
+  float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f;
   // The last discontinuity passed before it: the mirror stops there (never another object's texels).
   float lastCut = g > 0 ? -1e30f : 1e30f;
   for (int k = 0; k < count; ++k) {
@@ -89,7 +87,6 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       if (f0 <= x && x <= f1) {
         out.source = float(a) + (x - f0) / (f1 - f0);
         out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-        sel.rho = float(g) * (x - out.source);
         sel.w = out.source - std::floor(out.source);  // one surface: a linear blend
         return;
       }
@@ -104,8 +101,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         if (lo0 <= x && x <= hi0) {
           out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
           out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-          sel.rho = float(g) * (x - out.source);
-          // This end's own texel alone (no blend across the discontinuity): a, or a+1.
+            // This end's own texel alone (no blend across the discontinuity): a, or a+1.
           sel.w = isA || out.source >= float(a + 1) ? 0.0f : 1.0f;
           return;
         }
@@ -116,7 +112,6 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         const bool bgIsA = d0 < d1;
         fillIdx = float(bgIsA ? a : a + 1);
         fillPos = bgIsA ? f0 : f1;
-        fillD = bgIsA ? d0 : d1;
         fillDir = bgIsA ? -1.0f : 1.0f;
       }
       if (!haveFallback) lastCut = float(a);
@@ -128,12 +123,10 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     // position): the background's texture continues into the hole, from background texels only.
     const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
     out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
-    sel.rho = fillD;
   } else {
     out.outOfRange = !pastBorder;
     const float dEdge = r.d(int(x));
     out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
-    sel.rho = dEdge;
   }
   sel.w = out.source - std::floor(out.source);  // inside the background's run: a linear blend
 }
@@ -142,8 +135,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
 // first sample whose own disparity reaches the ray; refine with one secant step.
 // A bracket across a depth discontinuity takes the hit surface's own mapping instead of the secant,
 // which would land between the two surfaces (a ramp of mixed colour through the disocclusion).
-void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t steps, EyeSample& out,
-                  Selection& sel) {
+void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t steps, EyeSample& out) {
   const float delta = (hi - lo) / float(steps);
   float prevSigma = 0.0f, prevPhi = 0.0f, prevD = 0.0f;
   for (uint32_t k = 0; k <= steps; ++k) {
@@ -160,7 +152,6 @@ void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t ste
         const float t = prevPhi / (prevPhi - phi);
         out.source = prevSigma + (sigma - prevSigma) * t;
       }
-      sel.rho = float(g) * (x - out.source);
       return;
     }
     prevSigma = sigma;
@@ -169,11 +160,10 @@ void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t ste
   }
   out.outOfRange = true;
   out.source = prevSigma;
-  sel.rho = float(g) * (x - out.source);
 }
 
 // Fast: CryENGINE-style. Four disparity taps across the range, keep the nearest (largest d).
-void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
+void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
   const float c[4] = {0.0f, 1.0f / 3.0f, 2.0f / 3.0f, 1.0f};
   float best = -1e30f;
   for (float cj : c) {
@@ -181,7 +171,6 @@ void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out
     best = std::max(best, r.dNearest(x - float(g) * t));
   }
   out.source = x - float(g) * best;
-  sel.rho = best;
 }
 
 }  // namespace
@@ -199,10 +188,10 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
       selectExact(r, g, float(x), lo, hi, out, sel);
       break;
     case DibrMode::Search:
-      selectSearch(r, g, float(x), lo, hi, s.searchSteps, out, sel);
+      selectSearch(r, g, float(x), lo, hi, s.searchSteps, out);
       break;
     case DibrMode::Fast:
-      selectFast(r, g, float(x), lo, hi, out, sel);
+      selectFast(r, g, float(x), lo, hi, out);
       break;
     case DibrMode::CopyFloor:
       out.source = float(x);
@@ -213,7 +202,7 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   const float clamped = std::min(std::max(out.source, 0.0f), float(r.W - 1));
   // Exact knows the side from its scan; fast and search read the two disparities around the source.
   const float w =
-      s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped, sel.rho);
+      s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped);
   out.source = clamped;
   out.diffuse = r.lerpRow(f.diffuse, out.source, w);
   float u = out.source, wu = w;

@@ -11,7 +11,6 @@
 
 struct LusterSource {
   float sigma;  // continuous source x in the centre row
-  float rho;    // disparity of the selected surface: decides the side of a fetch at a discontinuity
   float w;      // weight of texel floor(sigma) + 1 in the fetch at sigma (luster_side_weight)
   bool hole;
   bool outOfRange;
@@ -24,14 +23,14 @@ float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
 
 // Weight of texel floor(s) + 1 in a row fetch at s. On one surface (|d1 - d0| below the stretch
 // limit the selection uses) it is the linear weight; across a depth discontinuity the fetch takes
-// the texel on the selected side only, the one whose disparity is nearer rho: colour is never
-// blended across a depth edge (that blend is the ghost contour beside silhouettes and the grey of
-// thin rods). A select, not a branch: every lane runs the same two loads.
-float luster_side_weight(float s, float rho) {
-  float i0 = floor(s);
+// one texel alone, the one whose one-pixel footprint holds the sample (the nearest): the selected
+// surface where it covers x, the other side where x lies in that surface's disocclusion. Colour
+// is never blended across a depth edge (that blend is the ghost contour beside silhouettes and the
+// grey of thin rods). A select, not a branch: every lane runs the same two loads.
+float luster_side_weight(float s) {
+  float i0 = floor(s), t = s - i0;
   float d0 = luster_d(int(i0)), d1 = luster_d(int(i0) + 1);
-  float side = abs(d1 - rho) < abs(d0 - rho) ? 1.0 : 0.0;
-  return abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX ? side : s - i0;
+  return abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX ? (t >= 0.5 ? 1.0 : 0.0) : t;
 }
 
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
@@ -49,9 +48,9 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
   int count = aMax - aMin + 1;
   bool haveFallback = false;
-  // The disocclusion the scan meets first: its background end (index, eye position, disparity) and
+  // The disocclusion the scan meets first: its background end (index, eye position) and
   // the direction away from the foreground, along which the fill mirrors the background.
-  float fillIdx = 0.0, fillPos = 0.0, fillD = 0.0, fillDir = 0.0;
+  float fillIdx = 0.0, fillPos = 0.0, fillDir = 0.0;
   // The last discontinuity the scan passed before it: the mirror stops there, so it never reaches
   // the texels of another object (one select per step, no load).
   float lastCut = g > 0 ? -1e30 : 1e30;
@@ -90,7 +89,6 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       bool bgIsA = d0 < d1;
       fillIdx = float(bgIsA ? a : a + 1);
       fillPos = bgIsA ? f0 : f1;
-      fillD = bgIsA ? d0 : d1;
       fillDir = bgIsA ? -1.0 : 1.0;
     }
     lastCut = (!cont && !haveFallback) ? float(a) : lastCut;
@@ -98,7 +96,6 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   }
   if (kind >= 0) {
     r.sigma = kind == 0 ? float(a) + (x - f0) / (f1 - f0) : (kind == 1 ? float(a) + (x - f0) : float(a + 1) - (f1 - x));
-    r.rho = fg * (x - r.sigma);
     // The segment kind tells the side with no load: a continuous segment blends its two texels; a
     // half footprint across a discontinuity fetches its own texel alone (a for 1, a+1 for 2).
     r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(a + 1) ? 0.0 : 1.0);
@@ -110,12 +107,12 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   r.outOfRange = !haveFallback && !pastBorder;
   // The fill mirrors the background about the edge of its end pixel's footprint (half a pixel past
   // its eye position): the hole shows the background texture beside it, continuous at the seam,
-  // drawn from background texels only (rho = the background's d keeps every fetch on its side).
+  // drawn from background texels only (the mirror stops at the background's end and at the last
+  // discontinuity the scan passed).
   float dEdge = luster_d(int(x));
   float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
   mirrored = g > 0 ? max(mirrored, lastCut + 1.0) : min(mirrored, lastCut);
   r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
-  r.rho = haveFallback ? fillD : dEdge;
   r.w = r.sigma - floor(r.sigma);  // inside the background's run: a linear blend
   return r;
 }
@@ -148,7 +145,6 @@ LusterSource luster_select_search(int g, float x, float lo, float hi) {
   float secant = prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
   r.sigma = !found ? sigma : (k == 0u ? sigma : (cut ? x - fg * dHit : secant));
   r.outOfRange = !found;
-  r.rho = fg * (x - r.sigma);
   r.w = 0.0;  // set by luster_select (two loads)
   return r;
 }
@@ -163,7 +159,6 @@ LusterSource luster_select_fast(int g, float x, float lo, float hi) {
     best = max(best, luster_d_nearest(x - float(g) * t));
   }
   r.sigma = x - float(g) * best;
-  r.rho = best;
   r.w = 0.0;  // set by luster_select (two loads)
   return r;
 }
@@ -173,10 +168,10 @@ LusterSource luster_select(int g, int x, float lo, float hi) {
   if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_SEARCH) r = luster_select_search(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_FAST) r = luster_select_fast(g, float(x), lo, hi);
-  else { r.sigma = float(x); r.rho = 0.0; r.w = 0.0; r.hole = false; r.outOfRange = false; }
+  else { r.sigma = float(x); r.w = 0.0; r.hole = false; r.outOfRange = false; }
   float clamped = clamp(r.sigma, 0.0, float(P.inputWidth - 1));
   // Exact knows the side from its scan; fast and search read the two disparities around sigma.
-  r.w = LUSTER_MODE == LUSTER_MODE_EXACT ? (clamped != r.sigma ? 0.0 : r.w) : luster_side_weight(clamped, r.rho);
+  r.w = LUSTER_MODE == LUSTER_MODE_EXACT ? (clamped != r.sigma ? 0.0 : r.w) : luster_side_weight(clamped);
   r.sigma = clamped;
   return r;
 }
