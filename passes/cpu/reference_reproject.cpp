@@ -101,7 +101,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         if (lo0 <= x && x <= hi0) {
           out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
           out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-            // This end's own texel alone (no blend across the discontinuity): a, or a+1.
+          // This end's own texel alone (no blend across the discontinuity): a, or a+1.
           sel.w = isA || out.source >= float(a + 1) ? 0.0f : 1.0f;
           return;
         }
@@ -201,8 +201,7 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   }
   const float clamped = std::min(std::max(out.source, 0.0f), float(r.W - 1));
   // Exact knows the side from its scan; fast and search read the two disparities around the source.
-  const float w =
-      s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped);
+  const float w = s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped);
   out.source = clamped;
   out.diffuse = r.lerpRow(f.diffuse, out.source, w);
   float u = out.source, wu = w;

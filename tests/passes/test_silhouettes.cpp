@@ -70,8 +70,7 @@ struct Outputs {
   engine::GpuFrameResult gpu;
   // Diffuse left, diffuse right, specular left, specular right: CPU and GPU.
   const std::vector<cpu::Vec4>& cpuImage(int i) const {
-    const std::vector<cpu::Vec4>* img[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
-                                            &ref.specularRight};
+    const std::vector<cpu::Vec4>* img[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft, &ref.specularRight};
     return *img[i];
   }
   float d(uint32_t x, uint32_t y) const { return maps.disparity[size_t(y) * kW + x]; }
@@ -86,8 +85,7 @@ class Silhouettes : public GpuTest {
     const char* why = nullptr;
     EXPECT_TRUE(cpu::run(f, s, r.maps, r.ref, &why)) << (why ? why : "");
     std::string error;
-    EXPECT_EQ(runner().run(f, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, r.gpu, error),
-              Result::Success)
+    EXPECT_EQ(runner().run(f, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, r.gpu, error), Result::Success)
         << error;
     for (int i = 0; i < 4 && r.gpu.outputs.size() == 4; ++i) {
       const double db = psnrSrgb(r.gpu.outputs[size_t(i)], r.cpuImage(i));
@@ -109,7 +107,9 @@ TEST_F(Silhouettes, BrightSquareLeavesNoGhostInTheBackground) {
   // A bright square (diffuse 0.95, specular 0.5) over a dark wall (0.05, specular 0). Depths vary by
   // row so that the sub-pixel phase of both layers' disparities sweeps through all cases.
   const int p = 30, q = 59, top = 6, bottom = 25;
-  auto inSquare = [&](uint32_t x, uint32_t y) { return int(x) >= p && int(x) <= q && int(y) >= top && int(y) <= bottom; };
+  auto inSquare = [&](uint32_t x, uint32_t y) {
+    return int(x) >= p && int(x) <= q && int(y) >= top && int(y) <= bottom;
+  };
   const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
     return inSquare(x, y) ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.5f} : Texel{9.0f + 0.17f * float(y), 0.05f, 0.0f};
   });
@@ -203,7 +203,8 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
   const int p = 40, q = 71;  // 32 px wide: both edges are symmetry axes of the period-8 stripes
   const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
     const bool square = int(x) >= p && int(x) <= q;
-    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f} : Texel{9.0f + 0.17f * float(y), stripe(int(x), p), 0.0f};
+    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f}
+                  : Texel{9.0f + 0.17f * float(y), stripe(int(x), p), 0.0f};
   });
   for (DibrMode mode : {DibrMode::Fast, DibrMode::Search, DibrMode::Exact}) {
     const Outputs r = runBoth(f, layeredSettings(mode));
@@ -220,7 +221,8 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
           // The hole (lo, hi): from the far side of that texel's footprint to the square's footprint.
           const float bgEnd = float(edge) + float(g) * (dBg + 0.5f);
           const float fgEnd = float(g > 0 ? p : q) + float(g) * (dFg - 0.5f);
-          const float lo = g > 0 ? bgEnd : fgEnd + 1.0f, hi = g > 0 ? fgEnd - 1.0f : bgEnd;  // >= 1 px off the silhouette
+          const float lo = g > 0 ? bgEnd : fgEnd + 1.0f,
+                      hi = g > 0 ? fgEnd - 1.0f : bgEnd;  // >= 1 px off the silhouette
           float vMin = 1.0f, vMax = 0.0f;
           for (uint32_t x = 0; x < kW; ++x) {
             const float fx = float(x);
