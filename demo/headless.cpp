@@ -109,10 +109,12 @@ int runHeadless(const Options& o) {
   std::string error;
   engine::Scene scene;
   engine::CameraPath path;
-  if (!engine::loadAnyScene(o.scene, scene, path, error)) {  // before anything is written
+  std::vector<std::string> warnings;
+  if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) {  // before anything is written
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
   }
+  const size_t warningCount = engine::printSceneWarnings("luster-demo", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
   auto dev = engine::Device::create(dopt, error);
@@ -132,8 +134,9 @@ int runHeadless(const Options& o) {
       return 1;
     }
   }
-  std::printf("luster-demo: %s (%zu triangles) on %s, %ux%u per eye, %d frames -> %s\n", scene.name.c_str(),
-              scene.triangleCount(), dev->name().c_str(), o.width, o.height, o.frames, o.out.c_str());
+  std::printf("luster-demo: %s (%zu triangles, %zu loader warnings) on %s, %ux%u per eye, %d frames -> %s\n",
+              scene.name.c_str(), scene.triangleCount(), warningCount, dev->name().c_str(), o.width, o.height, o.frames,
+              o.out.c_str());
 
   engine::Buffer debug{};
   const bool perf = o.method == engine::Method::Performance;
@@ -192,9 +195,9 @@ int runHeadless(const Options& o) {
     char summary[640];
     std::snprintf(summary, sizeof(summary),
                   "%s on %s, %ux%u per eye, %zu frames: frame wall ms (G-buffer + stereo passes, submit+wait) "
-                  "median %.2f p10 %.2f p90 %.2f; luster::passes GPU ms median %.2f\n",
+                  "median %.2f p10 %.2f p90 %.2f; luster::passes GPU ms median %.2f; %zu loader warnings\n",
                   scene.name.c_str(), dev->name().c_str(), o.width, o.height, frameMs.size(), percentile(frameMs, 0.5),
-                  percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5));
+                  percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5), warningCount);
     std::string json = "{\n  \"device\": \"" + dev->name() + "\",\n  \"scene\": \"" + scene.name + "\",\n";
     json += "  \"width\": " + std::to_string(o.width) + ",\n  \"height\": " + std::to_string(o.height) + ",\n";
     json += "  \"frames\": " + std::to_string(frameMs.size()) +

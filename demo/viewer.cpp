@@ -461,7 +461,10 @@ int runViewer(const Options& o) {
     std::fprintf(stderr, "luster-demo: %s\n", why.c_str());
     return 1;
   };
-  if (!engine::loadAnyScene(o.scene, scene, path, error)) return fail(error);
+  std::vector<std::string> warnings;
+  if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return fail(error);
+  if (const size_t n = engine::printSceneWarnings("luster-demo", warnings); n > 0)
+    std::printf("luster-demo: %s: %zu triangles, %zu loader warnings\n", scene.name.c_str(), scene.triangleCount(), n);
   if (!engine::Window::initGlfw(error)) return fail(error);
   struct GlfwGuard {
     ~GlfwGuard() { engine::Window::terminateGlfw(); }

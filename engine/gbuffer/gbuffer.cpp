@@ -28,12 +28,13 @@ static_assert(offsetof(LusterEngView, viewProj) == 64);
 static_assert(offsetof(LusterEngView, shadingEye) == 128);
 static_assert(offsetof(LusterEngView, ambient) == 144);
 static_assert(offsetof(LusterEngView, lights) == 160);
-static_assert(sizeof(LusterEngMaterial) == 32);
-static_assert(offsetof(LusterEngMaterial, factors) == 16);
+static_assert(sizeof(LusterEngMaterial) == 48 + 32 * shader::LUSTER_ENG_SLOT_COUNT);
+static_assert(offsetof(LusterEngMaterial, factors) == 16 && offsetof(LusterEngMaterial, uvRows) == 48);
 static_assert(sizeof(LusterEngDraw) == 128, "128 bytes: the guaranteed push-constant minimum");
 static_assert(offsetof(LusterEngDraw, normal0) == 64);
 static_assert(offsetof(LusterEngDraw, params) == 112);
-static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, tangent) == 24 && offsetof(Vertex, uv) == 40);
+static_assert(sizeof(Vertex) == 56 && offsetof(Vertex, tangent) == 24 && offsetof(Vertex, uv) == 40 &&
+              offsetof(Vertex, uv1) == 48);
 
 namespace {
 
@@ -42,6 +43,7 @@ struct DrawItem {
   int32_t vertexOffset = 0;
   int material = 0;
   bool doubleSided = false, flip = false;
+  bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
   LusterEngDraw push{};
 };
 
@@ -59,12 +61,13 @@ struct GBufferPass::Impl {
   Buffer vertices, indices, materials;
   std::vector<Image> textures;
   Image white, flatNormal;
-  std::vector<int> baseTex, mrTex, normalTex;  // per material: texture image index or -1
+  std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
+  std::vector<bool> masked;                                  // per material: alphaMode MASK
   VkSampler sampler = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VkPipeline forwardPipeline = VK_NULL_HANDLE;  // created on the first recordForward
+  VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
+  VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;
   LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
@@ -73,8 +76,8 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    if (pipeline) vkDestroyPipeline(d, pipeline, nullptr);
-    if (forwardPipeline) vkDestroyPipeline(d, forwardPipeline, nullptr);
+    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1]})
+      if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
     if (sampler) vkDestroySampler(d, sampler, nullptr);
@@ -89,11 +92,17 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward) const {
-    return {device->device(), layout, forward, kNormalFormat, radiance, kForwardFormat, kDepthFormat};
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
+    return {device->device(), layout, forward, alphaTest, kNormalFormat, radiance, kForwardFormat, kDepthFormat};
+  }
+  bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
+    for (int a = 0; a < 2; ++a)
+      if (!out[a] && !(out[a] = createGBufferPipeline(pipelineDesc(forward, a == 1), error))) return false;
+    return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  void drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width, uint32_t height) const;
+  void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer, uint32_t width,
+               uint32_t height) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;
@@ -134,6 +143,7 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     d.vertexOffset = int32_t(firstVertex[size_t(inst.mesh)]);
     d.material = (m.material >= 0 && size_t(m.material) < scene.materials.size()) ? m.material : defaultMaterial;
     d.doubleSided = d.material < defaultMaterial && scene.materials[size_t(d.material)].doubleSided;
+    d.masked = masked[size_t(d.material)];
     d.flip = inst.flipWinding;
     d.push.model = inst.transform;
     const glm::mat3 n = glm::inverseTranspose(glm::mat3(inst.transform));
@@ -144,9 +154,11 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
     draws.push_back(d);
   }
-  // Sorted by material, so textures are pushed once per material run.
-  std::stable_sort(draws.begin(), draws.end(),
-                   [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
+  // Opaque before masked (one pipeline switch; alpha-tested fragments come after the early-tested
+  // ones), then by material, so textures are pushed once per material run.
+  std::stable_sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) {
+    return a.masked != b.masked ? !a.masked : a.material < b.material;
+  });
   return true;
 }
 
@@ -183,14 +195,13 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
   std::vector<LusterEngMaterial> gpu;
   auto tex = [&](int i) { return (i >= 0 && size_t(i) < textures.size()) ? i : -1; };
   for (const Material& m : mats) {
-    LusterEngMaterial g{};
-    g.baseColorFactor = m.baseColorFactor;
     const int nt = tex(m.normalTexture);
-    g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, nt >= 0 ? 1.0f : 0.0f);
-    gpu.push_back(g);
+    gpu.push_back(packMaterial(m, nt >= 0));
     baseTex.push_back(tex(m.baseColorTexture));
     mrTex.push_back(tex(m.metallicRoughnessTexture));
     normalTex.push_back(nt);
+    emissiveTex.push_back(tex(m.emissiveTexture));
+    masked.push_back(m.alphaMode == AlphaMode::Mask);
   }
   const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);
   materials =
@@ -245,7 +256,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
   }
 
   const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  VkDescriptorSetLayoutBinding b[5] = {
+  VkDescriptorSetLayoutBinding b[shader::LUSTER_ENG_BINDING_COUNT] = {
       {shader::LUSTER_ENG_BIND_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
       {shader::LUSTER_ENG_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {shader::LUSTER_ENG_BIND_BASECOLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -254,10 +265,12 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
        nullptr},
       {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
+      {shader::LUSTER_ENG_BIND_EMISSIVE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  dci.bindingCount = 5;
+  dci.bindingCount = shader::LUSTER_ENG_BINDING_COUNT;
   dci.pBindings = b;
   VkPushConstantRange pcr{vf, 0, sizeof(LusterEngDraw)};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -271,8 +284,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
     return false;
   }
 
-  pipeline = createGBufferPipeline(pipelineDesc(false), error);
-  return pipeline != VK_NULL_HANDLE;
+  return buildPipelines(false, pipeline, error);
 }
 
 std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
@@ -380,29 +392,32 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
 
 // Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
 // variants share the layout, the descriptors and the draw list.
-void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width,
-                                uint32_t height) const {
+void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer,
+                                uint32_t width, uint32_t height) const {
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
   VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &zero);
   vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
 
   VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
-  int currentMaterial = -1;
+  int currentMaterial = -1, currentPipeline = -1;
   for (const DrawItem& d : draws) {
+    if (int(d.masked) != currentPipeline) {
+      currentPipeline = int(d.masked);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes[currentPipeline]);
+    }
     if (d.material != currentMaterial) {
-      // Push descriptors: the whole set per material run (5 writes, cheap, no pools to manage).
+      // Push descriptors: the whole set per material run (6 writes, cheap, no pools to manage).
       const size_t m = size_t(d.material);
-      VkDescriptorImageInfo images[3] = {sampled(sampler, texture(baseTex[m], white)),
-                                         sampled(sampler, texture(mrTex[m], white)),
-                                         sampled(sampler, texture(normalTex[m], flatNormal))};
-      VkWriteDescriptorSet w[5] = {};
-      for (uint32_t i = 0; i < 5; ++i) {
+      VkDescriptorImageInfo images[4] = {
+          sampled(sampler, texture(baseTex[m], white)), sampled(sampler, texture(mrTex[m], white)),
+          sampled(sampler, texture(normalTex[m], flatNormal)), sampled(sampler, texture(emissiveTex[m], white))};
+      VkWriteDescriptorSet w[shader::LUSTER_ENG_BINDING_COUNT] = {};
+      for (uint32_t i = 0; i < shader::LUSTER_ENG_BINDING_COUNT; ++i) {
         w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         w[i].dstBinding = i;
         w[i].descriptorCount = 1;
@@ -411,11 +426,11 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buff
       w[0].pBufferInfo = &viewInfo;
       w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       w[1].pBufferInfo = &matInfo;
-      for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < 4; ++i) {
         w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         w[2 + i].pImageInfo = &images[i];
       }
-      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 5, w);
+      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, shader::LUSTER_ENG_BINDING_COUNT, w);
       currentMaterial = d.material;
     }
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
@@ -471,10 +486,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
             " R16G16B16A16_SFLOAT, like the depth it is drawn with";
     return false;
   }
-  if (!p.forwardPipeline) {
-    p.forwardPipeline = createGBufferPipeline(p.pipelineDesc(true), error);
-    if (!p.forwardPipeline) return false;
-  }
+  if (!p.buildPipelines(true, p.forwardPipeline, error)) return false;
   p.updateView(cmd, t.viewParams, params);
   // The colour target stays in GENERAL (an application's presentable image, also written by
   // compute elsewhere): order the draws after any earlier access, cleared like the G-buffer.

@@ -6,6 +6,7 @@
 #include "gbuffer.vert.spv.h"
 #include "scene/scene.h"
 
+#include <cmath>
 #include <cstddef>
 
 namespace luster::engine {
@@ -25,9 +26,10 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
       return VK_NULL_HANDLE;
     }
   }
-  const VkBool32 forward = g.forward ? VK_TRUE : VK_FALSE;
-  const VkSpecializationMapEntry entry{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)};
-  const VkSpecializationInfo spec{1, &entry, sizeof(forward), &forward};
+  const VkBool32 constants[2] = {g.forward ? VK_TRUE : VK_FALSE, g.alphaTest ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[2] = {{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)},
+                                               {shader::LUSTER_ENG_SPEC_ALPHA_TEST, 4, sizeof(VkBool32)}};
+  const VkSpecializationInfo spec{2, entries, sizeof(constants), constants};
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -39,16 +41,17 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   stages[1].pSpecializationInfo = &spec;
 
   VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription va[4] = {
+  VkVertexInputAttributeDescription va[5] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
       {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))},
       {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+      {4, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv1))},
   };
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vi.vertexBindingDescriptionCount = 1;
   vi.pVertexBindingDescriptions = &vb;
-  vi.vertexAttributeDescriptionCount = 4;
+  vi.vertexAttributeDescriptionCount = 5;
   vi.pVertexAttributeDescriptions = va;
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -102,10 +105,26 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
+            (g.alphaTest ? " (alpha test)" : "") +
             " (VkResult " + std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;
+}
+
+shader::LusterEngMaterial packMaterial(const Material& m, bool hasNormalMap) {
+  shader::LusterEngMaterial g{};
+  g.baseColorFactor = m.baseColorFactor;
+  g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, hasNormalMap ? 1.0f : 0.0f);
+  // Opaque and BLEND draws never test alpha (their pipeline has no discard); the cutoff is kept.
+  g.emissive = glm::vec4(m.emissiveFactor, m.alphaCutoff);
+  for (int s = 0; s < shader::LUSTER_ENG_SLOT_COUNT; ++s) {
+    glm::vec3 r0, r1;
+    m.uvTransform[s].rows(r0, r1);
+    g.uvRows[2 * s] = glm::vec4(r0, m.uvTransform[s].texCoord == 1 ? 1.0f : 0.0f);
+    g.uvRows[2 * s + 1] = glm::vec4(r1, 0.0f);
+  }
+  return g;
 }
 
 }  // namespace luster::engine

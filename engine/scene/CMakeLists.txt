@@ -6,6 +6,7 @@ add_library(luster_scene STATIC
   gltf_accessor.cpp
   gltf_files.cpp
   gltf_materials.cpp
+  gltf_primitives.cpp
   gltf_loader.cpp
   default_scene.cpp
   heavy_scene.cpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -158,6 +159,57 @@ bool checkGlbContainer(const std::vector<unsigned char>& b, size_t& jsonOffset, 
   return true;
 }
 
+namespace {
+
+// "major.minor" (glTF 2.0 section 3.2: both integers, no other form) -> the two numbers.
+bool parseGltfVersion(const nlohmann::json& v, int& major, int& minor) {
+  if (!v.is_string()) return false;
+  const std::string s = v.get<std::string>();
+  const size_t dot = s.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == s.size() || s.size() > 16) return false;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (i != dot && !std::isdigit(static_cast<unsigned char>(s[i]))) return false;
+  major = std::stoi(s.substr(0, dot));
+  minor = std::stoi(s.substr(dot + 1));
+  return true;
+}
+
+}  // namespace
+
+bool checkAssetVersion(const nlohmann::json& j, std::string& err) {
+  const auto asset = j.find("asset");
+  if (asset == j.end() || !asset->is_object() || !asset->contains("version")) {
+    err = "asset.version is missing (a glTF 2.0 file must state it)";
+    return false;
+  }
+  int major = 0, minor = 0;
+  const nlohmann::json& version = (*asset)["version"];
+  if (!parseGltfVersion(version, major, minor)) {
+    err = "asset.version " + version.dump() + " is not of the form \"major.minor\"";
+    return false;
+  }
+  const auto minIt = asset->find("minVersion");
+  int minMajor = 0, minMinor = 0;
+  const bool hasMin = minIt != asset->end();
+  if (hasMin && !parseGltfVersion(*minIt, minMajor, minMinor)) {
+    err = "asset.minVersion " + minIt->dump() + " is not of the form \"major.minor\"";
+    return false;
+  }
+  const std::string both = "asset.version " + version.get<std::string>() +
+                           (hasMin ? ", asset.minVersion " + minIt->get<std::string>() : ", no asset.minVersion");
+  // glTF 2.0 section 3.2: refuse an unknown major version; minVersion names the lowest version
+  // a loader must implement, and this one implements 2.0.
+  if (major != 2) {
+    err = both + ": only glTF major version 2 is supported";
+    return false;
+  }
+  if (hasMin && (minMajor != 2 || minMinor > 0)) {
+    err = both + ": the file needs a glTF " + minIt->get<std::string>() + " loader, this one implements 2.0";
+    return false;
+  }
+  return true;
+}
+
 bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err) {
   // tinygltf converts "extras"/"extensions" values recursively: deep nesting would overflow the
   // stack there (found by tests/robustness), so it is refused first. A text scan (strings
@@ -194,6 +246,7 @@ bool precheckJson(const char* json, size_t size, const std::vector<std::string>&
     err = "bad JSON: the top level is not an object";
     return false;
   }
+  if (!checkAssetVersion(j, err)) return false;
   const auto it = j.find("extensionsRequired");
   if (it == j.end()) return true;
   if (!it->is_array()) {

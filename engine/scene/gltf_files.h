@@ -4,6 +4,7 @@
 // decoder that checks dimensions before decoding.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <cstddef>
@@ -24,6 +25,11 @@ bool checkGlbContainer(const std::vector<unsigned char>& bytes, size_t& jsonOffs
 /// Parses the glTF JSON once with nlohmann::json to report syntax errors with a position and
 /// to refuse unsupported required extensions before any data is decoded.
 bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err);
+
+/// glTF 2.0 section 3.2: asset.version must be "2.x" (another major version is refused) and an
+/// asset.minVersion, when given, must be at most 2.0 (the version this loader implements). The
+/// error names both values. Called by precheckJson.
+bool checkAssetVersion(const nlohmann::json& gltf, std::string& err);
 
 /// External URIs may only name files inside `root` (the glTF file's folder): no `..`
 /// component, no absolute path, and no symlink leading out of it. The first violation is

@@ -5,11 +5,12 @@
 #include "scene/gltf_checks.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_materials.h"
-#include "scene/mesh_utils.h"
+#include "scene/gltf_primitives.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -21,188 +22,12 @@ namespace luster::engine {
 using namespace gltf_detail;
 
 const std::vector<std::string>& supportedRequiredGltfExtensions() {
-  static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization"};
+  static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization",
+                                                 "KHR_texture_transform", "KHR_materials_emissive_strength"};
   return list;
 }
 
 namespace {
-
-struct Ctx {
-  const tinygltf::Model& model;
-  Scene& scene;
-  std::vector<std::string>* warnings;
-  std::vector<std::vector<int>> meshPrims;  // glTF mesh -> scene meshes, filled on first use
-  std::vector<bool> meshDone;
-  std::vector<bool> nodeSeen;
-  std::map<std::string, bool> warnedOnce;
-  size_t triangles = 0, drawn = 0;
-
-  void warn(const std::string& w) {
-    if (warnings) warnings->push_back(w);
-  }
-  void warnOnce(const std::string& key, const std::string& w) {
-    if (!warnedOnce[key]) warn(w);
-    warnedOnce[key] = true;
-  }
-};
-
-// Reads an optional attribute of `components` floats with the vertex count `n`.
-// Non-finite values are let through for the caller to repair (real exporters write NaN
-// normals for degenerate faces; sample-building has some).
-bool attribute(const tinygltf::Primitive& p, const char* name, int components, size_t n, const Ctx& c,
-               std::vector<float>& out, bool& present, std::string& err) {
-  const auto it = p.attributes.find(name);
-  present = it != p.attributes.end();
-  if (!present) return true;
-  if (!readFloats(c.model, it->second, components, out, err, true)) {
-    err = std::string(name) + ": " + err;
-    return false;
-  }
-  if (out.size() != n * static_cast<size_t>(components)) {
-    err = std::string(name) + ": accessor " + std::to_string(it->second) + " has " +
-          std::to_string(out.size() / components) + " elements, POSITION has " + std::to_string(n);
-    return false;
-  }
-  return true;
-}
-
-bool finiteVec(const float* v, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
-
-// Vertices whose normal was missing or broken get the area-weighted normal of their faces.
-size_t repairNormals(Mesh& mesh, const std::vector<bool>& bad) {
-  std::vector<glm::vec3> acc(mesh.vertices.size(), glm::vec3(0.0f));
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-    const glm::vec3 g = glm::cross(mesh.vertices[i[1]].position - mesh.vertices[i[0]].position,
-                                   mesh.vertices[i[2]].position - mesh.vertices[i[0]].position);
-    for (uint32_t k : i)
-      if (bad[k]) acc[k] += g;
-  }
-  size_t n = 0;
-  for (size_t v = 0; v < bad.size(); ++v) {
-    if (!bad[v]) continue;
-    const float len = glm::length(acc[v]);
-    mesh.vertices[v].normal = len > 0.0f ? acc[v] / len : glm::vec3(0.0f, 0.0f, 1.0f);
-    ++n;
-  }
-  return n;
-}
-
-// One primitive -> one Mesh. skipped = true for primitives that are not triangle lists.
-bool convertPrimitive(Ctx& c, const tinygltf::Primitive& p, const std::string& where, Mesh& mesh, bool& skipped,
-                      std::string& err) {
-  skipped = false;
-  const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-  if (mode != TINYGLTF_MODE_TRIANGLES) {
-    c.warn(where + ": mode " + std::to_string(mode) + " is not TRIANGLES; skipped");
-    skipped = true;
-    return true;
-  }
-  if (p.attributes.find("POSITION") == p.attributes.end()) {
-    err = where + ": has no POSITION attribute";
-    return false;
-  }
-  if (p.material < -1 || p.material >= static_cast<int>(c.model.materials.size())) {
-    err = where + ": material " + std::to_string(p.material) + " does not exist";
-    return false;
-  }
-  if (!p.targets.empty()) c.warnOnce("morph", where + ": morph targets are ignored (base shape drawn)");
-  std::vector<float> pos, nrm, tan, uv;
-  bool hasN = false, hasT = false, hasUv = false;
-  std::string e;
-  if (!readFloats(c.model, p.attributes.at("POSITION"), 3, pos, e)) {
-    err = where + " POSITION: " + e;
-    return false;
-  }
-  const size_t n = pos.size() / 3;
-  if (!attribute(p, "NORMAL", 3, n, c, nrm, hasN, e) || !attribute(p, "TANGENT", 4, n, c, tan, hasT, e) ||
-      !attribute(p, "TEXCOORD_0", 2, n, c, uv, hasUv, e)) {
-    err = where + " " + e;
-    return false;
-  }
-  if (p.indices >= 0) {
-    if (!readIndices(c.model, p.indices, mesh.indices, e)) {
-      err = where + " indices: " + e;
-      return false;
-    }
-    for (size_t i = 0; i < mesh.indices.size(); ++i) {
-      if (mesh.indices[i] >= n) {
-        err = where + " indices (accessor " + std::to_string(p.indices) + "): index " + std::to_string(i) + " = " +
-              std::to_string(mesh.indices[i]) + " >= vertex count " + std::to_string(n);
-        return false;
-      }
-    }
-  } else {
-    mesh.indices.resize(n);  // non-indexed: vertices taken in order
-    for (size_t i = 0; i < n; ++i) mesh.indices[i] = static_cast<uint32_t>(i);
-  }
-  if (mesh.indices.size() % 3 != 0) {
-    c.warn(where + ": index count " + std::to_string(mesh.indices.size()) +
-           " is not a multiple of 3; the rest is dropped");
-    mesh.indices.resize(mesh.indices.size() / 3 * 3);
-  }
-  c.triangles += mesh.indices.size() / 3;
-  if (c.triangles > GltfLimits::kMaxTriangles) {
-    err = where + ": the file has more than " + std::to_string(GltfLimits::kMaxTriangles) + " triangles (limit)";
-    return false;
-  }
-  mesh.vertices.resize(n);
-  std::vector<bool> badNormal(hasN ? n : 0, false);
-  bool badTangent = false;
-  size_t badUv = 0;
-  for (size_t v = 0; v < n; ++v) {
-    Vertex& x = mesh.vertices[v];
-    x.position = glm::make_vec3(&pos[v * 3]);
-    if (hasN) {
-      const glm::vec3 nn = glm::make_vec3(&nrm[v * 3]);
-      const float len = glm::length(nn);
-      badNormal[v] = !finiteVec(&nrm[v * 3], 3) || !(len > 1e-12f);
-      if (!badNormal[v]) x.normal = nn / len;
-    }
-    if (hasT) {
-      const glm::vec3 t = glm::make_vec3(&tan[v * 4]);
-      const float len = glm::length(t);
-      badTangent = badTangent || !finiteVec(&tan[v * 4], 4) || !(len > 1e-12f);
-      x.tangent = glm::vec4(t / len, tan[v * 4 + 3] < 0.0f ? -1.0f : 1.0f);
-    }
-    if (hasUv && finiteVec(&uv[v * 2], 2))
-      x.uv = glm::make_vec2(&uv[v * 2]);
-    else if (hasUv)
-      ++badUv;
-  }
-  if (hasN) {
-    if (const size_t fixed = repairNormals(mesh, badNormal); fixed > 0)
-      c.warn(where + ": " + std::to_string(fixed) + " zero or non-finite normals replaced by face normals");
-  }
-  if (badTangent) c.warn(where + ": non-finite tangents; all tangents regenerated");
-  if (badUv) c.warn(where + ": " + std::to_string(badUv) + " non-finite TEXCOORD_0 values set to 0");
-  mesh.material = p.material;
-  if (!hasN) generateFlatNormals(mesh);
-  if (!hasT || badTangent) generateTangents(mesh);
-  computeMeshBounds(mesh);
-  return true;
-}
-
-bool convertMesh(Ctx& c, int index, std::string& err) {
-  const size_t i = static_cast<size_t>(index);
-  if (c.meshDone[i]) return true;
-  c.meshDone[i] = true;
-  const tinygltf::Mesh& gm = c.model.meshes[i];
-  for (size_t p = 0; p < gm.primitives.size(); ++p) {
-    const std::string where = label("mesh", index, gm.name) + " primitive " + std::to_string(p);
-    Mesh mesh;
-    bool skipped = false;
-    if (!convertPrimitive(c, gm.primitives[p], where, mesh, skipped, err)) return false;
-    if (skipped || mesh.indices.empty()) continue;
-    c.meshPrims[i].push_back(static_cast<int>(c.scene.meshes.size()));
-    c.scene.meshes.push_back(std::move(mesh));
-  }
-  return true;
-}
 
 bool localTransform(const tinygltf::Node& n, glm::mat4& m, std::string& err) {
   if (!finiteAll(n.matrix) || !finiteAll(n.translation) || !finiteAll(n.rotation) || !finiteAll(n.scale)) {
@@ -240,7 +65,7 @@ bool localTransform(const tinygltf::Node& n, glm::mat4& m, std::string& err) {
   return true;
 }
 
-bool addLight(Ctx& c, const tinygltf::Node& node, const std::string& where, const glm::mat4& world, std::string& err) {
+bool addLight(LoadCtx& c, const tinygltf::Node& node, const std::string& where, const glm::mat4& world, std::string& err) {
   const auto ext = node.extensions.find("KHR_lights_punctual");
   if (ext == node.extensions.end() || !ext->second.Has("light")) return true;
   const tinygltf::Value& v = ext->second.Get("light");
@@ -279,7 +104,7 @@ bool addLight(Ctx& c, const tinygltf::Node& node, const std::string& where, cons
   return true;
 }
 
-void addCamera(Ctx& c, int ci, const std::string& where, const glm::mat4& world) {
+void addCamera(LoadCtx& c, int ci, const std::string& where, const glm::mat4& world) {
   const tinygltf::Camera& g = c.model.cameras[static_cast<size_t>(ci)];
   if (g.type != "perspective") {
     c.warn(where + ": camera " + std::to_string(ci) + " is " + g.type + "; only perspective cameras are used");
@@ -300,7 +125,7 @@ void addCamera(Ctx& c, int ci, const std::string& where, const glm::mat4& world)
   c.scene.cameras.push_back(cam);
 }
 
-bool visitNode(Ctx& c, int index, const glm::mat4& parent, int depth, std::string& err) {
+bool visitNode(LoadCtx& c, int index, const glm::mat4& parent, int depth, std::string& err) {
   if (index < 0 || static_cast<size_t>(index) >= c.model.nodes.size()) {
     err = "node " + std::to_string(index) + " does not exist";
     return false;
@@ -400,7 +225,11 @@ bool loadImpl(const std::string& path, Scene& out, std::string& error, std::vect
     return fail(std::to_string(model.nodes.size()) + " nodes, over the limit of " +
                 std::to_string(GltfLimits::kMaxNodes));
 
-  Ctx c{model, out, warnings, {}, {}, {}, {}, 0, 0};
+  const auto& supported = supportedRequiredGltfExtensions();
+  for (const std::string& used : model.extensionsUsed)
+    if (std::find(supported.begin(), supported.end(), used) == supported.end() && warnings)
+      warnings->push_back(file + ": optional extension " + used + " is not supported; ignored");
+  LoadCtx c{model, out, warnings, {}, {}, {}, {}, 0, 0, 0};
   c.meshPrims.resize(model.meshes.size());
   c.meshDone.assign(model.meshes.size(), false);
   c.nodeSeen.assign(model.nodes.size(), false);
@@ -422,6 +251,13 @@ bool loadImpl(const std::string& path, Scene& out, std::string& error, std::vect
   }
   for (int r : roots)
     if (!visitNode(c, r, glm::mat4(1.0f), 0, e)) return fail(e);
+  // An empty image with exit code 0 would look like a renderer bug: say why nothing is drawn.
+  if (out.triangleCount() == 0) {
+    if (c.droppedPrimitives > 0)
+      return fail("nothing to draw: no triangles (" + std::to_string(c.droppedPrimitives) +
+                  " primitive(s) of points or lines dropped; only TRIANGLES are drawn)");
+    return fail("nothing to draw: no triangles (no node of the scene carries a triangle mesh)");
+  }
   out.name = fs::path(path).stem().string();
   out.updateBounds();
   return true;

@@ -37,7 +37,7 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   }
   const int source = m.textures[static_cast<size_t>(texIndex)].source;
   if (source < 0) {  // e.g. only a KHR_texture_basisu / EXT_texture_webp source: unsupported
-    c.warn(where + ": texture " + std::to_string(texIndex) + " has no core image source; ignored");
+    c.warn(where + ": texture " + std::to_string(texIndex) + " has no core image source; replaced by the default (white, or flat for a normal map)");
     return true;
   }
   if (static_cast<size_t>(source) >= m.images.size()) {
@@ -51,7 +51,7 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   }
   const tinygltf::Image& img = m.images[static_cast<size_t>(source)];
   if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
-    c.warn(where + ": image " + std::to_string(source) + " could not be loaded; the texture is ignored");
+    c.warn(where + ": image " + std::to_string(source) + " could not be loaded; replaced by the default (white, or flat for a normal map)");
     return true;
   }
   const size_t w = static_cast<size_t>(img.width), h = static_cast<size_t>(img.height);
@@ -92,6 +92,72 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   return true;
 }
 
+// A finite number from an extension object, else `fallback`.
+double number(const tinygltf::Value& obj, const char* key, double fallback) {
+  if (!obj.IsObject() || !obj.Has(key)) return fallback;
+  const tinygltf::Value& v = obj.Get(key);
+  const double d = v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+  return std::isfinite(d) ? d : fallback;
+}
+
+// KHR_materials_emissive_strength: a scale >= 0 on emissiveFactor (default 1).
+float emissiveStrength(const tinygltf::Material& g, const std::string& where, MatCtx& c) {
+  const auto it = g.extensions.find("KHR_materials_emissive_strength");
+  if (it == g.extensions.end()) return 1.0f;
+  const double s = number(it->second, "emissiveStrength", 1.0);
+  if (s < 0.0) {
+    c.warn(where + ": KHR_materials_emissive_strength " + std::to_string(s) + " < 0; 1 used");
+    return 1.0f;
+  }
+  return static_cast<float>(s);
+}
+
+// glTF alphaMode / alphaCutoff. BLEND is drawn opaque until transparency is drawn per eye.
+bool alphaMode(const tinygltf::Material& g, const std::string& where, MatCtx& c, Material& m, std::string& err) {
+  if (g.alphaMode.empty() || g.alphaMode == "OPAQUE") {
+    m.alphaMode = AlphaMode::Opaque;
+  } else if (g.alphaMode == "MASK") {
+    m.alphaMode = AlphaMode::Mask;
+    if (!std::isfinite(g.alphaCutoff) || g.alphaCutoff < 0.0) {
+      err = where + ": alphaCutoff " + std::to_string(g.alphaCutoff) + " is not a number >= 0";
+      return false;
+    }
+    m.alphaCutoff = static_cast<float>(g.alphaCutoff);
+  } else if (g.alphaMode == "BLEND") {
+    m.alphaMode = AlphaMode::Blend;
+    c.warn(where + ": alphaMode BLEND is drawn opaque (transparency is not supported yet)");
+  } else {
+    err = where + ": alphaMode '" + g.alphaMode + "' is not OPAQUE, MASK or BLEND";
+    return false;
+  }
+  return true;
+}
+
+// textureInfo.texCoord and KHR_texture_transform (offset, rotation, scale, texCoord override).
+void textureTransform(MatCtx& c, int texCoord, const tinygltf::ExtensionMap& ext, const std::string& where,
+                      TextureTransform& t) {
+  t = TextureTransform{};
+  if (const auto it = ext.find("KHR_texture_transform"); it != ext.end() && it->second.IsObject()) {
+    const tinygltf::Value& v = it->second;
+    auto pair = [&](const char* key, glm::vec2& out) {
+      if (!v.Has(key) || !v.Get(key).IsArray() || v.Get(key).ArrayLen() != 2) return;
+      const tinygltf::Value& a = v.Get(key);
+      const double x = a.Get(0).IsNumber() ? a.Get(0).GetNumberAsDouble() : NAN;
+      const double y = a.Get(1).IsNumber() ? a.Get(1).GetNumberAsDouble() : NAN;
+      if (std::isfinite(x) && std::isfinite(y)) out = glm::vec2(x, y);
+    };
+    pair("offset", t.offset);
+    pair("scale", t.scale);
+    t.rotation = static_cast<float>(number(v, "rotation", 0.0));
+    if (v.Has("texCoord") && v.Get("texCoord").IsNumber()) texCoord = v.Get("texCoord").GetNumberAsInt();
+  }
+  t.texCoord = texCoord == 1 ? 1 : 0;
+  if (texCoord > 1 || texCoord < 0) {
+    if (!c.warnedTexCoord) c.warn(where + ": TEXCOORD_" + std::to_string(texCoord) + " is read as TEXCOORD_0");
+    c.warnedTexCoord = true;
+  }
+}
+
 }  // namespace
 
 bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<std::string>* warnings,
@@ -111,16 +177,24 @@ bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<st
     m.roughnessFactor = glm::clamp(factor(pbr.roughnessFactor, 1.0f), 0.0f, 1.0f);
     m.normalScale = factor(g.normalTexture.scale, 1.0f);
     m.doubleSided = g.doubleSided;
+    if (g.emissiveFactor.size() == 3 && finiteAll(g.emissiveFactor))
+      m.emissiveFactor = glm::max(glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]), 0.0f);
+    m.emissiveFactor *= emissiveStrength(g, where, c);
+    if (!alphaMode(g, where, c, m, err)) return false;
     if (!convertTexture(c, pbr.baseColorTexture.index, true, where + " baseColorTexture", m.baseColorTexture, err) ||
         !convertTexture(c, pbr.metallicRoughnessTexture.index, false, where + " metallicRoughnessTexture",
                         m.metallicRoughnessTexture, err) ||
-        !convertTexture(c, g.normalTexture.index, false, where + " normalTexture", m.normalTexture, err))
+        !convertTexture(c, g.normalTexture.index, false, where + " normalTexture", m.normalTexture, err) ||
+        !convertTexture(c, g.emissiveTexture.index, true, where + " emissiveTexture", m.emissiveTexture, err))
       return false;
-    if (pbr.baseColorTexture.texCoord != 0 || pbr.metallicRoughnessTexture.texCoord != 0 ||
-        g.normalTexture.texCoord != 0) {
-      if (!c.warnedTexCoord) c.warn(where + ": textures on TEXCOORD_1+ are read with TEXCOORD_0");
-      c.warnedTexCoord = true;
-    }
+    textureTransform(c, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions, where + " baseColorTexture",
+                     m.uvTransform[kSlotBaseColor]);
+    textureTransform(c, pbr.metallicRoughnessTexture.texCoord, pbr.metallicRoughnessTexture.extensions,
+                     where + " metallicRoughnessTexture", m.uvTransform[kSlotMetallicRoughness]);
+    textureTransform(c, g.normalTexture.texCoord, g.normalTexture.extensions, where + " normalTexture",
+                     m.uvTransform[kSlotNormal]);
+    textureTransform(c, g.emissiveTexture.texCoord, g.emissiveTexture.extensions, where + " emissiveTexture",
+                     m.uvTransform[kSlotEmissive]);
     c.scene.materials.push_back(std::move(m));
   }
   return true;

@@ -7,6 +7,12 @@
 
 namespace luster::engine {
 
+void TextureTransform::rows(glm::vec3& row0, glm::vec3& row1) const {
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  row0 = glm::vec3(c * scale.x, s * scale.y, offset.x);
+  row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
+}
+
 void Scene::updateBounds() {
   glm::vec3 lo(std::numeric_limits<float>::max());
   glm::vec3 hi(-std::numeric_limits<float>::max());

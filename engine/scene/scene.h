@@ -21,24 +21,54 @@ struct Texture {
   bool srgb = false;           ///< base colour textures are sRGB; data textures (normal, MR) are not
 };
 
+/// Which UV set a texture reads and how (KHR_texture_transform): uv' = T(offset) * R(rotation) *
+/// S(scale) * uv, i.e. u' = cos(r) sx u + sin(r) sy v + ox, v' = -sin(r) sx u + cos(r) sy v + oy
+/// (the rotation turns the UVs counter-clockwise in the image's y-down frame).
+struct TextureTransform {
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;  ///< radians
+  glm::vec2 scale{1.0f};
+  int texCoord = 0;  ///< 0 = Vertex::uv (TEXCOORD_0), 1 = Vertex::uv1 (TEXCOORD_1)
+
+  /// The 2x3 affine map as two rows (a, b, c): u' = row0 . (u, v, 1), v' = row1 . (u, v, 1).
+  void rows(glm::vec3& row0, glm::vec3& row1) const;
+};
+
+/// How a material's alpha (base colour factor alpha * texture alpha) is used (glTF alphaMode).
+enum class AlphaMode {
+  Opaque,  ///< alpha ignored
+  Mask,    ///< alpha-tested against alphaCutoff in the G-buffer
+  Blend,   ///< drawn opaque for now (the loader warns)
+};
+
 /// glTF metallic-roughness material (core), factors multiplied with textures.
 struct Material {
   glm::vec4 baseColorFactor{1.0f};
   float metallicFactor = 1.0f;
   float roughnessFactor = 1.0f;
   float normalScale = 1.0f;
+  glm::vec3 emissiveFactor{0.0f};  ///< linear radiance, KHR_materials_emissive_strength applied
   int baseColorTexture = -1;          ///< index into Scene::textures, -1 = none
   int metallicRoughnessTexture = -1;  ///< glTF packing: G = roughness, B = metallic
   int normalTexture = -1;             ///< tangent-space normal map
+  int emissiveTexture = -1;           ///< sRGB, multiplies emissiveFactor
+  /// Per texture slot (baseColor, metallicRoughness, normal, emissive: TextureSlot order).
+  TextureTransform uvTransform[4];
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;  ///< Mask only: alpha < cutoff is cut out
   bool doubleSided = false;
   std::string name;
 };
+
+/// Index of a texture slot in Material::uvTransform.
+enum TextureSlot : int { kSlotBaseColor = 0, kSlotMetallicRoughness = 1, kSlotNormal = 2, kSlotEmissive = 3 };
 
 struct Vertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};
   glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  ///< xyz tangent, w = bitangent sign
-  glm::vec2 uv{0.0f};
+  glm::vec2 uv{0.0f};                         ///< TEXCOORD_0
+  glm::vec2 uv1{0.0f};                        ///< TEXCOORD_1 (0 when the mesh has none)
 };
 
 /// One indexed triangle list with one material (a glTF primitive).

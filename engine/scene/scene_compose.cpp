@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -75,34 +76,75 @@ CameraPath walkthroughFromScene(const Scene& scene) {
     return path;
   }
   path.yfov = 60.0f * 0.01745329252f;
-  // At 2.2 radii a 60 degree frustum holds the whole bounding sphere.
-  const float dist = 2.2f * radius, h = 0.25f * ext.y;
+  // An arc of six keys around the front (+Z), 15 degrees above the centre, each at the distance
+  // that just fits the box.
+  constexpr float kElevation = 15.0f * 0.01745329252f;
   for (int i = 0; i < 6; ++i) {
     const float a = (-60.0f + 24.0f * static_cast<float>(i)) * 0.01745329252f;
+    const glm::vec3 dir(std::sin(a) * std::cos(kElevation), std::sin(kElevation), std::cos(a) * std::cos(kElevation));
     CameraPose k;
-    k.position = centre + glm::vec3(dist * std::sin(a), h, dist * std::cos(a));
+    k.position = centre + dir * framingDistance(scene.boundsMin, scene.boundsMax, dir, path.yfov);
     k.target = centre;
     path.keys.push_back(k);
   }
   return path;
 }
 
-void addLightsFromBounds(Scene& scene) {
-  const glm::vec3 lo = scene.boundsMin, ext = scene.boundsMax - scene.boundsMin;
-  const glm::vec3 centre = lo + 0.5f * ext;
-  const glm::vec3 spots[2] = {lo + glm::vec3(0.3f, 0.8f, 0.7f) * ext, lo + glm::vec3(0.7f, 0.8f, 0.3f) * ext};
-  for (const glm::vec3& p : spots) {
+float framingDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& dir, float yfov) {
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const glm::vec3 back = glm::normalize(dir);
+  // The frame of CameraPose::world() looking at the centre from centre + back * d.
+  glm::vec3 right = glm::cross(-back, glm::vec3(0.0f, 1.0f, 0.0f));
+  right = glm::length(right) > 1e-6f ? glm::normalize(right) : glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::vec3 up = glm::cross(right, -back);
+  // Corner c lies at view depth d - c.back; it is inside the frame (square, vertical fov, shrunk
+  // by kFramingMargin) when |c.right| and |c.up| <= tan(yfov/2) * margin * depth.
+  const float t = std::tan(0.5f * yfov) * kFramingMargin;
+  const float radius = std::max(0.5f * glm::length(hi - lo), 1e-6f);
+  float d = 0.0f;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 o = glm::vec3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z) - centre;
+    const float along = glm::dot(o, back);
+    d = std::max(d, along + std::max(std::abs(glm::dot(o, right)), std::abs(glm::dot(o, up))) / t);
+    d = std::max(d, along + 0.05f * radius);  // every corner in front of the camera
+  }
+  return d;
+}
+
+void addLightsFromBounds(Scene& scene, const CameraPose& view) {
+  const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
+  const float radius = std::max(0.5f * glm::length(scene.boundsMax - scene.boundsMin), 1e-6f);
+  // The camera's frame (towards the camera, right, up); a camera at the centre looks down -Z.
+  glm::vec3 toCamera = view.position - view.target;
+  toCamera = glm::length(toCamera) > 1e-12f ? glm::normalize(toCamera) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const glm::mat4 w = CameraPose{centre + toCamera, centre}.world();
+  const glm::vec3 right(w[0]), up(w[1]);
+  struct Generated {
+    glm::vec3 dir;  // from the centre, camera frame
+    float lux;      // irradiance at the centre
+  };
+  // Key above and to the left of the camera, a weaker fill low on the right, a rim behind.
+  const Generated lights[3] = {{glm::normalize(toCamera - 0.6f * right + 0.7f * up), kKeyLux},
+                               {glm::normalize(toCamera + 0.9f * right - 0.1f * up), 0.35f * kKeyLux},
+                               {glm::normalize(-toCamera + 0.3f * right + 0.9f * up), 0.5f * kKeyLux}};
+  for (const Generated& g : lights) {
     Light l;
     l.type = Light::Type::Point;
-    l.position = p;
-    // E = I / d^2: ~3 lux at the centre from each light, whatever the scene's units.
-    const float d = std::max(glm::length(centre - p), 0.5f);
-    l.intensity = 3.0f * d * d;
+    // At kLightDistance radii from the centre: outside the bounding sphere, so outside the box.
+    const float d = kLightDistance * radius;
+    l.position = centre + g.dir * d;
+    l.intensity = g.lux * d * d;  // E = I / d^2 at the centre, whatever the scene's units
     scene.lights.push_back(l);
   }
 }
 
-bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error) {
+size_t printSceneWarnings(const char* program, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", program, w.c_str());
+  return warnings.size();
+}
+
+bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error,
+                  std::vector<std::string>* warnings) {
   try {
     if (pathOrEmpty.empty()) {
       scene = makeDefaultScene();
@@ -112,14 +154,14 @@ bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walk
     std::string ext = std::filesystem::path(pathOrEmpty).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".json") return loadSceneDescription(pathOrEmpty, scene, &walkthrough, error);
+    if (ext == ".json") return loadSceneDescription(pathOrEmpty, scene, &walkthrough, error, warnings);
     if (ext != ".gltf" && ext != ".glb") {
       error = pathOrEmpty + ": unknown scene type (expected .gltf, .glb or a .json scene description)";
       return false;
     }
-    if (!loadGltf(pathOrEmpty, scene, error)) return false;
-    if (scene.lights.empty()) addLightsFromBounds(scene);
+    if (!loadGltf(pathOrEmpty, scene, error, warnings)) return false;
     walkthrough = walkthroughFromScene(scene);
+    if (scene.lights.empty()) addLightsFromBounds(scene, walkthrough.at(0.5f));
     return true;
   } catch (const std::exception& e) {
     error = pathOrEmpty + ": " + e.what();

@@ -31,6 +31,7 @@ const std::string kAssetsVar = "${LUSTER_ASSETS_DIR}";
 struct Parser {
   std::string file;
   std::string error;
+  std::vector<std::string>* warnings = nullptr;  ///< the glTF loader's, for every item
 
   bool fail(const std::string& where, const std::string& what) {
     error = file + ": " + where + ": " + what;
@@ -154,7 +155,7 @@ bool parseItem(Parser& p, const json& item, const std::string& where, const fs::
     std::string raw, resolved, err;
     if (!p.string(item["gltf"], where + ".gltf", raw) || !resolvePath(p, where + ".gltf", raw, base, resolved))
       return false;
-    if (!loadGltf(resolved, part, err)) return p.fail(where + ".gltf", err);
+    if (!loadGltf(resolved, part, err, p.warnings)) return p.fail(where + ".gltf", err);
   }
   if (!keepLights) part.lights.clear();
   appendScene(scene, part, m);
@@ -259,25 +260,30 @@ bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& 
     if (!p.vec3(root["ambient"], "ambient", out.ambient) || !p.nonNegative(out.ambient, "ambient")) return false;
   }
   out.updateBounds();
-  if (out.lights.empty()) addLightsFromBounds(out);
-  if (!walkthrough) return true;
-  if (root.contains("walkthrough")) return parseWalkthrough(p, root["walkthrough"], "walkthrough", *walkthrough);
-  if (onlyBuiltin) {  // the built-in scene's own path, moved with the item
-    *walkthrough = onlyBuiltin->walkthrough();
-    for (CameraPose& k : walkthrough->keys) {
+  // The walkthrough first: generated lights are placed relative to its middle pose.
+  CameraPath path;
+  if (root.contains("walkthrough")) {
+    if (!parseWalkthrough(p, root["walkthrough"], "walkthrough", path)) return false;
+  } else if (onlyBuiltin) {  // the built-in scene's own path, moved with the item
+    path = onlyBuiltin->walkthrough();
+    for (CameraPose& k : path.keys) {
       k.position = glm::vec3(firstTransform * glm::vec4(k.position, 1.0f));
       k.target = glm::vec3(firstTransform * glm::vec4(k.target, 1.0f));
     }
   } else {
-    *walkthrough = walkthroughFromScene(out);
+    path = walkthroughFromScene(out);
   }
+  if (out.lights.empty()) addLightsFromBounds(out, path.at(0.5f));
+  if (walkthrough) *walkthrough = std::move(path);
   return true;
 }
 
 }  // namespace
 
-bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error) {
+bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error,
+                          std::vector<std::string>* warnings) {
   Parser p;
+  p.warnings = warnings;
   p.file = fs::path(path).filename().string();
   try {
     out = Scene{};

@@ -6,6 +6,7 @@
 #include "scene/scene.h"
 
 #include <string>
+#include <vector>
 
 namespace luster::engine {
 
@@ -16,12 +17,22 @@ namespace luster::engine {
 /// (addLightsFromBounds). `walkthrough` (optional) receives the description's walkthrough,
 /// or, without one, the built-in scene's own walkthrough for a lone {"builtin": ...} item
 /// ("default" or "heavy") and walkthroughFromScene otherwise.
-bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error);
+/// The glTF loader's warnings for every item are appended to `warnings` when given.
+bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error,
+                          std::vector<std::string>* warnings = nullptr);
 
 /// Opens whatever a tool is given: "" -> the default scene and walkthrough; ".gltf"/".glb" ->
-/// loadGltf, plus lights from the bounds when the file has none and walkthroughFromScene;
-/// ".json" -> loadSceneDescription. Anything else is refused.
-bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error);
+/// loadGltf and walkthroughFromScene, plus addLightsFromBounds (for the walkthrough's middle
+/// pose) when the file has no light; ".json" -> loadSceneDescription. Anything else is refused.
+/// The loader's warnings (dropped primitives, unsupported optional extensions, textures
+/// replaced by a default, BLEND drawn opaque, ...) are appended to `warnings` when given:
+/// every program that loads a scene prints them (printSceneWarnings).
+bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error,
+                  std::vector<std::string>* warnings = nullptr);
+
+/// Prints each warning as one line "<program>: warning: <text>" on stderr; returns the count
+/// (for the program's summary line).
+size_t printSceneWarnings(const char* program, const std::vector<std::string>& warnings);
 
 /// The shared assets folder: $LUSTER_ASSETS_DIR if set and non-empty, else the CMake cache
 /// variable LUSTER_ASSETS_DIR baked in at build time.
@@ -33,12 +44,33 @@ std::string assetsDir();
 void appendScene(Scene& dst, const Scene& src, const glm::mat4& transform);
 
 /// A generated walkthrough: from the first camera (a small sideways dolly keeping its view
-/// direction and yfov) when the scene has one, else an arc of six keys in front of the
-/// bounds at 2.2 bounding radii, a quarter of the height above the centre, looking at it.
+/// direction and yfov) when the scene has one, else an arc of six keys from -60 to +60 degrees
+/// around the front (+Z), 15 degrees above the centre, looking at it (yfov 60 degrees), each key
+/// at framingDistance: the bounds fill the frame whatever the scene's size.
 CameraPath walkthroughFromScene(const Scene& scene);
 
-/// Adds two point lights inside the bounds (80% of the height, on a diagonal), each giving
-/// about 3 lux at the bounds' centre. For glTF files that come without lights.
-void addLightsFromBounds(Scene& scene);
+/// How much of the frame's half-height the framed box may use (the rest is a margin that also
+/// absorbs the spline's chord between keys).
+constexpr float kFramingMargin = 0.9f;
+
+/// The distance from the centre of the box [lo, hi] along `dir` (from the centre towards the
+/// camera, unit or not) at which a camera looking at the centre with vertical field of view
+/// `yfov` sees every corner of the box inside kFramingMargin of a square frame (wider frames
+/// have room to spare horizontally). Proportional to the box's size.
+float framingDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& dir, float yfov);
+
+/// Generated lights keep to kLightDistance bounding radii from the centre: outside the bounding
+/// sphere, hence outside the bounding box, at any scene size.
+constexpr float kLightDistance = 3.0f;
+/// Irradiance of the key light at the bounds' centre (lux); the fill gives 0.35 and the rim 0.5
+/// of it.
+constexpr float kKeyLux = 3.0f;
+
+/// Adds three point lights for a scene that has none, placed relative to the camera pose
+/// `view`: a key light above and to the left of the camera, a fill low on the right and a rim
+/// light behind the scene, all kLightDistance bounding radii from the bounds' centre (outside
+/// the bounds, never inside a lone object) and each scaled with the squared distance so the
+/// irradiance at the centre is the same at any scene size.
+void addLightsFromBounds(Scene& scene, const CameraPose& view);
 
 }  // namespace luster::engine

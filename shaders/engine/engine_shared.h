@@ -37,11 +37,17 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_MATERIALS = 1;   // readonly buffer Luster
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 1x1 white texture)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;    // sampler2D, sRGB (or a 1x1 white texture)
+LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 6;
 
 // Specialization constant of gbuffer.frag: 0 = the G-buffer (normal, diffuse, specular targets),
 // 1 = its forward variant (one RGBA16F colour = diffuse + specular), the two-view-render baseline.
 // One shader for both keeps the shading of the baseline and of the G-buffer the same code.
 LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
+// Specialization constant of gbuffer.frag: true = alpha-tested (glTF alphaMode MASK) draws, which
+// discard fragments with alpha < cutoff. A pipeline of its own, so that opaque draws keep a shader
+// without discard (early depth test).
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_ALPHA_TEST = 1;
 
 LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;  // lights past the 16th are ignored (logged)
 
@@ -69,10 +75,21 @@ struct LusterEngView {
   LusterEngLight lights[LUSTER_ENG_MAX_LIGHTS];
 };
 
+// Texture slots of a material, in the order of LusterEngMaterial::uvRows (engine Material::uvTransform).
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_BASECOLOR = 0;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_METALROUGH = 1;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_NORMAL = 2;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_EMISSIVE = 3;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_COUNT = 4;
+
 // Per material (storage buffer, std430).
 struct LusterEngMaterial {
   vec4 baseColorFactor;
-  vec4 factors;  // x metallic, y roughness, z normal scale, w 1 = has a normal map
+  vec4 factors;   // x metallic, y roughness, z normal scale, w 1 = has a normal map
+  vec4 emissive;  // rgb emissive radiance (factor * strength), w alpha cutoff (MASK draws)
+  // KHR_texture_transform per slot s: uv' = (dot(uvRows[2s].xyz, (uv, 1)), dot(uvRows[2s+1].xyz,
+  // (uv, 1))) with uv = TEXCOORD_1 when uvRows[2s].w > 0.5, else TEXCOORD_0.
+  vec4 uvRows[2 * LUSTER_ENG_SLOT_COUNT];
 };
 
 // Per draw (push constants, 128 bytes: the guaranteed minimum).

@@ -11,15 +11,18 @@ layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inWorldNormal;
 layout(location = 2) in vec4 inWorldTangent;
 layout(location = 3) in vec2 inUv;
+layout(location = 4) in vec2 inUv1;
 
 layout(set = 0, binding = LUSTER_ENG_BIND_VIEW, std140) uniform ViewBlock { LusterEngView view; };
 layout(set = 0, binding = LUSTER_ENG_BIND_MATERIALS, std430) readonly buffer MaterialBlock { LusterEngMaterial materials[]; };
 layout(set = 0, binding = LUSTER_ENG_BIND_BASECOLOR) uniform sampler2D baseColorTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRoughTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_EMISSIVE) uniform sampler2D emissiveTex;
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
 layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
+layout(constant_id = LUSTER_ENG_SPEC_ALPHA_TEST) const bool LUSTER_ENG_ALPHA_TEST = false;
 
 // Location 0 is a vec4 so that both variants share it: the G-buffer's R16G16_SNORM normal keeps
 // .xy (a format drops the components it lacks), the forward variant's RGBA16F colour keeps all.
@@ -57,10 +60,19 @@ vec3 lightIrradiance(LusterEngLight l, vec3 p, out vec3 L) {
   return l.radiance.rgb * atten;
 }
 
+// The UV a texture slot samples: its set (TEXCOORD_0/1) through its KHR_texture_transform.
+vec2 slotUv(LusterEngMaterial m, int slot) {
+  vec4 r0 = m.uvRows[2 * slot], r1 = m.uvRows[2 * slot + 1];
+  vec3 uv = vec3(r0.w > 0.5 ? inUv1 : inUv, 1.0);
+  return vec2(dot(r0.xyz, uv), dot(r1.xyz, uv));
+}
+
 void main() {
   LusterEngMaterial m = materials[int(draw.params.x)];
-  vec4 base = m.baseColorFactor * texture(baseColorTex, inUv);
-  vec4 mr = texture(metalRoughTex, inUv);
+  vec4 base = m.baseColorFactor * texture(baseColorTex, slotUv(m, LUSTER_ENG_SLOT_BASECOLOR));
+  // glTF alphaMode MASK: alpha (factor * texture) below the cutoff is not there at all.
+  if (LUSTER_ENG_ALPHA_TEST && base.a < m.emissive.w) discard;
+  vec4 mr = texture(metalRoughTex, slotUv(m, LUSTER_ENG_SLOT_METALROUGH));
   float metallic = clamp(m.factors.x * mr.b, 0.0, 1.0);
   float roughness = clamp(m.factors.y * mr.g, LUSTER_ENG_MIN_ROUGHNESS, 1.0);
 
@@ -73,7 +85,7 @@ void main() {
     if (tl > 1e-6) {  // no usable tangent: keep the geometric normal
       T /= tl;
       vec3 B = cross(N, T) * (inWorldTangent.w < 0.0 ? -1.0 : 1.0);
-      vec3 tn = texture(normalTex, inUv).xyz * 2.0 - 1.0;
+      vec3 tn = texture(normalTex, slotUv(m, LUSTER_ENG_SLOT_NORMAL)).xyz * 2.0 - 1.0;
       tn.xy *= m.factors.z;
       N = normalize(mat3(T, B, N) * tn);
     }
@@ -95,7 +107,9 @@ void main() {
   vec3 F0 = mix(vec3(0.04), base.rgb, metallic);
   vec3 diffuseColor = base.rgb * (1.0 - metallic);
 
-  vec3 diffuse = view.ambient.rgb * diffuseColor;
+  // Emission is view independent: it goes with the diffuse layer (reprojected to both eyes).
+  vec3 emission = m.emissive.rgb * texture(emissiveTex, slotUv(m, LUSTER_ENG_SLOT_EMISSIVE)).rgb;
+  vec3 diffuse = view.ambient.rgb * diffuseColor + emission;
   vec3 specular = view.ambient.rgb * F0 * LUSTER_ENG_AMBIENT_SPECULAR;
   int count = int(view.ambient.w);
   for (int i = 0; i < count; ++i) {

@@ -7,6 +7,7 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inTangent;
 layout(location = 3) in vec2 inUv;
+layout(location = 4) in vec2 inUv1;
 
 layout(set = 0, binding = LUSTER_ENG_BIND_VIEW, std140) uniform ViewBlock { LusterEngView view; };
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
@@ -15,6 +16,7 @@ layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outWorldNormal;
 layout(location = 2) out vec4 outWorldTangent;
 layout(location = 3) out vec2 outUv;
+layout(location = 4) out vec2 outUv1;
 
 void main() {
   vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -24,5 +26,6 @@ void main() {
   // Tangents follow the surface (model matrix); a mirrored transform flips the bitangent.
   outWorldTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w * draw.params.y);
   outUv = inUv;
+  outUv1 = inUv1;
   gl_Position = view.viewProj * world;
 }

@@ -94,12 +94,25 @@ TEST(SceneGltfGenerated, TransformsLightsAndCameras) {
 TEST(SceneGltfGenerated, NonTrianglePrimitivesAreSkippedWithAWarning) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf g;
-  g.json["meshes"][0]["primitives"][0]["mode"] = 1;  // LINES
+  // A second primitive on the same data, drawn as LINES: dropped, the triangle stays.
+  nlohmann::json lines = g.json["meshes"][0]["primitives"][0];
+  lines["mode"] = 1;
+  g.json["meshes"][0]["primitives"].push_back(lines);
   std::vector<std::string> warnings;
   const Scene s = expectLoads(g.writeGltf(dir, "lines"), &warnings);
-  EXPECT_TRUE(s.meshes.empty());
-  ASSERT_FALSE(warnings.empty());
-  EXPECT_NE(warnings[0].find("not TRIANGLES"), std::string::npos) << warnings[0];
+  EXPECT_EQ(s.meshes.size(), 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("primitive 1: LINES primitive dropped"), std::string::npos) << warnings[0];
+}
+
+TEST(SceneGltfGenerated, AFileWithNothingToDrawIsRefusedSayingWhy) {
+  const fs::path dir = luster::test::freshDir();
+  TinyGltf g;
+  g.json["meshes"][0]["primitives"][0]["mode"] = 1;  // LINES: the only primitive
+  expectRefused(g.writeGltf(dir, "lines"), {"nothing to draw", "no triangles", "points or lines dropped"});
+  TinyGltf empty;
+  empty.json["nodes"][0].erase("mesh");  // a scene of one empty node
+  expectRefused(empty.writeGltf(dir, "empty"), {"nothing to draw", "no node"});
 }
 
 TEST(SceneGltfGenerated, SparseAccessorOverridesBaseValues) {

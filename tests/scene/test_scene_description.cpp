@@ -70,7 +70,7 @@ TEST(SceneDescription, WithoutLightsOrWalkthroughTheyAreGenerated) {
   std::string err;
   ASSERT_TRUE(loadSceneDescription((dir / "plain.json").string(), s, &p, err)) << err;
   EXPECT_EQ(s.name, "plain");
-  EXPECT_EQ(s.lights.size(), 2u);
+  EXPECT_EQ(s.lights.size(), 3u) << "key, fill and rim lights from the bounds";
   EXPECT_GE(p.keys.size(), 2u);
   luster::test::writeText(dir / "room.json", R"({"items": [{"builtin": "default", "translate": [0, 0, 5]}]})");
   ASSERT_TRUE(loadSceneDescription((dir / "room.json").string(), s, &p, err)) << err;
@@ -113,7 +113,7 @@ TEST(SceneDescription, LoadAnySceneDispatchesOnTheExtension) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf().writeGltf(dir, "tri");
   ASSERT_TRUE(loadAnyScene((dir / "tri.gltf").string(), s, p, err)) << err;
-  EXPECT_EQ(s.lights.size(), 2u) << "an unlit glTF gets lights from its bounds";
+  EXPECT_EQ(s.lights.size(), 3u) << "an unlit glTF gets key, fill and rim lights from its bounds";
   for (const Light& l : s.lights) EXPECT_TRUE(std::isfinite(l.intensity) && l.intensity > 0.0f);
   EXPECT_GE(p.keys.size(), 2u);
   EXPECT_FALSE(loadAnyScene((dir / "tri.obj").string(), s, p, err));

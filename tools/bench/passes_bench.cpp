@@ -105,10 +105,12 @@ int main(int argc, char** argv) {
   std::string error;
   Scene scene;
   CameraPath path;
-  if (!loadAnyScene(scenePath, scene, path, error)) {
+  std::vector<std::string> warnings;
+  if (!loadAnyScene(scenePath, scene, path, error, &warnings)) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
     return 1;
   }
+  const size_t warningCount = printSceneWarnings("luster-passes-bench", warnings);
   DeviceOptions dopt;
   dopt.preference = pref;
   auto dev = Device::create(dopt, error);
@@ -143,8 +145,9 @@ int main(int argc, char** argv) {
   vkCreateQueryPool(dev->device(), &qi, nullptr, &pool);
   const double period = double(dev->properties().limits.timestampPeriod) * 1e-6;
   const StereoRig rig;
-  std::printf("luster-passes-bench: %s, %ux%u, %d frames x %d repeats, device %s\n",
-              scenePath.empty() ? "default" : scenePath.c_str(), width, height, frames, repeats, dev->name().c_str());
+  std::printf("luster-passes-bench: %s, %ux%u, %d frames x %d repeats, device %s, %zu loader warnings\n",
+              scenePath.empty() ? "default" : scenePath.c_str(), width, height, frames, repeats, dev->name().c_str(),
+              warningCount);
   for (int f = 0; f < frames; ++f) {
     const float t = frames == 1 ? 0.0f : float(f) / float(frames - 1);
     const glm::mat4 world = path.at(t).world();

@@ -158,7 +158,9 @@ std::vector<MethodSpec> methodList(const Options& o) {
 bool run(const Options& o, Report& report, std::string& error) {
   engine::Scene scene;
   engine::CameraPath path;
-  if (!engine::loadAnyScene(o.scene, scene, path, error)) return false;
+  std::vector<std::string> warnings;
+  if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return false;
+  const size_t warningCount = engine::printSceneWarnings("luster-bench", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
   auto dev = engine::Device::create(dopt, error);
@@ -174,8 +176,9 @@ bool run(const Options& o, Report& report, std::string& error) {
   report.methods.clear();
   for (const MethodSpec& s : methodList(o)) report.methods.push_back({s, {}, {}, {}, {}, {}, {}});
   const size_t n = report.methods.size();
-  std::printf("luster-bench: %s (%zu triangles) on %s, %ux%u, %d frames x %zu methods\n", report.scene.c_str(),
-              scene.triangleCount(), report.device.c_str(), o.width, o.height, o.frames, n);
+  std::printf("luster-bench: %s (%zu triangles, %zu loader warnings) on %s, %ux%u, %d frames x %zu methods\n",
+              report.scene.c_str(), scene.triangleCount(), warningCount, report.device.c_str(), o.width, o.height,
+              o.frames, n);
 
   // Timing renders the composites (StereoPair: what an engine presents); error frames render the
   // four layers so that diffuse and specular can be compared separately.

@@ -194,10 +194,13 @@ struct Session {
   Buffer debug{};
   glm::mat4 world{1.0f};
   float yfov = 1.0f;
+  size_t warnings = 0;  ///< loader warnings printed when the scene was opened
 };
 
 bool openSession(const Options& o, Session& s, std::string& error) {
-  if (!loadAnyScene(o.scene, s.scene, s.path, error)) return false;
+  std::vector<std::string> warnings;
+  if (!loadAnyScene(o.scene, s.scene, s.path, error, &warnings)) return false;
+  s.warnings = printSceneWarnings("luster-figures", warnings);
   DeviceOptions dopt;
   dopt.preference = o.device;
   s.o = &o;
@@ -208,8 +211,9 @@ bool openSession(const Options& o, Session& s, std::string& error) {
   s.debug = createBuffer(*s.dev, debugMapsSize(o.width, o.height), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   s.world = s.path.at(o.t).world();
   s.yfov = s.path.yfov;
-  std::printf("luster-figures: %s at t=%.3f, %ux%u on %s\n", o.scene.empty() ? "default scene" : o.scene.c_str(),
-              double(o.t), o.width, o.height, s.dev->name().c_str());
+  std::printf("luster-figures: %s at t=%.3f, %ux%u on %s, %zu loader warnings\n",
+              o.scene.empty() ? "default scene" : o.scene.c_str(), double(o.t), o.width, o.height, s.dev->name().c_str(),
+              s.warnings);
   return true;
 }
 
