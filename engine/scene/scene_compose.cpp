@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #ifndef LUSTER_DEFAULT_ASSETS_DIR
 #define LUSTER_DEFAULT_ASSETS_DIR ""
@@ -76,39 +77,55 @@ CameraPath walkthroughFromScene(const Scene& scene) {
     return path;
   }
   path.yfov = 60.0f * 0.01745329252f;
-  // An arc of six keys around the front (+Z), 15 degrees above the centre, each at the distance
-  // that just fits the box.
+  // An arc of seven keys around the front (+Z), 15 degrees above the centre, each framing the
+  // scene's vertices as tightly as the frame allows; the middle one (t = 0.5) looks from +Z.
   constexpr float kElevation = 15.0f * 0.01745329252f;
-  for (int i = 0; i < 6; ++i) {
-    const float a = (-60.0f + 24.0f * static_cast<float>(i)) * 0.01745329252f;
+  for (int i = 0; i < 7; ++i) {
+    const float a = (-60.0f + 20.0f * static_cast<float>(i)) * 0.01745329252f;
     const glm::vec3 dir(std::sin(a) * std::cos(kElevation), std::sin(kElevation), std::cos(a) * std::cos(kElevation));
-    CameraPose k;
-    k.position = centre + dir * framingDistance(scene.boundsMin, scene.boundsMax, dir, path.yfov);
-    k.target = centre;
-    path.keys.push_back(k);
+    path.keys.push_back(framingPose(scene, dir, path.yfov));
   }
   return path;
 }
 
-float framingDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& dir, float yfov) {
-  const glm::vec3 centre = 0.5f * (lo + hi);
+CameraPose framingPose(const Scene& scene, const glm::vec3& dir, float yfov) {
+  const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
   const glm::vec3 back = glm::normalize(dir);
-  // The frame of CameraPose::world() looking at the centre from centre + back * d.
+  // The orientation of CameraPose::world() looking down -back.
   glm::vec3 right = glm::cross(-back, glm::vec3(0.0f, 1.0f, 0.0f));
   right = glm::length(right) > 1e-6f ? glm::normalize(right) : glm::vec3(1.0f, 0.0f, 0.0f);
   const glm::vec3 up = glm::cross(right, -back);
-  // Corner c lies at view depth d - c.back; it is inside the frame (square, vertical fov, shrunk
-  // by kFramingMargin) when |c.right| and |c.up| <= tan(yfov/2) * margin * depth.
-  const float t = std::tan(0.5f * yfov) * kFramingMargin;
-  const float radius = std::max(0.5f * glm::length(hi - lo), 1e-6f);
-  float d = 0.0f;
-  for (int c = 0; c < 8; ++c) {
-    const glm::vec3 o = glm::vec3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z) - centre;
-    const float along = glm::dot(o, back);
-    d = std::max(d, along + std::max(std::abs(glm::dot(o, right)), std::abs(glm::dot(o, up))) / t);
-    d = std::max(d, along + 0.05f * radius);  // every corner in front of the camera
+  // With the camera at centre + cx right + cy up + D back, a point p (x, y, z in that frame,
+  // relative to the centre) is inside the frame (tx = aspect * ty, ty = tan(yfov / 2), both
+  // shrunk by kFramingMargin) when |x - cx| <= tx (D - z) and |y - cy| <= ty (D - z). With
+  // A = max(x + tx z), B = max(tx z - x) that is cx + tx D >= A and tx D - cx >= B: the least D
+  // is (A + B) / 2tx, at cx = (A - B) / 2; the same for y; D is the larger of the two. This
+  // also centres the projection on the frame.
+  const float ty = std::tan(0.5f * yfov) * kFramingMargin, tx = ty * kFramingAspect;
+  const float lowest = -std::numeric_limits<float>::max();
+  float ax = lowest, bx = lowest, ay = lowest, by = lowest, nearest = lowest;
+  for (const Instance& inst : scene.instances) {
+    if (inst.mesh < 0 || static_cast<size_t>(inst.mesh) >= scene.meshes.size()) continue;
+    for (const Vertex& v : scene.meshes[static_cast<size_t>(inst.mesh)].vertices) {
+      const glm::vec3 o = glm::vec3(inst.transform * glm::vec4(v.position, 1.0f)) - centre;
+      const float x = glm::dot(o, right), y = glm::dot(o, up), z = glm::dot(o, back);
+      ax = std::max(ax, x + tx * z), bx = std::max(bx, tx * z - x);
+      ay = std::max(ay, y + ty * z), by = std::max(by, ty * z - y);
+      nearest = std::max(nearest, z);
+    }
   }
-  return d;
+  const float radius = std::max(0.5f * glm::length(scene.boundsMax - scene.boundsMin), 1e-6f);
+  CameraPose pose;
+  if (nearest == lowest) {  // no vertices: the bounding sphere
+    pose.position = centre + back * (radius / ty);
+    pose.target = centre;
+    return pose;
+  }
+  const float d = std::max({0.5f * (ax + bx) / tx, 0.5f * (ay + by) / ty, nearest + 0.05f * radius});
+  const glm::vec3 shift = 0.5f * (ax - bx) * right + 0.5f * (ay - by) * up;
+  pose.position = centre + shift + back * d;
+  pose.target = centre + shift;
+  return pose;
 }
 
 void addLightsFromBounds(Scene& scene, const CameraPose& view) {

@@ -44,20 +44,25 @@ std::string assetsDir();
 void appendScene(Scene& dst, const Scene& src, const glm::mat4& transform);
 
 /// A generated walkthrough: from the first camera (a small sideways dolly keeping its view
-/// direction and yfov) when the scene has one, else an arc of six keys from -60 to +60 degrees
-/// around the front (+Z), 15 degrees above the centre, looking at it (yfov 60 degrees), each key
-/// at framingDistance: the bounds fill the frame whatever the scene's size.
+/// direction and yfov) when the scene has one, else an arc of seven keys from -60 to +60 degrees
+/// around the front (+Z), 15 degrees above the bounds' centre (yfov 60 degrees), each key the
+/// framingPose of its direction: the scene fills the frame whatever its size.
 CameraPath walkthroughFromScene(const Scene& scene);
 
-/// How much of the frame's half-height the framed box may use (the rest is a margin that also
-/// absorbs the spline's chord between keys).
+/// How much of the frame's half-height and half-width the framed scene may use (the rest is a
+/// margin, which also absorbs the spline's chord between keys).
 constexpr float kFramingMargin = 0.9f;
+/// The narrowest output framing plans for: 4:3 (1280x720 and every other 16:9 output have room
+/// to spare horizontally; a portrait window crops the sides).
+constexpr float kFramingAspect = 4.0f / 3.0f;
 
-/// The distance from the centre of the box [lo, hi] along `dir` (from the centre towards the
-/// camera, unit or not) at which a camera looking at the centre with vertical field of view
-/// `yfov` sees every corner of the box inside kFramingMargin of a square frame (wider frames
-/// have room to spare horizontally). Proportional to the box's size.
-float framingDistance(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& dir, float yfov);
+/// The camera pose looking down -dir (dir: from the scene towards the camera, unit or not) that
+/// frames the scene most tightly with vertical field of view `yfov`: every vertex inside
+/// kFramingMargin of a kFramingAspect frame (wider frames have room to spare), the
+/// projection centred (the camera is shifted sideways rather than aimed at the bounds' centre,
+/// whose projection perspective moves off-centre). Exact vertices, not the bounding box, so a
+/// round object is framed as tightly as a box; proportional to the scene's size.
+CameraPose framingPose(const Scene& scene, const glm::vec3& dir, float yfov);
 
 /// Generated lights keep to kLightDistance bounding radii from the centre: outside the bounding
 /// sphere, hence outside the bounding box, at any scene size.

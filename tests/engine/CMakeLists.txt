@@ -2,6 +2,6 @@
 # the stereo rig, the two-view-render baseline against the physical two-view reference.
 luster_add_test(engine_tests
   SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp test_stereo_rig.cpp
-          test_two_view_render.cpp
+          test_two_view_render.cpp test_gbuffer_materials.cpp
   LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support
   LABELS engine)

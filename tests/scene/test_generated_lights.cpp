@@ -57,32 +57,32 @@ TEST(SceneGeneratedLights, EveryLightLiesOutsideTheBoundsAtAnyScale) {
     }
 }
 
-TEST(SceneGeneratedLights, FramingFitsEveryCornerAndScalesWithTheScene) {
+TEST(SceneGeneratedLights, FramingFitsEveryVertexAndScalesWithTheScene) {
   const float yfov = 60.0f * 0.01745329252f, t = std::tan(0.5f * yfov);
-  for (const glm::vec3& size : {glm::vec3(1.0f), glm::vec3(8.0f, 0.2f, 8.0f), glm::vec3(0.3f, 5.0f, 0.3f)}) {
-    Scene unit = singleObject(makeBox(size), 1.0f);
+  const Mesh shapes[] = {makeBox(glm::vec3(1.0f)), makeBox(glm::vec3(8.0f, 0.2f, 8.0f)),
+                         makeBox(glm::vec3(0.3f, 5.0f, 0.3f)), makeUvSphere(1.0f)};
+  for (const Mesh& mesh : shapes) {
+    const Scene unit = singleObject(mesh, 1.0f);
     const CameraPath p1 = walkthroughFromScene(unit);
-    ASSERT_EQ(p1.keys.size(), 6u);
+    ASSERT_EQ(p1.keys.size(), 7u);
     EXPECT_FLOAT_EQ(p1.yfov, yfov);
     for (float scale : {0.01f, 100.0f}) {
-      const CameraPath ps = walkthroughFromScene(singleObject(makeBox(size), scale));
+      const CameraPath ps = walkthroughFromScene(singleObject(mesh, scale));
       for (size_t k = 0; k < ps.keys.size(); ++k) {
         // Positions scale exactly with the scene (relative 1e-5: float rounding only).
         EXPECT_NEAR(glm::length(ps.keys[k].position - p1.keys[k].position * scale), 0.0f,
                     1e-5f * scale * glm::length(p1.keys[k].position));
       }
     }
-    // From every key each corner projects inside kFramingMargin of the square frame, and at
-    // least one corner touches it (the box fills the frame: no slack left).
+    // From every key each vertex projects inside kFramingMargin of a kFramingAspect frame, and at
+    // least one touches it (the object fills the frame: no slack left).
     for (const CameraPose& k : p1.keys) {
       const glm::mat4 view = glm::inverse(k.world());
       float widest = 0.0f;
-      for (int c = 0; c < 8; ++c) {
-        const glm::vec3 corner(c & 1 ? unit.boundsMax.x : unit.boundsMin.x, c & 2 ? unit.boundsMax.y : unit.boundsMin.y,
-                               c & 4 ? unit.boundsMax.z : unit.boundsMin.z);
-        const glm::vec3 v = glm::vec3(view * glm::vec4(corner, 1.0f));
-        ASSERT_LT(v.z, 0.0f) << "a corner behind the camera";
-        const float ndc = std::max(std::abs(v.x), std::abs(v.y)) / (-v.z * t);
+      for (const Vertex& vertex : mesh.vertices) {
+        const glm::vec3 v = glm::vec3(view * glm::vec4(vertex.position, 1.0f));
+        ASSERT_LT(v.z, 0.0f) << "a vertex behind the camera";
+        const float ndc = std::max(std::abs(v.x) / kFramingAspect, std::abs(v.y)) / (-v.z * t);
         EXPECT_LE(ndc, kFramingMargin + 1e-4f);
         widest = std::max(widest, ndc);
       }
