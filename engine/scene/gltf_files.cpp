@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 namespace luster::engine::gltf_detail {
 
@@ -264,6 +265,46 @@ bool precheckJson(const char* json, size_t size, const std::vector<std::string>&
       return false;
     }
   }
+  return true;
+}
+
+bool dropDracoIndices(std::vector<unsigned char>& bytes, bool glb, size_t jsonOffset, size_t jsonSize) {
+  const char* text = reinterpret_cast<const char*>(bytes.data()) + jsonOffset;
+  if (std::string_view(text, jsonSize).find("KHR_draco_mesh_compression") == std::string_view::npos) return false;
+  nlohmann::json j = nlohmann::json::parse(text, text + jsonSize, nullptr, false);
+  if (!j.is_object() || !j.contains("meshes") || !j["meshes"].is_array()) return false;
+  bool changed = false;
+  for (auto& mesh : j["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (auto& prim : mesh["primitives"]) {
+      if (!prim.is_object() || !prim.contains("extensions") || !prim["extensions"].is_object() ||
+          !prim["extensions"].contains("KHR_draco_mesh_compression") || !prim.contains("indices"))
+        continue;
+      prim.erase("indices");
+      changed = true;
+    }
+  }
+  if (!changed) return false;
+  std::string json = j.dump();
+  if (!glb) {
+    bytes.assign(json.begin(), json.end());
+    return true;
+  }
+  // GLB: 12-byte header, the JSON chunk (8-byte chunk header, padded to 4 with spaces), then the
+  // rest of the file (the binary chunk) unchanged.
+  while (json.size() % 4 != 0) json.push_back(' ');
+  std::vector<unsigned char> out(20);
+  std::memcpy(out.data(), bytes.data(), 8);  // magic, version
+  out.insert(out.end(), json.begin(), json.end());
+  const size_t end = std::min<size_t>(le32(bytes, 8), bytes.size());  // checkGlbContainer checked it
+  out.insert(out.end(), bytes.begin() + static_cast<std::ptrdiff_t>(jsonOffset + jsonSize),
+             bytes.begin() + static_cast<std::ptrdiff_t>(std::max(end, jsonOffset + jsonSize)));
+  const uint32_t total = static_cast<uint32_t>(out.size()), chunk = static_cast<uint32_t>(json.size());
+  const uint32_t type = 0x4E4F534A;  // "JSON"
+  std::memcpy(out.data() + 8, &total, 4);
+  std::memcpy(out.data() + 12, &chunk, 4);
+  std::memcpy(out.data() + 16, &type, 4);
+  bytes = std::move(out);
   return true;
 }
 

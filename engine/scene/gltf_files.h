@@ -31,6 +31,13 @@ bool precheckJson(const char* json, size_t size, const std::vector<std::string>&
 /// error names both values. Called by precheckJson.
 bool checkAssetVersion(const nlohmann::json& gltf, std::string& err);
 
+/// tinygltf 2.7 refuses an indices accessor without a buffer view, which is how
+/// KHR_draco_mesh_compression primitives declare theirs (the indices come from the Draco
+/// buffer). When some primitive carries that extension and "indices", `bytes` (the whole file;
+/// the JSON at [jsonOffset, jsonOffset + jsonSize), a GLB when `glb`) is rewritten without those
+/// "indices" members (a GLB keeps its binary chunk as it is) and true is returned.
+bool dropDracoIndices(std::vector<unsigned char>& bytes, bool glb, size_t jsonOffset, size_t jsonSize);
+
 /// External URIs may only name files inside `root` (the glTF file's folder): no `..`
 /// component, no absolute path, and no symlink leading out of it. The first violation is
 /// kept in `violation` so the loader can report it instead of a bare "file not found".

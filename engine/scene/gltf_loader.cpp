@@ -23,7 +23,8 @@ using namespace gltf_detail;
 
 const std::vector<std::string>& supportedRequiredGltfExtensions() {
   static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization",
-                                                 "KHR_texture_transform", "KHR_materials_emissive_strength"};
+                                                 "KHR_texture_transform", "KHR_materials_emissive_strength",
+                                                 "KHR_draco_mesh_compression"};
   return list;
 }
 
@@ -203,6 +204,7 @@ bool loadImpl(const std::string& path, Scene& out, std::string& error, std::vect
   if (!precheckJson(reinterpret_cast<const char*>(bytes.data()) + jsonOff, jsonSize, supportedRequiredGltfExtensions(),
                     e))
     return fail(e);
+  dropDracoIndices(bytes, glb, jsonOff, jsonSize);
 
   Sandbox sandbox;
   std::error_code ec;

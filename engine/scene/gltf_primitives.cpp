@@ -3,6 +3,7 @@
 
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_checks.h"
+#include "scene/gltf_draco.h"
 #include "scene/gltf_loader.h"
 #include "scene/mesh_utils.h"
 
@@ -87,25 +88,50 @@ bool convertPrimitive(LoadCtx& c, const tinygltf::Primitive& p, const std::strin
   std::vector<float> pos, nrm, tan, uv, uv1;
   bool hasN = false, hasT = false, hasUv = false, hasUv1 = false;
   std::string e;
-  if (!readFloats(c.model, p.attributes.at("POSITION"), 3, pos, e)) {
+  // KHR_draco_mesh_compression: the attributes it names and the indices come from the Draco
+  // buffer; any other attribute from its accessor as usual.
+  DracoGeometry draco;
+  const auto dracoExt = p.extensions.find("KHR_draco_mesh_compression");
+  const bool isDraco = dracoExt != p.extensions.end();
+  if (isDraco && !decodeDraco(c.model, p, dracoExt->second,
+                              {{"POSITION", 3}, {"NORMAL", 3}, {"TANGENT", 4}, {"TEXCOORD_0", 2}, {"TEXCOORD_1", 2}},
+                              draco, e)) {
+    err = where + ": " + e;
+    return false;
+  }
+  auto fromDraco = [&](const char* name, std::vector<float>& out, bool& present) {
+    const auto it = draco.attributes.find(name);
+    if (it == draco.attributes.end()) return false;
+    out = std::move(it->second);
+    present = true;
+    return true;
+  };
+  bool hasPos = true;
+  if (!fromDraco("POSITION", pos, hasPos) && !readFloats(c.model, p.attributes.at("POSITION"), 3, pos, e)) {
     err = where + " POSITION: " + e;
     return false;
   }
   const size_t n = pos.size() / 3;
-  if (!attribute(p, "NORMAL", 3, n, c, nrm, hasN, e) || !attribute(p, "TANGENT", 4, n, c, tan, hasT, e) ||
-      !attribute(p, "TEXCOORD_0", 2, n, c, uv, hasUv, e) || !attribute(p, "TEXCOORD_1", 2, n, c, uv1, hasUv1, e)) {
+  auto read = [&](const char* name, int components, std::vector<float>& out, bool& present) {
+    return fromDraco(name, out, present) || attribute(p, name, components, n, c, out, present, e);
+  };
+  if (!read("NORMAL", 3, nrm, hasN) || !read("TANGENT", 4, tan, hasT) || !read("TEXCOORD_0", 2, uv, hasUv) ||
+      !read("TEXCOORD_1", 2, uv1, hasUv1)) {
     err = where + " " + e;
     return false;
   }
-  if (p.indices >= 0) {
-    if (!readIndices(c.model, p.indices, mesh.indices, e)) {
+  if (isDraco || p.indices >= 0) {
+    if (isDraco) {
+      mesh.indices = std::move(draco.indices);
+    } else if (!readIndices(c.model, p.indices, mesh.indices, e)) {
       err = where + " indices: " + e;
       return false;
     }
     for (size_t i = 0; i < mesh.indices.size(); ++i) {
       if (mesh.indices[i] >= n) {
-        err = where + " indices (accessor " + std::to_string(p.indices) + "): index " + std::to_string(i) + " = " +
-              std::to_string(mesh.indices[i]) + " >= vertex count " + std::to_string(n);
+        err = where + " indices (" + (isDraco ? std::string("Draco") : "accessor " + std::to_string(p.indices)) +
+              "): index " + std::to_string(i) + " = " + std::to_string(mesh.indices[i]) + " >= vertex count " +
+              std::to_string(n);
         return false;
       }
     }

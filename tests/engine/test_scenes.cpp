@@ -96,12 +96,11 @@ TEST_P(EngineScenes, RendersWithSaneTargets) {
   expectNoValidationErrors(*dev);
 }
 
-// chess-board.glb is left out: it requires KHR_draco_mesh_compression (the loader refuses it).
 INSTANTIATE_TEST_SUITE_P(Assets, EngineScenes,
                          ::testing::Values("sample-building/subpass_scene_opaque.gltf",
                                            "anisotropy-spheres/AnisotropyStrengthTest.glb",
                                            "specular-test/SpecularTest.glb", "clearcoat-test/ClearCoatTest.glb",
-                                           "chess-board/chess-board.nodraco.glb",
+                                           "chess-board/chess-board.nodraco.glb", "chess-board/chess-board.glb",
                                            "depth-of-field-example/DepthOfFieldExample.glb",
                                            "primitives/primitives.gltf", "webxr-garage/garage.gltf"),
                          [](const ::testing::TestParamInfo<const char*>& param) {

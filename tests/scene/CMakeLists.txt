@@ -4,7 +4,7 @@ find_package(nlohmann_json REQUIRED)
 luster_add_test(scene_tests
   SOURCES test_scene_model.cpp test_gltf_malformed.cpp test_gltf_assets.cpp
           test_default_scene.cpp test_heavy_scene.cpp test_scene_description.cpp
-          test_gltf_extensions.cpp test_generated_lights.cpp
+          test_gltf_extensions.cpp test_generated_lights.cpp test_gltf_draco.cpp
   LIBS luster_scene nlohmann_json::nlohmann_json luster_test_support
   LABELS scene)
 target_compile_definitions(scene_tests PRIVATE

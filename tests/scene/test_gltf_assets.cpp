@@ -1,4 +1,4 @@
-// Scene tests: every shared real-world scene loads (or, for the Draco board, is refused),
+// Scene tests: every shared real-world scene loads (the Draco board like its uncompressed twin),
 // with triangle counts near the assets README table and sane bounds, materials and textures.
 #include "scene/gltf_loader.h"
 #include "scene_test_util.h"
@@ -92,11 +92,17 @@ TEST(SceneGltfAssets, TexturedScenesDecodeTextures) {
   EXPECT_TRUE(anyNormalMap);
 }
 
-TEST(SceneGltfAssets, DracoChessBoardIsRefused) {
+TEST(SceneGltfAssets, DracoChessBoardMatchesTheUncompressedOne) {
   LUSTER_REQUIRE_ASSETS(assets);
-  Scene s;
+  Scene draco, plain;
   std::string err;
-  EXPECT_FALSE(loadGltf((fs::path(assets) / "chess-board/chess-board.glb").string(), s, err));
-  EXPECT_NE(err.find("KHR_draco_mesh_compression"), std::string::npos) << err;
-  EXPECT_NE(err.find("chess-board.glb"), std::string::npos) << err;
+  ASSERT_TRUE(loadGltf((fs::path(assets) / "chess-board/chess-board.glb").string(), draco, err)) << err;
+  ASSERT_TRUE(loadGltf((fs::path(assets) / "chess-board/chess-board.nodraco.glb").string(), plain, err)) << err;
+  EXPECT_EQ(draco.triangleCount(), plain.triangleCount());
+  ASSERT_EQ(draco.meshes.size(), plain.meshes.size());
+  // Draco quantises positions (typically 11-14 bits): the bounds agree to 0.1 % of the extent.
+  const float tol = 1e-3f * glm::length(plain.boundsMax - plain.boundsMin);
+  EXPECT_LT(glm::length(draco.boundsMin - plain.boundsMin), tol);
+  EXPECT_LT(glm::length(draco.boundsMax - plain.boundsMax), tol);
+  EXPECT_EQ(draco.textures.size(), plain.textures.size());
 }

@@ -95,10 +95,10 @@ TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) 
   EXPECT_FALSE(warned(warnings, {"KHR_texture_transform"})) << "a supported extension is not a warning";
   EXPECT_EQ(warnings.size(), 2u) << joined(warnings);
 
-  TinyGltf draco;
-  draco.json["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
-  EXPECT_FALSE(load(draco.writeGltf(dir, "draco"), s, err));
-  EXPECT_NE(err.find("required extension KHR_draco_mesh_compression is not supported"), std::string::npos) << err;
+  TinyGltf meshopt;
+  meshopt.json["extensionsRequired"] = {"KHR_texture_transform", "EXT_meshopt_compression"};
+  EXPECT_FALSE(load(meshopt.writeGltf(dir, "meshopt"), s, err));
+  EXPECT_NE(err.find("required extension EXT_meshopt_compression is not supported"), std::string::npos) << err;
 }
 
 TEST(SceneGltfExtensions, TextureTransformIsReadPerSlotWithTheTexCoordOverride) {
