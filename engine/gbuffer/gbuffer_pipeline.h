@@ -3,8 +3,8 @@
 // Variants of one shader pair, chosen by the fragment shader's specialization constants:
 // LUSTER_ENG_SPEC_FORWARD picks the G-buffer (normal, diffuse, specular colour targets) or the
 // forward variant (one colour target, diffuse + specular); LUSTER_ENG_SPEC_ALPHA_TEST adds the
-// alpha test of glTF MASK materials (a discard, so opaque draws keep a pipeline without one). Everything else (vertex input, depth
-// test, dynamic state, layout) is shared, so both rasterise the same fragments.
+// alpha test of glTF MASK materials (a discard, so opaque draws keep a pipeline without one). Everything else (vertex
+// input, depth test, dynamic state, layout) is shared, so both rasterise the same fragments.
 #pragma once
 
 #include "engine/engine_shared.h"
@@ -20,7 +20,7 @@ struct GBufferPipelineDesc {
   VkDevice device = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   bool forward = false;
-  bool alphaTest = false;  ///< LUSTER_ENG_SPEC_ALPHA_TEST: the pipeline of alphaMode MASK draws
+  bool alphaTest = false;                         ///< LUSTER_ENG_SPEC_ALPHA_TEST: the pipeline of alphaMode MASK draws
   VkFormat normalFormat = VK_FORMAT_UNDEFINED;    ///< G-buffer variant, colour target 0
   VkFormat radianceFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour targets 1 and 2
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target

@@ -58,12 +58,13 @@ bool decode(const uint8_t* data, size_t size, const std::vector<DracoAttributeRe
     float v[4] = {0, 0, 0, 0};
     for (draco::PointIndex i(0); i < mesh.num_points(); ++i) {
       if (!att->ConvertValue<float>(att->mapped_index(i), static_cast<int8_t>(r.components), v)) {
-        error = "attribute id " + std::to_string(r.id) + " cannot be read as " + std::to_string(r.components) +
-                " floats";
+        error =
+            "attribute id " + std::to_string(r.id) + " cannot be read as " + std::to_string(r.components) + " floats";
         return false;
       }
       for (int k = 0; k < r.components; ++k)
-        values[size_t(i.value()) * size_t(r.components) + size_t(k)] = normalize ? normalise(v[k], att->data_type()) : v[k];
+        values[size_t(i.value()) * size_t(r.components) + size_t(k)] =
+            normalize ? normalise(v[k], att->data_type()) : v[k];
     }
   }
   return true;

@@ -38,7 +38,8 @@ struct DracoMeshData {
 
 /// Decodes `size` bytes of Draco mesh data. False with `error` (e.g. "not a Draco mesh (…)",
 /// "attribute id 7 is not in the Draco mesh") on anything it cannot decode; never throws.
-LUSTER_DRACO_API bool decodeDracoMesh(const uint8_t* data, size_t size, const std::vector<DracoAttributeRequest>& requests,
-                                      DracoMeshData& out, std::string& error);
+LUSTER_DRACO_API bool decodeDracoMesh(const uint8_t* data, size_t size,
+                                      const std::vector<DracoAttributeRequest>& requests, DracoMeshData& out,
+                                      std::string& error);
 
 }  // namespace luster::engine

@@ -4,8 +4,8 @@
 // decoder that checks dimensions before decoding.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <string>

@@ -22,9 +22,8 @@ namespace luster::engine {
 using namespace gltf_detail;
 
 const std::vector<std::string>& supportedRequiredGltfExtensions() {
-  static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization",
-                                                 "KHR_texture_transform", "KHR_materials_emissive_strength",
-                                                 "KHR_draco_mesh_compression"};
+  static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
+                                                "KHR_materials_emissive_strength", "KHR_draco_mesh_compression"};
   return list;
 }
 
@@ -66,7 +65,8 @@ bool localTransform(const tinygltf::Node& n, glm::mat4& m, std::string& err) {
   return true;
 }
 
-bool addLight(LoadCtx& c, const tinygltf::Node& node, const std::string& where, const glm::mat4& world, std::string& err) {
+bool addLight(LoadCtx& c, const tinygltf::Node& node, const std::string& where, const glm::mat4& world,
+              std::string& err) {
   const auto ext = node.extensions.find("KHR_lights_punctual");
   if (ext == node.extensions.end() || !ext->second.Has("light")) return true;
   const tinygltf::Value& v = ext->second.Get("light");

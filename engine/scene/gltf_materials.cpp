@@ -37,7 +37,8 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   }
   const int source = m.textures[static_cast<size_t>(texIndex)].source;
   if (source < 0) {  // e.g. only a KHR_texture_basisu / EXT_texture_webp source: unsupported
-    c.warn(where + ": texture " + std::to_string(texIndex) + " has no core image source; replaced by the default (white, or flat for a normal map)");
+    c.warn(where + ": texture " + std::to_string(texIndex) +
+           " has no core image source; replaced by the default (white, or flat for a normal map)");
     return true;
   }
   if (static_cast<size_t>(source) >= m.images.size()) {
@@ -51,7 +52,8 @@ bool convertTexture(MatCtx& c, int texIndex, bool srgb, const std::string& where
   }
   const tinygltf::Image& img = m.images[static_cast<size_t>(source)];
   if (img.width <= 0 || img.height <= 0 || img.image.empty()) {
-    c.warn(where + ": image " + std::to_string(source) + " could not be loaded; replaced by the default (white, or flat for a normal map)");
+    c.warn(where + ": image " + std::to_string(source) +
+           " could not be loaded; replaced by the default (white, or flat for a normal map)");
     return true;
   }
   const size_t w = static_cast<size_t>(img.width), h = static_cast<size_t>(img.height);

@@ -68,8 +68,8 @@ bool convertPrimitive(LoadCtx& c, const tinygltf::Primitive& p, const std::strin
   skipped = false;
   const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
   if (mode != TINYGLTF_MODE_TRIANGLES) {
-    static const char* const kModes[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
-                                         "TRIANGLE_FAN"};
+    static const char* const kModes[] = {"POINTS",    "LINES",          "LINE_LOOP",   "LINE_STRIP",
+                                         "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
     const std::string name = mode >= 0 && mode <= 6 ? kModes[mode] : "mode " + std::to_string(mode);
     c.warn(where + ": " + name + " primitive dropped (only TRIANGLES are drawn)");
     ++c.droppedPrimitives;
@@ -93,9 +93,9 @@ bool convertPrimitive(LoadCtx& c, const tinygltf::Primitive& p, const std::strin
   DracoGeometry draco;
   const auto dracoExt = p.extensions.find("KHR_draco_mesh_compression");
   const bool isDraco = dracoExt != p.extensions.end();
-  if (isDraco && !decodeDraco(c.model, p, dracoExt->second,
-                              {{"POSITION", 3}, {"NORMAL", 3}, {"TANGENT", 4}, {"TEXCOORD_0", 2}, {"TEXCOORD_1", 2}},
-                              draco, e)) {
+  if (isDraco &&
+      !decodeDraco(c.model, p, dracoExt->second,
+                   {{"POSITION", 3}, {"NORMAL", 3}, {"TANGENT", 4}, {"TEXCOORD_0", 2}, {"TEXCOORD_1", 2}}, draco, e)) {
     err = where + ": " + e;
     return false;
   }
@@ -208,6 +208,5 @@ bool convertMesh(LoadCtx& c, int index, std::string& err) {
   }
   return true;
 }
-
 
 }  // namespace luster::engine::gltf_detail

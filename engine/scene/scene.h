@@ -47,7 +47,7 @@ struct Material {
   float metallicFactor = 1.0f;
   float roughnessFactor = 1.0f;
   float normalScale = 1.0f;
-  glm::vec3 emissiveFactor{0.0f};  ///< linear radiance, KHR_materials_emissive_strength applied
+  glm::vec3 emissiveFactor{0.0f};     ///< linear radiance, KHR_materials_emissive_strength applied
   int baseColorTexture = -1;          ///< index into Scene::textures, -1 = none
   int metallicRoughnessTexture = -1;  ///< glTF packing: G = roughness, B = metallic
   int normalTexture = -1;             ///< tangent-space normal map

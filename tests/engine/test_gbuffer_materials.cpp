@@ -125,11 +125,11 @@ TEST(GBufferMaterials, MaskedQuadShowsTheBackgroundWhereAlphaIsBelowTheCutoff) {
     bool leftCut, rightCut;
   };
   const Case cases[] = {
-      {AlphaMode::Mask, 1.0f, true, false},    // texture alpha 0 < 0.5 cut, 1 kept
-      {AlphaMode::Mask, 0.4f, true, true},     // factor alpha * texture alpha: 0.4 < 0.5 everywhere
-      {AlphaMode::Mask, 0.6f, true, false},    // 0.6 >= 0.5 where the texture is opaque
-      {AlphaMode::Opaque, 1.0f, false, false}, // OPAQUE ignores alpha: the control
-      {AlphaMode::Blend, 0.4f, false, false},  // BLEND is drawn opaque for now
+      {AlphaMode::Mask, 1.0f, true, false},     // texture alpha 0 < 0.5 cut, 1 kept
+      {AlphaMode::Mask, 0.4f, true, true},      // factor alpha * texture alpha: 0.4 < 0.5 everywhere
+      {AlphaMode::Mask, 0.6f, true, false},     // 0.6 >= 0.5 where the texture is opaque
+      {AlphaMode::Opaque, 1.0f, false, false},  // OPAQUE ignores alpha: the control
+      {AlphaMode::Blend, 0.4f, false, false},   // BLEND is drawn opaque for now
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(::testing::Message() << "mode " << int(c.mode) << " factor alpha " << c.factorAlpha);
@@ -174,8 +174,8 @@ TEST(GBufferMaterials, TextureTransformAndEmissionReachTheShader) {
   flipped.rotation = 3.14159265f;  // u' = -u: u ~ 0.3 reads 0.7 (REPEAT), the blue half
   secondSet.texCoord = 1;          // TEXCOORD_1 = TEXCOORD_0 here, with its own transform
   secondSet.offset = glm::vec2(0.5f, 0.0f);
-  for (const Case& c : {Case{identity, {2, 0, 0}}, Case{shifted, {0, 0, 2}}, Case{flipped, {0, 0, 2}},
-                        Case{secondSet, {0, 0, 2}}}) {
+  for (const Case& c :
+       {Case{identity, {2, 0, 0}}, Case{shifted, {0, 0, 2}}, Case{flipped, {0, 0, 2}}, Case{secondSet, {0, 0, 2}}}) {
     SCOPED_TRACE(::testing::Message() << "offset " << c.t.offset.x << " rotation " << c.t.rotation << " set "
                                       << c.t.texCoord);
     m.uvTransform[kSlotEmissive] = c.t;

@@ -40,8 +40,8 @@ TEST(SceneGeneratedLights, EveryLightLiesOutsideTheBoundsAtAnyScale) {
       const glm::vec3 centre = 0.5f * (s.boundsMin + s.boundsMax);
       const float radius = 0.5f * glm::length(s.boundsMax - s.boundsMin);
       for (const Light& l : s.lights) {
-        SCOPED_TRACE(::testing::Message() << "scale " << scale << " light at " << l.position.x << ","
-                                          << l.position.y << "," << l.position.z);
+        SCOPED_TRACE(::testing::Message() << "scale " << scale << " light at " << l.position.x << "," << l.position.y
+                                          << "," << l.position.z);
         EXPECT_FALSE(insideBox(l.position, s)) << "a generated light inside the bounds";
         // Beyond the bounding sphere (so outside the box, with room to spare) ...
         EXPECT_GT(glm::length(l.position - centre), 1.5f * radius);

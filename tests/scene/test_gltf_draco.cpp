@@ -63,8 +63,7 @@ TEST(SceneGltfDraco, AnEncodedTriangleLoadsExactly) {
   Scene s;
   std::string err;
   std::vector<std::string> warnings;
-  ASSERT_TRUE(loadGltf(write(dir, "tri", dracoGltf(bin.size(), posId, uvId), bin).string(), s, err, &warnings))
-      << err;
+  ASSERT_TRUE(loadGltf(write(dir, "tri", dracoGltf(bin.size(), posId, uvId), bin).string(), s, err, &warnings)) << err;
   EXPECT_TRUE(warnings.empty()) << warnings.front();
   ASSERT_EQ(s.meshes.size(), 1u);
   ASSERT_EQ(s.triangleCount(), 1u);

@@ -82,8 +82,7 @@ TEST(SceneGltfVersion, OnlyMajorVersion2AndAMetMinVersionLoad) {
 TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) {
   const fs::path dir = luster::test::freshDir();
   TinyGltf ok;
-  ok.json["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
-                                   "KHR_mesh_quantization"};
+  ok.json["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization"};
   ok.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
                                "KHR_materials_clearcoat", "EXT_meshopt_compression_not_required"};
   Scene s;
@@ -103,14 +102,14 @@ TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) 
 
 TEST(SceneGltfExtensions, TextureTransformIsReadPerSlotWithTheTexCoordOverride) {
   const fs::path dir = luster::test::freshDir();
-  const nlohmann::json transform = {{"offset", {0, 1}}, {"rotation", glm::half_pi<float>()}, {"scale", {0.5, 0.5}},
-                                    {"texCoord", 1}};
-  TinyGltf g = withMaterial(
-      {{"pbrMetallicRoughness",
-        {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", transform}}}}},
-         {"metallicRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}},
-       {"normalTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2, 3}}}}}}}},
-       {"emissiveTexture", {{"index", 0}}}});
+  const nlohmann::json transform = {
+      {"offset", {0, 1}}, {"rotation", glm::half_pi<float>()}, {"scale", {0.5, 0.5}}, {"texCoord", 1}};
+  TinyGltf g =
+      withMaterial({{"pbrMetallicRoughness",
+                     {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", transform}}}}},
+                      {"metallicRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}},
+                    {"normalTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2, 3}}}}}}}},
+                    {"emissiveTexture", {{"index", 0}}}});
   Scene s;
   std::string err;
   std::vector<std::string> warnings;

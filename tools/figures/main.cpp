@@ -212,8 +212,8 @@ bool openSession(const Options& o, Session& s, std::string& error) {
   s.world = s.path.at(o.t).world();
   s.yfov = s.path.yfov;
   std::printf("luster-figures: %s at t=%.3f, %ux%u on %s, %zu loader warnings\n",
-              o.scene.empty() ? "default scene" : o.scene.c_str(), double(o.t), o.width, o.height, s.dev->name().c_str(),
-              s.warnings);
+              o.scene.empty() ? "default scene" : o.scene.c_str(), double(o.t), o.width, o.height,
+              s.dev->name().c_str(), s.warnings);
   return true;
 }
 
