@@ -1,6 +1,7 @@
 # The cyclopean G-buffer pass and the CPU reference of its BRDF.
 add_library(luster_gbuffer STATIC
   gbuffer.cpp
+  gbuffer_upload.cpp
   gbuffer_pipeline.cpp
   brdf_cpu.cpp
 )

@@ -3,7 +3,10 @@
 // glTF metallic-roughness BRDF split into a view-independent diffuse layer and a
 // specular layer shaded from view.shadingEye (not necessarily the camera).
 // Forward variant (LUSTER_ENG_FORWARD): the same shading summed into one colour target, as an
-// application renders each eye of a two-view stereo frame.
+// application renders each eye of a two-view stereo frame. Alpha-test variant
+// (LUSTER_ENG_ALPHA_TEST, glTF alphaMode MASK): fragments with alpha below the cutoff are
+// discarded. Every texture is sampled through its slot's UV set and KHR_texture_transform;
+// emission is added to the diffuse layer.
 #extension GL_GOOGLE_include_directive : require
 #include "engine/engine_shared.h"
 

@@ -1,0 +1,93 @@
+// Luster engine (internal to the G-buffer pass): GBufferPass's private state, shared by
+// gbuffer.cpp (pipelines, targets, recording) and gbuffer_upload.cpp (geometry, materials,
+// textures and lights uploaded once by create()).
+#pragma once
+
+#include "engine/engine_shared.h"
+#include "gbuffer/gbuffer.h"
+#include "gbuffer/gbuffer_pipeline.h"
+
+#include <string>
+#include <vector>
+
+namespace luster::engine {
+
+using shader::LusterEngDraw;
+using shader::LusterEngView;
+
+namespace gbuffer_detail {
+
+/// One instance's draw: its index range, material and state, and its push constants.
+struct DrawItem {
+  uint32_t firstIndex = 0, indexCount = 0;
+  int32_t vertexOffset = 0;
+  int material = 0;
+  bool doubleSided = false, flip = false;
+  bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
+  LusterEngDraw push{};
+};
+
+inline uint32_t mipCount(uint32_t w, uint32_t h) {
+  uint32_t n = 1;
+  while ((w | h) >> n) ++n;
+  return n;
+}
+
+}  // namespace gbuffer_detail
+
+struct GBufferPass::Impl {
+  using DrawItem = gbuffer_detail::DrawItem;
+  Device* device = nullptr;
+  VkFormat radiance = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+  Buffer vertices, indices, materials;
+  std::vector<Image> textures;
+  Image white, flatNormal;
+  std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
+  std::vector<bool> masked;                                 // per material: alphaMode MASK
+  VkSampler sampler = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
+  VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
+  PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
+  std::vector<DrawItem> draws;
+  LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
+
+  ~Impl() {
+    if (!device) return;
+    VkDevice d = device->device();
+    vkDeviceWaitIdle(d);
+    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1]})
+      if (p) vkDestroyPipeline(d, p, nullptr);
+    if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
+    if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
+    if (sampler) vkDestroySampler(d, sampler, nullptr);
+    for (auto& t : textures) destroyImage(*device, t);
+    destroyImage(*device, white);
+    destroyImage(*device, flatNormal);
+    destroyBuffer(*device, vertices);
+    destroyBuffer(*device, indices);
+    destroyBuffer(*device, materials);
+  }
+
+  bool uploadGeometry(const Scene& scene, std::string& error);
+  bool uploadMaterials(const Scene& scene, std::string& error);
+  bool buildPipeline(std::string& error);
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
+    return {device->device(), layout, forward, alphaTest, kNormalFormat, radiance, kForwardFormat, kDepthFormat};
+  }
+  bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
+    for (int a = 0; a < 2; ++a)
+      if (!out[a] && !(out[a] = createGBufferPipeline(pipelineDesc(forward, a == 1), error))) return false;
+    return true;
+  }
+  void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
+  void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer, uint32_t width,
+               uint32_t height) const;
+  void setLights(const Scene& scene);
+  const Image& texture(int index, const Image& fallback) const {
+    return index >= 0 ? textures[size_t(index)] : fallback;
+  }
+};
+
+}  // namespace luster::engine
