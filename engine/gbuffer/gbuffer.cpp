@@ -2,6 +2,7 @@
 #include "gbuffer/gbuffer.h"
 
 #include "engine/engine_shared.h"
+#include "gbuffer/gbuffer_impl.h"
 #include "gbuffer/gbuffer_pipeline.h"
 #include "stereo.h"
 
@@ -28,203 +29,13 @@ static_assert(offsetof(LusterEngView, viewProj) == 64);
 static_assert(offsetof(LusterEngView, shadingEye) == 128);
 static_assert(offsetof(LusterEngView, ambient) == 144);
 static_assert(offsetof(LusterEngView, lights) == 160);
-static_assert(sizeof(LusterEngMaterial) == 32);
-static_assert(offsetof(LusterEngMaterial, factors) == 16);
+static_assert(sizeof(LusterEngMaterial) == 48 + 32 * shader::LUSTER_ENG_SLOT_COUNT);
+static_assert(offsetof(LusterEngMaterial, factors) == 16 && offsetof(LusterEngMaterial, uvRows) == 48);
 static_assert(sizeof(LusterEngDraw) == 128, "128 bytes: the guaranteed push-constant minimum");
 static_assert(offsetof(LusterEngDraw, normal0) == 64);
 static_assert(offsetof(LusterEngDraw, params) == 112);
-static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, tangent) == 24 && offsetof(Vertex, uv) == 40);
-
-namespace {
-
-struct DrawItem {
-  uint32_t firstIndex = 0, indexCount = 0;
-  int32_t vertexOffset = 0;
-  int material = 0;
-  bool doubleSided = false, flip = false;
-  LusterEngDraw push{};
-};
-
-uint32_t mipCount(uint32_t w, uint32_t h) {
-  uint32_t n = 1;
-  while ((w | h) >> n) ++n;
-  return n;
-}
-
-}  // namespace
-
-struct GBufferPass::Impl {
-  Device* device = nullptr;
-  VkFormat radiance = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
-  Buffer vertices, indices, materials;
-  std::vector<Image> textures;
-  Image white, flatNormal;
-  std::vector<int> baseTex, mrTex, normalTex;  // per material: texture image index or -1
-  VkSampler sampler = VK_NULL_HANDLE;
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VkPipeline forwardPipeline = VK_NULL_HANDLE;  // created on the first recordForward
-  PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
-  std::vector<DrawItem> draws;
-  LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
-
-  ~Impl() {
-    if (!device) return;
-    VkDevice d = device->device();
-    vkDeviceWaitIdle(d);
-    if (pipeline) vkDestroyPipeline(d, pipeline, nullptr);
-    if (forwardPipeline) vkDestroyPipeline(d, forwardPipeline, nullptr);
-    if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
-    if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
-    if (sampler) vkDestroySampler(d, sampler, nullptr);
-    for (auto& t : textures) destroyImage(*device, t);
-    destroyImage(*device, white);
-    destroyImage(*device, flatNormal);
-    destroyBuffer(*device, vertices);
-    destroyBuffer(*device, indices);
-    destroyBuffer(*device, materials);
-  }
-
-  bool uploadGeometry(const Scene& scene, std::string& error);
-  bool uploadMaterials(const Scene& scene, std::string& error);
-  bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward) const {
-    return {device->device(), layout, forward, kNormalFormat, radiance, kForwardFormat, kDepthFormat, kRoughnessFormat};
-  }
-  void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  void drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width, uint32_t height) const;
-  void setLights(const Scene& scene);
-  const Image& texture(int index, const Image& fallback) const {
-    return index >= 0 ? textures[size_t(index)] : fallback;
-  }
-};
-
-bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
-  // One merged vertex and index buffer; each mesh remembers its offsets.
-  std::vector<Vertex> allVertices;
-  std::vector<uint32_t> allIndices;
-  std::vector<uint32_t> firstIndex(scene.meshes.size()), firstVertex(scene.meshes.size());
-  for (size_t i = 0; i < scene.meshes.size(); ++i) {
-    const Mesh& m = scene.meshes[i];
-    firstIndex[i] = uint32_t(allIndices.size());
-    firstVertex[i] = uint32_t(allVertices.size());
-    allVertices.insert(allVertices.end(), m.vertices.begin(), m.vertices.end());
-    allIndices.insert(allIndices.end(), m.indices.begin(), m.indices.end());
-  }
-  const VkDeviceSize vbytes = allVertices.size() * sizeof(Vertex), ibytes = allIndices.size() * sizeof(uint32_t);
-  vertices = createBuffer(*device, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  indices = createBuffer(*device, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  if (!vertices.buffer || !indices.buffer || !uploadBuffer(*device, vertices, allVertices.data(), vbytes) ||
-      !uploadBuffer(*device, indices, allIndices.data(), ibytes)) {
-    error = "Could not upload the scene's " + std::to_string(allVertices.size()) + " vertices to the GPU.";
-    return false;
-  }
-  const int defaultMaterial = int(scene.materials.size());  // appended by uploadMaterials
-  for (const Instance& inst : scene.instances) {
-    if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) {
-      error = "An instance refers to mesh " + std::to_string(inst.mesh) + ", which the scene does not have.";
-      return false;
-    }
-    const Mesh& m = scene.meshes[size_t(inst.mesh)];
-    if (m.indices.empty()) continue;
-    DrawItem d;
-    d.firstIndex = firstIndex[size_t(inst.mesh)];
-    d.indexCount = uint32_t(m.indices.size());
-    d.vertexOffset = int32_t(firstVertex[size_t(inst.mesh)]);
-    d.material = (m.material >= 0 && size_t(m.material) < scene.materials.size()) ? m.material : defaultMaterial;
-    d.doubleSided = d.material < defaultMaterial && scene.materials[size_t(d.material)].doubleSided;
-    d.flip = inst.flipWinding;
-    d.push.model = inst.transform;
-    const glm::mat3 n = glm::inverseTranspose(glm::mat3(inst.transform));
-    d.push.normal0 = glm::vec4(n[0], 0.0f);
-    d.push.normal1 = glm::vec4(n[1], 0.0f);
-    d.push.normal2 = glm::vec4(n[2], 0.0f);
-    const float det = glm::determinant(glm::mat3(inst.transform));
-    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
-    draws.push_back(d);
-  }
-  // Sorted by material, so textures are pushed once per material run.
-  std::stable_sort(draws.begin(), draws.end(),
-                   [](const DrawItem& a, const DrawItem& b) { return a.material < b.material; });
-  return true;
-}
-
-bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) {
-  const VkImageUsageFlags usage =
-      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  for (size_t i = 0; i < scene.textures.size(); ++i) {
-    const Texture& t = scene.textures[i];
-    if (t.width == 0 || t.height == 0 || t.rgba8.size() != size_t(t.width) * t.height * 4) {
-      error = "Texture " + std::to_string(i) + " has " + std::to_string(t.rgba8.size()) + " bytes for " +
-              std::to_string(t.width) + "x" + std::to_string(t.height) + " RGBA8 texels.";
-      return false;
-    }
-    const VkFormat f = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
-    Image img = createImage(*device, t.width, t.height, f, usage, mipCount(t.width, t.height));
-    textures.push_back(img);
-    if (!img.image || !uploadImage(*device, textures.back(), t.rgba8.data(), t.rgba8.size())) {
-      error = "Could not upload texture " + std::to_string(i) + " (" + std::to_string(t.width) + "x" +
-              std::to_string(t.height) + ").";
-      return false;
-    }
-  }
-  // 1x1 stand-ins keep the shader branch-free: white multiplies factors by 1, flat is (0,0,1).
-  const uint8_t whiteTexel[4] = {255, 255, 255, 255}, flatTexel[4] = {128, 128, 255, 255};
-  white = createImage(*device, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, usage);
-  flatNormal = createImage(*device, 1, 1, VK_FORMAT_R8G8B8A8_UNORM, usage);
-  if (!uploadImage(*device, white, whiteTexel, 4) || !uploadImage(*device, flatNormal, flatTexel, 4)) {
-    error = "Could not upload the 1x1 default textures.";
-    return false;
-  }
-
-  std::vector<Material> mats = scene.materials;
-  mats.push_back(Material{});  // glTF's default material: white, metallic 1, roughness 1
-  std::vector<LusterEngMaterial> gpu;
-  auto tex = [&](int i) { return (i >= 0 && size_t(i) < textures.size()) ? i : -1; };
-  for (const Material& m : mats) {
-    LusterEngMaterial g{};
-    g.baseColorFactor = m.baseColorFactor;
-    const int nt = tex(m.normalTexture);
-    g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, nt >= 0 ? 1.0f : 0.0f);
-    gpu.push_back(g);
-    baseTex.push_back(tex(m.baseColorTexture));
-    mrTex.push_back(tex(m.metallicRoughnessTexture));
-    normalTex.push_back(nt);
-  }
-  const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);
-  materials =
-      createBuffer(*device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  if (!materials.buffer || !uploadBuffer(*device, materials, gpu.data(), bytes)) {
-    error = "Could not upload the material table.";
-    return false;
-  }
-  return true;
-}
-
-void GBufferPass::Impl::setLights(const Scene& scene) {
-  uint32_t count = 0;
-  for (const Light& l : scene.lights) {
-    if (count == shader::LUSTER_ENG_MAX_LIGHTS) {
-      std::fprintf(stderr, "luster: scene has %zu lights, the G-buffer pass shades the first %u\n", scene.lights.size(),
-                   shader::LUSTER_ENG_MAX_LIGHTS);
-      break;
-    }
-    LusterEngLight& g = viewTemplate.lights[count++];
-    const int type = l.type == Light::Type::Point  ? shader::LUSTER_ENG_LIGHT_POINT
-                     : l.type == Light::Type::Spot ? shader::LUSTER_ENG_LIGHT_SPOT
-                                                   : shader::LUSTER_ENG_LIGHT_DIRECTIONAL;
-    g.positionRange = glm::vec4(l.position, std::max(l.range, 0.0f));
-    const float len = glm::length(l.direction);
-    g.directionType = glm::vec4(len > 0.0f ? l.direction / len : glm::vec3(0, 0, -1), float(type));
-    g.radiance = glm::vec4(l.color * l.intensity, 0.0f);
-    // KHR_lights_punctual spot cone: scale/offset so that the shader's clamp(cd*s+o) is the ramp.
-    const float cosOuter = std::cos(l.outerConeAngle), cosInner = std::cos(l.innerConeAngle);
-    const float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
-    g.spot = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
-  }
-  viewTemplate.ambient = glm::vec4(scene.ambient, float(count));
-}
+static_assert(sizeof(Vertex) == 56 && offsetof(Vertex, tangent) == 24 && offsetof(Vertex, uv) == 40 &&
+              offsetof(Vertex, uv1) == 48);
 
 bool GBufferPass::Impl::buildPipeline(std::string& error) {
   VkDevice d = device->device();
@@ -245,7 +56,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
   }
 
   const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  VkDescriptorSetLayoutBinding b[5] = {
+  VkDescriptorSetLayoutBinding b[shader::LUSTER_ENG_BINDING_COUNT] = {
       {shader::LUSTER_ENG_BIND_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr},
       {shader::LUSTER_ENG_BIND_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {shader::LUSTER_ENG_BIND_BASECOLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -254,10 +65,12 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
        nullptr},
       {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
+      {shader::LUSTER_ENG_BIND_EMISSIVE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  dci.bindingCount = 5;
+  dci.bindingCount = shader::LUSTER_ENG_BINDING_COUNT;
   dci.pBindings = b;
   VkPushConstantRange pcr{vf, 0, sizeof(LusterEngDraw)};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -271,8 +84,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
     return false;
   }
 
-  pipeline = createGBufferPipeline(pipelineDesc(false), error);
-  return pipeline != VK_NULL_HANDLE;
+  return buildPipelines(false, pipeline, error);
 }
 
 std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
@@ -382,29 +194,32 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
 
 // Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
 // variants share the layout, the descriptors and the draw list.
-void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buffer& viewBuffer, uint32_t width,
-                                uint32_t height) const {
+void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer,
+                                uint32_t width, uint32_t height) const {
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
   VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &zero);
   vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
 
   VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
-  int currentMaterial = -1;
+  int currentMaterial = -1, currentPipeline = -1;
   for (const DrawItem& d : draws) {
+    if (int(d.masked) != currentPipeline) {
+      currentPipeline = int(d.masked);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes[currentPipeline]);
+    }
     if (d.material != currentMaterial) {
-      // Push descriptors: the whole set per material run (5 writes, cheap, no pools to manage).
+      // Push descriptors: the whole set per material run (6 writes, cheap, no pools to manage).
       const size_t m = size_t(d.material);
-      VkDescriptorImageInfo images[3] = {sampled(sampler, texture(baseTex[m], white)),
-                                         sampled(sampler, texture(mrTex[m], white)),
-                                         sampled(sampler, texture(normalTex[m], flatNormal))};
-      VkWriteDescriptorSet w[5] = {};
-      for (uint32_t i = 0; i < 5; ++i) {
+      VkDescriptorImageInfo images[4] = {
+          sampled(sampler, texture(baseTex[m], white)), sampled(sampler, texture(mrTex[m], white)),
+          sampled(sampler, texture(normalTex[m], flatNormal)), sampled(sampler, texture(emissiveTex[m], white))};
+      VkWriteDescriptorSet w[shader::LUSTER_ENG_BINDING_COUNT] = {};
+      for (uint32_t i = 0; i < shader::LUSTER_ENG_BINDING_COUNT; ++i) {
         w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         w[i].dstBinding = i;
         w[i].descriptorCount = 1;
@@ -413,11 +228,11 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, VkPipeline pipe, const Buff
       w[0].pBufferInfo = &viewInfo;
       w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       w[1].pBufferInfo = &matInfo;
-      for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < 4; ++i) {
         w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         w[2 + i].pImageInfo = &images[i];
       }
-      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 5, w);
+      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, shader::LUSTER_ENG_BINDING_COUNT, w);
       currentMaterial = d.material;
     }
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
@@ -473,10 +288,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
             " R16G16B16A16_SFLOAT, like the depth it is drawn with";
     return false;
   }
-  if (!p.forwardPipeline) {
-    p.forwardPipeline = createGBufferPipeline(p.pipelineDesc(true), error);
-    if (!p.forwardPipeline) return false;
-  }
+  if (!p.buildPipelines(true, p.forwardPipeline, error)) return false;
   p.updateView(cmd, t.viewParams, params);
   // The colour target stays in GENERAL (an application's presentable image, also written by
   // compute elsewhere): order the draws after any earlier access, cleared like the G-buffer.

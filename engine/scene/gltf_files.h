@@ -5,6 +5,7 @@
 #pragma once
 
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <string>
@@ -24,6 +25,18 @@ bool checkGlbContainer(const std::vector<unsigned char>& bytes, size_t& jsonOffs
 /// Parses the glTF JSON once with nlohmann::json to report syntax errors with a position and
 /// to refuse unsupported required extensions before any data is decoded.
 bool precheckJson(const char* json, size_t size, const std::vector<std::string>& supported, std::string& err);
+
+/// glTF 2.0 section 3.2: asset.version must be "2.x" (another major version is refused) and an
+/// asset.minVersion, when given, must be at most 2.0 (the version this loader implements). The
+/// error names both values. Called by precheckJson.
+bool checkAssetVersion(const nlohmann::json& gltf, std::string& err);
+
+/// tinygltf 2.7 refuses an indices accessor without a buffer view, which is how
+/// KHR_draco_mesh_compression primitives declare theirs (the indices come from the Draco
+/// buffer). When some primitive carries that extension and "indices", `bytes` (the whole file;
+/// the JSON at [jsonOffset, jsonOffset + jsonSize), a GLB when `glb`) is rewritten without those
+/// "indices" members (a GLB keeps its binary chunk as it is) and true is returned.
+bool dropDracoIndices(std::vector<unsigned char>& bytes, bool glb, size_t jsonOffset, size_t jsonSize);
 
 /// External URIs may only name files inside `root` (the glTF file's folder): no `..`
 /// component, no absolute path, and no symlink leading out of it. The first violation is

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #ifndef LUSTER_DEFAULT_ASSETS_DIR
 #define LUSTER_DEFAULT_ASSETS_DIR ""
@@ -75,34 +77,91 @@ CameraPath walkthroughFromScene(const Scene& scene) {
     return path;
   }
   path.yfov = 60.0f * 0.01745329252f;
-  // At 2.2 radii a 60 degree frustum holds the whole bounding sphere.
-  const float dist = 2.2f * radius, h = 0.25f * ext.y;
-  for (int i = 0; i < 6; ++i) {
-    const float a = (-60.0f + 24.0f * static_cast<float>(i)) * 0.01745329252f;
-    CameraPose k;
-    k.position = centre + glm::vec3(dist * std::sin(a), h, dist * std::cos(a));
-    k.target = centre;
-    path.keys.push_back(k);
+  // An arc of seven keys around the front (+Z), 15 degrees above the centre, each framing the
+  // scene's vertices as tightly as the frame allows; the middle one (t = 0.5) looks from +Z.
+  constexpr float kElevation = 15.0f * 0.01745329252f;
+  for (int i = 0; i < 7; ++i) {
+    const float a = (-60.0f + 20.0f * static_cast<float>(i)) * 0.01745329252f;
+    const glm::vec3 dir(std::sin(a) * std::cos(kElevation), std::sin(kElevation), std::cos(a) * std::cos(kElevation));
+    path.keys.push_back(framingPose(scene, dir, path.yfov));
   }
   return path;
 }
 
-void addLightsFromBounds(Scene& scene) {
-  const glm::vec3 lo = scene.boundsMin, ext = scene.boundsMax - scene.boundsMin;
-  const glm::vec3 centre = lo + 0.5f * ext;
-  const glm::vec3 spots[2] = {lo + glm::vec3(0.3f, 0.8f, 0.7f) * ext, lo + glm::vec3(0.7f, 0.8f, 0.3f) * ext};
-  for (const glm::vec3& p : spots) {
+CameraPose framingPose(const Scene& scene, const glm::vec3& dir, float yfov) {
+  const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
+  const glm::vec3 back = glm::normalize(dir);
+  // The orientation of CameraPose::world() looking down -back.
+  glm::vec3 right = glm::cross(-back, glm::vec3(0.0f, 1.0f, 0.0f));
+  right = glm::length(right) > 1e-6f ? glm::normalize(right) : glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::vec3 up = glm::cross(right, -back);
+  // With the camera at centre + cx right + cy up + D back, a point p (x, y, z in that frame,
+  // relative to the centre) is inside the frame (tx = aspect * ty, ty = tan(yfov / 2), both
+  // shrunk by kFramingMargin) when |x - cx| <= tx (D - z) and |y - cy| <= ty (D - z). With
+  // A = max(x + tx z), B = max(tx z - x) that is cx + tx D >= A and tx D - cx >= B: the least D
+  // is (A + B) / 2tx, at cx = (A - B) / 2; the same for y; D is the larger of the two. This
+  // also centres the projection on the frame.
+  const float ty = std::tan(0.5f * yfov) * kFramingMargin, tx = ty * kFramingAspect;
+  const float lowest = -std::numeric_limits<float>::max();
+  float ax = lowest, bx = lowest, ay = lowest, by = lowest, nearest = lowest;
+  for (const Instance& inst : scene.instances) {
+    if (inst.mesh < 0 || static_cast<size_t>(inst.mesh) >= scene.meshes.size()) continue;
+    for (const Vertex& v : scene.meshes[static_cast<size_t>(inst.mesh)].vertices) {
+      const glm::vec3 o = glm::vec3(inst.transform * glm::vec4(v.position, 1.0f)) - centre;
+      const float x = glm::dot(o, right), y = glm::dot(o, up), z = glm::dot(o, back);
+      ax = std::max(ax, x + tx * z), bx = std::max(bx, tx * z - x);
+      ay = std::max(ay, y + ty * z), by = std::max(by, ty * z - y);
+      nearest = std::max(nearest, z);
+    }
+  }
+  const float radius = std::max(0.5f * glm::length(scene.boundsMax - scene.boundsMin), 1e-6f);
+  CameraPose pose;
+  if (nearest == lowest) {  // no vertices: the bounding sphere
+    pose.position = centre + back * (radius / ty);
+    pose.target = centre;
+    return pose;
+  }
+  const float d = std::max({0.5f * (ax + bx) / tx, 0.5f * (ay + by) / ty, nearest + 0.05f * radius});
+  const glm::vec3 shift = 0.5f * (ax - bx) * right + 0.5f * (ay - by) * up;
+  pose.position = centre + shift + back * d;
+  pose.target = centre + shift;
+  return pose;
+}
+
+void addLightsFromBounds(Scene& scene, const CameraPose& view) {
+  const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
+  const float radius = std::max(0.5f * glm::length(scene.boundsMax - scene.boundsMin), 1e-6f);
+  // The camera's frame (towards the camera, right, up); a camera at the centre looks down -Z.
+  glm::vec3 toCamera = view.position - view.target;
+  toCamera = glm::length(toCamera) > 1e-12f ? glm::normalize(toCamera) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const glm::mat4 w = CameraPose{centre + toCamera, centre}.world();
+  const glm::vec3 right(w[0]), up(w[1]);
+  struct Generated {
+    glm::vec3 dir;  // from the centre, camera frame
+    float lux;      // irradiance at the centre
+  };
+  // Key above and to the left of the camera, a weaker fill low on the right, a rim behind.
+  const Generated lights[3] = {{glm::normalize(toCamera - 0.6f * right + 0.7f * up), kKeyLux},
+                               {glm::normalize(toCamera + 0.9f * right - 0.1f * up), 0.35f * kKeyLux},
+                               {glm::normalize(-toCamera + 0.3f * right + 0.9f * up), 0.5f * kKeyLux}};
+  for (const Generated& g : lights) {
     Light l;
     l.type = Light::Type::Point;
-    l.position = p;
-    // E = I / d^2: ~3 lux at the centre from each light, whatever the scene's units.
-    const float d = std::max(glm::length(centre - p), 0.5f);
-    l.intensity = 3.0f * d * d;
+    // At kLightDistance radii from the centre: outside the bounding sphere, so outside the box.
+    const float d = kLightDistance * radius;
+    l.position = centre + g.dir * d;
+    l.intensity = g.lux * d * d;  // E = I / d^2 at the centre, whatever the scene's units
     scene.lights.push_back(l);
   }
 }
 
-bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error) {
+size_t printSceneWarnings(const char* program, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", program, w.c_str());
+  return warnings.size();
+}
+
+bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error,
+                  std::vector<std::string>* warnings) {
   try {
     if (pathOrEmpty.empty()) {
       scene = makeDefaultScene();
@@ -112,14 +171,14 @@ bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walk
     std::string ext = std::filesystem::path(pathOrEmpty).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".json") return loadSceneDescription(pathOrEmpty, scene, &walkthrough, error);
+    if (ext == ".json") return loadSceneDescription(pathOrEmpty, scene, &walkthrough, error, warnings);
     if (ext != ".gltf" && ext != ".glb") {
       error = pathOrEmpty + ": unknown scene type (expected .gltf, .glb or a .json scene description)";
       return false;
     }
-    if (!loadGltf(pathOrEmpty, scene, error)) return false;
-    if (scene.lights.empty()) addLightsFromBounds(scene);
+    if (!loadGltf(pathOrEmpty, scene, error, warnings)) return false;
     walkthrough = walkthroughFromScene(scene);
+    if (scene.lights.empty()) addLightsFromBounds(scene, walkthrough.at(0.5f));
     return true;
   } catch (const std::exception& e) {
     error = pathOrEmpty + ": " + e.what();
