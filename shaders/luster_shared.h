@@ -48,7 +48,7 @@ LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;  // a pixel whose own |slope|
 // ---------------------------------------------------------------------------
 LUSTER_CONST uint LUSTER_SPEC_MODE = 0;             // LUSTER_MODE_*
 LUSTER_CONST uint LUSTER_SPEC_SEARCH_STEPS = 1;     // search mode step count
-LUSTER_CONST uint LUSTER_SPEC_SUPERSAMPLE = 2;      // 1 or 2
+LUSTER_CONST uint LUSTER_SPEC_SUPERSAMPLE = 2;      // 1, 2 or 4
 LUSTER_CONST uint LUSTER_SPEC_OUTPUT_FORM = 3;      // LUSTER_FORM_*
 LUSTER_CONST uint LUSTER_SPEC_ENCODING = 4;         // LUSTER_ENCODING_*
 LUSTER_CONST uint LUSTER_SPEC_MICRODISPARITY = 5;   // 0 on-surface, 1 microdisparity

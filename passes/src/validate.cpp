@@ -80,8 +80,8 @@ bool validVariant(const VariantDesc& v, std::string& why) {
     why = ".form is not an OutputForm value";
   } else if (v.encoding != OutputEncoding::Linear && v.encoding != OutputEncoding::TonemappedSrgb) {
     why = ".encoding is not an OutputEncoding value";
-  } else if (v.supersample != 1 && v.supersample != 2) {
-    why = ".supersample must be 1 or 2";
+  } else if (v.supersample != 1 && v.supersample != 2 && v.supersample != 4) {
+    why = ".supersample must be 1, 2 or 4";
   } else {
     return true;
   }
@@ -160,7 +160,7 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   Checker c{error};
   const ContextDesc& cd = ctx.desc;
   c.require(d.commandBuffer != VK_NULL_HANDLE, "DispatchDesc.commandBuffer is null");
-  c.require(d.supersample == 1 || d.supersample == 2, "DispatchDesc.supersample must be 1 or 2");
+  c.require(d.supersample == 1 || d.supersample == 2 || d.supersample == 4, "DispatchDesc.supersample must be 1, 2 or 4");
   if (c.result != Result::Success) return c.result;
 
   const uint32_t wi = d.depth.width, hi = d.depth.height;

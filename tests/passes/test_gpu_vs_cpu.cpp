@@ -97,7 +97,9 @@ INSTANTIATE_TEST_SUITE_P(Modes, GpuVsCpu,
                                            Case{DibrMode::Exact, 1, SpecularMode::OnSurface, 1},
                                            Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 1},
                                            Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 2},
-                                           Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 2}),
+                                           Case{DibrMode::Search, 8, SpecularMode::Microdisparity, 2},
+                                           // 4x4: the box filter of the anti-aliased bench references
+                                           Case{DibrMode::Exact, 1, SpecularMode::Microdisparity, 4}),
                          [](const ::testing::TestParamInfo<Case>& i) {
                            std::string s = name(i.param);
                            for (char& ch : s) ch = ch == '-' ? '_' : ch;

@@ -14,8 +14,9 @@
 //
 // ============================ INPUT CONTRACT ===================================
 // Sizes. The inputs are W_in x H_in; the outputs are W x H with W_in = s * W, H_in = s * H,
-//   s = DispatchDesc::supersample in {1, 2}. With s = 2 the pass reprojects and warps at input
-//   resolution and box-filters 2x2 samples into each output pixel (the paper's 2x2 supersampling).
+//   s = DispatchDesc::supersample in {1, 2, 4}. With s > 1 the pass reprojects and warps at input
+//   resolution and box-filters s x s samples into each output pixel (s = 2: the paper's 2x2
+//   supersampling; s = 4: what anti-aliased references use, e.g. luster-bench's two-view-*-aa).
 // Depth (DispatchDesc::depth). Sampled image, any depth or R32 format listed in ContextDesc,
 //   holding post-projection depth in [0,1] of the centre camera whose projection matrix is
 //   DispatchDesc::projection. ReversedZ: 1 at the near plane, 0 at the far plane (or infinity);
@@ -143,7 +144,7 @@ struct VariantDesc {
   SpecularMode specularMode = SpecularMode::Microdisparity;
   OutputForm form = OutputForm::StereoPair;
   OutputEncoding encoding = OutputEncoding::Linear;
-  uint32_t supersample = 1;  ///< 1 or 2
+  uint32_t supersample = 1;  ///< 1, 2 or 4
   bool debugMaps = false;    ///< the dispatch sets DispatchDesc::debugMaps
 };
 
@@ -222,7 +223,7 @@ struct ImageRef {
 /// Per frame.
 struct DispatchDesc {
   VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  ///< recording, outside a render pass
-  uint32_t supersample = 1;  ///< s in {1, 2}: inputs are s*W x s*H, outputs W x H (see OutputForm)
+  uint32_t supersample = 1;  ///< s in {1, 2, 4}: inputs are s*W x s*H, outputs W x H (see OutputForm)
   ImageRef depth;            ///< its size is the input size W_in x H_in (<= the context's maxima)
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   ImageRef normal, diffuse, specular;  ///< same size as depth
