@@ -5,6 +5,7 @@ add_library(luster_metrics STATIC
   metrics.cpp
   ssim.cpp
   heatmap.cpp
+  regions.cpp
 )
 target_include_directories(luster_metrics PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
                            ${PROJECT_SOURCE_DIR}/passes/include)

@@ -27,10 +27,14 @@ struct StereoRenderer::Impl {
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
   GBufferTargets eyes[2];
+  GBufferTargets eyesAA[2];  // 4W x 4H, for the anti-aliased references (created on first use)
   Image layers[4];
   Image scratch[2];  // outputs a reference dispatch must have but does not keep
   bool layersReady = false;
   luster::Context* passes = nullptr;
+  // Inputs up to 4W x 4H (anti-aliased references only): a second context so that the performance
+  // path's intermediates stay sized for 2W x 2H. Created on first use.
+  luster::Context* passesAA = nullptr;
   VkQueryPool queries = VK_NULL_HANDLE;
   uint32_t lastStampSets = 0;  // how many timestamp sets the last frame wrote
   std::string message;
@@ -41,6 +45,29 @@ struct StereoRenderer::Impl {
     GBufferTargets& t = cyclopean[ss == 2 ? 1 : 0];
     if (!t.width) t = gbuffer->createTargets(width * ss, height * ss);
     return t;
+  }
+
+  GBufferTargets& eyeTargets(int e, uint32_t ss) {
+    if (ss != 4) return eyes[e];
+    GBufferTargets& t = eyesAA[e];
+    if (!t.width) t = gbuffer->createTargets(width * 4, height * 4);
+    return t;
+  }
+
+  ContextDesc contextDesc(uint32_t maxSupersample) {
+    ContextDesc cd;
+    cd.physicalDevice = device->physicalDevice();
+    cd.device = device->device();
+    cd.maxInputWidth = maxSupersample * width;
+    cd.maxInputHeight = maxSupersample * height;
+    cd.depthFormat = GBufferPass::kDepthFormat;
+    cd.normalFormat = GBufferPass::kNormalFormat;
+    cd.normalEncoding = NormalEncoding::Octahedral;
+    cd.colorFormat = gbuffer->radianceFormat();
+    cd.outputFormat = kLayerFormat;
+    cd.onMessage = &Impl::onMessage;
+    cd.messageUser = this;
+    return cd;
   }
 
   DispatchDesc baseDesc(VkCommandBuffer cmd, const GBufferTargets& t, OutputForm form) const {
@@ -76,18 +103,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
         createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
   for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
 
-  ContextDesc cd;
-  cd.physicalDevice = device.physicalDevice();
-  cd.device = device.device();
-  cd.maxInputWidth = 2 * width;
-  cd.maxInputHeight = 2 * height;
-  cd.depthFormat = GBufferPass::kDepthFormat;
-  cd.normalFormat = GBufferPass::kNormalFormat;
-  cd.normalEncoding = NormalEncoding::Octahedral;
-  cd.colorFormat = m.gbuffer->radianceFormat();
-  cd.outputFormat = kLayerFormat;
-  cd.onMessage = &Impl::onMessage;
-  cd.messageUser = &m;
+  const ContextDesc cd = m.contextDesc(2);
   const Result res = createContext(cd, &m.passes);
   if (res != Result::Success) {
     error = std::string("luster::createContext: ") + toString(res) + ": " + m.message;
@@ -108,6 +124,7 @@ StereoRenderer::~StereoRenderer() {
   Impl& m = *impl_;
   vkDeviceWaitIdle(m.device->device());
   destroyContext(m.passes);
+  if (m.passesAA) destroyContext(m.passesAA);
   if (m.queries) vkDestroyQueryPool(m.device->device(), m.queries, nullptr);
   for (Image& l : m.layers) destroyImage(*m.device, l);
   for (Image& s : m.scratch) destroyImage(*m.device, s);
@@ -116,6 +133,9 @@ StereoRenderer::~StereoRenderer() {
       if (t.width) m.gbuffer->destroyTargets(t);
     }
     for (GBufferTargets& t : m.eyes) m.gbuffer->destroyTargets(t);
+    for (GBufferTargets& t : m.eyesAA) {
+      if (t.width) m.gbuffer->destroyTargets(t);
+    }
   }
 }
 
@@ -123,7 +143,28 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
                             const StereoSettings& s, std::string& error) {
   Impl& m = *impl_;
   const glm::mat4 view = glm::inverse(cameraWorld);
-  const glm::mat4 proj = perspectiveReversedZ(yfov, float(m.width) / float(m.height), 0.05f);
+  const glm::mat4 proj = projection(yfov);
+  const bool reference = method == Method::TwoViewPhysical || method == Method::TwoViewOnSurface ||
+                         method == Method::TwoViewMicrodisparity;
+  const bool ssValid = reference ? s.supersample == 1 || s.supersample == 4
+                                 : method != Method::Performance || s.supersample == 1 || s.supersample == 2;
+  if (!ssValid) {
+    error = "StereoSettings.supersample " + std::to_string(s.supersample) +
+            (reference ? " for a two-view reference (must be 1 or 4)" : " for the performance path (must be 1 or 2)");
+    return false;
+  }
+  luster::Context* ctx = m.passes;
+  if (reference && s.supersample == 4) {
+    if (!m.passesAA) {
+      const ContextDesc cd = m.contextDesc(4);
+      const Result res = createContext(cd, &m.passesAA);
+      if (res != Result::Success) {
+        error = std::string("luster::createContext (4x4 references): ") + toString(res) + ": " + m.message;
+        return false;
+      }
+    }
+    ctx = m.passesAA;
+  }
   const glm::vec3 centreEye = glm::vec3(cameraWorld[3]);
 
   // The layers: first use from UNDEFINED, later frames after the previous frame's readers and
@@ -143,8 +184,8 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     m.message.clear();
     // Variants are created on first use, outside recordDispatch (which never compiles).
     const VariantDesc v = variantOf(d);
-    Result r = createVariants(m.passes, &v, 1);
-    if (r == Result::Success) r = recordDispatch(m.passes, d);
+    Result r = createVariants(ctx, &v, 1);
+    if (r == Result::Success) r = recordDispatch(ctx, d);
     if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + m.message;
     return r == Result::Success;
   };
@@ -168,7 +209,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     return true;
   }
   if (method == Method::Performance) {
-    const uint32_t ss = s.supersample == 2 ? 2 : 1;
+    const uint32_t ss = s.supersample;
     GBufferTargets& t = m.centreTargets(ss);
     m.gbuffer->record(cmd, t, {view, proj, centreEye});
     DispatchDesc d = m.baseDesc(cmd, t, s.form);
@@ -188,11 +229,13 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const Eye eye = e == 0 ? Eye::Left : Eye::Right;
       const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
-      m.gbuffer->record(cmd, m.eyes[e], {ev, ep, shading});
+      GBufferTargets& t = m.eyeTargets(e, s.supersample);
+      m.gbuffer->record(cmd, t, {ev, ep, shading});
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
-      DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form);
+      DispatchDesc d = m.baseDesc(cmd, t, s.form);
+      d.supersample = s.supersample;
       std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
       d.stereo = s.rig;
       d.stereo.interaxial = 0.0f;
@@ -264,6 +307,12 @@ bool StereoRenderer::passTimes(PassTimes& out) const {
 
 const Image& StereoRenderer::layer(int i) const { return impl_->layers[i]; }
 GBufferTargets& StereoRenderer::cyclopean(uint32_t supersample) { return impl_->centreTargets(supersample); }
+GBufferTargets& StereoRenderer::eyeTargets(int eye, uint32_t supersample) {
+  return impl_->eyeTargets(eye, supersample);
+}
+glm::mat4 StereoRenderer::projection(float yfov) const {
+  return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), kNearPlane);
+}
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
 uint32_t StereoRenderer::width() const { return impl_->width; }
 uint32_t StereoRenderer::height() const { return impl_->height; }

@@ -45,7 +45,11 @@ struct StereoSettings {
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;
   SpecularMode specular = SpecularMode::Microdisparity;
-  uint32_t supersample = 1;  ///< performance path only: the G-buffer is rendered at s*W x s*H
+  /// The G-buffer is rendered at s*W x s*H and the library box-filters s x s samples per output
+  /// pixel. Performance path: 1 or 2 (the cyclopean G-buffer). Two-view references: 1 or 4 (each
+  /// eye's G-buffer; 4 gives the anti-aliased references, the w-bar warp then measured per output
+  /// pixel as the pass does). Other values are refused by record().
+  uint32_t supersample = 1;
   /// Layers: the four layer images (diffuse L/R, specular L/R). StereoPair: layer(0) and layer(1)
   /// hold the composites L and R, what an engine would present (half the output stores).
   OutputForm form = OutputForm::Layers;
@@ -77,6 +81,13 @@ class StereoRenderer {
   const Image& layer(int i) const;
   /// The cyclopean G-buffer of the last performance-path frame (for dumps).
   GBufferTargets& cyclopean(uint32_t supersample);
+  /// The G-buffer of eye 0 (left) or 1 (right) of the last two-view reference frame rendered with
+  /// `supersample` (1 or 4): s*W x s*H, depth = near / distance (reversed Z, see projection()).
+  GBufferTargets& eyeTargets(int eye, uint32_t supersample);
+  /// The centre camera's projection for field of view `yfov` (perspectiveReversedZ, near plane
+  /// kNearPlane), the one record() uses.
+  glm::mat4 projection(float yfov) const;
+  static constexpr float kNearPlane = 0.05f;
   /// Reads back the four layers as RGBA float (after the command buffer completed).
   bool readLayers(std::vector<float> out[4]);
   /// Reads the per-pass timestamps of the last frame that dispatched the library.
