@@ -193,7 +193,8 @@ Mask complementOf(const std::vector<const Mask*>& masks, size_t count) {
 
 size_t maskCount(const Mask& m) { return size_t(std::count_if(m.begin(), m.end(), [](uint8_t v) { return v != 0; })); }
 
-std::vector<int32_t> ghostSources(const RegionDepth& depth, uint32_t searchPx, float ratio) {
+std::vector<int32_t> ghostSources(const RegionDepth& depth, const DisparityModel& model, uint32_t slackPx,
+                                  float ratio) {
   requireDepth(depth, "ghostSources");
   const uint32_t w = depth.width, h = depth.height;
   std::vector<int32_t> src(size_t(w) * h, -1);
@@ -201,17 +202,18 @@ std::vector<int32_t> ghostSources(const RegionDepth& depth, uint32_t searchPx, f
     const size_t row = size_t(y) * w;
     for (uint32_t x = 0; x < w; ++x) {
       const float q = depth.nearest[row + x];
-      auto isForeground = [&](int xf) {
+      auto isSource = [&](int xf, int distance) {
         const float f = depth.farthest[row + size_t(xf)];
-        return f > q && depthJump(f, q, ratio);
+        if (!(f > q && depthJump(f, q, ratio))) return false;
+        return float(distance) <= std::fabs(model.disparity(f) - model.disparity(q)) + float(slackPx);
       };
-      for (int d = 1; d <= int(searchPx); ++d) {
+      for (int d = 1; d <= int(kGhostSearchPx); ++d) {
         const int l = int(x) - d, r = int(x) + d;
-        if (l >= 0 && isForeground(l)) {
+        if (l >= 0 && isSource(l, d)) {
           src[row + x] = int32_t(row + size_t(l));
           break;
         }
-        if (r < int(w) && isForeground(r)) {
+        if (r < int(w) && isSource(r, d)) {
           src[row + x] = int32_t(row + size_t(r));
           break;
         }

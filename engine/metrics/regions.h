@@ -76,19 +76,21 @@ Mask complementOf(const std::vector<const Mask*>& masks, size_t count);
 /// Number of set pixels.
 size_t maskCount(const Mask& m);
 
-/// How far along the row (output px) a ghost may sit from the foreground it copies: the default
-/// rig's disparity step is 9-12 px, a near object's up to 38 px.
-inline constexpr uint32_t kGhostSearchPx = 40;
+/// A ghost sits where the foreground was in the centre view: beside the silhouette, at most the
+/// disparity step |d(q_fg) - d(q_bg)| away along the row; kGhostSlackPx more allows for the
+/// reprojection's filter footprint and AA edge pixels. kGhostSearchPx bounds the search.
+inline constexpr uint32_t kGhostSlackPx = 2;
+inline constexpr uint32_t kGhostSearchPx = 64;
 /// A ghost pixel's error, max over R, G, B in tonemapped sRGB.
 inline constexpr float kGhostMinError = 0.1f;
 
 /// For each pixel of the reference eye, the adjacent foreground it could be ghosted from: the
-/// nearest pixel along the row (within kGhostSearchPx) whose farthest sample is nearer than this
-/// pixel's nearest sample by a depth discontinuity (so this pixel is background by depth, near an
-/// edge, and that one is wholly foreground); -1 where there is none. Depends only on the
-/// reference, so it is computed once per reference eye and shared by every method.
-std::vector<int32_t> ghostSources(const RegionDepth& depth, uint32_t searchPx = kGhostSearchPx,
-                                  float ratio = kDiscontinuityRatio);
+/// nearest pixel f along the row whose farthest sample is nearer than this pixel's nearest sample
+/// by a depth discontinuity (so this pixel is background by depth, and f wholly foreground) and
+/// that lies within the disparity step between them plus kGhostSlackPx; -1 where there is none.
+/// Depends only on the reference, so it is computed once per reference eye and shared by every method.
+std::vector<int32_t> ghostSources(const RegionDepth& depth, const DisparityModel& model,
+                                  uint32_t slackPx = kGhostSlackPx, float ratio = kDiscontinuityRatio);
 
 /// The display transform of every pixel (displayValue() per R, G, B; alpha kept): the metrics
 /// below take display-space images so that a benchmark transforms each image once.

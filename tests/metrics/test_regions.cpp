@@ -116,17 +116,22 @@ TEST(Regions, GhostCounterCountsAPlantedGhostAndIgnoresARealBackground) {
   for (uint32_t y = 0; y < h; ++y) {
     for (uint32_t x = 20; x < 30; ++x) ref[size_t(y) * w + x] = {0.9f, 0.9f, 0.9f, 1};
   }
-  const std::vector<int32_t> src = ghostSources(d);
-  // Background pixels 10 px left of the object have a source; foreground pixels never do.
-  EXPECT_EQ(src[10], 20);
-  EXPECT_EQ(src[25], -1);
+  // Disparity step between foreground (q 0.5) and background (q 0.1): 20 * 0.4 = 8 px, so a ghost
+  // may sit up to 8 + 2 px from the silhouette.
+  const std::vector<int32_t> src = ghostSources(d, DisparityModel{20.0f, 0.1f});
+  EXPECT_EQ(src[10], 20);  // 10 px left of the object: a possible ghost position
+  EXPECT_EQ(src[9], -1);   // 11 px: too far for this disparity step
+  EXPECT_EQ(src[25], -1);  // foreground pixels are never ghosts
+  EXPECT_EQ(src[35], 29);
   ImageView refView = viewOf(ref, w, h);
   EXPECT_EQ(ghostCount(refView, refView, src), 0u) << "the reference itself has no ghost";
   // Planted: a bright copy of the foreground at x = 10 on one row (a 10-px ghost), plus an error
-  // of another colour (blue, not like the foreground) at x = 5 on another row, which is no ghost.
+  // of another colour (blue, not like the foreground) at x = 12 on another row, and a bright
+  // pixel too far from the object (x = 5), neither of which is a ghost.
   std::vector<Rgba> img = ref;
   img[size_t(1) * w + 10] = {0.85f, 0.85f, 0.85f, 1};
-  img[size_t(2) * w + 5] = {0.1f, 0.1f, 0.45f, 1};
+  img[size_t(2) * w + 12] = {0.1f, 0.1f, 0.45f, 1};
+  img[size_t(3) * w + 5] = {0.85f, 0.85f, 0.85f, 1};
   EXPECT_EQ(ghostCount(viewOf(img, w, h), refView, src), 1u);
   // An error below 0.1 does not count, however foreground-like.
   img = ref;

@@ -1,6 +1,7 @@
 // luster-bench: speed against error of the performance path and the two-view references.
 #pragma once
 
+#include "scene/scene.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -35,20 +36,38 @@ struct MethodSpec {
   ///   "floor"       copy-floor, the performance path's lower bound (G-buffer + a copy);
   ///   "component"   one-view-gbuffer, one part of a frame (no images, no errors).
   std::string role = "performance";
+  /// false: rendered on the error frames only, not in the timing rotation (the 4x4 anti-aliased
+  /// references); frame_ms then holds the wall times of those error-frame renders.
+  bool timed = true;
 };
 
 struct Stats {
   double median = 0, p10 = 0, p90 = 0;
 };
 
+/// The error of one method against one reference, mean over eyes and error frames.
+struct AliasedErrors {
+  std::string reference;  ///< the 1-spp reference of the same highlight model ("" if none)
+  double psnr = 0, ssim = 0, diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
+};
+
 /// Mean over eyes and error frames.
 struct ErrorSummary {
+  /// The default reference: the anti-aliased (4x4) two-view reference of the method's highlight
+  /// model (`<1-spp reference>-aa`) where the run has one, else the 1-spp one.
   std::string reference;
   double psnr = 0, ssim = 0, holePercent = 0;  ///< composite
   double diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
   double physicalPsnr = 0;                 ///< composite against two-view-physical
   double shiftMeanPx = 0, shiftMaxPx = 0;  ///< |w-bar| over highlight pixels, output px (NaN: none)
   int samples = 0;
+  AliasedErrors aliased;  ///< the same errors against the 1-spp reference
+  /// Composite PSNR (dB) over the regions of the reference eye (errors.cpp): edge_band,
+  /// disocclusion, thin, highlight, interior; and the share of the image each covers (%).
+  std::vector<std::pair<std::string, double>> regionPsnr, regionPercent;
+  double ghostsPer1000EdgePx = 0;  ///< ghost pixels per 1000 edge-band pixels (metrics::ghostCount)
+  double temporalPsnr = 0;         ///< frame-to-frame change against the reference's, dB
+  double temporalUnstable = 0;     ///< fraction of pixels whose change differs by > 0.1
   /// Per eye (index 0 left, 1 right), mean over the error frames: metric name -> value
   /// (composite/diffuse/specular PSNR and SSIM, highlight PSNR, holes, shift mean/max).
   std::vector<std::pair<std::string, double>> perEye[2];
@@ -76,6 +95,11 @@ struct Report {
 };
 
 std::vector<MethodSpec> methodList(const Options& o);
+/// The error pass (errors.cpp): renders the references and every method on the error frames (and
+/// the frame before each, for the temporal error), fills every MethodResult::error, writes the
+/// images (side by side, heat maps, crops of the worst silhouette) to o.out/images.
+bool measureErrors(const Options& o, engine::Device& device, engine::StereoRenderer& renderer,
+                   const engine::CameraPath& path, Report& report, std::string& error);
 /// Runs everything; prints progress; false with `error` on failure.
 bool run(const Options& o, Report& report, std::string& error);
 Stats stats(std::vector<double> v);

@@ -52,6 +52,7 @@ std::string json(const Report& r) {
     const ErrorSummary& e = m.error;
     o << "    {\"name\": " << quoted(m.spec.name) << ", \"role\": " << quoted(m.spec.role)
       << ", \"reference_method\": " << (m.spec.isReference ? "true" : "false")
+      << ", \"timed_in_rotation\": " << (m.spec.timed ? "true" : "false")
       << ",\n     \"frame_ms\": " << statsJson(m.frameMs)
       << ",\n     \"passes_ms\": {\"prepare\": " << num(stats(m.prepareMs).median)
       << ", \"warp_tiles\": " << num(stats(m.warpTilesMs).median)
@@ -61,7 +62,17 @@ std::string json(const Report& r) {
       << ", \"diffuse_psnr_db\": " << num(e.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.specularPsnr)
       << ", \"highlight_psnr_db\": " << num(e.highlightPsnr) << ", \"vs_physical_psnr_db\": " << num(e.physicalPsnr)
       << ", \"shift_mean_px\": " << num(e.shiftMeanPx) << ", \"shift_max_px\": " << num(e.shiftMaxPx)
-      << ", \"frames_compared\": " << e.samples / 2 << ",\n       \"per_eye\": {";
+      << ", \"frames_compared\": " << e.samples / 2 << ",\n       \"aliased\": {\"reference\": " << quoted(e.aliased.reference)
+      << ", \"psnr_db\": " << num(e.aliased.psnr) << ", \"ssim\": " << num(e.aliased.ssim)
+      << ", \"diffuse_psnr_db\": " << num(e.aliased.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.aliased.specularPsnr)
+      << ", \"highlight_psnr_db\": " << num(e.aliased.highlightPsnr) << "},\n       \"regions\": {";
+    for (size_t k = 0; k < e.regionPsnr.size(); ++k) {
+      o << (k ? ", " : "") << quoted(e.regionPsnr[k].first) << ": {\"psnr_db\": " << num(e.regionPsnr[k].second)
+        << ", \"pixel_percent\": " << num(e.regionPercent[k].second) << "}";
+    }
+    o << "}, \"ghosts_per_1000_edge_px\": " << num(e.ghostsPer1000EdgePx)
+      << ", \"temporal_psnr_db\": " << num(e.temporalPsnr)
+      << ", \"temporal_unstable_fraction\": " << num(e.temporalUnstable) << ",\n       \"per_eye\": {";
     for (int eye = 0; eye < 2; ++eye) {
       o << (eye ? ", " : "") << (eye ? "\"right\": {" : "\"left\": {");
       for (size_t k = 0; k < e.perEye[eye].size(); ++k) {
@@ -84,7 +95,9 @@ std::string json(const Report& r) {
 std::string csv(const Report& r) {
   std::ostringstream o;
   o << "name,frame_ms_median,frame_ms_p10,frame_ms_p90,passes_ms_total,reference,psnr_db,ssim,hole_percent,"
-       "diffuse_psnr_db,specular_psnr_db,highlight_psnr_db,vs_physical_psnr_db,shift_mean_px,shift_max_px,role\n";
+       "diffuse_psnr_db,specular_psnr_db,highlight_psnr_db,vs_physical_psnr_db,shift_mean_px,shift_max_px,role,"
+       "aliased_reference,aliased_psnr_db,edge_band_psnr_db,disocclusion_psnr_db,thin_psnr_db,highlight_region_psnr_db,"
+       "interior_psnr_db,ghosts_per_1000_edge_px,temporal_psnr_db,temporal_unstable_fraction\n";
   for (const MethodResult& m : r.methods) {
     const Stats s = stats(m.frameMs);
     const ErrorSummary& e = m.error;
@@ -92,7 +105,9 @@ std::string csv(const Report& r) {
       << num(stats(m.passTotalMs).median) << "," << e.reference << "," << num(e.psnr) << "," << num(e.ssim) << ","
       << num(e.holePercent) << "," << num(e.diffusePsnr) << "," << num(e.specularPsnr) << "," << num(e.highlightPsnr)
       << "," << num(e.physicalPsnr) << "," << num(e.shiftMeanPx) << "," << num(e.shiftMaxPx) << "," << m.spec.role
-      << "\n";
+      << "," << e.aliased.reference << "," << num(e.aliased.psnr);
+    for (size_t k = 0; k < 5; ++k) o << "," << num(k < e.regionPsnr.size() ? e.regionPsnr[k].second : std::nan(""));
+    o << "," << num(e.ghostsPer1000EdgePx) << "," << num(e.temporalPsnr) << "," << num(e.temporalUnstable) << "\n";
   }
   return o.str();
 }
@@ -163,6 +178,33 @@ std::string svg(const Report& r) {
   return o.str();
 }
 
+// The region table: composite PSNR per region of the reference eye, ghosts, temporal error.
+template <class Format>
+void regionTable(std::ostringstream& o, const Report& r, const Format& f) {
+  const MethodResult* any = nullptr;
+  for (const MethodResult& m : r.methods) {
+    if (!m.error.regionPsnr.empty()) any = &m;
+  }
+  if (!any) return;
+  o << "\nRegions of the reference eye (composite PSNR dB against the anti-aliased reference; share of the image: ";
+  for (size_t k = 0; k < any->error.regionPercent.size(); ++k)
+    o << (k ? ", " : "") << any->error.regionPercent[k].first << " " << f(any->error.regionPercent[k].second, 1) << " %";
+  o << "). Ghosts: per 1000 edge-band pixels. Temporal: the frame-to-frame change against the reference's "
+       "(PSNR dB) and the % of pixels whose change differs by > 0.1.\n\n"
+       "| method | whole dB | SSIM | vs 1-spp dB | edge band | disocclusion | thin | highlight | interior | "
+       "ghosts / 1000 edge px | temporal dB | temporal unstable % |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const MethodResult& m : r.methods) {
+    const ErrorSummary& e = m.error;
+    if (e.regionPsnr.empty()) continue;
+    o << "| `" << m.spec.name << "` | " << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | "
+      << f(e.aliased.psnr, 2, true) << " | ";
+    for (const auto& [name, v] : e.regionPsnr) o << f(v, 2, true) << " | ";
+    o << f(e.ghostsPer1000EdgePx, 2) << " | " << f(e.temporalPsnr, 2, true) << " | " << f(100.0 * e.temporalUnstable, 2)
+      << " |\n";
+  }
+}
+
 // The tables of docs/benchmark.md: one row per method.
 std::string markdown(const Report& r) {
   std::ostringstream o;
@@ -179,24 +221,29 @@ std::string markdown(const Report& r) {
     << " (dibr-exact-microdisparity over the two-view-render baseline; over two-view-microdisparity: "
     << f(r.perfOverTwoViewMicrodisparity, 3) << "), reproject_over_floor = " << f(r.reprojectOverFloor, 2)
     << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2) << ".\n\n";
+  o << "Errors against the 4x4 anti-aliased reference of the method's highlight model (`error.reference`); "
+       "`vs 1-spp dB`: the composite against the 1-spp reference (`error.aliased`). Frame times marked * are the "
+       "error-frame renders of the anti-aliased references (not in the rotation).\n\n";
   o << "| method | role | frame ms median (p10–p90) | passes ms: prepare / warp+tiles / reproject | PSNR dB | SSIM | "
-       "holes % | diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "vs 1-spp dB | holes % | diffuse dB | specular dB | highlight dB | vs physical dB | shift mean / max px |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodResult& m : r.methods) {
     const Stats s = stats(m.frameMs);
     const ErrorSummary& e = m.error;
-    o << "| `" << m.spec.name << "` | " << m.spec.role << " | " << f(s.median, 1) << " (" << f(s.p10, 1) << "–"
-      << f(s.p90, 1) << ") | ";
+    o << "| `" << m.spec.name << "` | " << m.spec.role << " | " << f(s.median, 1) << (m.spec.timed ? "" : "*") << " ("
+      << f(s.p10, 1) << "–" << f(s.p90, 1) << ") | ";
     if (m.passTotalMs.empty()) {
       o << "– | ";
     } else {
       o << f(stats(m.prepareMs).median, 1) << " / " << f(stats(m.warpTilesMs).median, 1) << " / "
         << f(stats(m.reprojectMs).median, 1) << " | ";
     }
-    o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.holePercent, 2) << " | "
+    o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.aliased.psnr, 2, true) << " | "
+      << f(e.holePercent, 2) << " | "
       << f(e.diffusePsnr, 2, true) << " | " << f(e.specularPsnr, 2, true) << " | " << f(e.highlightPsnr, 2, true)
       << " | " << f(e.physicalPsnr, 2, true) << " | " << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
   }
+  regionTable(o, r, f);
   return o.str();
 }
 
