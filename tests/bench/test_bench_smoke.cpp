@@ -1,8 +1,9 @@
-// A short smoke run of luster-bench: the report is complete, every error is finite, the references
+// A short smoke run of luster-bench: the report is complete, every error is finite, every error's
+// default reference is the 4x4 anti-aliased one (the 1-spp one in error.aliased), the references
 // compared with themselves give infinite PSNR (written as 999) and zero holes, the two-view-render
-// baseline reproduces two-view-physical's composite, the ratios are the documented quotients of
-// the medians, and with b = 0 every single-sampled performance-path mode reproduces its reference
-// exactly. No assertion on times.
+// baseline reproduces two-view-physical's composite, the regions, ghost count and temporal error
+// are reported, the ratios are the documented quotients of the medians, and with b = 0 every
+// single-sampled performance-path mode reproduces its 1-spp reference exactly. No assertion on times.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -65,6 +66,8 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
                 role == "component")
         << name << " role " << role;
     EXPECT_EQ(m["reference_method"] == true, role == "reference") << name;
+    const bool aa = name.size() > 3 && name.compare(name.size() - 3, 3, "-aa") == 0;
+    EXPECT_EQ(m["timed_in_rotation"] == true, !aa) << name << ": the -aa references are rendered on error frames only";
     const auto& e = m["error"];
     EXPECT_TRUE(e["reference"].is_string()) << name;
     if (role == "component") {  // one-view-gbuffer: no images, nothing compared
@@ -88,20 +91,54 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
         ASSERT_TRUE(e["per_eye"][eye][k].is_number()) << name << " per_eye." << eye << "." << k;
       }
     }
+    // Every error is against the anti-aliased reference; the 1-spp reading is error.aliased.
+    const std::string reference = e["reference"];
+    EXPECT_TRUE(reference.size() > 3 && reference.compare(reference.size() - 3, 3, "-aa") == 0)
+        << name << " reference " << reference;
+    if (!aa) {
+      EXPECT_EQ(e["aliased"]["reference"].get<std::string>() + "-aa", reference) << name;
+      ASSERT_TRUE(e["aliased"]["psnr_db"].is_number()) << name;
+    }
+    for (const char* region : {"edge_band", "disocclusion", "thin", "highlight", "interior"}) {
+      ASSERT_TRUE(e["regions"].contains(region)) << name << " " << region;
+      ASSERT_TRUE(e["regions"][region]["pixel_percent"].is_number()) << name << " " << region;
+    }
+    // The default scene always has silhouettes and a smooth interior (thin structures and
+    // highlights may be absent at 96x54: null PSNR there).
+    for (const char* region : {"edge_band", "interior"}) {
+      ASSERT_TRUE(e["regions"][region]["psnr_db"].is_number()) << name << " " << region;
+      EXPECT_GT(double(e["regions"][region]["pixel_percent"]), 0.0) << name << " " << region;
+    }
+    ASSERT_TRUE(e["ghosts_per_1000_edge_px"].is_number()) << name;
+    EXPECT_GE(double(e["ghosts_per_1000_edge_px"]), 0.0) << name;
+    ASSERT_TRUE(e["temporal_psnr_db"].is_number()) << name;
+    ASSERT_TRUE(e["temporal_unstable_fraction"].is_number()) << name;
+    EXPECT_TRUE(double(e["temporal_unstable_fraction"]) >= 0.0 && double(e["temporal_unstable_fraction"]) <= 1.0);
     if (role == "baseline") {
       // Same shading as two-view-physical, only stored differently (tests/engine
       // TwoViewRender.* bounds it per pixel): far above any reprojection error.
-      EXPECT_EQ(e["reference"], "two-view-physical") << name;
-      EXPECT_GE(double(e["psnr_db"]), 50.0) << name;
+      EXPECT_EQ(reference, "two-view-physical-aa") << name;
+      EXPECT_EQ(e["aliased"]["reference"], "two-view-physical") << name;
+      EXPECT_GE(double(e["aliased"]["psnr_db"]), 50.0) << name;
       EXPECT_EQ(double(e["hole_percent"]), 0.0) << name;
     }
-    if (m["reference_method"] == true) {
+    if (aa) {
+      EXPECT_EQ(reference, name);
       EXPECT_EQ(double(e["psnr_db"]), 999.0) << name << " against itself must be identical";
       EXPECT_EQ(double(e["ssim"]), 1.0) << name;
       EXPECT_EQ(double(e["hole_percent"]), 0.0) << name;
+      EXPECT_EQ(double(e["ghosts_per_1000_edge_px"]), 0.0) << name;
+      EXPECT_EQ(double(e["temporal_psnr_db"]), 999.0) << name;
+    } else if (role == "reference") {
+      EXPECT_EQ(double(e["aliased"]["psnr_db"]), 999.0) << name << " against itself must be identical";
+      // 1 spp against 4x4 of the same view: only the anti-aliasing differs, a real but bounded error.
+      EXPECT_LT(double(e["psnr_db"]), 999.0) << name;
+      EXPECT_GT(double(e["psnr_db"]), 15.0) << name;
     }
   }
-  for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "two-view-render",
+  for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity",
+                               "two-view-physical-aa", "two-view-on-surface-aa", "two-view-microdisparity-aa",
+                               "two-view-render",
                                "one-view-gbuffer", "copy-floor", "dibr-fast-on-surface", "dibr-search8-microdisparity",
                                "dibr-exact-microdisparity", "dibr-exact-microdisparity-ss2"}) {
     EXPECT_EQ(names.count(required), 1u) << required;
@@ -123,15 +160,16 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
 
 TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {
   // With b = 0 both eyes see the centre view: the eye G-buffers equal the cyclopean one, so every
-  // single-sampled mode reproduces its reference bit for bit. Supersampled (ss2) runs render the
-  // centre view at 2x2 and filter it, which the 1x references do not: they are excluded.
+  // single-sampled mode reproduces its 1-spp reference (error.aliased) bit for bit. Supersampled
+  // (ss2) runs render the centre view at 2x2 and filter it, which the 1x references do not: they
+  // are excluded.
   const nlohmann::json j = runBench("b0", "--interaxial 0");
   ASSERT_TRUE(j.is_object());
   int checked = 0;
   for (const auto& m : j["methods"]) {
     const std::string name = m["name"];
     if (name.rfind("dibr-", 0) != 0 || name.find("-ss2") != std::string::npos) continue;
-    EXPECT_EQ(double(m["error"]["psnr_db"]), 999.0) << name;
+    EXPECT_EQ(double(m["error"]["aliased"]["psnr_db"]), 999.0) << name;
     EXPECT_EQ(double(m["error"]["hole_percent"]), 0.0) << name;
     ++checked;
   }
