@@ -191,7 +191,9 @@ Mask complementOf(const std::vector<const Mask*>& masks, size_t count) {
   return out;
 }
 
-size_t maskCount(const Mask& m) { return size_t(std::count_if(m.begin(), m.end(), [](uint8_t v) { return v != 0; })); }
+size_t maskCount(const Mask& m) {
+  return size_t(std::count_if(m.begin(), m.end(), [](uint8_t v) { return v != 0; }));
+}
 
 std::vector<int32_t> ghostSources(const RegionDepth& depth, const DisparityModel& model, uint32_t slackPx,
                                   float ratio) {
@@ -295,7 +297,8 @@ TemporalError temporalError(ImageView display0, ImageView display1, ImageView re
   for (size_t i = 0; i < n; ++i) {
     float worst = 0;
     for (size_t c = 0; c < 3; ++c) {
-      const float d = (display1.pixels[i][c] - display0.pixels[i][c]) - (reference1.pixels[i][c] - reference0.pixels[i][c]);
+      const float d =
+          (display1.pixels[i][c] - display0.pixels[i][c]) - (reference1.pixels[i][c] - reference0.pixels[i][c]);
       sum += double(d) * double(d);
       worst = std::max(worst, std::fabs(d));
     }

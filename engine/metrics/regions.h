@@ -66,8 +66,8 @@ inline constexpr float kDisocclusionTolerance = 0.02f;
 /// Disocclusions of eye g, from geometry: each eye pixel's farthest sample (the part of it most
 /// likely hidden) is projected to the centre view, sigma = x - g * d(q); the pixel is disoccluded
 /// when sigma falls outside the centre image or when the centre depth at the pixels around
-/// sigma (floor and ceil, one pixel at a pixel centre) is nearer than q by more than `tolerance` (relative): no centre pixel
-/// shows that surface. `centre` is the centre view's depth (q) at the same W x H.
+/// sigma (floor and ceil, one pixel at a pixel centre) is nearer than q by more than `tolerance` (relative): no centre
+/// pixel shows that surface. `centre` is the centre view's depth (q) at the same W x H.
 Mask disocclusionMask(const RegionDepth& eye, const std::vector<float>& centre, const DisparityModel& model, int g,
                       float tolerance = kDisocclusionTolerance);
 

@@ -160,7 +160,8 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   Checker c{error};
   const ContextDesc& cd = ctx.desc;
   c.require(d.commandBuffer != VK_NULL_HANDLE, "DispatchDesc.commandBuffer is null");
-  c.require(d.supersample == 1 || d.supersample == 2 || d.supersample == 4, "DispatchDesc.supersample must be 1, 2 or 4");
+  c.require(d.supersample == 1 || d.supersample == 2 || d.supersample == 4,
+            "DispatchDesc.supersample must be 1, 2 or 4");
   if (c.result != Result::Success) return c.result;
 
   const uint32_t wi = d.depth.width, hi = d.depth.height;

@@ -136,11 +136,11 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
       EXPECT_GT(double(e["psnr_db"]), 15.0) << name;
     }
   }
-  for (const char* required : {"two-view-physical", "two-view-on-surface", "two-view-microdisparity",
-                               "two-view-physical-aa", "two-view-on-surface-aa", "two-view-microdisparity-aa",
-                               "two-view-render",
-                               "one-view-gbuffer", "copy-floor", "dibr-fast-on-surface", "dibr-search8-microdisparity",
-                               "dibr-exact-microdisparity", "dibr-exact-microdisparity-ss2"}) {
+  for (const char* required :
+       {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "two-view-physical-aa",
+        "two-view-on-surface-aa", "two-view-microdisparity-aa", "two-view-render", "one-view-gbuffer", "copy-floor",
+        "dibr-fast-on-surface", "dibr-search8-microdisparity", "dibr-exact-microdisparity",
+        "dibr-exact-microdisparity-ss2"}) {
     EXPECT_EQ(names.count(required), 1u) << required;
   }
   const auto& r = j["ratios"];

@@ -109,8 +109,7 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
 
   const std::vector<int> errorFrames = spreadFrames(o.frames, o.errorFrames);
   const int imageFrame = o.imageFrame >= 0 ? o.imageFrame : errorFrames[errorFrames.size() / 2];
-  engine::Buffer debug =
-      createBuffer(dev, debugMapsSize(2 * W, 2 * H), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  engine::Buffer debug = createBuffer(dev, debugMapsSize(2 * W, 2 * H), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   Samples samples;
   const fs::path dir = fs::path(o.out) / "images";
   fs::create_directories(dir);
@@ -129,7 +128,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
     std::vector<float> centreQ;
     for (MethodResult& m : report.methods) {
       if (m.spec.method != engine::Method::OneViewGBuffer) continue;
-      if (render(m, world, VK_NULL_HANDLE, false) < 0.0 || !readDepthQ(dev, renderer.cyclopean(1).depth, centreQ, error))
+      if (render(m, world, VK_NULL_HANDLE, false) < 0.0 ||
+          !readDepthQ(dev, renderer.cyclopean(1).depth, centreQ, error))
         return false;
       break;
     }
@@ -162,8 +162,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
       if (m.spec.role == "component") continue;
       std::printf("\r  errors frame %d  %-36s", f, m.spec.name.c_str());
       std::fflush(stdout);
-      const bool micro = !m.spec.isReference && m.spec.role != "baseline" &&
-                         m.spec.settings.specular == SpecularMode::Microdisparity;
+      const bool micro =
+          !m.spec.isReference && m.spec.role != "baseline" && m.spec.settings.specular == SpecularMode::Microdisparity;
       const auto& [defName, aliasedName] = refOf[m.spec.name];
       const Layers& ref = refs[defName];
       Layers own, ownPrev;
@@ -178,7 +178,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
         if (renderRead(m, world, micro ? debug.buffer : VK_NULL_HANDLE, own) < 0.0) return false;
       }
       auto& smp = samples[m.spec.name];
-      const Layers* phys = refs.count("two-view-physical-aa") ? &refs["two-view-physical-aa"] : &refs["two-view-physical"];
+      const Layers* phys =
+          refs.count("two-view-physical-aa") ? &refs["two-view-physical-aa"] : &refs["two-view-physical"];
       const bool regional = haveRegions && ref.aa;
       for (int e = 0; e < 2; ++e) {
         addLayerErrors(smp, "", *l, ref, e, m.spec.role == "baseline");
@@ -191,10 +192,10 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
           const Mask interior = metrics::complementOf({&r.band, &r.disocclusion, &r.thin, &highlight}, n);
           const std::vector<float> err = metrics::squaredErrorMap(l->disp(e), ref.disp(e));
           const std::pair<const char*, const Mask*> named[] = {{"edge_band", &r.band},
-                                                                {"disocclusion", &r.disocclusion},
-                                                                {"thin", &r.thin},
-                                                                {"highlight", &highlight},
-                                                                {"interior", &interior}};
+                                                               {"disocclusion", &r.disocclusion},
+                                                               {"thin", &r.thin},
+                                                               {"highlight", &highlight},
+                                                               {"interior", &interior}};
           const std::string eye = e == 0 ? "left." : "right.";
           for (const auto& [name, mask] : named) {
             smp[std::string("region.") + name].push_back(metrics::psnrOverMask(err, *mask));

@@ -62,9 +62,11 @@ std::string json(const Report& r) {
       << ", \"diffuse_psnr_db\": " << num(e.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.specularPsnr)
       << ", \"highlight_psnr_db\": " << num(e.highlightPsnr) << ", \"vs_physical_psnr_db\": " << num(e.physicalPsnr)
       << ", \"shift_mean_px\": " << num(e.shiftMeanPx) << ", \"shift_max_px\": " << num(e.shiftMaxPx)
-      << ", \"frames_compared\": " << e.samples / 2 << ",\n       \"aliased\": {\"reference\": " << quoted(e.aliased.reference)
+      << ", \"frames_compared\": " << e.samples / 2
+      << ",\n       \"aliased\": {\"reference\": " << quoted(e.aliased.reference)
       << ", \"psnr_db\": " << num(e.aliased.psnr) << ", \"ssim\": " << num(e.aliased.ssim)
-      << ", \"diffuse_psnr_db\": " << num(e.aliased.diffusePsnr) << ", \"specular_psnr_db\": " << num(e.aliased.specularPsnr)
+      << ", \"diffuse_psnr_db\": " << num(e.aliased.diffusePsnr)
+      << ", \"specular_psnr_db\": " << num(e.aliased.specularPsnr)
       << ", \"highlight_psnr_db\": " << num(e.aliased.highlightPsnr) << "},\n       \"regions\": {";
     for (size_t k = 0; k < e.regionPsnr.size(); ++k) {
       o << (k ? ", " : "") << quoted(e.regionPsnr[k].first) << ": {\"psnr_db\": " << num(e.regionPsnr[k].second)
@@ -188,7 +190,8 @@ void regionTable(std::ostringstream& o, const Report& r, const Format& f) {
   if (!any) return;
   o << "\nRegions of the reference eye (composite PSNR dB against the anti-aliased reference; share of the image: ";
   for (size_t k = 0; k < any->error.regionPercent.size(); ++k)
-    o << (k ? ", " : "") << any->error.regionPercent[k].first << " " << f(any->error.regionPercent[k].second, 1) << " %";
+    o << (k ? ", " : "") << any->error.regionPercent[k].first << " " << f(any->error.regionPercent[k].second, 1)
+      << " %";
   o << "). Ghosts: per 1000 edge-band pixels. Temporal: the frame-to-frame change against the reference's "
        "(PSNR dB) and the % of pixels whose change differs by > 0.1.\n\n"
        "| method | whole dB | SSIM | vs 1-spp dB | edge band | disocclusion | thin | highlight | interior | "
@@ -239,9 +242,9 @@ std::string markdown(const Report& r) {
         << f(stats(m.reprojectMs).median, 1) << " | ";
     }
     o << f(e.psnr, 2, true) << " | " << f(e.ssim, 4) << " | " << f(e.aliased.psnr, 2, true) << " | "
-      << f(e.holePercent, 2) << " | "
-      << f(e.diffusePsnr, 2, true) << " | " << f(e.specularPsnr, 2, true) << " | " << f(e.highlightPsnr, 2, true)
-      << " | " << f(e.physicalPsnr, 2, true) << " | " << f(e.shiftMeanPx, 2) << " / " << f(e.shiftMaxPx, 2) << " |\n";
+      << f(e.holePercent, 2) << " | " << f(e.diffusePsnr, 2, true) << " | " << f(e.specularPsnr, 2, true) << " | "
+      << f(e.highlightPsnr, 2, true) << " | " << f(e.physicalPsnr, 2, true) << " | " << f(e.shiftMeanPx, 2) << " / "
+      << f(e.shiftMaxPx, 2) << " |\n";
   }
   regionTable(o, r, f);
   return o.str();
