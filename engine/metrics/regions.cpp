@@ -285,16 +285,17 @@ size_t ghostCount(ImageView displayImage, ImageView displayReference, const std:
 }
 
 TemporalError temporalError(ImageView display0, ImageView display1, ImageView reference0, ImageView reference1,
-                            float threshold) {
+                            float threshold, const Mask* mask) {
   detail::requireSameSize(display0, display1, "temporalError");
   detail::requireSameSize(display0, reference0, "temporalError");
   detail::requireSameSize(display0, reference1, "temporalError");
+  if (mask) requireSize(mask->size(), display0.size(), "temporalError", "mask");
   TemporalError t;
-  const size_t n = display0.size();
-  if (n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   double sum = 0;
-  size_t unstable = 0;
-  for (size_t i = 0; i < n; ++i) {
+  size_t unstable = 0, n = 0;
+  for (size_t i = 0; i < display0.size(); ++i) {
+    if (mask && !(*mask)[i]) continue;
+    ++n;
     float worst = 0;
     for (size_t c = 0; c < 3; ++c) {
       const float d =
@@ -304,6 +305,7 @@ TemporalError temporalError(ImageView display0, ImageView display1, ImageView re
     }
     if (worst > threshold) ++unstable;
   }
+  if (n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   const double mse = sum / (3.0 * double(n));
   t.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity() : -10.0 * std::log10(mse);
   t.unstableFraction = double(unstable) / double(n);

@@ -117,8 +117,9 @@ struct TemporalError {
 };
 /// Default threshold of TemporalError::unstableFraction (display space, as kGhostMinError).
 inline constexpr float kTemporalThreshold = 0.1f;
+/// With `mask` (one byte per pixel), over the masked pixels only (NaN for an empty mask).
 TemporalError temporalError(ImageView display0, ImageView display1, ImageView reference0, ImageView reference1,
-                            float threshold = kTemporalThreshold);
+                            float threshold = kTemporalThreshold, const Mask* mask = nullptr);
 
 /// The window (`size` x `size` px, clamped to the image) whose masked pixels carry the largest
 /// summed error (squaredErrorMap()): where a crop of the worst silhouette is taken.

@@ -152,6 +152,15 @@ TEST(Regions, TemporalErrorComparesChangesNotImages) {
   t = temporalError(viewOf(m0, w, h), viewOf(m1, w, h), viewOf(r0, w, h), viewOf(r1, w, h));
   EXPECT_DOUBLE_EQ(t.unstableFraction, 0.05);
   EXPECT_NEAR(t.psnr, -10.0 * std::log10(0.25 * 5.0 / 100.0), 1e-4);
+  // Over a mask of 10 pixels holding the 5 flickering ones: half unstable, MSE 0.25 / 2.
+  Mask mask(100, 0);
+  for (size_t i = 0; i < 10; ++i) mask[i] = 1;
+  t = temporalError(viewOf(m0, w, h), viewOf(m1, w, h), viewOf(r0, w, h), viewOf(r1, w, h), 0.1f, &mask);
+  EXPECT_DOUBLE_EQ(t.unstableFraction, 0.5);
+  EXPECT_NEAR(t.psnr, -10.0 * std::log10(0.125), 1e-4);
+  const Mask none(100, 0);
+  EXPECT_TRUE(std::isnan(
+      temporalError(viewOf(m0, w, h), viewOf(m1, w, h), viewOf(r0, w, h), viewOf(r1, w, h), 0.1f, &none).psnr));
 }
 
 TEST(Regions, PsnrOverMaskAndWorstWindow) {

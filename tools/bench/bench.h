@@ -68,6 +68,8 @@ struct ErrorSummary {
   double ghostsPer1000EdgePx = 0;  ///< ghost pixels per 1000 edge-band pixels (metrics::ghostCount)
   double temporalPsnr = 0;         ///< frame-to-frame change against the reference's, dB
   double temporalUnstable = 0;     ///< fraction of pixels whose change differs by > 0.1
+  /// The temporal error over the reference's highlight pixels (in either frame) only.
+  double temporalHighlightPsnr = 0, temporalHighlightUnstable = 0;
   /// Per eye (index 0 left, 1 right), mean over the error frames: metric name -> value
   /// (composite/diffuse/specular PSNR and SSIM, highlight PSNR, holes, shift mean/max).
   std::vector<std::pair<std::string, double>> perEye[2];

@@ -170,6 +170,9 @@ void summarize(Samples& samples, const std::map<std::string, std::pair<std::stri
     e.ghostsPer1000EdgePx = smp["ghosts"].empty() ? nan : mean(smp["ghosts"]);
     e.temporalPsnr = smp["temporal_psnr"].empty() ? nan : mean(smp["temporal_psnr"]);
     e.temporalUnstable = smp["temporal_unstable"].empty() ? nan : mean(smp["temporal_unstable"]);
+    e.temporalHighlightPsnr = smp["temporal_highlight_psnr"].empty() ? nan : mean(smp["temporal_highlight_psnr"]);
+    e.temporalHighlightUnstable =
+        smp["temporal_highlight_unstable"].empty() ? nan : mean(smp["temporal_highlight_unstable"]);
     for (int eye = 0; eye < 2; ++eye) {
       const std::string prefix = eye == 0 ? "left." : "right.";
       e.perEye[eye].clear();

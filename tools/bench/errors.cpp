@@ -221,6 +221,15 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
           smp["temporal_unstable"].push_back(t.unstableFraction);
           const std::string eye = e == 0 ? "left." : "right.";
           smp[eye + "temporal_psnr_db"].push_back(t.psnr);
+          // The same over the highlights (the reference's in either frame): does a highlight model
+          // make them flicker? (The baseline has no specular layer of its own; its reference's is used.)
+          Mask hl = metrics::highlightMask(ref.view(2 + e));
+          const Mask hlPrev = metrics::highlightMask(refsPrev[defName].view(2 + e));
+          for (size_t i = 0; i < hl.size(); ++i) hl[i] = uint8_t(hl[i] | hlPrev[i]);
+          const metrics::TemporalError th =
+              metrics::temporalError(lPrev->disp(e), l->disp(e), refsPrev[defName].disp(e), ref.disp(e), 0.1f, &hl);
+          smp["temporal_highlight_psnr"].push_back(th.psnr);
+          smp["temporal_highlight_unstable"].push_back(th.unstableFraction);
         }
       }
       if (micro && !addShiftStats(dev, renderer, m, debug, smp, error)) return false;

@@ -74,7 +74,10 @@ std::string json(const Report& r) {
     }
     o << "}, \"ghosts_per_1000_edge_px\": " << num(e.ghostsPer1000EdgePx)
       << ", \"temporal_psnr_db\": " << num(e.temporalPsnr)
-      << ", \"temporal_unstable_fraction\": " << num(e.temporalUnstable) << ",\n       \"per_eye\": {";
+      << ", \"temporal_unstable_fraction\": " << num(e.temporalUnstable)
+      << ", \"temporal_highlight_psnr_db\": " << num(e.temporalHighlightPsnr)
+      << ", \"temporal_highlight_unstable_fraction\": " << num(e.temporalHighlightUnstable)
+      << ",\n       \"per_eye\": {";
     for (int eye = 0; eye < 2; ++eye) {
       o << (eye ? ", " : "") << (eye ? "\"right\": {" : "\"left\": {");
       for (size_t k = 0; k < e.perEye[eye].size(); ++k) {
@@ -195,8 +198,8 @@ void regionTable(std::ostringstream& o, const Report& r, const Format& f) {
   o << "). Ghosts: per 1000 edge-band pixels. Temporal: the frame-to-frame change against the reference's "
        "(PSNR dB) and the % of pixels whose change differs by > 0.1.\n\n"
        "| method | whole dB | SSIM | vs 1-spp dB | edge band | disocclusion | thin | highlight | interior | "
-       "ghosts / 1000 edge px | temporal dB | temporal unstable % |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "ghosts / 1000 edge px | temporal dB | temporal unstable % | temporal highlight dB / unstable % |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodResult& m : r.methods) {
     const ErrorSummary& e = m.error;
     if (e.regionPsnr.empty()) continue;
@@ -204,7 +207,7 @@ void regionTable(std::ostringstream& o, const Report& r, const Format& f) {
       << f(e.aliased.psnr, 2, true) << " | ";
     for (const auto& [name, v] : e.regionPsnr) o << f(v, 2, true) << " | ";
     o << f(e.ghostsPer1000EdgePx, 2) << " | " << f(e.temporalPsnr, 2, true) << " | " << f(100.0 * e.temporalUnstable, 2)
-      << " |\n";
+      << " | " << f(e.temporalHighlightPsnr, 2, true) << " / " << f(100.0 * e.temporalHighlightUnstable, 2) << " |\n";
   }
 }
 
