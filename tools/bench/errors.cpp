@@ -28,9 +28,7 @@ namespace fs = std::filesystem;
 namespace luster::bench {
 namespace {
 
-using metrics::ImageView;
 using metrics::Mask;
-using metrics::Rgba;
 
 /// The regions of one reference eye on one frame (geometry only; the highlight mask is per reference).
 struct EyeRegions {
