@@ -28,8 +28,10 @@ struct RegionDepth {
 /// `samples` must be s*W * s*H values; s >= 1.
 RegionDepth reduceDepth(const std::vector<float>& samples, uint32_t width, uint32_t height, uint32_t s);
 
-/// Relative size of a jump in q that counts as a depth discontinuity (10 %: a 1 m step at 10 m).
-inline constexpr float kDiscontinuityRatio = 0.1f;
+/// Relative size of a jump in q that counts as a depth discontinuity (3 %: a 30 cm step at 10 m).
+/// A railing 15 cm in front of a wall seen along the wall is a step of about 9 %, which 10 %
+/// missed; planes are kept out by the slope test (discontinuityMask), not by this ratio.
+inline constexpr float kDiscontinuityRatio = 0.03f;
 
 /// True when q jumps from a to b by more than `ratio` of the larger (one of them may be sky, 0).
 bool depthJump(float a, float b, float ratio = kDiscontinuityRatio);

@@ -16,6 +16,7 @@
 #include "metrics/regions.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -53,6 +54,23 @@ bool readDepthQ(engine::Device& dev, const engine::Image& depth, std::vector<flo
   // Reversed-Z depth is near / distance: q = 1 / distance (0 for the sky).
   for (float& v : q) v /= engine::StereoRenderer::kNearPlane;
   return true;
+}
+
+// The regions of the left reference eye over its image (dimmed): edge band red, disocclusion blue,
+// thin structures green (drawn in that order, so a rod in the band shows green).
+void writeRegionImage(const fs::path& path, metrics::ImageView display, const Mask& band, const Mask& disocclusion,
+                      const Mask& thin) {
+  engine::FloatImage img{display.width, display.height, 3, std::vector<float>(display.size() * 3)};
+  for (size_t i = 0; i < display.size(); ++i) {
+    std::array<float, 3> c{};
+    for (size_t k = 0; k < 3; ++k) c[k] = 0.35f * display.pixels[i][k];
+    if (band[i]) c = {0.9f, 0.15f, 0.1f};
+    if (disocclusion[i]) c = {0.15f, 0.35f, 1.0f};
+    if (thin[i]) c = {0.1f, 0.9f, 0.2f};
+    std::copy(c.begin(), c.end(), img.pixels.begin() + std::ptrdiff_t(i * 3));
+  }
+  std::string ignored;  // an illustration: a failed write does not fail the benchmark
+  engine::writePngDirect(path.string(), img, ignored);
 }
 
 }  // namespace
@@ -153,6 +171,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
           r.bandCount = metrics::maskCount(r.band);
         }
         haveRegions = true;
+        if (f == imageFrame) writeRegionImage(dir / "regions_L.png", refs[m.spec.name].disp(0), regions[0].band,
+                                              regions[0].disocclusion, regions[0].thin);
       }
       if (prev >= 0 && renderRead(m, worldAt(prev), VK_NULL_HANDLE, refsPrev[m.spec.name]) < 0.0) return false;
     }
