@@ -171,8 +171,9 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
           r.bandCount = metrics::maskCount(r.band);
         }
         haveRegions = true;
-        if (f == imageFrame) writeRegionImage(dir / "regions_L.png", refs[m.spec.name].disp(0), regions[0].band,
-                                              regions[0].disocclusion, regions[0].thin);
+        if (f == imageFrame)
+          writeRegionImage(dir / "regions_L.png", refs[m.spec.name].disp(0), regions[0].band, regions[0].disocclusion,
+                           regions[0].thin);
       }
       if (prev >= 0 && renderRead(m, worldAt(prev), VK_NULL_HANDLE, refsPrev[m.spec.name]) < 0.0) return false;
     }
