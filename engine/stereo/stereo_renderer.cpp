@@ -29,12 +29,16 @@ struct StereoRenderer::Impl {
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
   GBufferTargets eyes[2];
+  GBufferTargets eyesAA[2];  // 4W x 4H, for the anti-aliased references (created on first use)
   Image layers[4];
   Image scratch[2];         // outputs a reference dispatch must have but does not keep
   Image warpedSpecular[2];  // peers with microdisparity: each eye's centre-space warped specular
   std::unique_ptr<PeerReprojectPass> peers;
   bool layersReady = false;
   luster::Context* passes = nullptr;
+  // Inputs up to 4W x 4H (anti-aliased references only): a second context so that the performance
+  // path's intermediates stay sized for 2W x 2H. Created on first use.
+  luster::Context* passesAA = nullptr;
   VkQueryPool queries = VK_NULL_HANDLE;
   uint32_t lastStampSets = 0;  // how many timestamp sets the last frame wrote
   std::string message;
@@ -47,12 +51,37 @@ struct StereoRenderer::Impl {
     return t;
   }
 
-  bool dispatch(const DispatchDesc& d, std::string& error) {
+  GBufferTargets& eyeTargets(int e, uint32_t ss) {
+    if (ss != 4) return eyes[e];
+    GBufferTargets& t = eyesAA[e];
+    if (!t.width) t = gbuffer->createTargets(width * 4, height * 4);
+    return t;
+  }
+
+  ContextDesc contextDesc(uint32_t maxSupersample) {
+    ContextDesc cd;
+    cd.physicalDevice = device->physicalDevice();
+    cd.device = device->device();
+    cd.maxInputWidth = maxSupersample * width;
+    cd.maxInputHeight = maxSupersample * height;
+    cd.depthFormat = GBufferPass::kDepthFormat;
+    cd.normalFormat = GBufferPass::kNormalFormat;
+    cd.normalEncoding = NormalEncoding::Octahedral;
+    cd.colorFormat = gbuffer->radianceFormat();
+    cd.outputFormat = kLayerFormat;
+    cd.roughnessFormat = GBufferPass::kRoughnessFormat;
+    cd.maxDisparityPx = kMaxDisparityPx;
+    cd.onMessage = &Impl::onMessage;
+    cd.messageUser = this;
+    return cd;
+  }
+
+  bool dispatch(luster::Context* ctx, const DispatchDesc& d, std::string& error) {
     message.clear();
     // Variants are created on first use, outside recordDispatch (which never compiles).
     const VariantDesc v = variantOf(d);
-    Result r = createVariants(passes, &v, 1);
-    if (r == Result::Success) r = recordDispatch(passes, d);
+    Result r = createVariants(ctx, &v, 1);
+    if (r == Result::Success) r = recordDispatch(ctx, d);
     if (r != Result::Success) error = std::string("luster::recordDispatch: ") + toString(r) + ": " + message;
     return r == Result::Success;
   }
@@ -107,7 +136,7 @@ bool StereoRenderer::Impl::recordPeer(VkCommandBuffer cmd, PeerKind kind, const 
     d.timestamps = queries;
     d.firstTimestamp = kTimestampCount;
     d.debugMaps = s.debugMaps;
-    if (!dispatch(d, error)) return false;
+    if (!dispatch(passes, d, error)) return false;
     for (int e = 0; e < 2; ++e) {
       layerBarrier(cmd, warpedSpecular[e], VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -149,20 +178,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   m.peers = PeerReprojectPass::create(device, error);
   if (!m.peers) return nullptr;
 
-  ContextDesc cd;
-  cd.physicalDevice = device.physicalDevice();
-  cd.device = device.device();
-  cd.maxInputWidth = 2 * width;
-  cd.maxInputHeight = 2 * height;
-  cd.depthFormat = GBufferPass::kDepthFormat;
-  cd.normalFormat = GBufferPass::kNormalFormat;
-  cd.normalEncoding = NormalEncoding::Octahedral;
-  cd.colorFormat = m.gbuffer->radianceFormat();
-  cd.outputFormat = kLayerFormat;
-  cd.roughnessFormat = GBufferPass::kRoughnessFormat;
-  cd.maxDisparityPx = kMaxDisparityPx;
-  cd.onMessage = &Impl::onMessage;
-  cd.messageUser = &m;
+  const ContextDesc cd = m.contextDesc(2);
   const Result res = createContext(cd, &m.passes);
   if (res != Result::Success) {
     error = std::string("luster::createContext: ") + toString(res) + ": " + m.message;
@@ -183,6 +199,7 @@ StereoRenderer::~StereoRenderer() {
   Impl& m = *impl_;
   vkDeviceWaitIdle(m.device->device());
   destroyContext(m.passes);
+  if (m.passesAA) destroyContext(m.passesAA);
   if (m.queries) vkDestroyQueryPool(m.device->device(), m.queries, nullptr);
   for (Image& l : m.layers) destroyImage(*m.device, l);
   for (Image& s : m.scratch) destroyImage(*m.device, s);
@@ -193,6 +210,9 @@ StereoRenderer::~StereoRenderer() {
       if (t.width) m.gbuffer->destroyTargets(t);
     }
     for (GBufferTargets& t : m.eyes) m.gbuffer->destroyTargets(t);
+    for (GBufferTargets& t : m.eyesAA) {
+      if (t.width) m.gbuffer->destroyTargets(t);
+    }
   }
 }
 
@@ -200,7 +220,28 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
                             const StereoSettings& s, std::string& error) {
   Impl& m = *impl_;
   const glm::mat4 view = glm::inverse(cameraWorld);
-  const glm::mat4 proj = perspectiveReversedZ(yfov, float(m.width) / float(m.height), 0.05f);
+  const glm::mat4 proj = projection(yfov);
+  const bool reference = method == Method::TwoViewPhysical || method == Method::TwoViewOnSurface ||
+                         method == Method::TwoViewMicrodisparity;
+  const bool ssValid = reference ? s.supersample == 1 || s.supersample == 4
+                                 : method != Method::Performance || s.supersample == 1 || s.supersample == 2;
+  if (!ssValid) {
+    error = "StereoSettings.supersample " + std::to_string(s.supersample) +
+            (reference ? " for a two-view reference (must be 1 or 4)" : " for the performance path (must be 1 or 2)");
+    return false;
+  }
+  luster::Context* ctx = m.passes;
+  if (reference && s.supersample == 4) {
+    if (!m.passesAA) {
+      const ContextDesc cd = m.contextDesc(4);
+      const Result res = createContext(cd, &m.passesAA);
+      if (res != Result::Success) {
+        error = std::string("luster::createContext (4x4 references): ") + toString(res) + ": " + m.message;
+        return false;
+      }
+    }
+    ctx = m.passesAA;
+  }
   const glm::vec3 centreEye = glm::vec3(cameraWorld[3]);
 
   // The layers: first use from UNDEFINED, later frames after the previous frame's readers and
@@ -217,7 +258,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   vkCmdResetQueryPool(cmd, m.queries, 0, kQueries);
   m.lastStampSets = 0;
 
-  auto dispatch = [&](DispatchDesc& d) { return m.dispatch(d, error); };
+  auto dispatch = [&](DispatchDesc& d) { return m.dispatch(ctx, d, error); };
 
   if (method == Method::TwoViewRender || method == Method::OneViewGBuffer) {
     if (method == Method::OneViewGBuffer) {
@@ -269,11 +310,13 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const Eye eye = e == 0 ? Eye::Left : Eye::Right;
       const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
-      m.gbuffer->record(cmd, m.eyes[e], {ev, ep, shading});
+      GBufferTargets& t = m.eyeTargets(e, s.supersample);
+      m.gbuffer->record(cmd, t, {ev, ep, shading});
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
-      DispatchDesc d = m.baseDesc(cmd, m.eyes[e], s.form, s.roughness);
+      DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
+      d.supersample = s.supersample;
       std::memcpy(d.projection, &ep[0][0], sizeof(d.projection));
       d.stereo = s.rig;
       d.stereo.interaxial = 0.0f;
@@ -345,6 +388,12 @@ bool StereoRenderer::passTimes(PassTimes& out) const {
 
 const Image& StereoRenderer::layer(int i) const { return impl_->layers[i]; }
 GBufferTargets& StereoRenderer::cyclopean(uint32_t supersample) { return impl_->centreTargets(supersample); }
+GBufferTargets& StereoRenderer::eyeTargets(int eye, uint32_t supersample) {
+  return impl_->eyeTargets(eye, supersample);
+}
+glm::mat4 StereoRenderer::projection(float yfov) const {
+  return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), kNearPlane);
+}
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
 uint32_t StereoRenderer::width() const { return impl_->width; }
 uint32_t StereoRenderer::height() const { return impl_->height; }

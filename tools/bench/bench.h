@@ -1,6 +1,7 @@
 // luster-bench: speed against error of the performance path and the two-view references.
 #pragma once
 
+#include "scene/scene.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -37,20 +38,40 @@ struct MethodSpec {
   ///   "peer"        the field's baselines (peer-cryengine[-microdisparity], peer-insomniac16) and
   ///                 identity (the centre view to both eyes), tools/bench/peers.cpp.
   std::string role = "performance";
+  /// false: rendered on the error frames only, not in the timing rotation (the 4x4 anti-aliased
+  /// references); frame_ms then holds the wall times of those error-frame renders.
+  bool timed = true;
 };
 
 struct Stats {
   double median = 0, p10 = 0, p90 = 0;
 };
 
+/// The error of one method against one reference, mean over eyes and error frames.
+struct AliasedErrors {
+  std::string reference;  ///< the 1-spp reference of the same highlight model ("" if none)
+  double psnr = 0, ssim = 0, diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
+};
+
 /// Mean over eyes and error frames.
 struct ErrorSummary {
+  /// The default reference: the anti-aliased (4x4) two-view reference of the method's highlight
+  /// model (`<1-spp reference>-aa`) where the run has one, else the 1-spp one.
   std::string reference;
   double psnr = 0, ssim = 0, holePercent = 0;  ///< composite
   double diffusePsnr = 0, specularPsnr = 0, highlightPsnr = 0;
   double physicalPsnr = 0;                 ///< composite against two-view-physical
   double shiftMeanPx = 0, shiftMaxPx = 0;  ///< |w-bar| over highlight pixels, output px (NaN: none)
   int samples = 0;
+  AliasedErrors aliased;  ///< the same errors against the 1-spp reference
+  /// Composite PSNR (dB) over the regions of the reference eye (errors.cpp): edge_band,
+  /// disocclusion, thin, highlight, interior; and the share of the image each covers (%).
+  std::vector<std::pair<std::string, double>> regionPsnr, regionPercent;
+  double ghostsPer1000EdgePx = 0;  ///< ghost pixels per 1000 edge-band pixels (metrics::ghostCount)
+  double temporalPsnr = 0;         ///< frame-to-frame change against the reference's, dB
+  double temporalUnstable = 0;     ///< fraction of pixels whose change differs by > 0.1
+  /// The temporal error over the reference's highlight pixels (in either frame) only.
+  double temporalHighlightPsnr = 0, temporalHighlightUnstable = 0;
   /// Per eye (index 0 left, 1 right), mean over the error frames: metric name -> value
   /// (composite/diffuse/specular PSNR and SSIM, highlight PSNR, holes, shift mean/max).
   std::vector<std::pair<std::string, double>> perEye[2];
@@ -76,14 +97,22 @@ struct Report {
   /// cyclopean G-buffer raster (one-view-gbuffer), medians.
   double passesOverGBuffer = 0;
   /// PSNR(dibr-exact-on-surface) - PSNR(peer-cryengine), whole image, same reference (NaN: either missing).
-  double exactGainOverCryengineDb = 0;
+  double exactGainOverCryengineDb = 0, exactGainOverCryengineEdgeDb = 0;  ///< whole image, edge band
 };
 
 std::vector<MethodSpec> methodList(const Options& o);
 /// Appends the peer methods (role "peer", tools/bench/peers.cpp) to `list`.
 void addPeerMethods(const Options& o, std::vector<MethodSpec>& list);
-/// ratios.exact_gain_over_cryengine_db.whole of a report whose errors are measured.
-double exactGainOverCryengineDb(const Report& r);
+/// ratios.exact_gain_over_cryengine_db of a report whose errors are measured: PSNR of
+/// dibr-exact-on-surface minus that of peer-cryengine (same reference) over the whole image
+/// (`region` empty) or over one region of ErrorSummary::regionPsnr (e.g. "edge_band"); NaN when
+/// either method or the region is missing.
+double exactGainOverCryengineDb(const Report& r, const std::string& region = "");
+/// The error pass (errors.cpp): renders the references and every method on the error frames (and
+/// the frame before each, for the temporal error), fills every MethodResult::error, writes the
+/// images (side by side, heat maps, crops of the worst silhouette) to o.out/images.
+bool measureErrors(const Options& o, engine::Device& device, engine::StereoRenderer& renderer,
+                   const engine::CameraPath& path, Report& report, std::string& error);
 /// Runs everything; prints progress; false with `error` on failure.
 bool run(const Options& o, Report& report, std::string& error);
 Stats stats(std::vector<double> v);

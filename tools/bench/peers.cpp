@@ -37,7 +37,19 @@ void addPeerMethods(const Options& o, std::vector<MethodSpec>& list) {
   }
 }
 
-double exactGainOverCryengineDb(const Report& r) {
+namespace {
+
+double regionPsnr(const ErrorSummary& e, const std::string& region) {
+  if (region.empty()) return e.psnr;
+  for (const auto& [name, value] : e.regionPsnr) {
+    if (name == region) return value;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+double exactGainOverCryengineDb(const Report& r, const std::string& region) {
   const MethodResult* exact = nullptr;
   const MethodResult* cry = nullptr;
   for (const MethodResult& m : r.methods) {
@@ -46,7 +58,7 @@ double exactGainOverCryengineDb(const Report& r) {
   }
   // Both are compared with two-view-on-surface, so the PSNR difference is a like-for-like gain.
   if (!exact || !cry || exact->error.reference != cry->error.reference) return std::numeric_limits<double>::quiet_NaN();
-  return exact->error.psnr - cry->error.psnr;
+  return regionPsnr(exact->error, region) - regionPsnr(cry->error, region);
 }
 
 }  // namespace luster::bench
