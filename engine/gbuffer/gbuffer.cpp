@@ -39,12 +39,8 @@ static_assert(sizeof(Vertex) == 56 && offsetof(Vertex, tangent) == 24 && offseto
 
 bool GBufferPass::Impl::buildPipeline(std::string& error) {
   VkDevice d = device->device();
-  pushDescriptorSet =
-      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d, "vkCmdPushDescriptorSetKHR"));
-  if (!pushDescriptorSet) {
-    error = "The device does not expose vkCmdPushDescriptorSetKHR (VK_KHR_push_descriptor).";
-    return false;
-  }
+  pushDescriptorSet = loadPushDescriptorSet(*device, error);
+  if (!pushDescriptorSet) return false;
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
   sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;

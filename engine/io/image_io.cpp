@@ -19,18 +19,22 @@
 
 namespace luster::engine {
 
-namespace {
+std::string atomicTempPath(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
 
-std::string tempPath(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
-
-/// Renames the finished temporary over `path`; removes the temporary on failure.
-bool commit(const std::string& tmp, const std::string& path, std::string& error) {
+bool commitAtomic(const std::string& tmp, const std::string& path, std::string& error) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     error = "Could not rename " + tmp + " to " + path + ": " + std::strerror(errno) + ".";
     std::remove(tmp.c_str());
     return false;
   }
   return true;
+}
+
+namespace {
+
+std::string tempPath(const std::string& path) { return atomicTempPath(path); }
+bool commit(const std::string& tmp, const std::string& path, std::string& error) {
+  return commitAtomic(tmp, path, error);
 }
 
 bool checkImage(const std::string& path, const FloatImage& image, std::string& error) {
@@ -69,13 +73,17 @@ float unpackUfloat(uint32_t bits, uint32_t mantissaBits) {
 }  // namespace
 
 bool writeTextAtomic(const std::string& path, const std::string& text, std::string& error) {
+  return writeBytesAtomic(path, text.data(), text.size(), error);
+}
+
+bool writeBytesAtomic(const std::string& path, const void* data, size_t size, std::string& error) {
   const std::string tmp = tempPath(path);
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) {
     error = "Could not write " + tmp + ": " + std::strerror(errno) + ".";
     return false;
   }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool ok = std::fwrite(data, 1, size, f) == size;
   if (std::fclose(f) != 0 || !ok) {
     error = "Could not write " + tmp + ".";
     std::remove(tmp.c_str());

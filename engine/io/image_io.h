@@ -38,6 +38,13 @@ bool writeExrMap(const std::string& path, uint32_t width, uint32_t height, const
 
 /// Writes a text file (a report, a summary) atomically: temporary file, then rename.
 bool writeTextAtomic(const std::string& path, const std::string& text, std::string& error);
+/// Writes `size` bytes (an encoded file: JPEG, MPO) atomically, as writeTextAtomic.
+bool writeBytesAtomic(const std::string& path, const void* data, size_t size, std::string& error);
+/// The temporary every atomic write of `path` goes through (`<path>.tmp-<pid>`), for writers that
+/// produce the file themselves (e.g. through a library); finish with commitAtomic.
+std::string atomicTempPath(const std::string& path);
+/// Renames the finished temporary `tmp` over `path`; removes the temporary on failure.
+bool commitAtomic(const std::string& tmp, const std::string& path, std::string& error);
 
 /// Reads an EXR (any of the layouts writeExr makes; channels as stored: Y / RG / RGB / RGBA).
 bool readExr(const std::string& path, FloatImage& image, std::string& error);

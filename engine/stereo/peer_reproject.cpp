@@ -94,12 +94,8 @@ struct PeerReprojectPass::Impl {
 
   bool build(std::string& error) {
     VkDevice d = device->device();
-    pushDescriptorSet =
-        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(d, "vkCmdPushDescriptorSetKHR"));
-    if (!pushDescriptorSet) {
-      error = "The device does not expose vkCmdPushDescriptorSetKHR (VK_KHR_push_descriptor).";
-      return false;
-    }
+    pushDescriptorSet = loadPushDescriptorSet(*device, error);
+    if (!pushDescriptorSet) return false;
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

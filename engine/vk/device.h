@@ -112,5 +112,8 @@ uint32_t formatTexelBytes(VkFormat format);
 bool formatSupports(Device& device, VkFormat format, VkFormatFeatureFlags features);
 /// Copies `bytes` from host memory into a device buffer through a staging buffer.
 bool uploadBuffer(Device& device, Buffer& dst, const void* data, size_t bytes);
+/// vkCmdPushDescriptorSetKHR of `device` (VK_KHR_push_descriptor, which Device::create enables),
+/// or nullptr with `error` filled.
+PFN_vkCmdPushDescriptorSetKHR loadPushDescriptorSet(Device& device, std::string& error);
 
 }  // namespace luster::engine

@@ -305,4 +305,11 @@ bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std
   return true;
 }
 
+PFN_vkCmdPushDescriptorSetKHR loadPushDescriptorSet(Device& device, std::string& error) {
+  auto fn = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+      vkGetDeviceProcAddr(device.device(), "vkCmdPushDescriptorSetKHR"));
+  if (!fn) error = "The device does not expose vkCmdPushDescriptorSetKHR (VK_KHR_push_descriptor).";
+  return fn;
+}
+
 }  // namespace luster::engine

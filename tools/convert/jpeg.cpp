@@ -1,13 +1,11 @@
 #include "jpeg.h"
 
-#include <unistd.h>
+#include "io/image_io.h"
 
-#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 // jpeglib.h needs size_t and FILE declared first.
 #include <jpeglib.h>
 
@@ -281,26 +279,7 @@ bool parseMpo(const std::vector<uint8_t>& file, std::vector<MpoImage>& images, s
 }
 
 bool writeFileAtomic(const std::string& path, const std::vector<uint8_t>& bytes, std::string& error) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) {
-    error = "Could not write " + tmp + ": " + std::strerror(errno) + ".";
-    return false;
-  }
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  if (std::fclose(f) != 0 || !ok) {
-    error = "Could not write " + tmp + ".";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = "Could not rename " + tmp + " to " + path + ": " + ec.message() + ".";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return engine::writeBytesAtomic(path, bytes.data(), bytes.size(), error);
 }
 
 }  // namespace luster::convert

@@ -1,18 +1,17 @@
 #include "layers.h"
 
+#include "io/image_io.h"
+
 #include "options.h"
 
 #include <tinyexr.h>
 #include <nlohmann/json.hpp>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -311,7 +310,7 @@ bool writeLayersExr(const std::string& path, uint32_t width, uint32_t height, st
     header.custom_attributes = &attribute;
     header.num_custom_attributes = 1;
   }
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const std::string tmp = engine::atomicTempPath(path);
   const char* err = nullptr;
   if (SaveEXRImageToFile(&exr, &header, tmp.c_str(), &err) != TINYEXR_SUCCESS) {
     error = "Could not write the EXR " + tmp + ": " + (err ? err : "unknown tinyexr error") + ".";
@@ -319,14 +318,7 @@ bool writeLayersExr(const std::string& path, uint32_t width, uint32_t height, st
     std::remove(tmp.c_str());
     return false;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = "Could not rename " + tmp + " to " + path + ": " + ec.message() + ".";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return engine::commitAtomic(tmp, path, error);
 }
 
 }  // namespace luster::convert
