@@ -164,6 +164,7 @@ int runHeadless(const Options& o) {
     const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = o.stereo;
     s.debugMaps = last ? debug.buffer : VK_NULL_HANDLE;
+    s.roughnessTarget = last && !o.dump.empty();  // dumped as roughness.exr
     bool recorded = true;
     const double wall = dev->submitAndWait(
         [&](VkCommandBuffer cmd) { recorded = renderer->record(cmd, o.method, world, path.yfov, s, error); });

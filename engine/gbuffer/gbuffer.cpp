@@ -80,7 +80,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
     return false;
   }
 
-  return buildPipelines(false, pipeline, error);
+  return buildPipelines(false, true, pipeline, error) && buildPipelines(false, false, leanPipeline, error);
 }
 
 std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
@@ -240,12 +240,16 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
   }
 }
 
-void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
+void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params, bool writeRoughness) {
   Impl& p = *impl_;
   p.updateView(cmd, t.viewParams, params);
+  // The colour targets this record writes: the roughness target only when asked for (lean pipelines
+  // otherwise: one clear and one store per fragment less).
+  Image* targets[4] = {&t.normal, &t.diffuse, &t.specular, &t.roughness};
+  const uint32_t colorCount = writeRoughness ? 4u : 3u;
   // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
-    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
+  for (uint32_t i = 0; i < colorCount; ++i)
+    imageBarrier(cmd, *targets[i], VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
   depthToAttachment(cmd, t.depth);
 
@@ -261,16 +265,16 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {t.width, t.height}};
   ri.layerCount = 1;
-  ri.colorAttachmentCount = 4;
+  ri.colorAttachmentCount = colorCount;
   ri.pColorAttachments = color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, writeRoughness ? p.pipeline : p.leanPipeline, t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
-    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+  for (uint32_t i = 0; i < colorCount; ++i)
+    imageBarrier(cmd, *targets[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
                  kReadAccess);
   depthToReaders(cmd, t.depth);
@@ -284,7 +288,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
             " R16G16B16A16_SFLOAT, like the depth it is drawn with";
     return false;
   }
-  if (!p.buildPipelines(true, p.forwardPipeline, error)) return false;
+  if (!p.buildPipelines(true, false, p.forwardPipeline, error)) return false;
   p.updateView(cmd, t.viewParams, params);
   // The colour target stays in GENERAL (an application's presentable image, also written by
   // compute elsewhere): order the draws after any earlier access, cleared like the G-buffer.

@@ -9,7 +9,8 @@
 //   diffuse   B10G11R11_UFLOAT     linear HDR radiance, view independent (falls back to RGBA16F)
 //   specular  B10G11R11_UFLOAT     linear HDR radiance shaded from ViewParams::shadingEye
 //   roughness R8_UNORM             perceptual (glTF) roughness of the shading, for the glossiness
-//                                  term w_g of the passes (DispatchDesc::roughness); sky = 0
+//                                  term w_g of the passes (DispatchDesc::roughness); sky = 0;
+//                                  written only when record()'s writeRoughness is true
 // After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
 // to compute and fragment sampled reads and to transfer reads.
 //
@@ -57,7 +58,9 @@ class GBufferPass {
 
   /// Records the clears and all draws. Several records (one per view, own targets or the same
   /// ones) may go into one command buffer: each orders itself after the previous readers.
-  void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params);
+  /// `writeRoughness` false: the lean variant, three colour targets; `targets.roughness` is not
+  /// touched (it keeps an earlier record's contents and layout, or stays undefined).
+  void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params, bool writeRoughness = true);
 
   /// The forward variant: depth into `targets.depth` (its view buffer too; normal, diffuse and
   /// specular are untouched), colour into `color` (kForwardFormat, the targets' size, usage

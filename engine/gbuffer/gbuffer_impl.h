@@ -48,6 +48,7 @@ struct GBufferPass::Impl {
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
+  VkPipeline leanPipeline[2] = {};     // the same without the roughness target (record's writeRoughness false)
   VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;
@@ -57,7 +58,8 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1]})
+    for (VkPipeline p : {pipeline[0], pipeline[1], leanPipeline[0], leanPipeline[1], forwardPipeline[0],
+                         forwardPipeline[1]})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
@@ -73,13 +75,13 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
-    return {device->device(), layout,         forward,      alphaTest,       kNormalFormat,
-            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat};
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool roughness) const {
+    return {device->device(), layout,       forward,          alphaTest, kNormalFormat, radiance, kForwardFormat,
+            kDepthFormat,     kRoughnessFormat, roughness};
   }
-  bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
+  bool buildPipelines(bool forward, bool roughness, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
-      if (!out[a] && !(out[a] = createGBufferPipeline(pipelineDesc(forward, a == 1), error))) return false;
+      if (!out[a] && !(out[a] = createGBufferPipeline(pipelineDesc(forward, a == 1, roughness), error))) return false;
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;

@@ -26,10 +26,12 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
       return VK_NULL_HANDLE;
     }
   }
-  const VkBool32 constants[2] = {g.forward ? VK_TRUE : VK_FALSE, g.alphaTest ? VK_TRUE : VK_FALSE};
-  const VkSpecializationMapEntry entries[2] = {{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)},
-                                               {shader::LUSTER_ENG_SPEC_ALPHA_TEST, 4, sizeof(VkBool32)}};
-  const VkSpecializationInfo spec{2, entries, sizeof(constants), constants};
+  const VkBool32 constants[3] = {g.forward ? VK_TRUE : VK_FALSE, g.alphaTest ? VK_TRUE : VK_FALSE,
+                                 g.roughness ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[3] = {{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)},
+                                               {shader::LUSTER_ENG_SPEC_ALPHA_TEST, 4, sizeof(VkBool32)},
+                                               {shader::LUSTER_ENG_SPEC_ROUGHNESS, 8, sizeof(VkBool32)}};
+  const VkSpecializationInfo spec{3, entries, sizeof(constants), constants};
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -71,7 +73,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   for (auto& a : cb) a.colorWriteMask = 0xF;
   // The forward variant has one colour target; its shader's locations 1 to 3 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.forward ? 1u : 4u;
+  const uint32_t colorCount = g.forward ? 1u : (g.roughness ? 4u : 3u);
   VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cbs.attachmentCount = colorCount;
   cbs.pAttachments = cb;
@@ -105,7 +107,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
-            (g.alphaTest ? " (alpha test)" : "") + " (VkResult " + std::to_string(r) + ").";
+            (g.alphaTest ? " (alpha test)" : "") + (!g.forward && !g.roughness ? " (no roughness)" : "") + " (VkResult " + std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;

@@ -3,7 +3,8 @@
 // Variants of one shader pair, chosen by the fragment shader's specialization constants:
 // LUSTER_ENG_SPEC_FORWARD picks the G-buffer (normal, diffuse, specular, roughness colour targets) or the
 // forward variant (one colour target, diffuse + specular); LUSTER_ENG_SPEC_ALPHA_TEST adds the
-// alpha test of glTF MASK materials (a discard, so opaque draws keep a pipeline without one). Everything else (vertex
+// alpha test of glTF MASK materials (a discard, so opaque draws keep a pipeline without one);
+// LUSTER_ENG_SPEC_ROUGHNESS drops the G-buffer's roughness target (three colour targets). Everything else (vertex
 // input, depth test, dynamic state, layout) is shared, so both rasterise the same fragments.
 #pragma once
 
@@ -26,6 +27,7 @@ struct GBufferPipelineDesc {
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
+  bool roughness = true;  ///< LUSTER_ENG_SPEC_ROUGHNESS: the G-buffer variant writes colour target 3 (else 3 targets)
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

@@ -113,7 +113,7 @@ bool StereoRenderer::Impl::recordPeer(VkCommandBuffer cmd, PeerKind kind, const 
     return false;
   }
   GBufferTargets& t = centreTargets(1);
-  gbuffer->record(cmd, t, {view, proj, centreEye});
+  gbuffer->record(cmd, t, {view, proj, centreEye}, s.roughness || s.roughnessTarget);
   PeerDispatch pd;
   pd.kind = kind;
   pd.stereoPair = s.form == OutputForm::StereoPair;
@@ -262,7 +262,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
 
   if (method == Method::TwoViewRender || method == Method::OneViewGBuffer) {
     if (method == Method::OneViewGBuffer) {
-      m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye});
+      m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye}, s.roughness || s.roughnessTarget);
       return true;  // the layers keep what they held: only the raster is measured
     }
     if (s.form != OutputForm::StereoPair) {
@@ -286,7 +286,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     const bool identity = method == Method::Identity;
     const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
-    m.gbuffer->record(cmd, t, {view, proj, centreEye});
+    m.gbuffer->record(cmd, t, {view, proj, centreEye}, s.roughness || s.roughnessTarget);
     DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
     d.supersample = ss;
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
@@ -311,7 +311,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const glm::mat4 ev = eyeView(view, s.rig, eye), ep = eyeProjection(proj, s.rig, eye);
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
       GBufferTargets& t = m.eyeTargets(e, s.supersample);
-      m.gbuffer->record(cmd, t, {ev, ep, shading});
+      m.gbuffer->record(cmd, t, {ev, ep, shading}, s.roughness || s.roughnessTarget);
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.

@@ -71,6 +71,10 @@ struct StereoSettings {
   /// Hand the G-buffer's roughness target to the passes (DispatchDesc::roughness): w gets the
   /// glossiness term w_g (settings in rig.microdisparity). false: no roughness input, no w_g.
   bool roughness = false;
+  /// The G-buffer writes its roughness target even when the passes do not read it (for a
+  /// readback: luster-demo --dump, luster-gloss-study). Without it and without `roughness` the
+  /// G-buffer runs its lean variant (three colour targets).
+  bool roughnessTarget = false;
 };
 
 /// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.

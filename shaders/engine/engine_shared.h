@@ -48,6 +48,10 @@ LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
 // discard fragments with alpha < cutoff. A pipeline of its own, so that opaque draws keep a shader
 // without discard (early depth test).
 LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_ALPHA_TEST = 1;
+// Specialization constant of gbuffer.frag (G-buffer variant): true = also write the R8 roughness
+// target (colour target 3, the passes' optional w_g input). The lean variant without it has three
+// colour targets: a frame whose passes do not read roughness does not pay its clear and stores.
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_ROUGHNESS = 2;
 
 LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;  // lights past the 16th are ignored (logged)
 

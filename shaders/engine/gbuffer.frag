@@ -26,13 +26,14 @@ layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
 layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
 layout(constant_id = LUSTER_ENG_SPEC_ALPHA_TEST) const bool LUSTER_ENG_ALPHA_TEST = false;
+layout(constant_id = LUSTER_ENG_SPEC_ROUGHNESS) const bool LUSTER_ENG_ROUGHNESS = true;
 
 // Location 0 is a vec4 so that both variants share it: the G-buffer's R16G16_SNORM normal keeps
 // .xy (a format drops the components it lacks), the forward variant's RGBA16F colour keeps all.
 layout(location = 0) out vec4 outColor0;
 layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
 layout(location = 2) out vec4 outSpecular;
-layout(location = 3) out vec4 outRoughness;  // R8_UNORM: perceptual roughness (the passes' w_g input)
+layout(location = 3) out vec4 outRoughness;  // R8_UNORM: perceptual roughness (the passes' w_g input; LUSTER_ENG_ROUGHNESS)
 
 const float PI = 3.14159265358979;
 
@@ -143,5 +144,6 @@ void main() {
   outColor0 = vec4(luster_eng_oct_encode(normalize(mat3(view.view) * N)), 0.0, 0.0);
   outDiffuse = vec4(diffuse, 1.0);
   outSpecular = vec4(specular, 1.0);
-  outRoughness = vec4(roughness, 0.0, 0.0, 0.0);
+  // The lean pipeline has no colour target 3: the store is compiled out.
+  if (LUSTER_ENG_ROUGHNESS) outRoughness = vec4(roughness, 0.0, 0.0, 0.0);
 }

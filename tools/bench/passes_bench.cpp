@@ -51,16 +51,59 @@ double pct(std::vector<double> v, double p) {
   return v[size_t(p * double(v.size() - 1) + 0.5)];
 }
 
+// The cyclopean G-buffer alone (Method::OneViewGBuffer), lean (no roughness target) and with the
+// roughness target, in rotation; process CPU time (the raster runs on this process's threads).
+bool benchGBuffer(Device& dev, StereoRenderer& renderer, const CameraPath& path, int frames, int repeats) {
+  std::vector<double> ms[2], ratio;  // ratio: with / without, per adjacent pair (same frame)
+  std::string error;
+  bool ok = true;
+  for (int f = 0; f < frames && ok; ++f) {
+    const float t = frames == 1 ? 0.0f : float(f) / float(frames - 1);
+    const glm::mat4 world = path.at(t).world();
+    for (int r = 0; r < repeats + 1 && ok; ++r) {
+      double pair[2] = {};
+      for (int j = 0; j < 2 && ok; ++j) {
+        const int k = (j + r + f) % 2;  // alternate which one goes first
+        StereoSettings s;
+        s.roughnessTarget = k == 1;
+        bool recorded = false;
+        const double cpu0 = cpuNowMs();
+        const double wall = dev.submitAndWait([&](VkCommandBuffer cmd) {
+          recorded = renderer.record(cmd, Method::OneViewGBuffer, world, path.yfov, s, error);
+        });
+        pair[k] = cpuNowMs() - cpu0;
+        ok = recorded && wall >= 0.0;
+      }
+      if (r == 0) continue;  // the first round compiles/warms
+      for (int k = 0; k < 2; ++k) ms[k].push_back(pair[k]);
+      ratio.push_back(pair[1] / pair[0]);
+    }
+  }
+  if (!ok) {
+    std::fprintf(stderr, "luster-passes-bench: the G-buffer frame failed: %s\n", error.c_str());
+    return false;
+  }
+  const char* names[2] = {"gbuffer-lean", "gbuffer-roughness"};
+  std::printf("%-26s %8s %8s %8s\n", "variant", "cpu ms", "p10", "p90");
+  for (int k = 0; k < 2; ++k)
+    std::printf("%-26s %8.2f %8.2f %8.2f\n", names[k], median(ms[k]), pct(ms[k], 0.1), pct(ms[k], 0.9));
+  std::printf("roughness / lean, paired: median %.3f, p10 %.3f, p90 %.3f (%zu pairs)\n", median(ratio),
+              pct(ratio, 0.1), pct(ratio, 0.9), ratio.size());
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenePath, filter;
   uint32_t width = 1280, height = 720;
   int frames = 3, repeats = 3;
+  bool gbufferOnly = false;
   DevicePreference pref = DevicePreference::Auto;
   const char* usage =
       "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
-      "[--device cpu|gpu]\n";
+      "[--device cpu|gpu] [--gbuffer]\n"
+      "  --gbuffer  time the cyclopean G-buffer instead, with and without its roughness target, in rotation\n";
   auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "luster-passes-bench: %s\n%s", why.c_str(), usage);
     return 2;
@@ -77,6 +120,10 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       std::fputs(usage, stdout);
       return 0;
+    }
+    if (a == "--gbuffer") {
+      gbufferOnly = true;
+      continue;
     }
     if (i + 1 >= argc) return fail(a + " needs a value");
     const std::string v = argv[++i];
@@ -123,6 +170,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
     return 1;
   }
+  if (gbufferOnly) return benchGBuffer(*dev, *renderer, path, frames, repeats) ? 0 : 1;
   std::vector<Variant> vs = {
       {"copy-floor", DibrMode::CopyFloor, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
       {"fast-on-surface", DibrMode::Fast, 1, SpecularMode::OnSurface, 1, -1, {}, {}},

@@ -42,6 +42,7 @@ bool renderFrame(Session& s, engine::Method method, const engine::StereoSettings
   engine::StereoSettings st = settings;
   st.form = OutputForm::Layers;
   st.supersample = 1;
+  st.roughnessTarget = true;  // readCentre reads it back
   const bool perf = method == engine::Method::Performance;
   st.debugMaps = perf ? s.debug.buffer : VK_NULL_HANDLE;
   bool ok = true;
