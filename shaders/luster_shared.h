@@ -42,6 +42,12 @@ LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;       // clamp on w, per v
 LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;          // |d(a+1)-d(a)| >= this: a depth discontinuity
 LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;         // slope denominator kept >= this * |n|
 LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;  // a pixel whose own |slope| exceeds this is seen edge-on: w_c = 0
+// w-bar is stored as two signed 16-bit fixed-point values per input pixel (left in the low half,
+// right in the high half of one uint): q = clamp(roundEven(wbar * SCALE), -LIMIT, LIMIT). A step
+// of 1/2048 input px (error <= 2.4e-4 px) over |wbar| <= 16 px = the largest w_max (4 output px at
+// s = 4); the scale is a power of two, so the product is exact and GPU and CPU round alike.
+LUSTER_CONST float LUSTER_WBAR_SCALE = 2048.0f;
+LUSTER_CONST float LUSTER_WBAR_LIMIT = 32767.0f;
 
 // ---------------------------------------------------------------------------
 // Specialization-constant ids (passes)
@@ -57,6 +63,7 @@ LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
 LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the distance fade w_z
+LUSTER_CONST uint LUSTER_SPEC_STATS = 11;           // prepare, reproject: 1 counts the statistics (ContextDesc::statistics)
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -92,7 +99,7 @@ LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_PREPARE_ROUGHNESS = 8;    // sampler2D, nearest (the depth view when absent)
 // warpmap.comp
 LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
-LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)
+LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // uint[] (wbar_L, wbar_R) as 2 x int16, LUSTER_WBAR_SCALE
 LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;   // float[] debug planes
 // tiles.comp
 LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;  // uint[] from prepare
@@ -103,7 +110,7 @@ LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;    // sampler2D (copy floor only
 LUSTER_CONST uint LUSTER_BIND_REPRO_DIFFUSE = 2;   // sampler2D, linear
 LUSTER_CONST uint LUSTER_BIND_REPRO_SPECULAR = 3;  // sampler2D, linear
 LUSTER_CONST uint LUSTER_BIND_REPRO_DISP = 4;      // float[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;      // vec2[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;      // uint[] (2 x int16 fixed point)
 LUSTER_CONST uint LUSTER_BIND_REPRO_RANGE = 6;     // vec4[] per tile
 LUSTER_CONST uint LUSTER_BIND_REPRO_STATS = 7;     // uint[]
 LUSTER_CONST uint LUSTER_BIND_REPRO_OUT0 = 8;      // image2D: L / diffuse L / combined

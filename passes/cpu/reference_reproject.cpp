@@ -16,6 +16,13 @@ constexpr float kStretchLimit = 1.0f;  // LUSTER_STRETCH_LIMIT_PX
 
 int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
 
+// w-bar as the GPU stores it between the warp map and the reproject: 16-bit fixed point, round half
+// to even (the shader's roundEven; the scale is a power of two, so v * scale is exact on both sides).
+float quantiseWbar(float v) {
+  const float q = std::nearbyint(v * shader::LUSTER_WBAR_SCALE);
+  return std::min(std::max(q, -shader::LUSTER_WBAR_LIMIT), shader::LUSTER_WBAR_LIMIT) / shader::LUSTER_WBAR_SCALE;
+}
+
 Vec4 sanitize(Vec4 c) {
   for (float& v : c) {
     if (!std::isfinite(v)) return Vec4{0, 0, 0, 0};
@@ -48,10 +55,11 @@ struct Row {
     for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
     return r;
   }
-  float lerpScalar(const std::vector<float>& v, float s, float t) const {
+  // w-bar at s like luster_wbar_at: the two stored (16-bit) texels of the row, blended with weight t.
+  float lerpWbar(const std::vector<float>& v, float s, float t) const {
     const int i0 = int(std::floor(s));
-    const float a = v[size_t(y) * W + clampi(i0, 0, W - 1)];
-    const float b = v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)];
+    const float a = quantiseWbar(v[size_t(y) * W + clampi(i0, 0, W - 1)]);
+    const float b = quantiseWbar(v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)]);
     return a + (b - a) * t;
   }
 };
@@ -206,7 +214,7 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   out.diffuse = r.lerpRow(f.diffuse, out.source, w);
   float u = out.source, wu = w;
   if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
-    u = std::min(std::max(u + r.lerpScalar(g > 0 ? m.wbarLeft : m.wbarRight, out.source, w), 0.0f), float(r.W - 1));
+    u = std::min(std::max(u + r.lerpWbar(g > 0 ? m.wbarLeft : m.wbarRight, out.source, w), 0.0f), float(r.W - 1));
     // w-bar = 0 on the texel a discontinuous fetch keeps (w = 0 on both texels of a depth edge), so
     // u == source keeps its side; elsewhere u stays on the source's surface and blends linearly.
     wu = u == out.source ? w : u - std::floor(u);

@@ -189,7 +189,8 @@ Result createObjects(Context& c) {
                                {LUSTER_SPEC_DEBUG, dbg},
                                {LUSTER_SPEC_WEIGHTS, weights},
                                {LUSTER_SPEC_ROUGHNESS, rough},
-                               {LUSTER_SPEC_FADE, fade}});
+                               {LUSTER_SPEC_FADE, fade},
+                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u}});
           if (!pipe) return Result::VulkanError;
         }
       }
@@ -213,12 +214,12 @@ Result createObjects(Context& c) {
   };
   place(c.disp, pixels * 4);
   place(c.weight, pixels * 4);
-  place(c.wbar, pixels * 8);
+  place(c.wbar, pixels * 4);  // two int16 per pixel (LUSTER_WBAR_SCALE)
   place(c.tileMinMax, VkDeviceSize(luster_minmax_half(uint32_t(tilesX), uint32_t(tilesY))) * 2 * 4);
   place(c.tileRange, tilesX * tilesY * 16);
   place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
-  // Every binding must fit the device's storage-buffer range (the largest is w-bar, 8 bytes per
-  // input pixel), and the one allocation its allocation limit: refuse clearly instead of letting
+  // Every binding must fit the device's storage-buffer range (the largest per-pixel ones hold 4
+  // bytes per input pixel), and the one allocation its allocation limit: refuse clearly instead of letting
   // a dispatch fail later.
   VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
   VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
@@ -307,7 +308,8 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
                                {LUSTER_SPEC_ENCODING, k.encoding},
                                {LUSTER_SPEC_MICRODISPARITY, k.micro},
                                {LUSTER_SPEC_NORMAL_ENCODING, uint32_t(c.desc.normalEncoding)},
-                               {LUSTER_SPEC_DEBUG, k.debug}});
+                               {LUSTER_SPEC_DEBUG, k.debug},
+                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u}});
   if (!p) {
     c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
     return Result::VulkanError;
@@ -396,6 +398,13 @@ void destroyContext(Context* c) {
 
 Result readStatistics(const Context* c, uint32_t frameSlot, Statistics* out) {
   if (!c || !out || frameSlot >= c->desc.maxFramesInFlight) return Result::InvalidArgument;
+  if (!c->desc.statistics) {
+    *out = Statistics{};
+    c->message(Result::InvalidArgument,
+               "readStatistics: no statistics are counted, the context was created with ContextDesc.statistics = "
+               "false (clampedDisparity, nonFinite, holesLeft, holesRight and outOfRange are unavailable)");
+    return Result::InvalidArgument;
+  }
   using namespace shader;
   const uint32_t* s = c->statsMapped + frameSlot * (c->statsStride / 4);
   out->clampedDisparity = s[LUSTER_STAT_CLAMPED];

@@ -13,6 +13,7 @@ layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
 layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
 layout(constant_id = LUSTER_SPEC_FADE) const uint LUSTER_FADE = 0;
+layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
@@ -54,8 +55,9 @@ void main() {
   // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup.
   float lo = subgroupMin(inside ? d : 3.0e38);
   float hi = subgroupMax(inside ? d : -3.0e38);
-  uint nClamped = subgroupAdd(clamped);
-  uint nNonFinite = subgroupAdd(nonFinite);
+  // Without statistics (LUSTER_STATS = 0) the counts and their atomics are compiled out.
+  uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(clamped) : 0u;
+  uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(nonFinite) : 0u;
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);
@@ -67,7 +69,7 @@ void main() {
       atomicMin(luster_tiles[row], luster_order_float(lo));
       atomicMax(luster_tiles[n + row], luster_order_float(hi));
     }
-    if (nClamped != 0u) atomicAdd(luster_stats[LUSTER_STAT_CLAMPED], nClamped);
-    if (nNonFinite != 0u) atomicAdd(luster_stats[LUSTER_STAT_NONFINITE], nNonFinite);
+    if (LUSTER_STATS != 0u && nClamped != 0u) atomicAdd(luster_stats[LUSTER_STAT_CLAMPED], nClamped);
+    if (LUSTER_STATS != 0u && nNonFinite != 0u) atomicAdd(luster_stats[LUSTER_STAT_NONFINITE], nNonFinite);
   }
 }

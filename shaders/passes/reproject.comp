@@ -18,6 +18,7 @@ layout(constant_id = LUSTER_SPEC_ENCODING) const uint LUSTER_ENCODING = LUSTER_E
 layout(constant_id = LUSTER_SPEC_MICRODISPARITY) const uint LUSTER_MICRO = 1;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
 
 layout(push_constant) uniform Push { LusterReprojectParams P; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH) uniform sampler2D luster_depth;
@@ -25,7 +26,7 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_NORMAL) uniform sampler2D luster_nor
 layout(set = 0, binding = LUSTER_BIND_REPRO_DIFFUSE) uniform sampler2D luster_diffuse;
 layout(set = 0, binding = LUSTER_BIND_REPRO_SPECULAR) uniform sampler2D luster_specular;
 layout(set = 0, binding = LUSTER_BIND_REPRO_DISP, std430) readonly buffer Disp { float luster_disp[]; };
-layout(set = 0, binding = LUSTER_BIND_REPRO_WBAR, std430) readonly buffer Wbar { vec2 luster_wbar[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_WBAR, std430) readonly buffer Wbar { uint luster_wbar[]; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_RANGE, std430) readonly buffer Range { vec4 luster_range[]; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_STATS, std430) buffer Stats { uint luster_stats[]; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_OUT0) uniform writeonly image2D luster_out0;
@@ -48,13 +49,18 @@ vec4 luster_fetch_row(sampler2D t, float s, float f, int y) {
   return a + (b - a) * f;
 }
 
+// Eye g's w-bar at element i: the low (left) or high (right) signed 16-bit half, in input px.
+float luster_wbar_load(int g, int i) {
+  uint u = luster_wbar[i];
+  return float(g > 0 ? int(u << 16u) >> 16 : int(u) >> 16) / LUSTER_WBAR_SCALE;
+}
+
 // w-bar at s with the fetch weight t of the diffuse fetch at s (the same two texels, the same side).
 float luster_wbar_at(int g, float s, float t) {
   int i0 = int(floor(s));
-  vec2 a = luster_wbar[luster_row + clamp(i0, 0, P.inputWidth - 1)];
-  vec2 b = luster_wbar[luster_row + clamp(i0 + 1, 0, P.inputWidth - 1)];
-  vec2 v = a + (b - a) * t;
-  return g > 0 ? v.x : v.y;
+  float a = luster_wbar_load(g, luster_row + clamp(i0, 0, P.inputWidth - 1));
+  float b = luster_wbar_load(g, luster_row + clamp(i0 + 1, 0, P.inputWidth - 1));
+  return a + (b - a) * t;
 }
 
 // One eye sample (input pixel p) of eye g: source selection, diffuse at the source, specular at the
@@ -109,7 +115,7 @@ void main() {
           vec4 dc = luster_sanitize(texelFetch(luster_diffuse, p, 0));
           dEye[0] += dc; dEye[1] += dc;
           if (LUSTER_MICRO != 0u) {
-            vec2 wb = luster_wbar[luster_row + p.x];
+            vec2 wb = vec2(luster_wbar_load(1, luster_row + p.x), luster_wbar_load(-1, luster_row + p.x));
             float xs = float(p.x), last = float(P.inputWidth - 1);
             // b = 0 has no disparity map; the warp stops at edges anyway (w = 0 there), so linear.
             float uL = clamp(xs + wb.x, 0.0, last), uR = clamp(xs + wb.y, 0.0, last);
@@ -138,7 +144,7 @@ void main() {
     }
   }
   uint hl = 0u, hr = 0u, oor = 0u;
-  const bool counts = LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && LUSTER_MODE != LUSTER_MODE_IDENTITY;
+  const bool counts = LUSTER_STATS != 0u && LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && LUSTER_MODE != LUSTER_MODE_IDENTITY;
   if (counts) { hl = subgroupAdd(uint(holes[0])); hr = subgroupAdd(uint(holes[1])); oor = subgroupAdd(outOfRange); }
   if (counts && subgroupElect()) {
     if (hl != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_LEFT], hl);

@@ -11,7 +11,7 @@ layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 
 layout(push_constant) uniform Push { LusterWarpParams P; };
 layout(set = 0, binding = LUSTER_BIND_WARP_WEIGHT, std430) readonly buffer Weight { float luster_weight[]; };
-layout(set = 0, binding = LUSTER_BIND_WARP_WBAR, std430) writeonly buffer Wbar { vec2 luster_wbar[]; };
+layout(set = 0, binding = LUSTER_BIND_WARP_WBAR, std430) writeonly buffer Wbar { uint luster_wbar[]; };
 layout(set = 0, binding = LUSTER_BIND_WARP_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
 
 void main() {
@@ -26,8 +26,11 @@ void main() {
     if (p.x - i >= 0) bestR = min(bestR, luster_weight[row + p.x - i] + fi);
   }
   uint idx = uint(row + p.x);
-  luster_wbar[idx] = vec2(bestL, -bestR);
+  // 16-bit fixed point (luster_shared.h): half the bytes of two floats for the reproject's loads.
+  ivec2 q = ivec2(clamp(roundEven(vec2(bestL, -bestR) * LUSTER_WBAR_SCALE), -LUSTER_WBAR_LIMIT, LUSTER_WBAR_LIMIT));
+  luster_wbar[idx] = uint(q.x & 0xFFFF) | (uint(q.y) << 16u);
   if (LUSTER_DEBUG != 0u) {
+    // The map before its 16-bit storage (what the CPU reference's Maps hold).
     uint plane = uint(P.inputWidth * P.inputHeight);
     luster_debug[LUSTER_DEBUG_WBAR_L * plane + idx] = bestL;
     luster_debug[LUSTER_DEBUG_WBAR_R * plane + idx] = -bestR;

@@ -1,6 +1,7 @@
 // The library's lifecycle as an engine relies on it: the version query, pipeline variants created
 // up front (recordDispatch compiles nothing and refuses an undeclared variant), and statistics kept
-// per frame slot so that two frames in flight do not overwrite each other's counters.
+// per frame slot so that two frames in flight do not overwrite each other's counters, and a
+// context without statistics that says so.
 #include "gpu_fixture.h"
 #include "synthetic.h"
 
@@ -46,7 +47,8 @@ class Lifecycle : public GpuTest {
     f.diffuse = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, in);
     f.specular = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, in);
     for (auto& o : f.out)
-      o = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
+      o = engine::createImage(*device_, kW, kH, VK_FORMAT_R32G32B32A32_SFLOAT,
+                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     std::vector<float> depth(kW * kH, 0.5f);
     for (uint32_t i = 0; i < nanPixels; ++i) depth[i] = std::numeric_limits<float>::quiet_NaN();
     const std::vector<float> normal(kW * kH * 4, 0.0f), colour(kW * kH * 4, 0.25f);
@@ -177,6 +179,45 @@ TEST_F(Lifecycle, StatisticsAreKeptPerFrameSlot) {
   destroy(a);
   destroy(b);
   destroyContext(ctx);
+}
+
+TEST_F(Lifecycle, StatisticsCanBeTurnedOff) {
+  // ContextDesc::statistics = false compiles the counters out: the images must be those of a
+  // context with statistics (bit for bit: the counters never feed the colour), and readStatistics
+  // must say that nothing was counted instead of returning zeros that look like a clean frame.
+  ContextDesc on = contextDesc(), off = contextDesc();
+  off.statistics = false;
+  Context* ctxOn = nullptr;
+  Context* ctxOff = nullptr;
+  ASSERT_EQ(createContext(on, &ctxOn), Result::Success) << msgs_.last();
+  ASSERT_EQ(createContext(off, &ctxOff), Result::Success) << msgs_.last();
+  Frame a = makeFrame(7), b = makeFrame(7);
+  Result ra = Result::VulkanError, rb = Result::VulkanError;
+  device_->submitAndWait([&](VkCommandBuffer cmd) {
+    prepareImages(cmd, a);
+    prepareImages(cmd, b);
+    ra = recordDispatch(ctxOn, desc(cmd, a));
+    rb = recordDispatch(ctxOff, desc(cmd, b));
+  });
+  ASSERT_EQ(ra, Result::Success) << msgs_.last();
+  ASSERT_EQ(rb, Result::Success) << msgs_.last();
+  for (int e = 0; e < 2; ++e) {
+    std::vector<uint8_t> withStats, without;
+    ASSERT_TRUE(engine::readbackImage(*device_, a.out[e], VK_IMAGE_LAYOUT_GENERAL, withStats));
+    ASSERT_TRUE(engine::readbackImage(*device_, b.out[e], VK_IMAGE_LAYOUT_GENERAL, without));
+    EXPECT_EQ(withStats, without) << "eye " << e;
+  }
+  Statistics counted, unavailable;
+  unavailable.nonFinite = 99u;
+  ASSERT_EQ(readStatistics(ctxOn, &counted), Result::Success);
+  EXPECT_EQ(counted.nonFinite, 7u);
+  EXPECT_EQ(readStatistics(ctxOff, &unavailable), Result::InvalidArgument);
+  EXPECT_NE(msgs_.last().find("ContextDesc.statistics"), std::string::npos) << msgs_.last();
+  EXPECT_EQ(unavailable.nonFinite, 0u);
+  destroy(a);
+  destroy(b);
+  destroyContext(ctxOn);
+  destroyContext(ctxOff);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ struct Variant {
   uint32_t ss;
   float interaxial;  // < 0: the rig's
   std::vector<double> total, pass[3], cpu;
+  bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
 };
 
 // Process CPU time in ms: on lavapipe the passes run on this process's threads, so this is the work
@@ -179,12 +180,32 @@ int main(int argc, char** argv) {
       {"exact-on-surface", DibrMode::Exact, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
       {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
       {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, {}, {}},
+      {"exact-microdisparity-nostats", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}, {}, false},
   };
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
       if (v.name == "copy-floor" || v.name.find(filter) != std::string::npos) keep.push_back(v);
     vs = keep;
+  }
+  // The variants without statistics run on a context of their own (the counters are a context choice).
+  Context* noStats = nullptr;
+  {
+    const GBufferTargets& g = renderer->cyclopean(2);
+    ContextDesc cd;
+    cd.physicalDevice = dev->physicalDevice();
+    cd.device = dev->device();
+    cd.maxInputWidth = g.width;
+    cd.maxInputHeight = g.height;
+    cd.depthFormat = g.depth.format;
+    cd.normalFormat = g.normal.format;
+    cd.colorFormat = g.diffuse.format;
+    cd.outputFormat = renderer->layer(0).format;
+    cd.statistics = false;
+    if (createContext(cd, &noStats) != Result::Success) {
+      std::fprintf(stderr, "luster-passes-bench: createContext (statistics off) failed\n");
+      return 1;
+    }
   }
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -234,12 +255,13 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         d.timestamps = pool;
         const VariantDesc variant = variantOf(d);
-        bool ok = createVariants(renderer->passes(), &variant, 1) == Result::Success;
+        Context* ctx = v.statistics ? renderer->passes() : noStats;
+        bool ok = createVariants(ctx, &variant, 1) == Result::Success;
         const double cpu0 = cpuNowMs();
         dev->submitAndWait([&](VkCommandBuffer cmd) {
           vkCmdResetQueryPool(cmd, pool, 0, kTimestampCount);
           d.commandBuffer = cmd;
-          ok = ok && recordDispatch(renderer->passes(), d) == Result::Success;
+          ok = ok && recordDispatch(ctx, d) == Result::Success;
         });
         const double cpuMs = cpuNowMs() - cpu0;
         if (!ok) {
@@ -265,6 +287,7 @@ int main(int argc, char** argv) {
                 median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
+  destroyContext(noStats);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
     std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),
                  dev->validationErrors().empty() ? "" : dev->validationErrors()[0].c_str());

@@ -186,6 +186,10 @@ struct ContextDesc {
   uint32_t variantCount = 0;  ///< <= 256
   /// Frames whose statistics are kept apart (DispatchDesc::frameSlot < this), 1..16.
   uint32_t maxFramesInFlight = 2;
+  /// Count the Statistics (subgroup sums and a few atomics per workgroup in prepare and reproject).
+  /// false: the pipelines are made without them, and readStatistics returns InvalidArgument (with a
+  /// message) and zeroed counters: none are available.
+  bool statistics = true;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
   const VkAllocationCallbacks* allocator = nullptr;
@@ -351,7 +355,8 @@ Result recordDispatch(Context* context, const DispatchDesc& desc);
 /// Validates `desc` without recording anything (for tools and tests).
 Result validateDispatch(const Context* context, const DispatchDesc& desc);
 /// Reads the counters of the last dispatch recorded with `frameSlot`. Call only after that
-/// dispatch's command buffer completed.
+/// dispatch's command buffer completed. InvalidArgument (zeroed counters, a message) on a context
+/// created with ContextDesc::statistics = false.
 Result readStatistics(const Context* context, uint32_t frameSlot, Statistics* outStatistics);
 /// readStatistics of frame slot 0.
 Result readStatistics(const Context* context, Statistics* outStatistics);
