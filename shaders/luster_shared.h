@@ -63,7 +63,7 @@ LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
 LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the distance fade w_z
-LUSTER_CONST uint LUSTER_SPEC_STATS = 11;           // prepare, reproject: 1 counts the statistics (ContextDesc::statistics)
+LUSTER_CONST uint LUSTER_SPEC_STATS = 11;           // prepare, reproject: 1 counts ContextDesc::statistics
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;

@@ -58,8 +58,8 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], leanPipeline[0], leanPipeline[1], forwardPipeline[0],
-                         forwardPipeline[1]})
+    for (VkPipeline p :
+         {pipeline[0], pipeline[1], leanPipeline[0], leanPipeline[1], forwardPipeline[0], forwardPipeline[1]})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
@@ -76,8 +76,8 @@ struct GBufferPass::Impl {
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool roughness) const {
-    return {device->device(), layout,       forward,          alphaTest, kNormalFormat, radiance, kForwardFormat,
-            kDepthFormat,     kRoughnessFormat, roughness};
+    return {device->device(), layout,         forward,      alphaTest,        kNormalFormat,
+            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, roughness};
   }
   bool buildPipelines(bool forward, bool roughness, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)

@@ -10,5 +10,9 @@ add_test(NAME passes_bench.smoke
          COMMAND luster-passes-bench --device cpu --size 64x32 --frames 1 --repeats 1)
 set_tests_properties(passes_bench.smoke PROPERTIES LABELS "gpu;bench" ENVIRONMENT "LUSTER_VALIDATION=1"
   PASS_REGULAR_EXPRESSION "copy-floor +[0-9.]+.*\n.*exact-microdisparity-b0 +[0-9.]+")
+add_test(NAME passes_bench.gbuffer
+         COMMAND luster-passes-bench --device cpu --size 64x32 --frames 1 --repeats 1 --gbuffer)
+set_tests_properties(passes_bench.gbuffer PROPERTIES LABELS "gpu;bench" ENVIRONMENT "LUSTER_VALIDATION=1"
+  PASS_REGULAR_EXPRESSION "gbuffer-lean +[0-9.]+.*\ngbuffer-roughness +[0-9.]+.*\nroughness / lean, paired")
 add_test(NAME passes_bench.bad_option COMMAND luster-passes-bench --frames 0)
 set_tests_properties(passes_bench.bad_option PROPERTIES LABELS "bench" WILL_FAIL TRUE)

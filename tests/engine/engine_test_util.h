@@ -18,10 +18,12 @@ struct GBufferImages {
   engine::FloatImage depth, normal, diffuse, specular;  // RGBA floats; depth in .r, normal decoded xyz
 };
 
-/// Records one view into `targets`, submits, reads every target back and decodes it.
+/// Records one view into `targets` (the lean variant without the roughness target when
+/// `writeRoughness` is false), submits, reads every target but roughness back and decodes it.
 inline bool renderAndRead(engine::Device& dev, engine::GBufferPass& pass, engine::GBufferTargets& targets,
-                          const engine::ViewParams& view, GBufferImages& out) {
-  if (dev.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, targets, view); }) < 0.0) return false;
+                          const engine::ViewParams& view, GBufferImages& out, bool writeRoughness = true) {
+  if (dev.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, targets, view, writeRoughness); }) < 0.0)
+    return false;
   std::string err;
   const VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   struct Item {

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 using namespace luster::engine;
 using namespace luster::test;
@@ -312,6 +314,27 @@ TEST_F(EngineGBuffer, ShadingMatchesCpuBrdf) {
       ASSERT_EQ(g[0].depth.at(x, y, 0), g[1].depth.at(x, y, 0));
     }
   EXPECT_GT(specDiff, 0.05 * specSum) << "the specular layer barely changed when the shading eye moved";
+}
+
+TEST_F(EngineGBuffer, LeanVariantWritesTheSameTargetsAndLeavesRoughnessAlone) {
+  // Without the roughness target (record's writeRoughness = false, what a frame without w_g runs)
+  // the other four targets must be bit for bit those of the full variant: the same shading code,
+  // only the fifth store is compiled out. The roughness target keeps what the last full record
+  // wrote (the lean record neither clears nor transitions it).
+  const TestCamera cam = makeCamera({0.0f, 1.6f, 4.5f}, {0.0f, 0.8f, 0.0f});
+  GBufferImages full, lean;
+  ASSERT_TRUE(renderAndRead(*dev, *pass, targets, cam.params(), full, true));
+  std::vector<uint8_t> roughBefore, roughAfter;
+  ASSERT_TRUE(readbackImage(*dev, targets.roughness, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, roughBefore));
+  ASSERT_TRUE(renderAndRead(*dev, *pass, targets, cam.params(), lean, false));
+  ASSERT_TRUE(readbackImage(*dev, targets.roughness, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, roughAfter));
+  EXPECT_EQ(full.depth.pixels, lean.depth.pixels);
+  EXPECT_EQ(full.normal.pixels, lean.normal.pixels);
+  EXPECT_EQ(full.diffuse.pixels, lean.diffuse.pixels);
+  EXPECT_EQ(full.specular.pixels, lean.specular.pixels);
+  EXPECT_EQ(roughBefore, roughAfter);
+  // The full record did write roughness (the sphere's 0.35 and the plane's own value, not the clear).
+  EXPECT_NE(std::count(roughBefore.begin(), roughBefore.end(), uint8_t(0)), std::ptrdiff_t(roughBefore.size()));
 }
 
 TEST_F(EngineGBuffer, MirroredInstanceRendersItsFrontFaces) {

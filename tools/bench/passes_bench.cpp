@@ -4,11 +4,13 @@
 // dispatch (compute timestamps, DispatchDesc::timestamps) in rotation within one process, several
 // repeats per frame, and reports medians, spread and the ratio to the copy floor. No raster work is
 // inside the timed interval, so the per-pass split is reliable on lavapipe.
+#include "io/image_io.h"
 #include "scene/scene_description.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -88,8 +90,50 @@ bool benchGBuffer(Device& dev, StereoRenderer& renderer, const CameraPath& path,
   std::printf("%-26s %8s %8s %8s\n", "variant", "cpu ms", "p10", "p90");
   for (int k = 0; k < 2; ++k)
     std::printf("%-26s %8.2f %8.2f %8.2f\n", names[k], median(ms[k]), pct(ms[k], 0.1), pct(ms[k], 0.9));
-  std::printf("roughness / lean, paired: median %.3f, p10 %.3f, p90 %.3f (%zu pairs)\n", median(ratio),
-              pct(ratio, 0.1), pct(ratio, 0.9), ratio.size());
+  std::printf("roughness / lean, paired: median %.3f, p10 %.3f, p90 %.3f (%zu pairs)\n", median(ratio), pct(ratio, 0.1),
+              pct(ratio, 0.9), ratio.size());
+  return true;
+}
+
+// Fractions of 8x8 tiles of the cyclopean specular layer whose specular is flat to within
+// `threshold` (linear radiance; per channel max - min): the tile alone, and with its left and right
+// neighbours. There a per-tile skip of the specular warp (w-bar reaches at most 4 px) could change
+// the specular by at most the threshold.
+bool flatTiles(Device& dev, const GBufferTargets& g, float threshold, double& alone, double& withNeighbours) {
+  std::vector<uint8_t> bytes;
+  FloatImage img;
+  std::string error;
+  if (!readbackImage(dev, g.specular, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) ||
+      !decodeToRgba(g.specular.format, g.width, g.height, bytes, img, error))
+    return false;
+  const uint32_t tx = (g.width + 7) / 8, ty = (g.height + 7) / 8;
+  std::vector<std::array<float, 6>> mm(size_t(tx) * ty, {1e30f, 1e30f, 1e30f, -1e30f, -1e30f, -1e30f});
+  for (uint32_t y = 0; y < g.height; ++y)
+    for (uint32_t x = 0; x < g.width; ++x)
+      for (size_t c = 0; c < 3; ++c) {
+        auto& m = mm[size_t(y / 8) * tx + x / 8];
+        const float v = img.pixels[(size_t(y) * g.width + x) * 4 + c];
+        m[c] = std::min(m[c], v);
+        m[c + 3] = std::max(m[c + 3], v);
+      }
+  size_t n1 = 0, n3 = 0;
+  for (uint32_t j = 0; j < ty; ++j)
+    for (uint32_t i = 0; i < tx; ++i) {
+      float own = 0.0f, window = 0.0f;
+      for (size_t c = 0; c < 3; ++c) {
+        float lo = 1e30f, hi = -1e30f;
+        for (uint32_t k = i > 0 ? i - 1 : 0; k <= std::min(i + 1, tx - 1); ++k) {
+          lo = std::min(lo, mm[size_t(j) * tx + k][c]);
+          hi = std::max(hi, mm[size_t(j) * tx + k][c + 3]);
+        }
+        own = std::max(own, mm[size_t(j) * tx + i][c + 3] - mm[size_t(j) * tx + i][c]);
+        window = std::max(window, hi - lo);
+      }
+      n1 += own < threshold ? 1u : 0u;
+      n3 += window < threshold ? 1u : 0u;
+    }
+  alone = double(n1) / double(mm.size());
+  withNeighbours = double(n3) / double(mm.size());
   return true;
 }
 
@@ -231,6 +275,13 @@ int main(int argc, char** argv) {
       s.form = OutputForm::StereoPair;
       dev->submitAndWait(
           [&](VkCommandBuffer cmd) { renderer->record(cmd, Method::Performance, world, path.yfov, s, error); });
+      // How much a per-tile skip of the specular warp could save: tiles with no visible specular.
+      for (const float threshold : {1.0f / 2048.0f, 1.0f / 256.0f, 1.0f / 32.0f}) {
+        double alone = 0.0, withNeighbours = 0.0;
+        if (ss == 1 && flatTiles(*dev, renderer->cyclopean(1), threshold, alone, withNeighbours))
+          std::printf("frame %d: tiles whose specular is flat to %.5f: %.1f %% (with both neighbours %.1f %%)\n", f,
+                      double(threshold), alone * 100.0, withNeighbours * 100.0);
+      }
     }
     for (int r = 0; r < repeats + 1; ++r) {
       for (size_t k = 0; k < vs.size(); ++k) {
