@@ -302,6 +302,8 @@ inline VariantDesc variantOf(const DispatchDesc& d) {
 /// The planes of a debug-map buffer (DispatchDesc::debugMaps), in buffer order. Each is W_in x H_in
 /// floats, row-major. Centre-view maps (input px): w_c, w_e, w_a, w, wbar_L, wbar_R. Eye samples at
 /// input resolution: hole (1 = filled from the background) and source (the chosen centre-view x).
+/// wbar_L and wbar_R are the maps before their 16-bit storage (the reprojection reads them rounded
+/// to 1/2048 input px).
 enum class DebugPlane : uint32_t {
   Wc = 0,
   We = 1,
