@@ -7,7 +7,7 @@ find_package(glm REQUIRED)
 # The constraint model and its JSON file (no Vulkan objects): shared with tests/demo.
 add_library(luster_demo_constraints STATIC constraints.cpp)
 target_include_directories(luster_demo_constraints PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(luster_demo_constraints PUBLIC luster::passes glm::glm PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(luster_demo_constraints PUBLIC luster::passes glm::glm PRIVATE luster_image_io nlohmann_json::nlohmann_json)
 luster_target_warnings(luster_demo_constraints)
 
 add_executable(luster-demo main.cpp headless.cpp viewer.cpp viewer_ui.cpp viewer_anchors.cpp)

@@ -1,14 +1,13 @@
 #include "constraints.h"
 
+#include "io/image_io.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 namespace luster::demo {
 
@@ -90,20 +89,7 @@ bool loadConstraints(const std::string& path, std::vector<Anchor>& out, std::str
 }
 
 bool saveConstraints(const std::string& path, const std::vector<Anchor>& anchors, std::string& error) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << formatConstraints(anchors);
-    if (!f) {
-      std::remove(tmp.c_str());
-      return error = "could not write " + tmp + ".", false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return error = "could not write " + path + ".", false;
-  }
-  return true;
+  return engine::writeTextAtomic(path, formatConstraints(anchors), error);
 }
 
 std::string defaultConstraintsPath(const std::string& scenePath) {

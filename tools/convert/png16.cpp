@@ -1,11 +1,8 @@
 #include "png16.h"
 
-#include <unistd.h>
+#include "io/image_io.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 
 namespace luster::convert {
 
@@ -88,21 +85,7 @@ bool writePng16(const std::string& path, uint32_t width, uint32_t height, uint32
   chunk(file, "IDAT", z);
   chunk(file, "IEND", {});
 
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  bool ok = f && std::fwrite(file.data(), 1, file.size(), f) == file.size();
-  if (f && std::fclose(f) != 0) ok = false;
-  if (!ok) {
-    error = "Could not write the PNG " + tmp + ": " + std::strerror(errno) + ".";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "Could not rename " + tmp + " to " + path + ": " + std::strerror(errno) + ".";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return engine::writeBytesAtomic(path, file.data(), file.size(), error);
 }
 
 }  // namespace luster::convert
