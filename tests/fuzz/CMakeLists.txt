@@ -45,6 +45,8 @@ luster_fuzz_target(gltf LABEL fuzz LIBS luster_scene)
 luster_fuzz_target(scene_description LABEL fuzz LIBS luster_scene)
 luster_fuzz_target(constraints LABEL fuzz LIBS luster_convert_lib)
 luster_fuzz_target(images LABEL fuzz LIBS luster_convert_lib)
+luster_fuzz_target(layers LABEL fuzz LIBS luster_convert_lib)
+luster_fuzz_target(camera_json LABEL fuzz LIBS luster_convert_lib)
 # Needs a Vulkan device (lavapipe) for its two contexts, hence the gpu label.
 luster_fuzz_target(dispatch LABEL gpu-fuzz LIBS luster_engine luster::passes)
 target_include_directories(fuzz_replay_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/shaders)
@@ -53,4 +55,4 @@ if(LUSTER_FUZZ)
 endif()
 # tinyexr's own leak on a failed LoadEXRImageFromMemory is suppressed by name in
 # tests/sanitizers/lsan.supp, which needs full (slow) unwinding to see that frame.
-set_tests_properties(fuzz_replay.images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+set_tests_properties(fuzz_replay.images fuzz_replay.layers PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")

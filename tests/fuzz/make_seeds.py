@@ -116,7 +116,7 @@ put("images", "grey16.png", png(4, 4, 16, 0, 1))
 put("images", "rgb16.png", png(2, 2, 16, 2, 3))
 
 
-def exr(w, h, channels, zip_=False, half=False):
+def exr(w, h, channels, zip_=False, half=False, value=None):
     def attr(name, typ, data):
         return name.encode() + b"\0" + typ.encode() + b"\0" + struct.pack("<i", len(data)) + data
     ptype = 1 if half else 2  # HALF / FLOAT
@@ -129,8 +129,8 @@ def exr(w, h, channels, zip_=False, half=False):
            attr("screenWindowWidth", "float", struct.pack("<f", 1)) + b"\0")
     def line(y):
         out = b""
-        for ci, _ in enumerate(sorted(channels)):
-            vals = [0.25 * ((x + y + ci) % 4) for x in range(w)]
+        for ci, name in enumerate(sorted(channels)):
+            vals = [value(name, x, y) if value else 0.25 * ((x + y + ci) % 4) for x in range(w)]
             out += b"".join(struct.pack("<e" if half else "<f", v) for v in vals)
         return out
     lines_per_block = 16 if zip_ else 1
@@ -156,6 +156,31 @@ def exr(w, h, channels, zip_=False, half=False):
 put("images", "y_float.exr", exr(3, 2, ["Y"]))
 put("images", "rgb_float_zip.exr", exr(4, 3, ["R", "G", "B"], zip_=True))
 put("images", "rgba_half.exr", exr(2, 2, ["R", "G", "B", "A"], half=True))
+
+# ---- multi-layer EXR (Blender pass names, tools/convert/layers.h) and --camera-json
+def blender_value(name, x, y):
+    if name.endswith("Depth.Z") or name == "Z":
+        return float("inf") if x == 0 and y == 0 else 2.0 + 0.5 * x  # one sky pixel: +inf is allowed
+    if ".Normal." in name:
+        return {"X": 0.0, "Y": 0.0, "Z": 1.0}[name[-1]]
+    return 0.1 + 0.2 * ((x + 2 * y) % 4)
+
+
+def blender(passes, layer="ViewLayer."):
+    names = [layer + p + "." + c for p in passes for c in "RGB"] + [layer + "Depth.Z"]
+    return names
+
+
+put("layers", "blender_minimal.exr", exr(4, 3, blender(["DiffCol", "DiffDir", "GlossCol", "GlossDir"]), zip_=True,
+                                         value=blender_value))
+put("layers", "blender_full_half.exr",
+    exr(3, 2, blender(["DiffCol", "DiffDir", "DiffInd", "GlossCol", "GlossDir", "GlossInd", "Emit"]) +
+        ["ViewLayer.Normal.X", "ViewLayer.Normal.Y", "ViewLayer.Normal.Z"], half=True, value=blender_value))
+put("layers", "no_layer_prefix.exr", exr(2, 2, blender(["DiffCol", "DiffDir", "GlossCol", "GlossDir"], layer=""),
+                                         value=blender_value))
+put("camera_json", "rows.json", json.dumps({"world_to_view": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -3], [0, 0, 0, 1]],
+                                            "hfov_deg": 60}))
+put("camera_json", "flat.json", json.dumps({"world_to_view": [0.9, 0, 0.43, 0, 0, 1, 0, 0, -0.43, 0, 0.9, -5, 0, 0, 0, 1]}))
 
 # ---- dispatch descriptions: the field order fuzz_dispatch.cpp's ByteReader reads
 def dispatch(flags, ss, form, w, h, conv, constraints, mode, spec, enc, dbg=0):

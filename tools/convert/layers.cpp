@@ -211,10 +211,13 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
 
   EXRImage exr;
   InitEXRImage(&exr);
-  if (LoadEXRImageFromFile(&exr, &header, path.c_str(), &err) != TINYEXR_SUCCESS || !exr.images) {
+  const bool loaded = LoadEXRImageFromFile(&exr, &header, path.c_str(), &err) == TINYEXR_SUCCESS;
+  if (!loaded || !exr.images) {
     error = what + " could not be decoded: truncated or corrupt EXR (" + (err ? err : "unknown error") + ").";
     if (err) FreeEXRErrorMessage(err);
-    FreeEXRImage(&exr);
+    // After a failed load tinyexr has already freed the image's planes: FreeEXRImage would free them
+    // again (found by fuzz_layers; tests/sanitizers/lsan.supp notes the small leak this leaves).
+    if (loaded) FreeEXRImage(&exr);
     return false;
   }
   const uint32_t W = uint32_t(w), H = uint32_t(h);
