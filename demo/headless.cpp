@@ -9,6 +9,7 @@
 #include <luster/display.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -114,6 +115,12 @@ bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options
   return true;
 }
 
+std::string shortNumber(float v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.6g", double(v));
+  return b;
+}
+
 }  // namespace
 
 int runHeadless(const Options& o) {
@@ -156,23 +163,54 @@ int runHeadless(const Options& o) {
     debug = engine::createBuffer(*dev, debugMapsSize(o.width * ss, o.height * ss), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                  true);
   }
-  std::vector<double> frameMs, passMs;
+  // The rig: each frame's depth (copied in its command buffer) sets the next frame's rig; frame 0's
+  // comes from a G-buffer of its own view rendered first (auto only).
+  auto rig = engine::RigController::create(*dev, o.width * o.stereo.supersample, o.rig.mode, o.rig.budget,
+                                           o.stereo.rig, error);
+  if (!rig) {
+    std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+    return 1;
+  }
+  const float hfov = engine::horizontalFov(path.yfov, o.width, o.height);
+  std::vector<engine::RigFrameRecord> rigFrames;
+  std::vector<double> frameMs, passMs, rigMs;
   int status = 0;
+  if (o.rig.mode == engine::RigMode::Auto && o.frames > 0) {
+    bool recorded = true;
+    const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
+      recorded = renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo,
+                                  error);
+      rig->record(cmd, renderer->lastDepth());
+    });
+    if (!recorded || wall < 0.0) {
+      std::fprintf(stderr, "luster-demo: %s\n", error.empty() ? "the rig's first measurement failed." : error.c_str());
+      return 1;
+    }
+    rig->prime(renderer->nearPlane(), hfov);
+  }
   for (int f = 0; f < o.frames && status == 0; ++f) {
     const bool last = f == o.frames - 1;
     const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
     const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = o.stereo;
+    s.rig = rig->rig();
     s.debugMaps = last ? debug.buffer : VK_NULL_HANDLE;
     bool recorded = true;
-    const double wall = dev->submitAndWait(
-        [&](VkCommandBuffer cmd) { recorded = renderer->record(cmd, o.method, world, path.yfov, s, error); });
+    const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
+      recorded = renderer->record(cmd, o.method, world, path.yfov, s, error);
+      if (recorded) rig->record(cmd, renderer->lastDepth());
+    });
     if (!recorded || wall < 0.0) {
       if (error.empty()) error = "the frame's submit failed.";
       status = 1;
       break;
     }
     frameMs.push_back(wall);
+    const engine::RigValues used = rig->state().values;
+    const auto rigStart = std::chrono::steady_clock::now();
+    rig->update(renderer->nearPlane(), hfov);  // this frame's depth -> the next frame's rig
+    rigMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rigStart).count());
+    rigFrames.push_back(engine::frameRecord(used, rig->state().range, o.width, hfov));
     engine::PassTimes pt;
     if (renderer->passTimes(pt)) passMs.push_back(pt.total);
     if (!(last || f % o.pngEvery == 0)) continue;
@@ -203,19 +241,23 @@ int runHeadless(const Options& o) {
   }
   std::printf("\n");
   if (status == 0) {
-    char summary[640];
+    char summary[1200];
     std::snprintf(summary, sizeof(summary),
                   "%s on %s, %ux%u per eye, %zu frames: frame wall ms (G-buffer + stereo passes, submit+wait) "
-                  "median %.2f p10 %.2f p90 %.2f; luster::passes GPU ms median %.2f; %zu loader warnings\n",
+                  "median %.2f p10 %.2f p90 %.2f; luster::passes GPU ms median %.2f; %zu loader warnings\n%s; "
+                  "measurement on the host %.3f ms median\n",
                   scene.name.c_str(), dev->name().c_str(), o.width, o.height, frameMs.size(), percentile(frameMs, 0.5),
-                  percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5), warningCount);
+                  percentile(frameMs, 0.1), percentile(frameMs, 0.9), percentile(passMs, 0.5), warningCount,
+                  engine::rigSummary(o.rig, rigFrames).c_str(), percentile(rigMs, 0.5));
     std::string json = "{\n  \"device\": \"" + dev->name() + "\",\n  \"scene\": \"" + scene.name + "\",\n";
     json += "  \"width\": " + std::to_string(o.width) + ",\n  \"height\": " + std::to_string(o.height) + ",\n";
     json += "  \"frames\": " + std::to_string(frameMs.size()) +
             ",\n  \"frame_ms\": {\"median\": " + std::to_string(percentile(frameMs, 0.5)) +
             ", \"p10\": " + std::to_string(percentile(frameMs, 0.1)) +
             ", \"p90\": " + std::to_string(percentile(frameMs, 0.9)) +
-            "},\n  \"passes_ms_median\": " + std::to_string(percentile(passMs, 0.5)) + "\n}\n";
+            "},\n  \"passes_ms_median\": " + std::to_string(percentile(passMs, 0.5)) +
+            ",\n  \"near_plane\": " + shortNumber(renderer->nearPlane()) +
+            ",\n  \"rig\": " + engine::rigJson(o.rig, rigFrames, "  ") + "\n}\n";
     std::fputs(summary, stdout);
     if (!engine::writeTextAtomic((fs::path(o.out) / "frametimes.json").string(), json, error) ||
         !engine::writeTextAtomic((fs::path(o.out) / "summary.txt").string(), summary, error)) {

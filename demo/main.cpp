@@ -26,8 +26,14 @@ const char* kHelp =
     "  --steps N               search steps (default 8)\n"
     "  --specular on-surface|microdisparity  (default microdisparity)\n"
     "  --supersample 1|2       render the cyclopean view at 2x2 and filter in the pass (default 1)\n"
-    "  --interaxial B          eye separation, scene units (default 0.065)\n"
-    "  --zero-parallax Z       zero-parallax distance, scene units (default 3)\n"
+    "  --rig auto|manual       stereo rig: auto (default) sets the zero-parallax distance and interaxial from\n"
+    "                          each frame's depth range within the comfort budget; manual uses the two below\n"
+    "  --comfort-crossed PCT   auto rig: largest crossed (in front of the screen) parallax, % of the image\n"
+    "                          width (default 2, in (0, 10])\n"
+    "  --comfort-uncrossed PCT auto rig: largest uncrossed (behind the screen, sky included) parallax, % of the\n"
+    "                          width (default 1, in (0, 10])\n"
+    "  --interaxial B          manual rig: eye separation, scene units (default 0.065); implies --rig manual\n"
+    "  --zero-parallax Z       manual rig: zero-parallax distance, scene units (default 3); implies --rig manual\n"
     "  --wb PX --cmax C --edge-threshold T   microdisparity settings (defaults 1.5, 0.03, 0.02)\n"
     "  --gloss                 hand the G-buffer's roughness to the passes: glossiness term w_g\n"
     "  --gloss-roughness R --gloss-floor F   its knee and floor (defaults 0.3, 0.25)\n"
@@ -159,8 +165,21 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
         return error = "--specular must be on-surface or microdisparity, not '" + m + "'.", false;
     } else if (a == "--interaxial") {
       if (!number(o.stereo.rig.interaxial, 0.0f, 1e6f)) return false;
+      o.rig.manualGiven = true;
     } else if (a == "--zero-parallax") {
       if (!number(o.stereo.rig.zeroParallaxDistance, 1e-6f, 1e9f)) return false;
+      o.rig.manualGiven = true;
+    } else if (a == "--rig") {
+      if (!value()) return false;
+      if (!engine::parseRigMode(v, o.rig.mode))
+        return error = "--rig must be auto or manual, not '" + std::string(v) + "'.", false;
+      o.rig.modeGiven = true;
+    } else if (a == "--comfort-crossed" || a == "--comfort-uncrossed") {
+      if (!value()) return false;
+      float& pct = a == "--comfort-crossed" ? o.rig.budget.crossedPercent : o.rig.budget.uncrossedPercent;
+      if (!parseFloat(v, pct))
+        return error = a + " must be a number (percent of the image width), not '" + std::string(v) + "'.", false;
+      o.rig.budgetGiven = true;
     } else if (a == "--wb") {
       if (!number(o.stereo.rig.microdisparity.wb, 0.0f, kMaxShiftPx)) return false;
     } else if (a == "--cmax") {
@@ -223,6 +242,10 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       error = "unknown option '" + a + "' (see --help).";
       return false;
     }
+  }
+  if (!engine::resolveRigOptions(o.rig, error)) {
+    error += ".";
+    return false;
   }
   return true;
 }

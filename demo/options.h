@@ -1,6 +1,7 @@
 // luster-demo's command line.
 #pragma once
 
+#include "stereo/rig_controller.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -18,7 +19,8 @@ struct Options {
   engine::DevicePreference device = engine::DevicePreference::Auto;
   float exposure = 1.0f;
   engine::Method method = engine::Method::Performance;
-  engine::StereoSettings stereo;
+  engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (and Auto's microdisparity settings)
+  engine::RigOptions rig;         ///< --rig, --comfort-*: auto (default) or manual
   int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.

@@ -13,6 +13,12 @@ void TextureTransform::rows(glm::vec3& row0, glm::vec3& row1) const {
   row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
 }
 
+float Scene::nearPlane() const {
+  const float diagonal = glm::length(boundsMax - boundsMin);
+  const float n = kNearPlaneOfDiagonal * diagonal;
+  return std::isfinite(n) && n > 0.0f ? n : kDefaultNearPlane;
+}
+
 void Scene::updateBounds() {
   glm::vec3 lo(std::numeric_limits<float>::max());
   glm::vec3 hi(-std::numeric_limits<float>::max());

@@ -110,6 +110,11 @@ struct Camera {
   std::string name;
 };
 
+/// The near plane as a fraction of the scene's bounding-box diagonal (Scene::nearPlane).
+inline constexpr float kNearPlaneOfDiagonal = 1e-4f;
+/// The near plane of a scene without extent (no geometry, or a single point).
+inline constexpr float kDefaultNearPlane = 0.05f;
+
 struct Scene {
   std::string name;
   std::vector<Mesh> meshes;
@@ -123,6 +128,12 @@ struct Scene {
 
   /// Recomputes boundsMin/boundsMax from the instances' mesh bounds.
   void updateBounds();
+  /// The near plane every renderer of this scene uses: kNearPlaneOfDiagonal x the bounds'
+  /// diagonal (scale-invariant), kDefaultNearPlane for empty or degenerate bounds. With the
+  /// reversed-Z infinite projection (engine/stereo.h) float depth keeps its relative precision at
+  /// any distance, so a near plane far in front of any geometry costs nothing; the far plane is at
+  /// infinity (docs/stereo.md, "Near plane").
+  float nearPlane() const;
   size_t triangleCount() const;
 };
 

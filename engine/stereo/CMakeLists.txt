@@ -3,6 +3,8 @@
 add_library(luster_stereo STATIC
   frame_runner.cpp
   stereo_renderer.cpp
+  auto_rig.cpp
+  rig_controller.cpp
   peer_reproject.cpp
   peer_reference.cpp
 )

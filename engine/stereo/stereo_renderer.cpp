@@ -26,6 +26,8 @@ ImageRef ref(const Image& img) { return {img.view, img.format, img.width, img.he
 struct StereoRenderer::Impl {
   Device* device = nullptr;
   uint32_t width = 0, height = 0;
+  float znear = kDefaultNearPlane;
+  const Image* lastDepth = nullptr;
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
   GBufferTargets eyes[2];
@@ -162,6 +164,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   m.device = &device;
   m.width = width;
   m.height = height;
+  m.znear = scene.nearPlane();
   m.gbuffer = GBufferPass::create(device, scene, error);
   if (!m.gbuffer) return nullptr;
   for (int e = 0; e < 2; ++e) m.eyes[e] = m.gbuffer->createTargets(width, height);
@@ -263,6 +266,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   if (method == Method::TwoViewRender || method == Method::OneViewGBuffer) {
     if (method == Method::OneViewGBuffer) {
       m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye});
+      m.lastDepth = &m.centreTargets(1).depth;
       return true;  // the layers keep what they held: only the raster is measured
     }
     if (s.form != OutputForm::StereoPair) {
@@ -276,17 +280,20 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       // recordForward orders the layer after the barrier above and hands it to every reader.
       if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error)) return false;
     }
+    m.lastDepth = &m.eyes[0].depth;
     return true;
   }
   if (method == Method::PeerCryEngine || method == Method::PeerInsomniac16) {
     if (!m.recordPeer(cmd, method == Method::PeerCryEngine ? PeerKind::CryEngine : PeerKind::Insomniac16, view, proj,
                       centreEye, s, error))
       return false;
+    m.lastDepth = &m.centreTargets(1).depth;
   } else if (method == Method::Performance || method == Method::Identity) {
     const bool identity = method == Method::Identity;
     const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
     m.gbuffer->record(cmd, t, {view, proj, centreEye});
+    m.lastDepth = &t.depth;
     DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
     d.supersample = ss;
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
@@ -312,6 +319,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
       GBufferTargets& t = m.eyeTargets(e, s.supersample);
       m.gbuffer->record(cmd, t, {ev, ep, shading});
+      if (e == 0) m.lastDepth = &t.depth;
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
@@ -392,8 +400,10 @@ GBufferTargets& StereoRenderer::eyeTargets(int eye, uint32_t supersample) {
   return impl_->eyeTargets(eye, supersample);
 }
 glm::mat4 StereoRenderer::projection(float yfov) const {
-  return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), kNearPlane);
+  return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), impl_->znear);
 }
+float StereoRenderer::nearPlane() const { return impl_->znear; }
+const Image* StereoRenderer::lastDepth() const { return impl_->lastDepth; }
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
 uint32_t StereoRenderer::width() const { return impl_->width; }
 uint32_t StereoRenderer::height() const { return impl_->height; }

@@ -100,9 +100,14 @@ class StereoRenderer {
   /// `supersample` (1 or 4): s*W x s*H, depth = near / distance (reversed Z, see projection()).
   GBufferTargets& eyeTargets(int eye, uint32_t supersample);
   /// The centre camera's projection for field of view `yfov` (perspectiveReversedZ, near plane
-  /// kNearPlane), the one record() uses.
+  /// nearPlane()), the one record() uses.
   glm::mat4 projection(float yfov) const;
-  static constexpr float kNearPlane = 0.05f;
+  /// The near plane of every projection: the scene's (Scene::nearPlane, from its bounds).
+  float nearPlane() const;
+  /// The depth target of the last frame (the cyclopean G-buffer's, or the left eye's for the
+  /// two-view methods: parallel eyes see the same view distance), for the automatic rig's
+  /// measurement (RigController). SHADER_READ_ONLY_OPTIMAL after record(); null before a frame.
+  const Image* lastDepth() const;
   /// Reads back the four layers as RGBA float (after the command buffer completed).
   bool readLayers(std::vector<float> out[4]);
   /// Reads the per-pass timestamps of the last frame that dispatched the library.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "scene/scene.h"
+#include "stereo/rig_controller.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -19,7 +20,8 @@ struct Options {
   engine::DevicePreference device = engine::DevicePreference::Auto;
   bool quick = false;   ///< fewer methods (one search step count, no supersampling of search)
   int imageFrame = -1;  ///< frame whose stereo images are written (-1: the middle error frame)
-  engine::StereoRig rig;
+  engine::StereoRig rig;          ///< the manual rig (its microdisparity settings are used in both modes)
+  engine::RigOptions rigOptions;  ///< --rig (default auto), --comfort-crossed, --comfort-uncrossed
 };
 
 /// One method of the benchmark: a reference or a performance-path setting.
@@ -98,7 +100,22 @@ struct Report {
   double passesOverGBuffer = 0;
   /// PSNR(dibr-exact-on-surface) - PSNR(peer-cryengine), whole image, same reference (NaN: either missing).
   double exactGainOverCryengineDb = 0, exactGainOverCryengineEdgeDb = 0;  ///< whole image, edge band
+  /// The rig of every walkthrough frame (planRig), the same for every method of that frame, and
+  /// the parallax it gave on that frame's cyclopean depth.
+  engine::RigOptions rig;
+  std::vector<engine::RigFrameRecord> rigFrames;
+  float nearPlane = 0;
+  double rigMeasureMs = 0;  ///< median host time of one measurement + rig update
 };
+
+/// Fills report.rigFrames: frame by frame along the walkthrough, the cyclopean G-buffer
+/// (one-view-gbuffer) and the depth copy of the automatic rig; frame f's rig comes from frame f-1's
+/// depth (frame 0's from its own), as in luster-demo. With --rig manual every frame has the manual
+/// rig and the parallax is only measured.
+bool planRig(const Options& o, engine::Device& device, engine::StereoRenderer& renderer,
+             const engine::CameraPath& path, Report& report, std::string& error);
+/// The rig of walkthrough frame f: o.rig with that frame's interaxial and zero-parallax distance.
+engine::StereoRig rigOfFrame(const Options& o, const Report& report, int f);
 
 std::vector<MethodSpec> methodList(const Options& o);
 /// Appends the peer methods (role "peer", tools/bench/peers.cpp) to `list`.

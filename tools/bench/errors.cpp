@@ -38,7 +38,8 @@ struct EyeRegions {
   size_t bandCount = 0;
 };
 
-bool readDepthQ(engine::Device& dev, const engine::Image& depth, std::vector<float>& q, std::string& error) {
+bool readDepthQ(engine::Device& dev, const engine::Image& depth, float znear, std::vector<float>& q,
+                std::string& error) {
   std::vector<uint8_t> bytes;
   if (!readbackImage(dev, depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes)) {
     error = "reading back a depth target failed";
@@ -52,7 +53,7 @@ bool readDepthQ(engine::Device& dev, const engine::Image& depth, std::vector<flo
   q.resize(n);
   std::memcpy(q.data(), bytes.data(), n * sizeof(float));
   // Reversed-Z depth is near / distance: q = 1 / distance (0 for the sky).
-  for (float& v : q) v /= engine::StereoRenderer::kNearPlane;
+  for (float& v : q) v /= znear;
   return true;
 }
 
@@ -93,12 +94,22 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
     refOf[m.spec.name] = {def, aa ? std::string() : own};
   }
   const glm::mat4 proj = renderer.projection(path.yfov);
-  metrics::DisparityModel model;
-  model.scale = proj[0][0] * float(W) * 0.5f * o.rig.interaxial * 0.5f;
-  model.qZeroParallax = 1.0f / o.rig.zeroParallaxDistance;
+  auto modelOf = [&](int f) {  // the disparity of frame f's rig
+    const engine::StereoRig rig = rigOfFrame(o, report, f);
+    metrics::DisparityModel model;
+    model.scale = proj[0][0] * float(W) * 0.5f * rig.interaxial * 0.5f;
+    model.qZeroParallax = 1.0f / rig.zeroParallaxDistance;
+    return model;
+  };
+  const float znear = renderer.nearPlane();
 
-  auto render = [&](MethodResult& m, const glm::mat4& world, VkBuffer debug, bool layers) {
+  auto render = [&](MethodResult& m, int frame, VkBuffer debug, bool layers) {
+    const float t = o.frames == 1 ? 0.0f : float(frame) / float(o.frames - 1);
+    const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = m.spec.settings;
+    const engine::StereoRig rig = rigOfFrame(o, report, frame);
+    s.rig.interaxial = rig.interaxial;
+    s.rig.zeroParallaxDistance = rig.zeroParallaxDistance;
     s.debugMaps = debug;
     s.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
     bool ok = true;
@@ -107,11 +118,11 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
     return ok && wall >= 0.0 ? wall : -1.0;
   };
   // Renders m at `world` and reads its images back into l (composites only for the baseline).
-  auto renderRead = [&](MethodResult& m, const glm::mat4& world, VkBuffer debug, Layers& l) {
+  auto renderRead = [&](MethodResult& m, int frame, VkBuffer debug, Layers& l) {
     const bool baseline = m.spec.role == "baseline";
     l.w = W;
     l.h = H;
-    const double wall = render(m, world, debug, !baseline);
+    const double wall = render(m, frame, debug, !baseline);
     if (wall < 0.0 || !renderer.readLayers(l.data)) return -1.0;
     if (baseline) {
       l.buildFromComposites();
@@ -129,12 +140,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
   Samples samples;
   const fs::path dir = fs::path(o.out) / "images";
   fs::create_directories(dir);
-  auto worldAt = [&](int f) {
-    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
-    return path.at(t).world();
-  };
   for (int f : errorFrames) {
-    const glm::mat4 world = worldAt(f);
+    const metrics::DisparityModel model = modelOf(f);
     // The frame before (after, for frame 0) for the temporal error; none in a 1-frame run.
     const int prev = f > 0 ? f - 1 : (o.frames > 1 ? 1 : -1);
     std::map<std::string, Layers> refs, refsPrev;
@@ -144,8 +151,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
     std::vector<float> centreQ;
     for (MethodResult& m : report.methods) {
       if (m.spec.method != engine::Method::OneViewGBuffer) continue;
-      if (render(m, world, VK_NULL_HANDLE, false) < 0.0 ||
-          !readDepthQ(dev, renderer.cyclopean(1).depth, centreQ, error))
+      if (render(m, f, VK_NULL_HANDLE, false) < 0.0 ||
+          !readDepthQ(dev, renderer.cyclopean(1).depth, znear, centreQ, error))
         return false;
       break;
     }
@@ -153,7 +160,7 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
       if (!m.spec.isReference) continue;
       std::printf("\r  errors frame %d  %-36s", f, m.spec.name.c_str());
       std::fflush(stdout);
-      const double wall = renderRead(m, world, VK_NULL_HANDLE, refs[m.spec.name]);
+      const double wall = renderRead(m, f, VK_NULL_HANDLE, refs[m.spec.name]);
       if (wall < 0.0) return false;
       if (!m.spec.timed) m.frameMs.push_back(wall);
       const uint32_t ss = m.spec.settings.supersample;
@@ -161,7 +168,7 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
         // Every two-view reference renders the same eye geometry: the regions come from the first.
         for (int e = 0; e < 2; ++e) {
           std::vector<float> q;
-          if (!readDepthQ(dev, renderer.eyeTargets(e, ss).depth, q, error)) return false;
+          if (!readDepthQ(dev, renderer.eyeTargets(e, ss).depth, znear, q, error)) return false;
           const metrics::RegionDepth d = metrics::reduceDepth(q, W, H, ss);
           EyeRegions& r = regions[e];
           r.band = metrics::edgeBandMask(d);
@@ -175,7 +182,7 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
           writeRegionImage(dir / "regions_L.png", refs[m.spec.name].disp(0), regions[0].band, regions[0].disocclusion,
                            regions[0].thin);
       }
-      if (prev >= 0 && renderRead(m, worldAt(prev), VK_NULL_HANDLE, refsPrev[m.spec.name]) < 0.0) return false;
+      if (prev >= 0 && renderRead(m, prev, VK_NULL_HANDLE, refsPrev[m.spec.name]) < 0.0) return false;
     }
     for (MethodResult& m : report.methods) {
       if (m.spec.role == "component") continue;
@@ -193,8 +200,8 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
         lPrev = &refsPrev[m.spec.name];
       } else {
         // The frame before first, so that the cyclopean G-buffer read below is frame f's.
-        if (prev >= 0 && renderRead(m, worldAt(prev), VK_NULL_HANDLE, ownPrev) < 0.0) return false;
-        if (renderRead(m, world, micro ? debug.buffer : VK_NULL_HANDLE, own) < 0.0) return false;
+        if (prev >= 0 && renderRead(m, prev, VK_NULL_HANDLE, ownPrev) < 0.0) return false;
+        if (renderRead(m, f, micro ? debug.buffer : VK_NULL_HANDLE, own) < 0.0) return false;
       }
       auto& smp = samples[m.spec.name];
       const Layers* phys =

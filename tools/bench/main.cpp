@@ -18,8 +18,12 @@ const char* kHelp =
     "  --image-frame N     frame whose stereo images and heat maps are written (default: middle error frame)\n"
     "  --out DIR           output folder (default out/bench): bench.json, bench.csv, speed_vs_error.svg, images/\n"
     "  --device cpu|gpu    lavapipe or a GPU (default: $LUSTER_DEVICE, else a GPU if any)\n"
-    "  --interaxial B      eye separation in scene units (default 0.065)\n"
-    "  --zero-parallax Z   zero-parallax distance (default 3)\n"
+    "  --rig auto|manual   stereo rig (default auto: zero parallax and interaxial per frame from the depth range\n"
+    "                      within the comfort budget, the same for every method of a frame; docs/stereo.md)\n"
+    "  --comfort-crossed PCT    auto rig: largest crossed parallax, % of the width (default 2, in (0, 10])\n"
+    "  --comfort-uncrossed PCT  auto rig: largest uncrossed parallax, % of the width (default 1, in (0, 10])\n"
+    "  --interaxial B      manual rig: eye separation in scene units (default 0.065); implies --rig manual\n"
+    "  --zero-parallax Z   manual rig: zero-parallax distance (default 3); implies --rig manual\n"
     "  --quick             fewer methods (fast, search8, exact; ss2 only for exact)\n";
 
 bool toInt(const char* s, int lo, int hi, int& out) {
@@ -79,9 +83,25 @@ int main(int argc, char** argv) {
       if (!e || *e || !std::isfinite(f) || f < 0.0f || (a == "--zero-parallax" && f <= 0.0f))
         return fail(a + " must be a finite number (>= 0; zero-parallax > 0)");
       (a == "--interaxial" ? o.rig.interaxial : o.rig.zeroParallaxDistance) = f;
+      o.rigOptions.manualGiven = true;
+    } else if (a == "--rig") {
+      if (!luster::engine::parseRigMode(v, o.rigOptions.mode))
+        return fail("--rig must be auto or manual, not '" + std::string(v) + "'");
+      o.rigOptions.modeGiven = true;
+    } else if (a == "--comfort-crossed" || a == "--comfort-uncrossed") {
+      char* e = nullptr;
+      const float f = std::strtof(v, &e);
+      if (!e || *e || e == v) return fail(a + " must be a number (percent of the image width), not '" + v + "'");
+      (a == "--comfort-crossed" ? o.rigOptions.budget.crossedPercent : o.rigOptions.budget.uncrossedPercent) = f;
+      o.rigOptions.budgetGiven = true;
     } else {
       return fail("unknown option '" + a + "' (see --help)");
     }
+  }
+  std::string rigError;
+  if (!luster::engine::resolveRigOptions(o.rigOptions, rigError)) {
+    std::fprintf(stderr, "luster-bench: %s\n", rigError.c_str());
+    return 2;
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);

@@ -46,7 +46,9 @@ std::string statsJson(const std::vector<double>& v) {
 std::string json(const Report& r) {
   std::ostringstream o;
   o << "{\n  \"device\": " << quoted(r.device) << ",\n  \"width\": " << r.width << ",\n  \"height\": " << r.height
-    << ",\n  \"frames\": " << r.frames << ",\n  \"scene\": " << quoted(r.scene) << ",\n  \"methods\": [\n";
+    << ",\n  \"frames\": " << r.frames << ",\n  \"scene\": " << quoted(r.scene)
+    << ",\n  \"near_plane\": " << r.nearPlane << ",\n  \"rig_measure_ms\": " << num(r.rigMeasureMs)
+    << ",\n  \"rig\": " << engine::rigJson(r.rig, r.rigFrames, "  ") << ",\n  \"methods\": [\n";
   for (size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];
     const ErrorSummary& e = m.error;
@@ -232,6 +234,8 @@ std::string markdown(const Report& r) {
     << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2)
     << ", exact_gain_over_cryengine_db = " << f(r.exactGainOverCryengineDb, 2) << " dB (edge band "
     << f(r.exactGainOverCryengineEdgeDb, 2) << " dB).\n\n";
+  o << "Stereo rig: " << engine::rigSummary(r.rig, r.rigFrames) << " (every method of a frame has that frame's rig; "
+    << "near plane " << r.nearPlane << ").\n\n";
   o << "Errors against the 4x4 anti-aliased reference of the method's highlight model (`error.reference`); "
        "`vs 1-spp dB`: the composite against the 1-spp reference (`error.aliased`). Frame times marked * are the "
        "error-frame renders of the anti-aliased references (not in the rotation).\n\n";

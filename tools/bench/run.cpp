@@ -10,6 +10,7 @@
 #include "scene/scene_description.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -108,6 +109,45 @@ std::vector<MethodSpec> methodList(const Options& o) {
   return list;
 }
 
+bool planRig(const Options& o, engine::Device& dev, engine::StereoRenderer& renderer, const engine::CameraPath& path,
+             Report& report, std::string& error) {
+  auto rig = engine::RigController::create(dev, o.width, o.rigOptions.mode, o.rigOptions.budget, o.rig, error);
+  if (!rig) return false;
+  const float hfov = engine::horizontalFov(path.yfov, o.width, o.height);
+  report.rig = o.rigOptions;
+  report.nearPlane = renderer.nearPlane();
+  report.rigFrames.clear();
+  std::vector<double> hostMs;
+  for (int f = 0; f < o.frames; ++f) {
+    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
+    bool ok = true;
+    const double wall = dev.submitAndWait([&](VkCommandBuffer cmd) {
+      ok = renderer.record(cmd, engine::Method::OneViewGBuffer, path.at(t).world(), path.yfov, {}, error);
+      if (ok) rig->record(cmd, renderer.lastDepth());
+    });
+    if (!ok || wall < 0.0) return false;
+    const auto start = std::chrono::steady_clock::now();
+    if (f == 0) rig->prime(renderer.nearPlane(), hfov);  // frame 0: from its own depth
+    const engine::RigValues used = rig->state().values;
+    if (f > 0) rig->update(renderer.nearPlane(), hfov);  // frame f's depth measured, for frame f + 1
+    hostMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    report.rigFrames.push_back(engine::frameRecord(used, rig->state().range, o.width, hfov));
+    // The smoother stepped on frame f's depth after `used` was taken: frame f + 1 gets the new value.
+  }
+  report.rigMeasureMs = stats(hostMs).median;
+  std::printf("luster-bench: %s\n", engine::rigSummary(report.rig, report.rigFrames).c_str());
+  return true;
+}
+
+engine::StereoRig rigOfFrame(const Options& o, const Report& r, int f) {
+  engine::StereoRig rig = o.rig;
+  if (f >= 0 && size_t(f) < r.rigFrames.size()) {
+    rig.interaxial = r.rigFrames[size_t(f)].rig.interaxial;
+    rig.zeroParallaxDistance = r.rigFrames[size_t(f)].rig.zeroParallax;
+  }
+  return rig;
+}
+
 bool run(const Options& o, Report& report, std::string& error) {
   engine::Scene scene;
   engine::CameraPath path;
@@ -135,8 +175,12 @@ bool run(const Options& o, Report& report, std::string& error) {
 
   // Timing renders the composites (StereoPair: what an engine presents); error frames render the
   // four layers so that diffuse and specular can be compared separately.
-  auto render = [&](MethodResult& m, const glm::mat4& world, VkBuffer debug, bool layers) {
+  if (!planRig(o, *dev, *renderer, path, report, error)) return false;
+  auto render = [&](MethodResult& m, int frame, const glm::mat4& world, VkBuffer debug, bool layers) {
     engine::StereoSettings s = m.spec.settings;
+    const engine::StereoRig rig = rigOfFrame(o, report, frame);
+    s.rig.interaxial = rig.interaxial;
+    s.rig.zeroParallaxDistance = rig.zeroParallaxDistance;
     s.debugMaps = debug;
     s.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
     bool ok = true;
@@ -155,7 +199,7 @@ bool run(const Options& o, Report& report, std::string& error) {
     const glm::mat4 world = path.at(t).world();
     for (size_t k = 0; k < timed.size(); ++k) {
       MethodResult& m = report.methods[timed[(k + size_t(f)) % timed.size()]];
-      const double wall = render(m, world, VK_NULL_HANDLE, false);
+      const double wall = render(m, f, world, VK_NULL_HANDLE, false);
       if (wall < 0.0) return false;
       if (f == 0 && o.frames > 1) continue;  // the first frame compiles pipelines: not timed
       m.frameMs.push_back(wall);

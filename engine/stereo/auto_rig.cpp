@@ -1,0 +1,109 @@
+#include "stereo/auto_rig.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <limits>
+
+namespace luster::engine {
+namespace {
+
+std::string budgetError(const char* which, float v) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "the %s comfort budget (--comfort-%s) must be in (0, %g] %% of the image width, not %g",
+                which, which, double(kMaxComfortPercent), double(v));
+  return buf;
+}
+
+// The element at fraction p of the sorted order (nearest rank), reordering v.
+float quantile(std::vector<float>& v, float p) {
+  const size_t k = std::min(v.size() - 1, size_t(std::floor(p * float(v.size() - 1) + 0.5f)));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+float moveTowards(float current, float target, float rate, float maxLogStep) {
+  const float lc = std::log(current), lt = std::log(target);
+  const float step = std::clamp(rate * (lt - lc), -maxLogStep, maxLogStep);
+  return std::exp(lc + step);
+}
+
+}  // namespace
+
+std::string validateBudget(const ComfortBudget& b) {
+  auto ok = [](float v) { return std::isfinite(v) && v > 0.0f && v <= kMaxComfortPercent; };
+  if (!ok(b.crossedPercent)) return budgetError("crossed", b.crossedPercent);
+  if (!ok(b.uncrossedPercent)) return budgetError("uncrossed", b.uncrossedPercent);
+  return {};
+}
+
+DepthRange measureDepthRange(const DepthSamples& s, float znear, uint32_t columnStride) {
+  DepthRange r;
+  if (s.width == 0 || s.rows == 0 || s.depth.size() < size_t(s.width) * s.rows || !(znear > 0.0f)) return r;
+  columnStride = std::max(1u, columnStride);
+  // Work in q = depth = znear / z (nearer = larger); the order in z is the reverse.
+  std::vector<float> all, centre;
+  all.reserve(size_t(s.width / columnStride + 1) * s.rows);
+  size_t total = 0;
+  const float lo = 0.5f - 0.5f * kCentralRegion, hi = 0.5f + 0.5f * kCentralRegion;
+  for (uint32_t y = 0; y < s.rows; ++y) {
+    const float fy = (float(y) + 0.5f) / float(s.rows);
+    const bool centralRow = fy >= lo && fy <= hi;
+    for (uint32_t x = 0; x < s.width; x += columnStride) {
+      ++total;
+      const float q = s.depth[size_t(y) * s.width + x];
+      if (!std::isfinite(q) || !(q > 0.0f)) continue;  // sky (0) or a non-finite depth (the far plane)
+      all.push_back(q);
+      const float fx = (float(x) + 0.5f) / float(s.width);
+      if (centralRow && fx >= lo && fx <= hi) centre.push_back(q);
+    }
+  }
+  if (all.empty()) return r;
+  r.valid = true;
+  r.skyFraction = float(total - all.size()) / float(total);
+  const float qNear = quantile(all, 1.0f - kRangePercentile);
+  const float qFar = quantile(all, kRangePercentile);
+  const float qSubject = quantile(centre.empty() ? all : centre, 0.5f);
+  r.nearZ = znear / qNear;
+  r.farZ = r.skyFraction > kSkyFraction ? std::numeric_limits<float>::infinity() : znear / qFar;
+  r.subjectZ = znear / qSubject;
+  r.nearestZ = znear / *std::max_element(all.begin(), all.end());
+  r.farthestZ = all.size() < total ? std::numeric_limits<float>::infinity()
+                                   : znear / *std::min_element(all.begin(), all.end());
+  return r;
+}
+
+RigValues solveRig(const DepthRange& range, float hfov, const ComfortBudget& budget) {
+  RigValues v;
+  const float zc = std::clamp(range.subjectZ, range.nearZ, std::max(range.nearZ, range.farZ));
+  const float t = std::tan(0.5f * hfov);
+  const float crossed = 2.0f * t * budget.crossedPercent * 0.01f;
+  const float uncrossed = 2.0f * t * budget.uncrossedPercent * 0.01f;
+  float b = kMaxInteraxialOverZc * zc;
+  const float nearSpan = 1.0f / range.nearZ - 1.0f / zc;  // >= 0
+  const float farSpan = 1.0f / zc - 1.0f / range.farZ;    // >= 0 (1/inf = 0)
+  if (nearSpan > 0.0f) b = std::min(b, crossed / nearSpan);
+  if (farSpan > 0.0f) b = std::min(b, uncrossed / farSpan);
+  v.interaxial = b;
+  v.zeroParallax = zc;
+  return v;
+}
+
+float parallaxPx(const RigValues& rig, float z, float focalPx) {
+  return focalPx * rig.interaxial * (1.0f / z - 1.0f / rig.zeroParallax);
+}
+
+RigValues RigSmoother::step(const RigValues& target) {
+  if (!primed_) {
+    primed_ = true;
+    current_ = target;
+    return current_;
+  }
+  const bool shrink = target.interaxial < current_.interaxial;
+  current_.interaxial = moveTowards(current_.interaxial, target.interaxial, shrink ? shrinkRate : rate,
+                                    shrink ? maxLogShrink : maxLogStep);
+  current_.zeroParallax = moveTowards(current_.zeroParallax, target.zeroParallax, rate, maxLogStep);
+  return current_;
+}
+
+}  // namespace luster::engine

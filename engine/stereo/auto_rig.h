@@ -1,0 +1,105 @@
+// Luster engine: the automatic stereo rig (docs/stereo.md).
+//
+// From the visible depth range of the cyclopean frame, the image width, the horizontal field of
+// view and a comfort budget, solveRig() picks the zero-parallax distance z_c (the screen plane on
+// the subject) and the largest interaxial b that keeps the crossed (near) and the uncrossed (far,
+// up to infinity where the sky shows) screen parallax within the budget. RigSmoother filters the
+// per-frame targets (exponential in log space with a rate limit) so the rig does not pump.
+// Everything here is pure (no Vulkan) and scale-free: scaling every depth by k scales b and z_c by
+// k and leaves every pixel disparity unchanged.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace luster::engine {
+
+/// How the rig is chosen: from the frame (Auto) or as given (Manual: the StereoRig's own numbers).
+enum class RigMode { Auto, Manual };
+
+/// The comfort budget of the automatic rig: the largest screen parallax between the two eyes
+/// (left-eye position minus right-eye position, both eyes together), in percent of the image width.
+struct ComfortBudget {
+  float crossedPercent = 2.0f;    ///< in front of the screen plane (near geometry); (0, 10]
+  float uncrossedPercent = 1.0f;  ///< behind it, up to infinity (far geometry, sky); (0, 10]
+};
+inline constexpr float kMaxComfortPercent = 10.0f;
+
+/// Empty when the budget is valid, else a sentence naming the bad value, e.g.
+/// "the crossed comfort budget (--comfort-crossed) must be in (0, 10] % of the image width, not 12".
+std::string validateBudget(const ComfortBudget& budget);
+
+/// The visible depth range of one frame, view-space distances (scene units).
+struct DepthRange {
+  bool valid = false;   ///< false: no geometry was seen (all sky): the rig keeps its values
+  float nearZ = 0.0f;   ///< a low percentile (kRangePercentile) of the distance of non-sky samples
+  float subjectZ = 0;   ///< the median distance of the non-sky samples of the central region
+  float farZ = 0.0f;    ///< a high percentile of the distance, or +infinity where the sky shows
+  float skyFraction = 0;
+  float nearestZ = 0;   ///< the extremes of the samples (no percentile): what the budget check reports
+  float farthestZ = 0;  ///< +infinity when any sample is sky
+};
+
+/// The tail left out at each end of the depth range (robust against a few stray pixels).
+inline constexpr float kRangePercentile = 0.01f;
+/// The sky counts as visible (far = infinity) when more than this fraction of samples is sky.
+inline constexpr float kSkyFraction = 0.01f;
+/// The central region whose median is the subject: the middle half of the image in x and y.
+inline constexpr float kCentralRegion = 0.5f;
+
+/// Reversed-Z depth samples of one frame (depth = znear / distance, 0 = sky): `width` samples per
+/// row, row-major, `rows` rows spread evenly over the image.
+struct DepthSamples {
+  uint32_t width = 0, rows = 0;
+  std::vector<float> depth;
+};
+
+/// The frame's depth range from its samples (znear: the projection's near plane). Every
+/// `columnStride`-th sample of a row is used.
+DepthRange measureDepthRange(const DepthSamples& samples, float znear, uint32_t columnStride = 2);
+
+/// The rig values the automatic rig sets (the rest of StereoRig stays as given).
+struct RigValues {
+  float interaxial = 0.065f;
+  float zeroParallax = 3.0f;
+};
+
+/// The interaxial is never larger than this multiple of z_c (a scene with no depth, e.g. one
+/// plane, would otherwise take any b: its disparities are all zero).
+inline constexpr float kMaxInteraxialOverZc = 0.1f;
+
+/// The rig for `range` (valid) seen with horizontal field of view `hfov` (radians):
+///   z_c = clamp(subjectZ, nearZ, farZ),  t = tan(hfov / 2)  (f_px = W / (2 t)),
+///   b   = min( 2 t C / (1/nearZ - 1/z_c),  2 t U / (1/z_c - 1/farZ),  kMaxInteraxialOverZc z_c )
+/// with C, U the budget as fractions of the width (a term whose denominator is 0 drops out), so
+/// that the parallax f_px b (1/z - 1/z_c) stays within +C W at nearZ and -U W at farZ.
+RigValues solveRig(const DepthRange& range, float hfov, const ComfortBudget& budget);
+
+/// Screen parallax between the eyes of a point at distance z, pixels: f_px b (1/z - 1/z_c);
+/// > 0 crossed (in front of the screen), < 0 uncrossed. z = +infinity gives -f_px b / z_c.
+float parallaxPx(const RigValues& rig, float z, float focalPx);
+
+/// Temporal filter of the rig: each frame, each of log b and log z_c moves towards its target by
+/// `rate` of the remaining distance, at most `maxLogStep` (so a step converges monotonically,
+/// without overshoot, and no frame changes a value by more than a factor e^maxLogStep). Comfort
+/// first: a shrinking interaxial (the frame has less room) moves by `shrinkRate`, at most
+/// `maxLogShrink` per frame.
+class RigSmoother {
+ public:
+  float rate = 0.25f;           ///< in (0, 1]
+  float maxLogStep = 0.0953f;   ///< ln 1.1: at most 10 % per frame
+  float shrinkRate = 0.6f;      ///< in (0, 1]
+  float maxLogShrink = 0.405f;  ///< ln 1.5
+  /// The first call (after reset) takes the target as it is.
+  RigValues step(const RigValues& target);
+  void reset() { primed_ = false; }
+  bool primed() const { return primed_; }
+  const RigValues& current() const { return current_; }
+
+ private:
+  bool primed_ = false;
+  RigValues current_;
+};
+
+}  // namespace luster::engine
