@@ -20,8 +20,6 @@
 namespace luster::demo {
 namespace {
 
-constexpr float kZnear = 0.05f;  // StereoRenderer's near plane (perspectiveReversedZ in record())
-
 ViewerState* gState = nullptr;  // GLFW callbacks carry no user data of ours (the window owns the pointer)
 double gScroll = 0.0;
 
@@ -46,6 +44,7 @@ void applyOptions(const Options& o, const engine::Scene& scene, const engine::Ca
   s.view = engine::DisplayView(o.view);
   s.mapPlane = o.mapPlane;
   s.stereo = o.stereo;
+  s.rigAuto = o.rig.mode == engine::RigMode::Auto;
   s.exposure = o.exposure;
   s.ui = o.ui;
   s.freeWalk = o.freeWalk;
@@ -171,6 +170,8 @@ class Viewer {
   void readProbeVisibility(const FramePlan& plan);
   void selectOrPlaceAnchor(const FramePlan& plan);
   void takeScreenshotIfAsked(bool shot);
+  bool startRig(std::string& error);
+  void applyRigSwitch();
   void advanceWalkthroughAndAutomation(GLFWwindow* gw);
 
   const Options& o_;
@@ -180,6 +181,8 @@ class Viewer {
   ViewerState s_;
   std::unique_ptr<engine::Device> dev_;
   std::unique_ptr<engine::StereoRenderer> renderer_;
+  std::unique_ptr<engine::RigController> rig_;
+  float hfov_ = 0;
   std::unique_ptr<engine::Window> window_;
   std::unique_ptr<engine::PresentPass> present_;
   Resources res_;
@@ -205,6 +208,7 @@ bool Viewer::start(std::string& error) {
   if (!dev_) return false;
   renderer_ = engine::StereoRenderer::create(*dev_, scene_, o_.width, o_.height, error);
   if (!renderer_) return false;
+  if (!startRig(error)) return false;
   uint32_t cw = 0, ch = 0;
   engine::canvasSize(s_.view, o_.width, o_.height, o_.width, o_.height, cw, ch);
   while (cw > 1920 || ch > 1200) cw /= 2, ch /= 2;  // a window that fits a common screen
@@ -225,6 +229,40 @@ bool Viewer::start(std::string& error) {
   return true;
 }
 
+// The rig controller, primed on the first frame's view as luster-demo --headless does, so that
+// frame k of the viewer has the rig of headless frame k.
+bool Viewer::startRig(std::string& error) {
+  rig_ = engine::RigController::create(*dev_, o_.width * 2, o_.rig.mode, o_.rig.budget, o_.stereo.rig, error);
+  if (!rig_) return false;
+  hfov_ = engine::horizontalFov(path_.yfov, o_.width, o_.height);
+  if (o_.rig.mode == engine::RigMode::Auto) {
+    const glm::mat4 world = s_.freeWalk ? s_.camera.world() : path_.at(0.0f).world();
+    bool ok = true;
+    dev_->submitAndWait([&](VkCommandBuffer cmd) {
+      ok = renderer_->record(cmd, engine::Method::OneViewGBuffer, world, path_.yfov, s_.stereo, error);
+      if (ok) rig_->record(cmd, renderer_->lastDepth());
+    });
+    if (!ok) return false;
+    rig_->prime(renderer_->nearPlane(), hfov_);
+  }
+  s_.rig = rig_->state();
+  return true;
+}
+
+// The panel's or R's auto/manual switch; manual starts from the values auto had (no jump).
+void Viewer::applyRigSwitch() {
+  const engine::RigMode want = s_.rigAuto ? engine::RigMode::Auto : engine::RigMode::Manual;
+  if (want != rig_->state().mode) {
+    rig_->setMode(want);
+    if (want == engine::RigMode::Manual) {
+      s_.stereo.rig.interaxial = rig_->state().values.interaxial;
+      s_.stereo.rig.zeroParallaxDistance = rig_->state().values.zeroParallax;
+    }
+  }
+  if (want == engine::RigMode::Manual) rig_->setManual(s_.stereo.rig);
+  s_.rig = rig_->state();
+}
+
 void Viewer::run() {
   while (!glfwWindowShouldClose(window_->glfw()) && !s_.quit && status_ == 0) {
     if (!frame()) break;
@@ -237,7 +275,7 @@ void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& p
       path_.at(s_.walkFrames == 1 ? 0.0f : float(s_.walkFrame) / float(s_.walkFrames - 1)).world();
   walkWithKeysAndMouse(gw, io.WantCaptureKeyboard, io.WantCaptureMouse, walkPose, dt, s_, mouse_);
   plan.cameraWorld = s_.freeWalk ? s_.camera.world() : walkPose;
-  plan.proj = engine::perspectiveReversedZ(path_.yfov, float(o_.width) / float(o_.height), kZnear);
+  plan.proj = renderer_->projection(path_.yfov);
   if (gScroll != 0.0 && !io.WantCaptureMouse) s_.constraints.changeStrength(float(gScroll) * 0.25f);
   gScroll = 0.0;
 
@@ -245,6 +283,9 @@ void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& p
   stats_.activeConstraints = plan.active.size();
   plan.perf = !s_.twoView;
   plan.st = s_.stereo;
+  applyRigSwitch();
+  plan.st.rig.interaxial = s_.rig.values.interaxial;
+  plan.st.rig.zeroParallaxDistance = s_.rig.values.zeroParallax;
   plan.st.specular = s_.highlight == Highlight::OnSurface ? SpecularMode::OnSurface : SpecularMode::Microdisparity;
   plan.st.rig.microdisparity.constraints = plan.active.data();
   plan.st.rig.microdisparity.constraintCount = uint32_t(plan.active.size());
@@ -298,6 +339,7 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   if (!renderer_->record(cmd, s_.method(), plan.cameraWorld, path_.yfov, plan.st, error_)) status_ = 1;
+  rig_->record(cmd, renderer_->lastDepth());  // this frame's depth sets the next frame's rig
   if (maps.buffer)
     engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -332,7 +374,7 @@ void Viewer::readProbeVisibility(const FramePlan& plan) {
   const float* d = static_cast<const float*>(res_.probes.mapped);
   for (size_t k = 0; k < plan.probes.size(); ++k) {
     const size_t i = size_t(plan.probes[k].first);
-    visibility_[i] = {anchors[i].position, anchorVisible(plan.probes[k].second, d[k], kZnear)};
+    visibility_[i] = {anchors[i].position, anchorVisible(plan.probes[k].second, d[k], renderer_->nearPlane())};
   }
 }
 
@@ -415,6 +457,8 @@ bool Viewer::frame() {
   if (!presentedOne) return true;  // skipped frame: nothing to read back, the walkthrough waits
 
   // Read-backs of the finished frame.
+  rig_->update(renderer_->nearPlane(), hfov_);
+  s_.rig = rig_->state();
   readProbeVisibility(plan);
   if (plan.pick) selectOrPlaceAnchor(plan);
   saveOrLoadConstraintsOnKey(s_, error_);

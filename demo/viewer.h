@@ -38,7 +38,9 @@ struct ViewerState {
   int mapPlane = 0;
   Highlight highlight = Highlight::Microdisparity;
   bool twoView = false;  ///< two-view reference instead of the performance path
-  engine::StereoSettings stereo;
+  engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (the sliders edit it in manual mode)
+  bool rigAuto = true;            ///< the automatic rig (R toggles); the viewer applies a change before the frame
+  engine::RigState rig;           ///< what the rig controller did last (shown in the panel)
   float exposure = 1.0f;
   bool ui = true, freeWalk = false, paused = false, stepOnce = false, quit = false, screenshotKey = false;
   bool saveKey = false, loadKey = false;

@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -92,6 +93,10 @@ void handleKey(ViewerState& s, int key, int mods) {
     case GLFW_KEY_ESCAPE:
       s.quit = true;
       break;
+    case GLFW_KEY_R:
+      s.rigAuto = !s.rigAuto;
+      s.say(s.rigAuto ? "automatic rig" : "manual rig (the sliders set interaxial and zero parallax)");
+      break;
     case GLFW_KEY_M:
       if (s.view == engine::DisplayView::Map) s.mapPlane = (s.mapPlane + 1) % kMapCount;
       s.view = engine::DisplayView::Map;
@@ -141,6 +146,30 @@ void handleKey(ViewerState& s, int key, int mods) {
       break;
   }
 }
+
+namespace {
+
+// The rig: the auto/manual switch, the values in use, the last measurement. In manual mode the
+// sliders set interaxial and zero parallax; in auto mode they are shown, not edited.
+void drawRigControls(ViewerState& s) {
+  ImGui::Checkbox("automatic rig (R)", &s.rigAuto);
+  const engine::RigState& r = s.rig;
+  if (s.rigAuto) {
+    ImGui::Text("interaxial %.4g  zero parallax %.4g", double(r.values.interaxial), double(r.values.zeroParallax));
+    ImGui::Text("budget: crossed %.2g %%, uncrossed %.2g %% of the width", double(r.budget.crossedPercent),
+                double(r.budget.uncrossedPercent));
+  } else {
+    const float zc = s.stereo.rig.zeroParallaxDistance;  // slider ranges follow the scene's scale
+    ImGui::SliderFloat("interaxial", &s.stereo.rig.interaxial, 0.0f, std::max(0.3f, 0.3f * zc), "%.4g");
+    ImGui::SliderFloat("zero parallax", &s.stereo.rig.zeroParallaxDistance, std::min(0.2f, 0.1f * zc),
+                       std::max(30.0f, 10.0f * zc), "%.4g", ImGuiSliderFlags_Logarithmic);
+  }
+  if (r.range.valid)
+    ImGui::Text("depth seen: near %.4g  subject %.4g  far %.4g", double(r.range.nearZ), double(r.range.subjectZ),
+                double(r.range.farZ));
+}
+
+}  // namespace
 
 void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceName) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
@@ -193,9 +222,7 @@ void drawPanel(ViewerState& s, const FrameStats& st, const std::string& deviceNa
   ImGui::Checkbox("distance fade w_z", &s.stereo.rig.microdisparity.distanceFade);
   if (s.stereo.rig.microdisparity.distanceFade)
     ImGui::SliderFloat("fade distance (0: 4 z_c)", &s.stereo.rig.microdisparity.fadeDistance, 0.0f, 100.0f, "%.2f");
-  ImGui::SliderFloat("interaxial", &s.stereo.rig.interaxial, 0.0f, 0.3f, "%.4f");
-  ImGui::SliderFloat("zero parallax", &s.stereo.rig.zeroParallaxDistance, 0.2f, 30.0f, "%.2f",
-                     ImGuiSliderFlags_Logarithmic);
+  drawRigControls(s);
   ImGui::SliderFloat("exposure", &s.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
   ImGui::Separator();
   ImGui::Checkbox("free walk (F)", &s.freeWalk);
