@@ -54,11 +54,13 @@ const char* kHelp =
     "  --resize-at K WxH       resize the window after presented frame K (automation)\n"
     "  --click-at K X,Y        left click on output pixel (X, Y) during frame K (automation)\n"
     "  --save-at-exit          save the constraints file when the viewer exits (automation)\n"
+    "  --rig-toggle-at K       switch auto <-> manual rig (as R does) after presented frame K (automation)\n"
     "Viewer keys:\n"
     "  1-6 anaglyph / side-by-side / top-bottom / left / right / map;  M next map (w_c w_e w_a w wbar_L wbar_R hole_L "
     "hole_R w_g w_z)\n"
     "  G highlight: physical / on-surface / microdisparity;  T two-view reference <-> performance path\n"
-    "  B DIBR fast / search / exact;  X supersampling 1 <-> 2;  H panel;  P screenshot;  Esc quit\n"
+    "  B DIBR fast / search / exact;  X supersampling 1 <-> 2;  R automatic <-> manual rig;  H panel;  P screenshot;\n"
+    "  Esc quit\n"
     "  F free walk <-> walkthrough;  W A S D Q E move (Shift faster), right mouse button held: look\n"
     "  Space pause;  N step one frame\n"
     "  Left click a surface: place a constraint (or select one near the cursor);  Tab select next\n"
@@ -212,6 +214,9 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
     } else if (a == "--quit-after" || a == "--view-cycle") {
       if (!number(f, 1, 1e7f)) return false;
       (a == "--quit-after" ? o.quitAfter : o.viewCycle) = int(f);
+    } else if (a == "--rig-toggle-at") {
+      if (!number(f, 0, 1e7f)) return false;
+      o.rigToggleAt = int(f);
     } else if (a == "--resize-at") {
       if (!number(f, 0, 1e7f) || !value()) return false;
       o.resizeAt = int(f);

@@ -39,6 +39,7 @@ struct Options {
   int clickAt = -1;         ///< automation: a left click on output pixel (clickX, clickY) at this frame
   float clickX = 0, clickY = 0;
   bool saveAtExit = false;  ///< automation: write the constraints file when the viewer exits
+  int rigToggleAt = -1;     ///< automation: switch auto <-> manual rig (the R key) after this presented frame
 };
 
 /// The debug maps the viewer shows and --view names, in the M key's order, and their DebugPlane.

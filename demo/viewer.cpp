@@ -428,6 +428,7 @@ void Viewer::advanceWalkthroughAndAutomation(GLFWwindow* gw) {
   if (!s_.freeWalk && (!s_.paused || s_.stepOnce)) s_.walkFrame = (s_.walkFrame + 1) % s_.walkFrames;
   s_.stepOnce = false;
   if (o_.viewCycle > 0 && presented_ % uint32_t(o_.viewCycle) == 0) nextViewInCycle(s_);
+  if (o_.rigToggleAt >= 0 && presented_ == uint32_t(o_.rigToggleAt) + 1) s_.rigAuto = !s_.rigAuto;
   if (o_.resizeAt >= 0 && presented_ == uint32_t(o_.resizeAt) + 1)
     glfwSetWindowSize(gw, int(o_.resizeWidth), int(o_.resizeHeight));
 }
@@ -484,6 +485,9 @@ int Viewer::finish() {
   const VkExtent2D ext = window_->extent();
   std::printf("luster-demo: presented %u frames, %u swapchain recreations, final window %ux%u\n", presented_,
               window_->recreations(), ext.width, ext.height);
+  const engine::RigState& rig = rig_->state();
+  std::printf("luster-demo: rig %s, interaxial %.9g, zero parallax %.9g\n", engine::rigModeName(rig.mode),
+              double(rig.values.interaxial), double(rig.values.zeroParallax));
   if (status_ != 0 && !error_.empty()) std::fprintf(stderr, "luster-demo: %s\n", error_.c_str());
   present_.reset();
   window_.reset();

@@ -106,6 +106,44 @@ TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
   EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
 }
 
+// The rig flags: auto is the default and is recorded with its budget; --interaxial implies manual
+// (every frame keeps the given numbers, the images equal an explicit --rig manual run); conflicting
+// or out-of-range flags are refused with a message naming them, before anything is written.
+TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
+  std::string log;
+  const fs::path a = outDir("rig_auto");
+  ASSERT_EQ(run(a, "--headless" + kCommon + " --out . --comfort-crossed 3", log), 0) << log;
+  const std::string autoJson = luster::test::readText(a / "frametimes.json");
+  EXPECT_NE(autoJson.find("\"mode\": \"auto\""), std::string::npos) << autoJson;
+  EXPECT_NE(autoJson.find("\"comfort_crossed_pct\": 3,"), std::string::npos) << autoJson;
+  EXPECT_EQ(autoJson.find("\"interaxial\": 0.065,"), std::string::npos) << "auto kept the manual interaxial";
+
+  const fs::path m = outDir("rig_manual"), i = outDir("rig_interaxial");
+  ASSERT_EQ(run(m, "--headless" + kCommon + " --out . --rig manual", log), 0) << log;
+  ASSERT_EQ(run(i, "--headless" + kCommon + " --out . --interaxial 0.065 --zero-parallax 3", log), 0) << log;
+  const std::string manualJson = luster::test::readText(i / "frametimes.json");
+  EXPECT_NE(manualJson.find("\"mode\": \"manual\""), std::string::npos) << manualJson;
+  EXPECT_NE(manualJson.find("\"interaxial\": {\"min\": 0.065, \"max\": 0.065}"), std::string::npos) << manualJson;
+  EXPECT_NE(manualJson.find("\"zero_parallax\": {\"min\": 3, \"max\": 3}"), std::string::npos) << manualJson;
+  for (const char* name : {"left.exr", "right.exr", "frame_0001_anaglyph.png"})
+    EXPECT_EQ(luster::test::readText(m / name), luster::test::readText(i / name)) << name;
+
+  const std::pair<const char*, const char*> refused[] = {
+      {"--interaxial 0.1 --rig auto", "--rig auto"},
+      {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
+      {"--comfort-crossed 0", "--comfort-crossed"},
+      {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
+      {"--comfort-crossed two", "--comfort-crossed"},
+      {"--rig sideways", "--rig must be auto or manual"},
+  };
+  for (const auto& [args, message] : refused) {
+    const fs::path d = outDir("rig_refused");
+    EXPECT_EQ(run(d, "--headless" + kCommon + " --out out " + args, log), 2) << args;
+    EXPECT_NE(log.find(message), std::string::npos) << args << ": " << log;
+    EXPECT_FALSE(fs::exists(d / "out")) << args << ": wrote output";
+  }
+}
+
 TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
   REQUIRE_XVFB();
   const fs::path h = outDir("viewer_headless");
@@ -195,3 +233,25 @@ TEST(DemoViewer, AClickPlacesAnAnchorOnTheSurfaceUnderIt) {
 }
 
 }  // namespace
+
+// The viewer's auto/manual switch (the R key, here --rig-toggle-at): switched to manual after frame
+// 1, the rig keeps the values auto had then (the values an auto run has after the same frame)
+// and stays there; without the switch auto keeps adapting.
+TEST(DemoViewer, RigToggleKeepsTheAutoValues) {
+  REQUIRE_XVFB();
+  std::string log;
+  auto rigLine = [](const std::string& text) {
+    const size_t p = text.find("luster-demo: rig ");
+    return p == std::string::npos ? std::string() : text.substr(p, text.find('\n', p) - p);
+  };
+  const fs::path a = outDir("viewer_rig_auto"), t = outDir("viewer_rig_toggle");
+  ASSERT_EQ(run(a, "--no-ui" + kCommon + " --quit-after 2", log, true), 0) << log;
+  const std::string autoLine = rigLine(log);
+  ASSERT_EQ(run(t, "--no-ui" + kCommon + " --quit-after 3 --rig-toggle-at 1", log, true), 0) << log;
+  const std::string toggled = rigLine(log);
+  ASSERT_EQ(autoLine.rfind("luster-demo: rig auto, ", 0), 0u) << autoLine;
+  ASSERT_EQ(toggled.rfind("luster-demo: rig manual, ", 0), 0u) << toggled;
+  // The same numbers after the mode word: manual started from auto's values after frame 1.
+  EXPECT_EQ(autoLine.substr(std::string("luster-demo: rig auto").size()),
+            toggled.substr(std::string("luster-demo: rig manual").size()));
+}
