@@ -49,6 +49,17 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   }
   EXPECT_EQ(j["width"], 96);
   EXPECT_EQ(j["height"], 54);
+  // The automatic rig is the default: one rig per walkthrough frame, recorded with its budget.
+  ASSERT_TRUE(j.contains("rig"));
+  EXPECT_EQ(j["rig"]["mode"], "auto");
+  EXPECT_EQ(j["rig"]["comfort_crossed_pct"], 2);
+  EXPECT_EQ(j["rig"]["comfort_uncrossed_pct"], 1);
+  ASSERT_EQ(j["rig"]["frames"].size(), 2u);
+  for (const auto& f : j["rig"]["frames"]) {
+    EXPECT_GT(double(f["interaxial"]), 0.0);
+    EXPECT_GT(double(f["zero_parallax"]), 0.0);
+  }
+  EXPECT_GT(double(j["near_plane"]), 0.0);
   std::set<std::string> names;
   std::map<std::string, double> median, passes, psnr;
   std::map<std::string, std::string> reference;
@@ -180,6 +191,8 @@ TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {
   // (ss2) runs render the centre view at 2x2 and filter it, which the 1x references do not: they
   // are excluded.
   const nlohmann::json j = runBench("b0", "--interaxial 0");
+  EXPECT_EQ(j["rig"]["mode"], "manual");  // --interaxial implies the manual rig
+  EXPECT_EQ(j["rig"]["interaxial"]["max"], 0);
   ASSERT_TRUE(j.is_object());
   int checked = 0;
   for (const auto& m : j["methods"]) {
