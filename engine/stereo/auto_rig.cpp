@@ -73,19 +73,22 @@ DepthRange measureDepthRange(const DepthSamples& s, float znear, uint32_t column
   return r;
 }
 
-RigValues solveRig(const DepthRange& range, float hfov, const ComfortBudget& budget) {
-  RigValues v;
-  const float zc = std::clamp(range.subjectZ, range.nearZ, std::max(range.nearZ, range.farZ));
+float fitInteraxial(const DepthRange& range, float zc, float hfov, const ComfortBudget& budget) {
   const float t = std::tan(0.5f * hfov);
   const float crossed = 2.0f * t * budget.crossedPercent * 0.01f;
   const float uncrossed = 2.0f * t * budget.uncrossedPercent * 0.01f;
   float b = kMaxInteraxialOverZc * zc;
-  const float nearSpan = 1.0f / range.nearZ - 1.0f / zc;  // >= 0
-  const float farSpan = 1.0f / zc - 1.0f / range.farZ;    // >= 0 (1/inf = 0)
+  const float nearSpan = 1.0f / range.nearZ - 1.0f / zc;
+  const float farSpan = 1.0f / zc - 1.0f / range.farZ;  // 1/inf = 0
   if (nearSpan > 0.0f) b = std::min(b, crossed / nearSpan);
   if (farSpan > 0.0f) b = std::min(b, uncrossed / farSpan);
-  v.interaxial = b;
-  v.zeroParallax = zc;
+  return b;
+}
+
+RigValues solveRig(const DepthRange& range, float hfov, const ComfortBudget& budget) {
+  RigValues v;
+  v.zeroParallax = std::clamp(range.subjectZ, range.nearZ, std::max(range.nearZ, range.farZ));
+  v.interaxial = fitInteraxial(range, v.zeroParallax, hfov, budget);
   return v;
 }
 
@@ -93,16 +96,16 @@ float parallaxPx(const RigValues& rig, float z, float focalPx) {
   return focalPx * rig.interaxial * (1.0f / z - 1.0f / rig.zeroParallax);
 }
 
-RigValues RigSmoother::step(const RigValues& target) {
+RigValues RigSmoother::step(const DepthRange& range, float hfov, const ComfortBudget& budget) {
+  const RigValues target = solveRig(range, hfov, budget);
   if (!primed_) {
     primed_ = true;
     current_ = target;
     return current_;
   }
-  const bool shrink = target.interaxial < current_.interaxial;
-  current_.interaxial = moveTowards(current_.interaxial, target.interaxial, shrink ? shrinkRate : rate,
-                                    shrink ? maxLogShrink : maxLogStep);
   current_.zeroParallax = moveTowards(current_.zeroParallax, target.zeroParallax, rate, maxLogStep);
+  const float fit = fitInteraxial(range, current_.zeroParallax, hfov, budget);
+  current_.interaxial = fit <= current_.interaxial ? fit : moveTowards(current_.interaxial, fit, rate, maxLogStep);
   return current_;
 }
 

@@ -70,29 +70,33 @@ struct RigValues {
 inline constexpr float kMaxInteraxialOverZc = 0.1f;
 
 /// The rig for `range` (valid) seen with horizontal field of view `hfov` (radians):
-///   z_c = clamp(subjectZ, nearZ, farZ),  t = tan(hfov / 2)  (f_px = W / (2 t)),
-///   b   = min( 2 t C / (1/nearZ - 1/z_c),  2 t U / (1/z_c - 1/farZ),  kMaxInteraxialOverZc z_c )
-/// with C, U the budget as fractions of the width (a term whose denominator is 0 drops out), so
-/// that the parallax f_px b (1/z - 1/z_c) stays within +C W at nearZ and -U W at farZ.
+///   z_c = clamp(subjectZ, nearZ, farZ),  b = fitInteraxial(range, z_c, hfov, budget).
 RigValues solveRig(const DepthRange& range, float hfov, const ComfortBudget& budget);
+
+/// The largest interaxial within the budget for screen plane z_c, t = tan(hfov / 2) (f_px = W / (2 t)):
+///   b = min( 2 t C / (1/nearZ - 1/z_c),  2 t U / (1/z_c - 1/farZ),  kMaxInteraxialOverZc z_c )
+/// with C, U the budget as fractions of the width (a term whose denominator is <= 0 drops out), so
+/// that the parallax f_px b (1/z - 1/z_c) stays within +C W at nearZ and -U W at farZ.
+float fitInteraxial(const DepthRange& range, float zc, float hfov, const ComfortBudget& budget);
 
 /// Screen parallax between the eyes of a point at distance z, pixels: f_px b (1/z - 1/z_c);
 /// > 0 crossed (in front of the screen), < 0 uncrossed. z = +infinity gives -f_px b / z_c.
 float parallaxPx(const RigValues& rig, float z, float focalPx);
 
-/// Temporal filter of the rig: each frame, each of log b and log z_c moves towards its target by
-/// `rate` of the remaining distance, at most `maxLogStep` (so a step converges monotonically,
-/// without overshoot, and no frame changes a value by more than a factor e^maxLogStep). Comfort
-/// first: a shrinking interaxial (the frame has less room) moves by `shrinkRate`, at most
-/// `maxLogShrink` per frame.
+/// Temporal filter of the rig. Each frame z_c moves towards the frame's solution in log space by
+/// `rate` of the remaining distance, at most `maxLogStep` (a step converges monotonically, without
+/// overshoot, at most a factor e^maxLogStep per frame). The interaxial is then refitted to the
+/// frame's range at that z_c (fitInteraxial): where the fit is smaller it is taken at once (the
+/// budget holds on every measured frame: comfort first), where it is larger b grows towards it
+/// at the same rate and limit (so a scene that opens up does not make the depth pump).
 class RigSmoother {
  public:
-  float rate = 0.25f;           ///< in (0, 1]
-  float maxLogStep = 0.0953f;   ///< ln 1.1: at most 10 % per frame
-  float shrinkRate = 0.6f;      ///< in (0, 1]
-  float maxLogShrink = 0.405f;  ///< ln 1.5
-  /// The first call (after reset) takes the target as it is.
-  RigValues step(const RigValues& target);
+  float rate = 0.25f;          ///< in (0, 1]
+  float maxLogStep = 0.0953f;  ///< ln 1.1: at most 10 % per frame
+  /// The first call (after reset) takes the frame's solution as it is.
+  RigValues step(const DepthRange& range, float hfov, const ComfortBudget& budget);
+  /// Starts from `values` (e.g. the manual rig when switching to auto).
+  void start(const RigValues& values) { primed_ = true, current_ = values; }
   void reset() { primed_ = false; }
   bool primed() const { return primed_; }
   const RigValues& current() const { return current_; }

@@ -73,14 +73,14 @@ bool RigController::measure(float znear, float hfov) {
 
 bool RigController::update(float znear, float hfov) {
   if (!measure(znear, hfov)) return false;
-  if (state_.mode == RigMode::Auto) state_.values = smoother_.step(state_.target);
+  if (state_.mode == RigMode::Auto) state_.values = smoother_.step(state_.range, hfov, state_.budget);
   return true;
 }
 
 bool RigController::prime(float znear, float hfov) {
   if (!measure(znear, hfov)) return false;
   smoother_.reset();
-  if (state_.mode == RigMode::Auto) state_.values = smoother_.step(state_.target);
+  if (state_.mode == RigMode::Auto) state_.values = smoother_.step(state_.range, hfov, state_.budget);
   return true;
 }
 
@@ -172,8 +172,7 @@ void RigController::setMode(RigMode mode) {
     manual_.interaxial = state_.values.interaxial;
     manual_.zeroParallaxDistance = state_.values.zeroParallax;
   } else {
-    smoother_.reset();
-    smoother_.step(state_.values);  // start from where the manual rig is
+    smoother_.start(state_.values);  // from where the manual rig is
   }
 }
 

@@ -117,44 +117,43 @@ TEST(AutoRig, MeasuresPercentilesSubjectAndSky) {
 }
 
 TEST(AutoRig, SmootherConvergesWithoutOvershootAndBoundedSteps) {
-  for (const float factor : {10.0f, 0.1f}) {  // a step up (slow: comfort allows) and down (fast)
+  const float hfov = 1.2f, W = 1000.0f, f = 0.5f * W / std::tan(0.5f * hfov);
+  const ComfortBudget budget;
+  const DepthRange a = range(1.0f, 2.0f, 6.0f);
+  for (const float k : {10.0f, 0.1f}) {  // the scene steps 10x farther (b may grow) or nearer (b must shrink)
+    SCOPED_TRACE("step x" + std::to_string(k));
+    const DepthRange b = range(1.0f * k, 2.0f * k, 6.0f * k);
+    const RigValues goal = solveRig(b, hfov, budget);
     RigSmoother sm;
-    const RigValues a{0.1f, 3.0f};
-    const RigValues b{0.1f * factor, 3.0f * factor};
-    sm.step(a);
-    RigValues prev = a;
+    RigValues prev = sm.step(a, hfov, budget);
     int frames = 0;
     for (; frames < 200; ++frames) {
-      const RigValues v = sm.step(b);
+      const RigValues v = sm.step(b, hfov, budget);
       const float dB = std::log(v.interaxial / prev.interaxial), dZ = std::log(v.zeroParallax / prev.zeroParallax);
-      const float bound = std::max(sm.maxLogStep, sm.maxLogShrink);
-      EXPECT_LE(std::fabs(dZ), sm.maxLogStep + 1e-5f);  // z_c: at most 10 % a frame either way
-      EXPECT_LE(std::fabs(dB), bound + 1e-5f);
-      if (factor > 1) {
-        EXPECT_LE(std::fabs(dB), sm.maxLogStep + 1e-5f);  // growing: at most 10 %
-        EXPECT_GE(dB, -1e-6f);                           // monotone
-        EXPECT_LE(v.interaxial, b.interaxial * (1 + 1e-5f));  // no overshoot
-      } else {
-        EXPECT_LE(dB, 1e-6f);
-        EXPECT_GE(v.interaxial, b.interaxial * (1 - 1e-5f));
-      }
+      // z_c: monotone towards the goal, at most 10 % a frame, no overshoot.
+      EXPECT_LE(std::fabs(dZ), sm.maxLogStep + 1e-5f);
+      EXPECT_GE(dZ * std::log(k), -1e-6f);
+      EXPECT_LE(std::log(v.zeroParallax / goal.zeroParallax) * std::log(k), 1e-5f);
+      // b: grows at most 10 % a frame; whatever it does, the frame's parallax stays in the budget.
+      EXPECT_LE(dB, sm.maxLogStep + 1e-5f);
+      EXPECT_LE(parallaxPx(v, b.nearZ, f) / W * 100.0f, budget.crossedPercent + 1e-4f);
+      EXPECT_LE(-parallaxPx(v, b.farZ, f) / W * 100.0f, budget.uncrossedPercent + 1e-4f);
       prev = v;
-      if (std::fabs(std::log(v.interaxial / b.interaxial)) < 0.01f &&
-          std::fabs(std::log(v.zeroParallax / b.zeroParallax)) < 0.01f)
+      if (std::fabs(std::log(v.interaxial / goal.interaxial)) < 0.01f &&
+          std::fabs(std::log(v.zeroParallax / goal.zeroParallax)) < 0.01f)
         break;
     }
-    // Converged (within 1 %) in a bounded number of frames: ln 10 / ln 1.1 = 24 rate-limited
-    // frames, then the exponential tail (rate 0.25: ~ 10 frames per decade).
-    EXPECT_LT(frames, 60) << factor;
+    // Within 1 % of the goal in a bounded number of frames: ln 10 / ln 1.1 = 24 rate-limited
+    // frames, then the exponential tail (rate 0.25: ~ 16 frames from 100 % to 1 %).
+    EXPECT_LT(frames, 60);
   }
-  // A constant target stays put (no pumping on a still frame).
+  // A constant range stays put (no pumping on a still frame).
   RigSmoother still;
-  const RigValues t{0.02f, 0.7f};
-  still.step(t);
+  const RigValues first = still.step(a, hfov, budget);
   for (int i = 0; i < 10; ++i) {
-    const RigValues v = still.step(t);
-    EXPECT_NEAR(v.interaxial, t.interaxial, 1e-6f * t.interaxial);
-    EXPECT_NEAR(v.zeroParallax, t.zeroParallax, 1e-6f * t.zeroParallax);
+    const RigValues v = still.step(a, hfov, budget);
+    EXPECT_NEAR(v.interaxial, first.interaxial, 1e-6f * first.interaxial);
+    EXPECT_NEAR(v.zeroParallax, first.zeroParallax, 1e-6f * first.zeroParallax);
   }
 }
 
