@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   for (int f = 0; f < frames; ++f) {
     const float t = frames == 1 ? 0.0f : float(f) / float(frames - 1);
     const glm::mat4 world = path.at(t).world();
-    const glm::mat4 proj = perspectiveReversedZ(path.yfov, float(width) / float(height), 0.05f);
+    const glm::mat4 proj = renderer->projection(path.yfov);  // the projection the G-buffer was rendered with
     for (uint32_t ss : {1u, 2u}) {
       bool need = false;
       for (auto& v : vs) need |= v.ss == ss;

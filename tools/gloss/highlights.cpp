@@ -23,7 +23,6 @@
 namespace luster::gloss {
 namespace {
 
-constexpr float kZNear = 0.05f;  // StereoRenderer's projection
 constexpr int kMinObjectPx = 150;
 
 struct Object {
@@ -114,9 +113,10 @@ bool measureScene(const Options& o, const std::string& scene, std::vector<Row>& 
   st.specular = SpecularMode::OnSurface;
   if (!renderFrame(s, engine::Method::Performance, st, world, probe, error) || !readCentre(s, depth, rough, lum, error))
     return false;
+  const float znear = s.renderer->nearPlane();  // the G-buffer's depth is znear / distance
   std::vector<float> dist;
   for (float d : depth)
-    if (d > 0.0f) dist.push_back(kZNear / d);
+    if (d > 0.0f) dist.push_back(znear / d);
   if (dist.empty()) return error = scene + ": nothing in view", false;
   std::nth_element(dist.begin(), dist.begin() + long(dist.size() / 2), dist.end());
   st.rig.zeroParallaxDistance = dist[dist.size() / 2];
@@ -145,7 +145,7 @@ bool measureScene(const Options& o, const std::string& scene, std::vector<Row>& 
   std::filesystem::create_directories(o.out);
   const std::string base = std::filesystem::path(scene).stem().string();
   writePlanePng(o.out + "/" + base + "_wg.png", microGloss, DebugPlane::Wg, W, H);
-  const glm::mat4 proj = engine::perspectiveReversedZ(s.path.yfov, float(W) / float(H), kZNear);
+  const glm::mat4 proj = s.renderer->projection(s.path.yfov);
   const float dispScale = proj[0][0] * float(W) * 0.5f * st.rig.interaxial * 0.5f;
   std::vector<Object> objects = findObjects(depth, W, H);
   size_t kept = 0, unreliable = 0;
@@ -154,7 +154,7 @@ bool measureScene(const Options& o, const std::string& scene, std::vector<Row>& 
     double dsum = 0.0;
     for (uint32_t i : ob.pixels) {
       r.push_back(rough[i]);
-      dsum += double(dispScale * (depth[i] / kZNear - 1.0f / st.rig.zeroParallaxDistance));
+      dsum += double(dispScale * (depth[i] / znear - 1.0f / st.rig.zeroParallaxDistance));
       ob.peak = std::max(ob.peak, lum[i]);
     }
     std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());

@@ -46,7 +46,7 @@ int runTemporal(const Options& o) {
   st.mode = DibrMode::Exact;
   st.specular = SpecularMode::Microdisparity;
   st.rig.microdisparity = o.microdisparity;
-  const glm::mat4 proj = engine::perspectiveReversedZ(s.path.yfov, float(W) / float(H), 0.05f);
+  const glm::mat4 proj = s.renderer->projection(s.path.yfov);  // the G-buffer's own
   auto capture = [&](int f, Sample& out) {
     const float t = float(f) / float(o.frames - 1);
     const glm::mat4 world = s.path.at(t).world();
