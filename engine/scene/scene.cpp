@@ -16,7 +16,7 @@ void TextureTransform::rows(glm::vec3& row0, glm::vec3& row1) const {
 float Scene::nearPlane() const {
   const float diagonal = glm::length(boundsMax - boundsMin);
   const float n = kNearPlaneOfDiagonal * diagonal;
-  return std::isfinite(n) && n > 0.0f ? n : kDefaultNearPlane;
+  return std::isfinite(n) && n > 0.0f ? std::min(n, kMaxNearPlane) : kMaxNearPlane;
 }
 
 void Scene::updateBounds() {

@@ -111,9 +111,9 @@ struct Camera {
 };
 
 /// The near plane as a fraction of the scene's bounding-box diagonal (Scene::nearPlane).
-inline constexpr float kNearPlaneOfDiagonal = 1e-4f;
-/// The near plane of a scene without extent (no geometry, or a single point).
-inline constexpr float kDefaultNearPlane = 0.05f;
+inline constexpr float kNearPlaneOfDiagonal = 0.005f;
+/// The largest near plane (the fixed value of earlier versions), and that of a scene without extent.
+inline constexpr float kMaxNearPlane = 0.05f;
 
 struct Scene {
   std::string name;
@@ -129,7 +129,9 @@ struct Scene {
   /// Recomputes boundsMin/boundsMax from the instances' mesh bounds.
   void updateBounds();
   /// The near plane every renderer of this scene uses: kNearPlaneOfDiagonal x the bounds'
-  /// diagonal (scale-invariant), kDefaultNearPlane for empty or degenerate bounds. With the
+  /// diagonal, at most kMaxNearPlane (kMaxNearPlane for empty or degenerate bounds). Small scenes
+  /// get a near plane in proportion to their size, so a tightly framed small object does not clip;
+  /// scenes over 10 units across keep the 0.05 of before (their images are unchanged). With the
   /// reversed-Z infinite projection (engine/stereo.h) float depth keeps its relative precision at
   /// any distance, so a near plane far in front of any geometry costs nothing; the far plane is at
   /// infinity (docs/stereo.md, "Near plane").

@@ -26,7 +26,7 @@ ImageRef ref(const Image& img) { return {img.view, img.format, img.width, img.he
 struct StereoRenderer::Impl {
   Device* device = nullptr;
   uint32_t width = 0, height = 0;
-  float znear = kDefaultNearPlane;
+  float znear = kMaxNearPlane;
   const Image* lastDepth = nullptr;
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)

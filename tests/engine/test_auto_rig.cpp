@@ -192,9 +192,9 @@ TEST(AutoRig, BudgetsAndFlagsAreChecked) {
   EXPECT_FALSE(parseRigMode("Auto", m));
 }
 
-// End to end on the GPU: the default scene and its walkthrough scaled by k. The near plane scales
-// with the bounds, so the depth buffer (znear / z) is the same numbers; the rig must scale by k
-// and the parallax in pixels must agree within 1 % (the bound; measured: float rounding).
+// End to end on the GPU: the default scene and its walkthrough scaled by k. The depth buffer
+// (znear / z) differs only by the near plane's factor, so the rig must scale by k and the parallax
+// in pixels agree within 1 % (the bound; measured: 1e-6, float rounding).
 TEST(AutoRig, ScaledScenesGetTheSameParallax) {
   auto dev = luster::test::makeValidatedDevice();
   ASSERT_TRUE(dev);
@@ -210,7 +210,10 @@ TEST(AutoRig, ScaledScenesGetTheSameParallax) {
     scene.updateBounds();
     CameraPath path = basePath;
     for (CameraPose& p : path.keys) p.position *= k, p.target *= k;
-    EXPECT_NEAR(scene.nearPlane() / k, base.nearPlane(), 1e-5f * base.nearPlane());
+    // The near plane: 1/200 of the diagonal, at most 0.05 (the default scene, 13 units across, and
+    // its 100x copy keep 0.05); the 0.01 copy gets one in proportion, in front of all it shows.
+    const float diagonal = glm::length(scene.boundsMax - scene.boundsMin);
+    EXPECT_FLOAT_EQ(scene.nearPlane(), std::min(kMaxNearPlane, kNearPlaneOfDiagonal * diagonal));
     std::string error;
     auto renderer = StereoRenderer::create(*dev, scene, W, H, error);
     ASSERT_TRUE(renderer) << error;
@@ -224,6 +227,7 @@ TEST(AutoRig, ScaledScenesGetTheSameParallax) {
     ASSERT_TRUE(ok) << error;
     ASSERT_TRUE(rig->prime(renderer->nearPlane(), hfov));
     const RigFrameRecord r = frameRecord(rig->state().values, rig->state().range, W, hfov);
+    EXPECT_GT(r.range.nearestZ, 2.0f * renderer->nearPlane()) << "the near plane is not clear of the geometry";
     std::printf("scale %g: b / k %.7g, z_c / k %.7g, crossed %.6f %%, uncrossed %.6f %%\n", double(k),
                 double(r.rig.interaxial / k), double(r.rig.zeroParallax / k), double(r.crossedPercent),
                 double(r.uncrossedPercent));
