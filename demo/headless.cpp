@@ -165,8 +165,8 @@ int runHeadless(const Options& o) {
   }
   // The rig: each frame's depth (copied in its command buffer) sets the next frame's rig; frame 0's
   // comes from a G-buffer of its own view rendered first (auto only).
-  auto rig = engine::RigController::create(*dev, o.width * o.stereo.supersample, o.rig.mode, o.rig.budget,
-                                           o.stereo.rig, error);
+  auto rig = engine::RigController::create(*dev, o.width * o.stereo.supersample, o.rig.mode, o.rig.budget, o.stereo.rig,
+                                           error);
   if (!rig) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
@@ -178,8 +178,8 @@ int runHeadless(const Options& o) {
   if (o.rig.mode == engine::RigMode::Auto && o.frames > 0) {
     bool recorded = true;
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
-      recorded = renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo,
-                                  error);
+      recorded =
+          renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo, error);
       rig->record(cmd, renderer->lastDepth());
     });
     if (!recorded || wall < 0.0) {

@@ -21,7 +21,7 @@ struct Options {
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (and Auto's microdisparity settings)
   engine::RigOptions rig;         ///< --rig, --comfort-*: auto (default) or manual
-  int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)
+  int pngEvery = 1;               ///< write the per-frame PNGs every N frames (the last frame always)
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map

@@ -37,7 +37,7 @@ struct ViewerState {
   engine::DisplayView view = engine::DisplayView::Anaglyph;
   int mapPlane = 0;
   Highlight highlight = Highlight::Microdisparity;
-  bool twoView = false;  ///< two-view reference instead of the performance path
+  bool twoView = false;           ///< two-view reference instead of the performance path
   engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (the sliders edit it in manual mode)
   bool rigAuto = true;            ///< the automatic rig (R toggles); the viewer applies a change before the frame
   engine::RigState rig;           ///< what the rig controller did last (shown in the panel)

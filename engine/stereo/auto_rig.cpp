@@ -1,8 +1,8 @@
 #include "stereo/auto_rig.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace luster::engine {
@@ -10,8 +10,9 @@ namespace {
 
 std::string budgetError(const char* which, float v) {
   char buf[160];
-  std::snprintf(buf, sizeof(buf), "the %s comfort budget (--comfort-%s) must be in (0, %g] %% of the image width, not %g",
-                which, which, double(kMaxComfortPercent), double(v));
+  std::snprintf(buf, sizeof(buf),
+                "the %s comfort budget (--comfort-%s) must be in (0, %g] %% of the image width, not %g", which, which,
+                double(kMaxComfortPercent), double(v));
   return buf;
 }
 
@@ -68,8 +69,8 @@ DepthRange measureDepthRange(const DepthSamples& s, float znear, uint32_t column
   r.farZ = r.skyFraction > kSkyFraction ? std::numeric_limits<float>::infinity() : znear / qFar;
   r.subjectZ = znear / qSubject;
   r.nearestZ = znear / *std::max_element(all.begin(), all.end());
-  r.farthestZ = all.size() < total ? std::numeric_limits<float>::infinity()
-                                   : znear / *std::min_element(all.begin(), all.end());
+  r.farthestZ =
+      all.size() < total ? std::numeric_limits<float>::infinity() : znear / *std::min_element(all.begin(), all.end());
   return r;
 }
 

@@ -32,10 +32,10 @@ std::string validateBudget(const ComfortBudget& budget);
 
 /// The visible depth range of one frame, view-space distances (scene units).
 struct DepthRange {
-  bool valid = false;   ///< false: no geometry was seen (all sky): the rig keeps its values
-  float nearZ = 0.0f;   ///< a low percentile (kRangePercentile) of the distance of non-sky samples
-  float subjectZ = 0;   ///< the median distance of the non-sky samples of the central region
-  float farZ = 0.0f;    ///< a high percentile of the distance, or +infinity where the sky shows
+  bool valid = false;  ///< false: no geometry was seen (all sky): the rig keeps its values
+  float nearZ = 0.0f;  ///< a low percentile (kRangePercentile) of the distance of non-sky samples
+  float subjectZ = 0;  ///< the median distance of the non-sky samples of the central region
+  float farZ = 0.0f;   ///< a high percentile of the distance, or +infinity where the sky shows
   float skyFraction = 0;
   float nearestZ = 0;   ///< the extremes of the samples (no percentile): what the budget check reports
   float farthestZ = 0;  ///< +infinity when any sample is sky

@@ -36,8 +36,9 @@ void RigController::record(VkCommandBuffer cmd, const Image* depth) {
   recorded_ = false;
   if (!depth || depth->width > maxWidth_ || depth->height == 0) return;
   const uint32_t rows = std::min(kProbeRows, depth->height);
-  constexpr VkPipelineStageFlags2 kReaders =
-      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                                             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                                             VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
   imageBarrier(cmd, *depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kReaders,
                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   std::vector<VkBufferImageCopy> regions(rows);
@@ -151,9 +152,9 @@ std::string rigSummary(const RigOptions& o, const std::vector<RigFrameRecord>& f
                 "rig %s (budget crossed %.3g %%, uncrossed %.3g %% of the width): interaxial %.4g..%.4g, zero parallax "
                 "%.4g..%.4g; parallax at the 1 %%/99 %% depths crossed %.2f %%, uncrossed %.2f %%; at the extremes "
                 "crossed %.2f %%, uncrossed %.2f %%",
-                rigModeName(o.mode), double(o.budget.crossedPercent), double(o.budget.uncrossedPercent), double(t.lo[0]),
-                double(t.hi[0]), double(t.lo[1]), double(t.hi[1]), double(t.worst[0]), double(t.worst[1]),
-                double(t.worst[2]), double(t.worst[3]));
+                rigModeName(o.mode), double(o.budget.crossedPercent), double(o.budget.uncrossedPercent),
+                double(t.lo[0]), double(t.hi[0]), double(t.lo[1]), double(t.hi[1]), double(t.worst[0]),
+                double(t.worst[1]), double(t.worst[2]), double(t.worst[3]));
   return b;
 }
 
@@ -194,8 +195,9 @@ bool resolveRigOptions(RigOptions& o, std::string& error) {
     o.mode = RigMode::Manual;
   }
   if (o.budgetGiven && o.mode == RigMode::Manual) {
-    error = "--comfort-crossed and --comfort-uncrossed are the automatic rig's budget: they cannot go with the "
-            "manual rig (--rig manual, --interaxial or --zero-parallax)";
+    error =
+        "--comfort-crossed and --comfort-uncrossed are the automatic rig's budget: they cannot go with the "
+        "manual rig (--rig manual, --interaxial or --zero-parallax)";
     return false;
   }
   error = validateBudget(o.budget);

@@ -24,9 +24,9 @@ inline constexpr uint32_t kProbeRows = 64;
 struct RigState {
   RigMode mode = RigMode::Auto;
   ComfortBudget budget;
-  RigValues values;   ///< the rig in use (the manual one in Manual mode)
-  DepthRange range;   ///< the last measurement (valid = false before the first)
-  RigValues target;   ///< the unsmoothed solution of the last measurement
+  RigValues values;  ///< the rig in use (the manual one in Manual mode)
+  DepthRange range;  ///< the last measurement (valid = false before the first)
+  RigValues target;  ///< the unsmoothed solution of the last measurement
 };
 
 class RigController {

@@ -129,12 +129,9 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
     EXPECT_EQ(luster::test::readText(m / name), luster::test::readText(i / name)) << name;
 
   const std::pair<const char*, const char*> refused[] = {
-      {"--interaxial 0.1 --rig auto", "--rig auto"},
-      {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
-      {"--comfort-crossed 0", "--comfort-crossed"},
-      {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
-      {"--comfort-crossed two", "--comfort-crossed"},
-      {"--rig sideways", "--rig must be auto or manual"},
+      {"--interaxial 0.1 --rig auto", "--rig auto"},  {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
+      {"--comfort-crossed 0", "--comfort-crossed"},   {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
+      {"--comfort-crossed two", "--comfort-crossed"}, {"--rig sideways", "--rig must be auto or manual"},
   };
   for (const auto& [args, message] : refused) {
     const fs::path d = outDir("rig_refused");

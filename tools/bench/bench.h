@@ -18,8 +18,8 @@ struct Options {
   int errorFrames = 3;  ///< frames (spread over the path) whose images are compared
   std::string out = "out/bench";
   engine::DevicePreference device = engine::DevicePreference::Auto;
-  bool quick = false;   ///< fewer methods (one search step count, no supersampling of search)
-  int imageFrame = -1;  ///< frame whose stereo images are written (-1: the middle error frame)
+  bool quick = false;             ///< fewer methods (one search step count, no supersampling of search)
+  int imageFrame = -1;            ///< frame whose stereo images are written (-1: the middle error frame)
   engine::StereoRig rig;          ///< the manual rig (its microdisparity settings are used in both modes)
   engine::RigOptions rigOptions;  ///< --rig (default auto), --comfort-crossed, --comfort-uncrossed
 };
@@ -112,8 +112,8 @@ struct Report {
 /// (one-view-gbuffer) and the depth copy of the automatic rig; frame f's rig comes from frame f-1's
 /// depth (frame 0's from its own), as in luster-demo. With --rig manual every frame has the manual
 /// rig and the parallax is only measured.
-bool planRig(const Options& o, engine::Device& device, engine::StereoRenderer& renderer,
-             const engine::CameraPath& path, Report& report, std::string& error);
+bool planRig(const Options& o, engine::Device& device, engine::StereoRenderer& renderer, const engine::CameraPath& path,
+             Report& report, std::string& error);
 /// The rig of walkthrough frame f: o.rig with that frame's interaxial and zero-parallax distance.
 engine::StereoRig rigOfFrame(const Options& o, const Report& report, int f);
 
