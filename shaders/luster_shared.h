@@ -57,6 +57,7 @@ LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
 LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the distance fade w_z
+LUSTER_CONST uint LUSTER_SPEC_DEPTH_OUTPUT = 11;    // reproject: 1 writes the per-eye depth outputs
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -111,6 +112,8 @@ LUSTER_CONST uint LUSTER_BIND_REPRO_OUT1 = 9;      // image2D: R / diffuse R
 LUSTER_CONST uint LUSTER_BIND_REPRO_OUT2 = 10;     // image2D: specular L
 LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;     // image2D: specular R
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;    // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_L = 13;  // image2D r32f: left-eye depth (outputs[0] when absent)
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_R = 14;  // image2D r32f: right-eye depth
 
 // Statistics counters (uint each), read back with luster::readStatistics.
 LUSTER_CONST uint LUSTER_STAT_CLAMPED = 0;     // input pixels whose disparity was clamped
@@ -195,7 +198,7 @@ struct LusterReprojectParams {
   int tilesX;
   float exposure;   // linear scale before tonemapping (sRGB encoding only)
   float floorKeep;  // copy floor: 0 at run time, keeps the reads alive
-  int _pad0;
+  int depthReversed;  // depth outputs: 1 ReversedZ (nearest = largest, far = 0), 0 Standard
 };
 
 // Tile min/max buffer: [0, n) ordered min per tile then per tile row, [n, 2n) ordered max.

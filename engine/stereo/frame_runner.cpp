@@ -26,11 +26,13 @@ void FrameRunner::onMessage(Result, const char* message, void* user) {
 }
 
 std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
-                                                 float maxDisparityPx, std::string& error) {
+                                                 float maxDisparityPx, std::string& error, bool depthOutputs) {
   std::unique_ptr<FrameRunner> r(new FrameRunner(device));
+  r->depthOutputs_ = depthOutputs;
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
   cd.roughnessFormat = VK_FORMAT_R8_UNORM;  // frames with a roughness plane upload it as R8 (k / 255 is exact)
+  if (depthOutputs) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);
@@ -83,6 +85,12 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
     o = createImage(device_, std::max(ow, 1u), std::max(oh, 1u), VK_FORMAT_R32G32B32A32_SFLOAT,
                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
   }
+  // Per-eye depth outputs after the colour outputs: barriers and readback treat them alike.
+  const uint32_t depthCount = depthOutputs_ ? 2u : 0u;
+  for (uint32_t e = 0; e < depthCount; ++e) {
+    outs.push_back(createImage(device_, std::max(wo, 1u), std::max(ho, 1u), VK_FORMAT_R32_SFLOAT,
+                               VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+  }
   Buffer debug{};
   if (debugMaps) {
     debug = createBuffer(device_, debugMapsSize(wi, hi), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
@@ -96,6 +104,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   d.specular = {specular.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   if (rough) d.roughness = {roughness.view, VK_FORMAT_R8_UNORM, wi, hi};
   for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
+  for (uint32_t e = 0; e < depthCount; ++e) d.depthOutputs[e] = {outs[count + e].view, VK_FORMAT_R32_SFLOAT, wo, ho};
   std::memcpy(d.projection, s.projection, sizeof(d.projection));
   d.depthConvention = s.depthConvention;
   d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
@@ -195,6 +204,17 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
       }
       out.outputs[i].resize(size_t(ow) * oh);
       std::memcpy(out.outputs[i].data(), bytes.data(), out.outputs[i].size() * sizeof(cpu::Vec4));
+    }
+    for (uint32_t e = 0; e < depthCount && result == Result::Success; ++e) {
+      std::vector<uint8_t> bytes;
+      std::vector<float>& z = e == 0 ? out.depthLeft : out.depthRight;
+      z.resize(size_t(wo) * ho);
+      if (!readbackImage(device_, outs[count + e], VK_IMAGE_LAYOUT_GENERAL, bytes) || bytes.size() < z.size() * 4) {
+        result = Result::VulkanError;
+        error = "reading back a depth output failed";
+        break;
+      }
+      std::memcpy(z.data(), bytes.data(), z.size() * sizeof(float));
     }
     if (debugMaps) {
       out.debug.resize(debugMapsSize(wi, hi) / sizeof(float));

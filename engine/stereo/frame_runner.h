@@ -23,6 +23,7 @@ struct GpuFrameResult {
   std::vector<std::vector<cpu::Vec4>> outputs;  ///< one per output image of the form, RGBA32F
   std::vector<uint32_t> outputWidths, outputHeights;
   std::vector<float> debug;  ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
+  std::vector<float> depthLeft, depthRight;  ///< W x H per-eye depth outputs (runners made with depthOutputs)
   Statistics statistics{};
   double submitMs = 0.0;     ///< wall time of submit + wait of the dispatch (median of repeats)
   double gpuMs = 0.0;        ///< the library's timestamps, first to last (median of repeats)
@@ -39,8 +40,10 @@ ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint3
 class FrameRunner {
  public:
   /// Creates a pass context for inputs up to maxWidth x maxHeight. nullptr + error on failure.
+  /// `depthOutputs`: the context declares R32_SFLOAT per-eye depth outputs and every run reads
+  /// them back (GpuFrameResult::depthLeft / depthRight).
   static std::unique_ptr<FrameRunner> create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
-                                             float maxDisparityPx, std::string& error);
+                                             float maxDisparityPx, std::string& error, bool depthOutputs = false);
   ~FrameRunner();
 
   /// Uploads `frame`, records one dispatch with `settings` and the given form and encoding, reads
@@ -56,6 +59,7 @@ class FrameRunner {
   FrameRunner(Device& device) : device_(device) {}
   Device& device_;
   Context* context_ = nullptr;
+  bool depthOutputs_ = false;
   std::string lastMessage_;
   static void onMessage(Result r, const char* message, void* user);
 };

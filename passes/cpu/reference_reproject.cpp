@@ -56,6 +56,18 @@ struct Row {
   }
 };
 
+float farDepth(DepthConvention c) { return c == DepthConvention::ReversedZ ? 0.0f : 1.0f; }
+float nearerDepth(DepthConvention c, float a, float b) {
+  return c == DepthConvention::ReversedZ ? std::max(a, b) : std::min(a, b);
+}
+// The input depth of the texel a fetch at (s, weight w on texel floor(s) + 1) is nearest to
+// (luster_source_depth): copied, clamped to [0,1], non-finite as the far plane.
+float sourceDepth(const Frame& f, DepthConvention c, float s, float w, int y) {
+  const int x = clampi(int(std::floor(s)) + (w >= 0.5f ? 1 : 0), 0, int(f.width) - 1);
+  const float v = f.depth[size_t(y) * f.width + size_t(x)];
+  return std::isfinite(v) ? std::min(std::max(v, 0.0f), 1.0f) : farDepth(c);
+}
+
 // What exact mode's scan knows besides the source: the weight of texel floor(source) + 1 in the
 // fetch, i.e. which side of a discontinuity the sample is on (fast and search read it from d).
 struct Selection {
@@ -197,12 +209,14 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
       out.source = float(x);
       out.diffuse = sanitize(f.diffuse[size_t(y) * r.W + x]);  // one texel fetch, no interpolation
       out.specular = sanitize(f.specular[size_t(y) * r.W + x]);
+      out.depth = sourceDepth(f, s.depthConvention, out.source, 0.0f, y);
       return out;
   }
   const float clamped = std::min(std::max(out.source, 0.0f), float(r.W - 1));
   // Exact knows the side from its scan; fast and search read the two disparities around the source.
   const float w = s.mode == DibrMode::Exact ? (clamped != out.source ? 0.0f : sel.w) : r.sideWeight(clamped);
   out.source = clamped;
+  out.depth = sourceDepth(f, s.depthConvention, out.source, w, y);
   out.diffuse = r.lerpRow(f.diffuse, out.source, w);
   float u = out.source, wu = w;
   if (s.specular == SpecularMode::Microdisparity && s.mode != DibrMode::CopyFloor) {
@@ -234,6 +248,8 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
   res.sourceRight.assign(ni, 0.0f);
   res.holeLeft.assign(ni, 0.0f);
   res.holeRight.assign(ni, 0.0f);
+  res.depthLeft.assign(no, farDepth(s.depthConvention));
+  res.depthRight.assign(no, farDepth(s.depthConvention));
   res.holesLeft = res.holesRight = res.outOfRange = 0;
 
   const float norm = 1.0f / float(ss * ss);
@@ -243,6 +259,7 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
       for (int g : {+1, -1}) {
         Vec4 dsum{0, 0, 0, 0}, ssum{0, 0, 0, 0};
         float holes = 0.0f;
+        float depth = farDepth(s.depthConvention);  // nearest of the s x s samples
         for (uint32_t j = 0; j < ss; ++j) {
           for (uint32_t i = 0; i < ss; ++i) {
             const int x = int(X * ss + i), y = int(Y * ss + j);
@@ -257,6 +274,7 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
             if (e.hole) (g > 0 ? res.holesLeft : res.holesRight)++;
             if (e.outOfRange) res.outOfRange++;
             holes += e.hole ? 1.0f : 0.0f;
+            depth = nearerDepth(s.depthConvention, depth, e.depth);
           }
         }
         Vec4 dOut, sOut;
@@ -267,6 +285,7 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
         dOut[3] = sOut[3] = 1.0f - holes * norm;
         (g > 0 ? res.diffuseLeft : res.diffuseRight)[o] = dOut;
         (g > 0 ? res.specularLeft : res.specularRight)[o] = sOut;
+        (g > 0 ? res.depthLeft : res.depthRight)[o] = depth;
       }
     }
   }

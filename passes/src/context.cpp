@@ -165,7 +165,9 @@ Result createObjects(Context& c) {
                     {LUSTER_BIND_REPRO_OUT1, IMG, nullptr},
                     {LUSTER_BIND_REPRO_OUT2, IMG, nullptr},
                     {LUSTER_BIND_REPRO_OUT3, IMG, nullptr},
-                    {LUSTER_BIND_REPRO_DEBUG, BUF, nullptr}},
+                    {LUSTER_BIND_REPRO_DEBUG, BUF, nullptr},
+                    {LUSTER_BIND_REPRO_DEPTH_OUT_L, IMG, nullptr},
+                    {LUSTER_BIND_REPRO_DEPTH_OUT_R, IMG, nullptr}},
                    sizeof(LusterReprojectParams), c.reprojectLayout, c.reprojectPipeLayout);
   if (r == VK_SUCCESS) r = makeModule(c, luster_spv_prepare_comp, sizeof(luster_spv_prepare_comp), c.prepareModule);
   if (r == VK_SUCCESS) r = makeModule(c, luster_spv_warpmap_comp, sizeof(luster_spv_warpmap_comp), c.warpModule);
@@ -307,7 +309,9 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
                                {LUSTER_SPEC_ENCODING, k.encoding},
                                {LUSTER_SPEC_MICRODISPARITY, k.micro},
                                {LUSTER_SPEC_NORMAL_ENCODING, uint32_t(c.desc.normalEncoding)},
-                               {LUSTER_SPEC_DEBUG, k.debug}});
+                               {LUSTER_SPEC_DEBUG, k.debug},
+                               // A context-wide choice: without a declared depth output no pipeline writes one.
+                               {LUSTER_SPEC_DEPTH_OUTPUT, c.desc.depthOutputFormat != VK_FORMAT_UNDEFINED ? 1u : 0u}});
   if (!p) {
     c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
     return Result::VulkanError;

@@ -253,7 +253,13 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   const uint32_t used = outputCount(d.form);
   for (uint32_t i = 0; i < 4; ++i) p.storage(outBindings[i], d.outputs[i < used ? i : 0].view);
   p.buffer(LUSTER_BIND_REPRO_DEBUG, debugBuffer, debugOffset, debugSize);
-  const LusterReprojectParams rp{int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, 0};
+  // Without declared depth outputs the bindings repeat outputs[0]: DEPTH_OUTPUT = 0 never writes them.
+  const bool depthOut = c->desc.depthOutputFormat != VK_FORMAT_UNDEFINED;
+  p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_L, depthOut ? d.depthOutputs[0].view : d.outputs[0].view);
+  p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_R, depthOut ? d.depthOutputs[1].view : d.outputs[0].view);
+  const int reversed = d.depthConvention == DepthConvention::ReversedZ ? 1 : 0;
+  const LusterReprojectParams rp{int(f.wo), int(f.ho),  int(f.wi), int(f.hi),
+                                 int(f.tilesX), d.exposure, 0.0f,     reversed};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);

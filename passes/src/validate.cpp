@@ -142,6 +142,11 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat,
            "ContextDesc.roughnessFormat must be VK_FORMAT_UNDEFINED, R8_UNORM or R16_SFLOAT");
   }
+  if (!oneOf(d.depthOutputFormat, {VK_FORMAT_UNDEFINED, VK_FORMAT_R32_SFLOAT})) {
+    c.fail(Result::UnsupportedFormat,
+           "ContextDesc.depthOutputFormat must be VK_FORMAT_UNDEFINED or R32_SFLOAT (depth formats cannot be "
+           "storage images)");
+  }
   if (c.result != Result::Success) return c.result;
 
   // The device must actually support what the passes do with each format.
@@ -160,6 +165,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
   if (d.roughnessFormat != VK_FORMAT_UNDEFINED && !(features(d.roughnessFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat cannot be sampled on this device");
+  if (d.depthOutputFormat != VK_FORMAT_UNDEFINED && !(features(d.depthOutputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.depthOutputFormat cannot be a storage image on this device");
   return c.result;
 }
 
@@ -204,6 +211,17 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   for (uint32_t i = 0; i < outCount; ++i) {
     const std::string name = "DispatchDesc.outputs[" + std::to_string(i) + "] (" + formName(d.form) + ")";
     checkImage(c, d.outputs[i], name.c_str(), cd.outputFormat, ow, oh);
+  }
+  const bool depthOutput = cd.depthOutputFormat != VK_FORMAT_UNDEFINED;
+  for (uint32_t e = 0; e < 2; ++e) {
+    const std::string name = std::string("DispatchDesc.depthOutputs[") + (e == 0 ? "0] (left)" : "1] (right)");
+    const bool given = d.depthOutputs[e].view != VK_NULL_HANDLE;
+    if (depthOutput) {
+      if (c.require(given, name + " is missing but ContextDesc.depthOutputFormat declares depth outputs"))
+        checkImage(c, d.depthOutputs[e], name.c_str(), cd.depthOutputFormat, w, h);
+    } else {
+      c.require(!given, name + " is given but ContextDesc.depthOutputFormat is VK_FORMAT_UNDEFINED");
+    }
   }
 
   const float* m = d.projection;

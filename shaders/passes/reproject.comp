@@ -18,6 +18,7 @@ layout(constant_id = LUSTER_SPEC_ENCODING) const uint LUSTER_ENCODING = LUSTER_E
 layout(constant_id = LUSTER_SPEC_MICRODISPARITY) const uint LUSTER_MICRO = 1;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+layout(constant_id = LUSTER_SPEC_DEPTH_OUTPUT) const uint LUSTER_DEPTH_OUT = 0;
 
 layout(push_constant) uniform Push { LusterReprojectParams P; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH) uniform sampler2D luster_depth;
@@ -33,6 +34,8 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_OUT1) uniform writeonly image2D lust
 layout(set = 0, binding = LUSTER_BIND_REPRO_OUT2) uniform writeonly image2D luster_out2;
 layout(set = 0, binding = LUSTER_BIND_REPRO_OUT3) uniform writeonly image2D luster_out3;
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
+layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_L) uniform writeonly image2D luster_depth_out_l;
+layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_R) uniform writeonly image2D luster_depth_out_r;
 
 #include "core/dibr.glsl"
 #include "core/present.glsl"
@@ -57,11 +60,24 @@ float luster_wbar_at(int g, float s, float t) {
   return g > 0 ? v.x : v.y;
 }
 
+// Depth outputs: the far plane of the input convention, and the nearer of two depths.
+float luster_depth_far() { return P.depthReversed != 0 ? 0.0 : 1.0; }
+float luster_depth_nearer(float a, float b) { return P.depthReversed != 0 ? max(a, b) : min(a, b); }
+
+// The input depth of the texel the fetch at (sigma, weight w on texel floor(sigma) + 1) is nearest
+// to: the chosen source's own depth, copied (clamped to [0,1], non-finite as the far plane).
+float luster_source_depth(float sigma, float w, int y) {
+  int x = clamp(int(floor(sigma)) + (w >= 0.5 ? 1 : 0), 0, P.inputWidth - 1);
+  float v = texelFetch(luster_depth, ivec2(x, y), 0).r;
+  return luster_finite(v) ? clamp(v, 0.0, 1.0) : luster_depth_far();
+}
+
 // One eye sample (input pixel p) of eye g: source selection, diffuse at the source, specular at the
 // source plus the warp map; accumulated for the supersample filter.
 void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 sAcc, inout float holeAcc,
-                       inout uint outOfRange) {
+                       inout uint outOfRange, inout float depthAcc) {
   LusterSource src = luster_select(g, p.x, range.x, range.y);
+  if (LUSTER_DEPTH_OUT != 0u) depthAcc = luster_depth_nearer(depthAcc, luster_source_depth(src.sigma, src.w, p.y));
   dAcc += luster_fetch_row(luster_diffuse, src.sigma, src.w, p.y);
   float u = src.sigma, wu = src.w;
   if (LUSTER_MICRO != 0u) {
@@ -89,6 +105,7 @@ void main() {
   vec4 sEye[2] = vec4[2](vec4(0.0), vec4(0.0));
   float holes[2] = float[2](0.0, 0.0);
   uint outOfRange = 0u;
+  float depthEye[2] = float[2](luster_depth_far(), luster_depth_far());  // nearest of the s x s samples
   if (inside) {
     for (uint j = 0u; j < LUSTER_SS; ++j) {
       for (uint i = 0u; i < LUSTER_SS; ++i) {
@@ -101,6 +118,10 @@ void main() {
           vec4 dc = luster_sanitize(texelFetch(luster_diffuse, p, 0) + keep);
           vec4 sc = luster_sanitize(texelFetch(luster_specular, p, 0));
           dEye[0] += dc; dEye[1] += dc; sEye[0] += sc; sEye[1] += sc;
+          if (LUSTER_DEPTH_OUT != 0u) {
+            float z = luster_depth_nearer(depthEye[0], luster_source_depth(float(p.x), 0.0, p.y));
+            depthEye[0] = z; depthEye[1] = z;
+          }
           continue;
         }
         if (LUSTER_MODE == LUSTER_MODE_IDENTITY) {
@@ -108,6 +129,10 @@ void main() {
           // differs between them.
           vec4 dc = luster_sanitize(texelFetch(luster_diffuse, p, 0));
           dEye[0] += dc; dEye[1] += dc;
+          if (LUSTER_DEPTH_OUT != 0u) {
+            float z = luster_depth_nearer(depthEye[0], luster_source_depth(float(p.x), 0.0, p.y));
+            depthEye[0] = z; depthEye[1] = z;
+          }
           if (LUSTER_MICRO != 0u) {
             vec2 wb = luster_wbar[luster_row + p.x];
             float xs = float(p.x), last = float(P.inputWidth - 1);
@@ -132,8 +157,8 @@ void main() {
         vec4 range = luster_range[(p.y / int(LUSTER_TILE)) * P.tilesX + p.x / int(LUSTER_TILE)];
         // One call per eye with a literal sign: after inlining g is a constant, so no lane runs the
         // other eye's branches (an eye loop would not be unrolled around the scan's loop).
-        luster_eye_sample(1, p, range.xy, dEye[0], sEye[0], holes[0], outOfRange);
-        luster_eye_sample(-1, p, range.zw, dEye[1], sEye[1], holes[1], outOfRange);
+        luster_eye_sample(1, p, range.xy, dEye[0], sEye[0], holes[0], outOfRange, depthEye[0]);
+        luster_eye_sample(-1, p, range.zw, dEye[1], sEye[1], holes[1], outOfRange, depthEye[1]);
       }
     }
   }
@@ -146,6 +171,10 @@ void main() {
     if (oor != 0u) atomicAdd(luster_stats[LUSTER_STAT_OUT_OF_RANGE], oor);
   }
   if (!inside) return;
+  if (LUSTER_DEPTH_OUT != 0u) {
+    imageStore(luster_depth_out_l, o, vec4(depthEye[0]));
+    imageStore(luster_depth_out_r, o, vec4(depthEye[1]));
+  }
 
   float norm = 1.0 / float(LUSTER_SS * LUSTER_SS);
   vec4 D[2], S[2];

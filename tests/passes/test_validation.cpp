@@ -346,6 +346,9 @@ TEST_F(Validation, EveryInvalidContextArgumentIsRejectedAndNamed) {
        Result::UnsupportedFormat, "outputFormat"},
       {"roughness format R32", [](ContextDesc& c) { c.roughnessFormat = VK_FORMAT_R32_SFLOAT; },
        Result::UnsupportedFormat, "roughnessFormat"},
+      {"depth output format D32 (not a storage format)",
+       [](ContextDesc& c) { c.depthOutputFormat = VK_FORMAT_D32_SFLOAT; }, Result::UnsupportedFormat,
+       "depthOutputFormat"},
   };
   for (const ContextCase& c : cases) {
     SCOPED_TRACE(c.name);

@@ -96,6 +96,9 @@ struct EyeSample {
   bool hole = false;
   bool outOfRange = false;
   Vec4 diffuse{}, specular{};
+  /// Input depth of the chosen texel (the nearer of the fetch's two; clamped, non-finite as the far
+  /// plane): what DispatchDesc::depthOutputs receive (see the contract in luster/passes.h).
+  float depth = 0;
 };
 
 /// Source selection and colour for eye sign g (+1 left, -1 right) at eye sample (x, y).
@@ -109,6 +112,8 @@ struct StereoResult {
   std::vector<Vec4> diffuseLeft, diffuseRight, specularLeft, specularRight;
   std::vector<float> sourceLeft, sourceRight;  ///< input resolution
   std::vector<float> holeLeft, holeRight;      ///< input resolution, 0 or 1
+  /// Per-eye depth at W x H: the nearest of each pixel's s x s sample depths (DispatchDesc::depthOutputs).
+  std::vector<float> depthLeft, depthRight;
   uint32_t holesLeft = 0, holesRight = 0, outOfRange = 0;
 };
 

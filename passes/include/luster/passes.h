@@ -54,6 +54,17 @@
 //   projection's near plane: metres if the scene is in metres).
 // Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
 //   background). The `fast` and `search` modes do not detect holes (alpha 1).
+// Depth outputs (optional, ContextDesc::depthOutputFormat, DispatchDesc::depthOutputs). One W x H
+//   R32_SFLOAT storage image per eye, whatever the OutputForm (depth formats cannot be storage
+//   images: copy it into a depth attachment or sample it). Each eye sample writes the INPUT depth
+//   (the same convention as DispatchDesc::depth, clamped to [0,1], non-finite as the far plane) of
+//   the centre-view texel its reprojection chose: the nearer of the two texels the colour fetch
+//   blends (the one with weight >= 1/2). Holes get the depth of the background texel the fill
+//   chooses. For the parallel off-axis rig the eyes' depth equals the centre's at the same point
+//   (depth depends on view-space z alone), so the value is the eye's own depth of what it shows.
+//   With supersample s > 1 each output pixel holds the NEAREST of its s x s samples (the largest
+//   value for ReversedZ, the smallest for Standard): a transparent surface depth-tested against it
+//   is hidden only where something in front covers part of the pixel.
 // Roughness (DispatchDesc::roughness, optional). Sampled image, same size as depth, R8_UNORM or
 //   R16_SFLOAT as ContextDesc::roughnessFormat declares: PERCEPTUAL roughness as glTF defines it
 //   (GGX alpha = roughness^2), in the red channel; values are clamped to [0, 1], non-finite reads as
@@ -177,6 +188,10 @@ struct ContextDesc {
   /// Optional roughness input (DispatchDesc::roughness): VK_FORMAT_R8_UNORM or VK_FORMAT_R16_SFLOAT.
   /// VK_FORMAT_UNDEFINED (the default): dispatches give none, and no roughness pipelines are made.
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;
+  /// Optional per-eye depth output (DispatchDesc::depthOutputs, see the contract): VK_FORMAT_R32_SFLOAT
+  /// (a storage image; depth formats cannot be). VK_FORMAT_UNDEFINED (the default): none, and the
+  /// reproject pipelines carry no depth writes. Declared, every dispatch must give both images.
+  VkFormat depthOutputFormat = VK_FORMAT_UNDEFINED;
   /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
   /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
   float maxDisparityPx = 128.0f;
@@ -254,6 +269,10 @@ struct DispatchDesc {
   /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
   ImageRef roughness;
   ImageRef outputs[4];        ///< see OutputForm for how many and which sizes
+  /// Per-eye depth outputs [0] left, [1] right, W x H each for every OutputForm, format
+  /// ContextDesc::depthOutputFormat, layout GENERAL, STORAGE usage, synchronised like the outputs.
+  /// Required when the context declares depthOutputFormat, refused when it does not.
+  ImageRef depthOutputs[2];
   float projection[16] = {};  ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   StereoParams stereo;  ///< the rig and the microdisparity settings
