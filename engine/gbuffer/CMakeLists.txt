@@ -3,6 +3,7 @@ add_library(luster_gbuffer STATIC
   gbuffer.cpp
   gbuffer_upload.cpp
   gbuffer_pipeline.cpp
+  gbuffer_transparent.cpp
   brdf_cpu.cpp
 )
 target_include_directories(luster_gbuffer PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders

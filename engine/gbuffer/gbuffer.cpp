@@ -46,7 +46,10 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
   sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.maxLod = VK_LOD_CLAMP_NONE;
-  if (vkCreateSampler(d, &sci, nullptr, &sampler) != VK_SUCCESS) {
+  VkSamplerCreateInfo nci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  nci.addressModeU = nci.addressModeV = nci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  if (vkCreateSampler(d, &sci, nullptr, &sampler) != VK_SUCCESS ||
+      vkCreateSampler(d, &nci, nullptr, &nearest) != VK_SUCCESS) {
     error = "vkCreateSampler failed.";
     return false;
   }
@@ -62,6 +65,8 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
       {shader::LUSTER_ENG_BIND_NORMALMAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
       {shader::LUSTER_ENG_BIND_EMISSIVE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {shader::LUSTER_ENG_BIND_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -190,8 +195,9 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
 
 // Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
 // variants share the layout, the descriptors and the draw list.
-void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer,
-                                uint32_t width, uint32_t height) const {
+void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const std::vector<DrawItem>& list, const VkPipeline (&pipes)[2],
+                                const Buffer& viewBuffer, uint32_t width, uint32_t height,
+                                const VkDescriptorImageInfo* sceneDepth) const {
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -203,13 +209,14 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
   VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
   VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
   int currentMaterial = -1, currentPipeline = -1;
-  for (const DrawItem& d : draws) {
+  const VkDescriptorImageInfo depthInfo = sceneDepth ? *sceneDepth : sampled(nearest, white);
+  for (const DrawItem& d : list) {
     if (int(d.masked) != currentPipeline) {
       currentPipeline = int(d.masked);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes[currentPipeline]);
     }
     if (d.material != currentMaterial) {
-      // Push descriptors: the whole set per material run (6 writes, cheap, no pools to manage).
+      // Push descriptors: the whole set per material run (7 writes, cheap, no pools to manage).
       const size_t m = size_t(d.material);
       VkDescriptorImageInfo images[4] = {
           sampled(sampler, texture(baseTex[m], white)), sampled(sampler, texture(mrTex[m], white)),
@@ -228,6 +235,8 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
         w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         w[2 + i].pImageInfo = &images[i];
       }
+      w[shader::LUSTER_ENG_BIND_SCENE_DEPTH].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w[shader::LUSTER_ENG_BIND_SCENE_DEPTH].pImageInfo = &depthInfo;
       pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, shader::LUSTER_ENG_BINDING_COUNT, w);
       currentMaterial = d.material;
     }
@@ -265,7 +274,7 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   ri.pColorAttachments = color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, p.draws, p.pipeline, t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
@@ -307,7 +316,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
   ri.pColorAttachments = &colorAttachment;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.forwardPipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, p.draws, p.forwardPipeline, t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   imageBarrier(cmd, color, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,

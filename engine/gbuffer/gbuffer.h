@@ -67,6 +67,28 @@ class GBufferPass {
   bool recordForward(VkCommandBuffer cmd, GBufferTargets& targets, const Image& color, const ViewParams& params,
                      std::string& error);
 
+  /// Whether the scene has transparent draws (alphaMode BLEND or KHR_materials_transmission), which
+  /// record() and recordForward() leave out and recordTransparent() draws.
+  bool hasTransparent() const;
+
+  /// The transparent draws of one eye, after the passes, over that eye's image (docs/gbuffer.md,
+  /// "Transparency"): forward-shaded with `params` (the eye's camera, specular from the eye), back
+  /// to front by object, premultiplied over `target.color`; `target.fade` (optional) is only
+  /// multiplied by 1 - alpha (the specular layer of the Layers form, so that diffuse + specular is
+  /// the composite's over). Fragments behind `target.depth` (the eye's opaque depth, reversed-Z,
+  /// same size, read with texelFetch) are discarded. Colour images: kForwardFormat, GENERAL before
+  /// and after, usage COLOR_ATTACHMENT. `viewBuffer`: a view uniform buffer (e.g. a GBufferTargets'
+  /// viewParams) this call may overwrite. Orders itself after earlier writes of every image and
+  /// makes the colours visible to sampled, storage and transfer reads. Nothing to draw: no-op.
+  struct TransparentTarget {
+    const Image* color = nullptr;
+    const Image* fade = nullptr;
+    const Image* depth = nullptr;
+    VkImageLayout depthLayout = VK_IMAGE_LAYOUT_GENERAL;
+  };
+  bool recordTransparent(VkCommandBuffer cmd, const TransparentTarget& target, const Buffer& viewBuffer,
+                         const ViewParams& params, std::string& error);
+
   VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;

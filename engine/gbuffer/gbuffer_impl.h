@@ -24,6 +24,8 @@ struct DrawItem {
   int material = 0;
   bool doubleSided = false, flip = false;
   bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
+  bool transparent = false;  // BLEND or transmission: in Impl::transparentDraws, drawn per eye after the passes
+  glm::vec3 centre{0.0f};    // world-space centre of the instance's bounds (back-to-front sort)
   LusterEngDraw push{};
 };
 
@@ -44,24 +46,29 @@ struct GBufferPass::Impl {
   Image white, flatNormal;
   std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
   std::vector<bool> masked;                                 // per material: alphaMode MASK
+  std::vector<bool> transparentMaterial;                    // per material: BLEND or transmission
   VkSampler sampler = VK_NULL_HANDLE;
+  VkSampler nearest = VK_NULL_HANDLE;  // the scene-depth binding (texelFetch; no filtering of depth)
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
   VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
+  VkPipeline transparentPipeline = VK_NULL_HANDLE;  // created on the first recordTransparent
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
-  std::vector<DrawItem> draws;
+  std::vector<DrawItem> draws;             // opaque and masked: the G-buffer and the forward baseline
+  std::vector<DrawItem> transparentDraws;  // BLEND and transmission, sorted back to front per eye
   LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
 
   ~Impl() {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1]})
+    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], transparentPipeline})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
     if (sampler) vkDestroySampler(d, sampler, nullptr);
+    if (nearest) vkDestroySampler(d, nearest, nullptr);
     for (auto& t : textures) destroyImage(*device, t);
     destroyImage(*device, white);
     destroyImage(*device, flatNormal);
@@ -73,9 +80,9 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
-    return {device->device(), layout,         forward,      alphaTest,       kNormalFormat,
-            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat};
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool transparent = false) const {
+    return {device->device(), layout,   forward,        alphaTest,    transparent,
+            kNormalFormat,    radiance, kForwardFormat, kDepthFormat, kRoughnessFormat};
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
@@ -83,8 +90,11 @@ struct GBufferPass::Impl {
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer, uint32_t width,
-               uint32_t height) const;
+  /// Every draw of `list`; `sceneDepth` is the LUSTER_ENG_BIND_SCENE_DEPTH image (nullptr: the 1x1
+  /// stand-in, for the variants that never read it).
+  void drawAll(VkCommandBuffer cmd, const std::vector<DrawItem>& list, const VkPipeline (&pipes)[2],
+               const Buffer& viewBuffer, uint32_t width, uint32_t height,
+               const VkDescriptorImageInfo* sceneDepth = nullptr) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;

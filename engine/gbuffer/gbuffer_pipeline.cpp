@@ -26,10 +26,12 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
       return VK_NULL_HANDLE;
     }
   }
-  const VkBool32 constants[2] = {g.forward ? VK_TRUE : VK_FALSE, g.alphaTest ? VK_TRUE : VK_FALSE};
-  const VkSpecializationMapEntry entries[2] = {{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)},
-                                               {shader::LUSTER_ENG_SPEC_ALPHA_TEST, 4, sizeof(VkBool32)}};
-  const VkSpecializationInfo spec{2, entries, sizeof(constants), constants};
+  const VkBool32 constants[3] = {g.forward ? VK_TRUE : VK_FALSE, g.alphaTest ? VK_TRUE : VK_FALSE,
+                                 g.transparent ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[3] = {{shader::LUSTER_ENG_SPEC_FORWARD, 0, sizeof(VkBool32)},
+                                               {shader::LUSTER_ENG_SPEC_ALPHA_TEST, 4, sizeof(VkBool32)},
+                                               {shader::LUSTER_ENG_SPEC_TRANSPARENT, 8, sizeof(VkBool32)}};
+  const VkSpecializationInfo spec{3, entries, sizeof(constants), constants};
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -64,14 +66,30 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = VK_TRUE;
+  ds.depthTestEnable = g.transparent ? VK_FALSE : VK_TRUE;
+  ds.depthWriteEnable = g.transparent ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
   VkPipelineColorBlendAttachmentState cb[4] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
   // The forward variant has one colour target; its shader's locations 1 to 3 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.forward ? 1u : 4u;
+  const uint32_t colorCount = g.transparent ? 2u : g.forward ? 1u : 4u;
+  if (g.transparent) {
+    // Premultiplied over on the eye's image: C = C_t + (1 - a) C; the second target (the specular
+    // layer of the Layers form) only fades (the shader writes colour 0 there): S = (1 - a) S, so
+    // that D + S is the composite's over. Destination alpha (1 - hole fraction) is kept. One blend
+    // state for both (no independentBlend needed).
+    for (int i = 0; i < 2; ++i) {
+      cb[i].blendEnable = VK_TRUE;
+      cb[i].srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
+      cb[i].dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+      cb[i].colorBlendOp = VK_BLEND_OP_ADD;
+      cb[i].srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+      cb[i].dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+      cb[i].alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+  }
+  const VkFormat transparentFormats[2] = {g.forwardFormat, g.forwardFormat};
   VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cbs.attachmentCount = colorCount;
   cbs.pAttachments = cb;
@@ -83,8 +101,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   const VkFormat gbufferFormats[4] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat};
   VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rci.colorAttachmentCount = colorCount;
-  rci.pColorAttachmentFormats = g.forward ? &g.forwardFormat : gbufferFormats;
-  rci.depthAttachmentFormat = g.depthFormat;
+  rci.pColorAttachmentFormats = g.transparent ? transparentFormats : g.forward ? &g.forwardFormat : gbufferFormats;
+  rci.depthAttachmentFormat = g.transparent ? VK_FORMAT_UNDEFINED : g.depthFormat;
 
   VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   pci.pNext = &rci;
@@ -105,7 +123,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
-            (g.alphaTest ? " (alpha test)" : "") + " (VkResult " + std::to_string(r) + ").";
+            (g.alphaTest ? " (alpha test)" : "") + (g.transparent ? " (transparent)" : "") + " (VkResult " + std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;

@@ -21,6 +21,9 @@ struct GBufferPipelineDesc {
   VkPipelineLayout layout = VK_NULL_HANDLE;
   bool forward = false;
   bool alphaTest = false;                         ///< LUSTER_ENG_SPEC_ALPHA_TEST: the pipeline of alphaMode MASK draws
+  /// LUSTER_ENG_SPEC_TRANSPARENT: two forwardFormat colour targets blended premultiplied (the eye's
+  /// image, and the layer whose content only fades), no depth attachment (the shader tests depth).
+  bool transparent = false;
   VkFormat normalFormat = VK_FORMAT_UNDEFINED;    ///< G-buffer variant, colour target 0
   VkFormat radianceFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour targets 1 and 2
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target

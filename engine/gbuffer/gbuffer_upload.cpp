@@ -49,6 +49,8 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     d.material = (m.material >= 0 && size_t(m.material) < scene.materials.size()) ? m.material : defaultMaterial;
     d.doubleSided = d.material < defaultMaterial && scene.materials[size_t(d.material)].doubleSided;
     d.masked = masked[size_t(d.material)];
+    d.transparent = transparentMaterial[size_t(d.material)];
+    d.centre = glm::vec3(inst.transform * glm::vec4(0.5f * (m.boundsMin + m.boundsMax), 1.0f));
     d.flip = inst.flipWinding;
     d.push.model = inst.transform;
     const glm::mat3 n = glm::inverseTranspose(glm::mat3(inst.transform));
@@ -56,8 +58,11 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     d.push.normal1 = glm::vec4(n[1], 0.0f);
     d.push.normal2 = glm::vec4(n[2], 0.0f);
     const float det = glm::determinant(glm::mat3(inst.transform));
-    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
-    draws.push_back(d);
+    const Material* mat = d.material < defaultMaterial ? &scene.materials[size_t(d.material)] : nullptr;
+    const float transmission = mat ? mat->transmission : 0.0f;
+    const float blend = mat && mat->alphaMode == AlphaMode::Blend ? 1.0f : 0.0f;
+    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, transmission, blend);
+    (d.transparent ? transparentDraws : draws).push_back(d);
   }
   // Opaque before masked (one pipeline switch; alpha-tested fragments come after the early-tested
   // ones), then by material, so textures are pushed once per material run.
@@ -106,7 +111,9 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
     mrTex.push_back(tex(m.metallicRoughnessTexture));
     normalTex.push_back(nt);
     emissiveTex.push_back(tex(m.emissiveTexture));
-    masked.push_back(m.alphaMode == AlphaMode::Mask);
+    // A transparent material is never alpha-tested (its coverage blends instead).
+    transparentMaterial.push_back(m.transparent());
+    masked.push_back(m.alphaMode == AlphaMode::Mask && !m.transparent());
   }
   const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);
   materials =

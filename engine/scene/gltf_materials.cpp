@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -114,8 +115,20 @@ float emissiveStrength(const tinygltf::Material& g, const std::string& where, Ma
   return static_cast<float>(s);
 }
 
-// glTF alphaMode / alphaCutoff. BLEND is drawn opaque until transparency is drawn per eye.
-bool alphaMode(const tinygltf::Material& g, const std::string& where, MatCtx& c, Material& m, std::string& err) {
+// KHR_materials_transmission: transmissionFactor in [0, 1] (default 0). The transmission texture
+// is not read (the factor alone drives the IOR-free approximation; warned once per material).
+float transmissionFactor(const tinygltf::Material& g, const std::string& where, MatCtx& c) {
+  const auto it = g.extensions.find("KHR_materials_transmission");
+  if (it == g.extensions.end()) return 0.0f;
+  const double t = number(it->second, "transmissionFactor", 0.0);
+  if (t < 0.0 || t > 1.0) c.warn(where + ": KHR_materials_transmission factor " + std::to_string(t) + " clamped to [0, 1]");
+  if (it->second.Has("transmissionTexture"))
+    c.warn(where + ": KHR_materials_transmission transmissionTexture is not read (the factor alone is used)");
+  return static_cast<float>(std::min(std::max(t, 0.0), 1.0));
+}
+
+// glTF alphaMode / alphaCutoff. BLEND materials are drawn per eye after the passes (not here).
+bool alphaMode(const tinygltf::Material& g, const std::string& where, Material& m, std::string& err) {
   if (g.alphaMode.empty() || g.alphaMode == "OPAQUE") {
     m.alphaMode = AlphaMode::Opaque;
   } else if (g.alphaMode == "MASK") {
@@ -127,7 +140,6 @@ bool alphaMode(const tinygltf::Material& g, const std::string& where, MatCtx& c,
     m.alphaCutoff = static_cast<float>(g.alphaCutoff);
   } else if (g.alphaMode == "BLEND") {
     m.alphaMode = AlphaMode::Blend;
-    c.warn(where + ": alphaMode BLEND is drawn opaque (transparency is not supported yet)");
   } else {
     err = where + ": alphaMode '" + g.alphaMode + "' is not OPAQUE, MASK or BLEND";
     return false;
@@ -182,7 +194,8 @@ bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<st
     if (g.emissiveFactor.size() == 3 && finiteAll(g.emissiveFactor))
       m.emissiveFactor = glm::max(glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]), 0.0f);
     m.emissiveFactor *= emissiveStrength(g, where, c);
-    if (!alphaMode(g, where, c, m, err)) return false;
+    if (!alphaMode(g, where, m, err)) return false;
+    m.transmission = transmissionFactor(g, where, c);
     if (!convertTexture(c, pbr.baseColorTexture.index, true, where + " baseColorTexture", m.baseColorTexture, err) ||
         !convertTexture(c, pbr.metallicRoughnessTexture.index, false, where + " metallicRoughnessTexture",
                         m.metallicRoughnessTexture, err) ||

@@ -38,7 +38,7 @@ struct TextureTransform {
 enum class AlphaMode {
   Opaque,  ///< alpha ignored
   Mask,    ///< alpha-tested against alphaCutoff in the G-buffer
-  Blend,   ///< drawn opaque for now (the loader warns)
+  Blend,   ///< not in the G-buffer: forward-shaded per eye after the passes, blended over (docs/gbuffer.md)
 };
 
 /// glTF metallic-roughness material (core), factors multiplied with textures.
@@ -56,6 +56,11 @@ struct Material {
   TextureTransform uvTransform[4];
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;  ///< Mask only: alpha < cutoff is cut out
+  /// KHR_materials_transmission's transmissionFactor in [0, 1] (its texture is not read). > 0: the
+  /// material is transparent like BLEND, with the IOR-free approximation of docs/gbuffer.md.
+  float transmission = 0.0f;
+  /// Drawn per eye after the passes (BLEND or transmission), not in the G-buffer.
+  bool transparent() const { return alphaMode == AlphaMode::Blend || transmission > 0.0f; }
   bool doubleSided = false;
   std::string name;
 };

@@ -11,6 +11,7 @@ namespace luster::engine {
 namespace {
 
 constexpr VkFormat kLayerFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkFormat kEyeDepthFormat = VK_FORMAT_R32_SFLOAT;  // the library's per-eye depth output
 constexpr uint32_t kQueries = 2 * kTimestampCount;
 constexpr float kMaxDisparityPx = 128.0f;  // the library context's clamp, which the peers share
 
@@ -33,6 +34,10 @@ struct StereoRenderer::Impl {
   Image layers[4];
   Image scratch[2];         // outputs a reference dispatch must have but does not keep
   Image warpedSpecular[2];  // peers with microdisparity: each eye's centre-space warped specular
+  // Scenes with transparent draws: every dispatch writes the per-eye depth outputs (the contexts
+  // declare them); eyeDepth holds each eye's, scratchDepth takes the slot a dispatch does not keep.
+  bool transparent = false;
+  Image eyeDepth[2], scratchDepth[2];
   std::unique_ptr<PeerReprojectPass> peers;
   bool layersReady = false;
   luster::Context* passes = nullptr;
@@ -70,6 +75,7 @@ struct StereoRenderer::Impl {
     cd.colorFormat = gbuffer->radianceFormat();
     cd.outputFormat = kLayerFormat;
     cd.roughnessFormat = GBufferPass::kRoughnessFormat;
+    if (transparent) cd.depthOutputFormat = kEyeDepthFormat;
     cd.maxDisparityPx = kMaxDisparityPx;
     cd.onMessage = &Impl::onMessage;
     cd.messageUser = this;
@@ -86,6 +92,22 @@ struct StereoRenderer::Impl {
     return r == Result::Success;
   }
 
+  // The scene's transparent draws over eye e's image (after the layers were written), depth-tested
+  // against `depth`: each eye's own camera and shading, whatever the method (docs/gbuffer.md).
+  bool recordTransparent(VkCommandBuffer cmd, int e, OutputForm form, const Image& depth, VkImageLayout depthLayout,
+                         const glm::mat4& view, const glm::mat4& proj, const glm::mat4& cameraWorld,
+                         const StereoRig& rig, std::string& error) {
+    if (!transparent) return true;
+    const Eye eye = e == 0 ? Eye::Left : Eye::Right;
+    const ViewParams v{eyeView(view, rig, eye), eyeProjection(proj, rig, eye), eyePosition(cameraWorld, rig, eye)};
+    GBufferPass::TransparentTarget t;
+    t.color = &layers[e];  // the composite (StereoPair) or the diffuse layer (Layers)
+    t.fade = form == OutputForm::StereoPair ? nullptr : &layers[2 + e];
+    t.depth = &depth;
+    t.depthLayout = depthLayout;
+    return gbuffer->recordTransparent(cmd, t, eyes[e].viewParams, v, error);
+  }
+
   bool recordPeer(VkCommandBuffer cmd, PeerKind kind, const glm::mat4& view, const glm::mat4& proj,
                   const glm::vec3& centreEye, const StereoSettings& s, std::string& error);
 
@@ -97,6 +119,7 @@ struct StereoRenderer::Impl {
     d.diffuse = ref(t.diffuse);
     d.specular = ref(t.specular);
     if (roughness) d.roughness = ref(t.roughness);  // the glossiness term w_g
+    for (int e = 0; e < 2 && transparent; ++e) d.depthOutputs[e] = ref(scratchDepth[e]);
     d.form = form == OutputForm::StereoPair ? OutputForm::StereoPair : OutputForm::Layers;
     return d;
   }
@@ -168,13 +191,18 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   const VkImageUsageFlags usage =
       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
   // The composites L and R (layers 0 and 1 in StereoPair form) are also render targets of the
-  // two-view-render baseline, which draws each eye straight into them.
+  // two-view-render baseline, which draws each eye straight into them, and every layer is one of
+  // the transparent draws (which blend over 0/1 and fade 2/3 in the Layers form).
   static_assert(kLayerFormat == GBufferPass::kForwardFormat, "the baseline renders into the layer images");
   for (int i = 0; i < 4; ++i)
-    m.layers[i] =
-        createImage(device, width, height, kLayerFormat, usage | (i < 2 ? VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT : 0));
+    m.layers[i] = createImage(device, width, height, kLayerFormat, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
   for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
   for (Image& s : m.warpedSpecular) s = createImage(device, width, height, kLayerFormat, usage);
+  m.transparent = m.gbuffer->hasTransparent();
+  for (int e = 0; e < 2 && m.transparent; ++e) {
+    m.eyeDepth[e] = createImage(device, width, height, kEyeDepthFormat, usage);
+    m.scratchDepth[e] = createImage(device, width, height, kEyeDepthFormat, usage);
+  }
   m.peers = PeerReprojectPass::create(device, error);
   if (!m.peers) return nullptr;
 
@@ -204,6 +232,10 @@ StereoRenderer::~StereoRenderer() {
   for (Image& l : m.layers) destroyImage(*m.device, l);
   for (Image& s : m.scratch) destroyImage(*m.device, s);
   for (Image& s : m.warpedSpecular) destroyImage(*m.device, s);
+  for (int e = 0; e < 2 && m.transparent; ++e) {
+    destroyImage(*m.device, m.eyeDepth[e]);
+    destroyImage(*m.device, m.scratchDepth[e]);
+  }
   m.peers.reset();
   if (m.gbuffer) {
     for (GBufferTargets& t : m.cyclopean) {
@@ -249,7 +281,9 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   const VkAccessFlags2 anyRead = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
   const VkAccessFlags2 anyWrite = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
   for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1],
-                     &m.warpedSpecular[0], &m.warpedSpecular[1]}) {
+                     &m.warpedSpecular[0], &m.warpedSpecular[1], &m.eyeDepth[0], &m.eyeDepth[1], &m.scratchDepth[0],
+                     &m.scratchDepth[1]}) {
+    if (!img->image) continue;  // the depth outputs exist for scenes with transparent draws only
     layerBarrier(cmd, *img, m.layersReady ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | anyWrite : 0,
                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -273,8 +307,12 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const Eye eye = e == 0 ? Eye::Left : Eye::Right;
       const ViewParams v{eyeView(view, s.rig, eye), eyeProjection(proj, s.rig, eye),
                          eyePosition(cameraWorld, s.rig, eye)};
-      // recordForward orders the layer after the barrier above and hands it to every reader.
-      if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error)) return false;
+      // recordForward orders the layer after the barrier above and hands it to every reader; the
+      // transparent draws then test against the eye's own depth.
+      if (!m.gbuffer->recordForward(cmd, m.eyes[e], m.layers[e], v, error) ||
+          !m.recordTransparent(cmd, e, s.form, m.eyes[e].depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, view, proj,
+                               cameraWorld, s.rig, error))
+        return false;
     }
     return true;
   }
@@ -303,8 +341,16 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     }
     d.timestamps = m.queries;
     d.debugMaps = s.debugMaps;
+    for (int e = 0; e < 2 && m.transparent; ++e) d.depthOutputs[e] = ref(m.eyeDepth[e]);
     m.lastStampSets = 1;
     if (!dispatch(d)) return false;
+    StereoRig rig = s.rig;
+    if (identity) rig.interaxial = 0.0f;  // the centre view for both eyes, transparents included
+    for (int e = 0; e < 2; ++e) {
+      if (!m.recordTransparent(cmd, e, s.form, m.eyeDepth[e], VK_IMAGE_LAYOUT_GENERAL, view, proj, cameraWorld, rig,
+                               error))
+        return false;
+    }
   } else {
     for (int e = 0; e < 2; ++e) {
       const Eye eye = e == 0 ? Eye::Left : Eye::Right;
@@ -328,6 +374,8 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       d.outputs[1] = ref(e == 0 ? m.scratch[0] : m.layers[1]);
       d.outputs[2] = ref(e == 0 ? m.layers[2] : m.scratch[1]);
       d.outputs[3] = ref(e == 0 ? m.scratch[1] : m.layers[3]);
+      // The eye's own depth slot, through the same b = 0 copy (and s x s rule) as the colour.
+      if (m.transparent) d.depthOutputs[e] = ref(m.eyeDepth[e]);
       if (micro) {
         d.timestamps = m.queries;
         d.firstTimestamp = uint32_t(e) * kTimestampCount;
@@ -335,11 +383,17 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       }
       if (!dispatch(d)) return false;
       // Both dispatches write the scratch images: order the second after the first (WAW).
-      for (Image& sc : m.scratch) {
-        layerBarrier(cmd, sc, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+      for (Image* sc : {&m.scratch[0], &m.scratch[1], &m.scratchDepth[0], &m.scratchDepth[1]}) {
+        if (!sc->image) continue;
+        layerBarrier(cmd, *sc, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
       }
+    }
+    for (int e = 0; e < 2; ++e) {
+      if (!m.recordTransparent(cmd, e, s.form, m.eyeDepth[e], VK_IMAGE_LAYOUT_GENERAL, view, proj, cameraWorld, s.rig,
+                               error))
+        return false;
     }
   }
   for (Image& l : m.layers) {
@@ -395,6 +449,9 @@ glm::mat4 StereoRenderer::projection(float yfov) const {
   return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), kNearPlane);
 }
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
+const Image* StereoRenderer::eyeDepth(int eye) const {
+  return impl_->transparent ? &impl_->eyeDepth[eye] : nullptr;
+}
 uint32_t StereoRenderer::width() const { return impl_->width; }
 uint32_t StereoRenderer::height() const { return impl_->height; }
 

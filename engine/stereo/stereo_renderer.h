@@ -9,6 +9,11 @@
 //                        with the library's weights (a b = 0 dispatch: no reprojection, only w-bar).
 // Every method above writes the same four RGBA16F layer images (diffuse L/R, specular L/R, W x H,
 // alpha = 1 - hole) so that metrics compare like with like.
+// Transparent draws (alphaMode BLEND, KHR_materials_transmission) are in no G-buffer: after the
+// layers are written, the performance path, Identity, the two-view references and TwoViewRender
+// forward-shade them once per eye with that eye's camera and blend them over that eye's layers,
+// depth-tested against that eye's depth (the library's per-eye depth output, or the eye's own
+// G-buffer depth for TwoViewRender). The field's peers do not draw them.
 //
 // Timing baselines (StereoPair form only):
 //   TwoViewRender   what an application does for stereo without luster: each eye rendered
@@ -108,6 +113,11 @@ class StereoRenderer {
   /// Reads the per-pass timestamps of the last frame that dispatched the library.
   bool passTimes(PassTimes& out) const;
   luster::Context* passes() const;
+  /// Scenes with transparent draws only (nullptr otherwise): eye 0 (left) or 1 (right)'s depth
+  /// that the last frame's transparent draws were tested against, W x H R32_SFLOAT, GENERAL (the
+  /// library's per-eye depth output). The passes() context then declares depth outputs, so every
+  /// dispatch recorded with it must give two W x H R32_SFLOAT images (DispatchDesc::depthOutputs).
+  const Image* eyeDepth(int eye) const;
   uint32_t width() const;
   uint32_t height() const;
 

@@ -38,7 +38,11 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;    // sampler2D, sRGB (or a 1x1 white texture)
-LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 6;
+// The eye's opaque depth the transparent variant tests against (texelFetch at the fragment; the
+// other variants get a 1x1 stand-in): the library's per-eye depth output (R32F, GENERAL) or an
+// eye's own G-buffer depth (D32, SHADER_READ_ONLY). Reversed-Z like every depth here.
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_SCENE_DEPTH = 6;
+LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 7;
 
 // Specialization constant of gbuffer.frag: 0 = the G-buffer (normal, diffuse, specular targets),
 // 1 = its forward variant (one RGBA16F colour = diffuse + specular), the two-view-render baseline.
@@ -48,6 +52,11 @@ LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
 // discard fragments with alpha < cutoff. A pipeline of its own, so that opaque draws keep a shader
 // without discard (early depth test).
 LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_ALPHA_TEST = 1;
+// Specialization constant of gbuffer.frag: true = the transparent variant (BLEND and
+// KHR_materials_transmission draws, per eye after the passes): forward shading as premultiplied
+// colour (location 0) and the coverage alpha alone (location 1), fragments behind the eye's
+// opaque depth (LUSTER_ENG_BIND_SCENE_DEPTH) discarded. See docs/gbuffer.md, "Transparency".
+LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_TRANSPARENT = 2;
 
 LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;  // lights past the 16th are ignored (logged)
 
@@ -98,7 +107,8 @@ struct LusterEngDraw {
   vec4 normal0;  // columns of inverse-transpose(mat3(model)), xyz
   vec4 normal1;
   vec4 normal2;
-  vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
+  vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored),
+                // z transmission factor, w 1 = alphaMode BLEND (base alpha is coverage), else 0
 };
 
 // ---------------------------------------------------------------------------

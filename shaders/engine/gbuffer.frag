@@ -22,10 +22,12 @@ layout(set = 0, binding = LUSTER_ENG_BIND_BASECOLOR) uniform sampler2D baseColor
 layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRoughTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_EMISSIVE) uniform sampler2D emissiveTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_SCENE_DEPTH) uniform sampler2D sceneDepth;
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
 layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
 layout(constant_id = LUSTER_ENG_SPEC_ALPHA_TEST) const bool LUSTER_ENG_ALPHA_TEST = false;
+layout(constant_id = LUSTER_ENG_SPEC_TRANSPARENT) const bool LUSTER_ENG_TRANSPARENT = false;
 
 // Location 0 is a vec4 so that both variants share it: the G-buffer's R16G16_SNORM normal keeps
 // .xy (a format drops the components it lacks), the forward variant's RGBA16F colour keeps all.
@@ -134,6 +136,19 @@ void main() {
   // The radiance formats hold no NaN/negatives meaningfully; clamp to the B10G11R11 range.
   diffuse = clamp(diffuse, vec3(0.0), vec3(64512.0));
   specular = clamp(specular, vec3(0.0), vec3(64512.0));
+  if (LUSTER_ENG_TRANSPARENT) {
+    // Per-eye depth test against the eye's opaque depth (reversed-Z: smaller is farther), after
+    // all texture reads so that no derivative is taken after a discard.
+    if (gl_FragCoord.z < texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r) discard;
+    // Premultiplied "over": coverage a (BLEND: base alpha; otherwise 1) and transmission t, IOR
+    // free: the transmitted part replaces the diffuse lobe and lets (1 - alpha) of the background
+    // through untinted; the specular reflection stays whole.
+    float a = draw.params.w > 0.5 ? clamp(base.a, 0.0, 1.0) : 1.0;
+    float t = clamp(draw.params.z, 0.0, 1.0);
+    outColor0 = vec4(min(a * ((1.0 - t) * diffuse + specular), vec3(65504.0)), a * (1.0 - t));
+    outDiffuse = vec4(0.0, 0.0, 0.0, a * (1.0 - t));
+    return;
+  }
   if (LUSTER_ENG_FORWARD) {
     // The composite the performance path presents (L = D + S, alpha 1 = no hole); the sum is
     // kept below the half-float maximum so it cannot become +inf.

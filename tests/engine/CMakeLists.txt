@@ -1,9 +1,10 @@
 # Engine tests: device, G-buffer pass against ray casting and the CPU BRDF, image I/O, real scenes,
 # the stereo rig, the two-view-render baseline against the physical two-view reference, the
 # benchmark peers against their CPU reference, and the materials and generated lights/framing of
-# loaded glTF scenes.
+# loaded glTF scenes, and transparency drawn per eye after the passes.
 luster_add_test(engine_tests
   SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp test_stereo_rig.cpp
           test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_gbuffer_materials.cpp
+          test_transparency.cpp
   LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support
   LABELS engine)

@@ -129,7 +129,7 @@ TEST(GBufferMaterials, MaskedQuadShowsTheBackgroundWhereAlphaIsBelowTheCutoff) {
       {AlphaMode::Mask, 0.4f, true, true},      // factor alpha * texture alpha: 0.4 < 0.5 everywhere
       {AlphaMode::Mask, 0.6f, true, false},     // 0.6 >= 0.5 where the texture is opaque
       {AlphaMode::Opaque, 1.0f, false, false},  // OPAQUE ignores alpha: the control
-      {AlphaMode::Blend, 0.4f, false, false},   // BLEND is drawn opaque for now
+      {AlphaMode::Blend, 0.4f, true, true},     // BLEND is not in the G-buffer (drawn per eye after the passes)
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(::testing::Message() << "mode " << int(c.mode) << " factor alpha " << c.factorAlpha);

@@ -175,19 +175,28 @@ TEST(SceneGltfExtensions, EmissiveStrengthScalesTheEmissiveFactor) {
   EXPECT_EQ(s.materials[0].emissiveTexture, -1);
 }
 
-TEST(SceneGltfAlpha, MaskKeepsItsCutoffBlendIsWarnedAsDrawnOpaque) {
+TEST(SceneGltfAlpha, MaskKeepsItsCutoffBlendAndTransmissionAreTransparent) {
   const fs::path dir = luster::test::freshDir();
   struct Case {
     nlohmann::json material;
     AlphaMode mode;
     float cutoff;
-    bool warns;
+    float transmission;
+    bool transparent;
+    const char* warning;  // a warning the load must give (nullptr: none at all)
   };
+  const nlohmann::json glass = {{"KHR_materials_transmission", {{"transmissionFactor", 0.75}}}};
+  const nlohmann::json over = {{"KHR_materials_transmission", {{"transmissionFactor", 1.5}}}};
+  const nlohmann::json textured = {
+      {"KHR_materials_transmission", {{"transmissionFactor", 1.0}, {"transmissionTexture", {{"index", 0}}}}}};
   const Case cases[] = {
-      {nlohmann::json::object(), AlphaMode::Opaque, 0.5f, false},
-      {{{"alphaMode", "MASK"}}, AlphaMode::Mask, 0.5f, false},  // the spec's default cutoff
-      {{{"alphaMode", "MASK"}, {"alphaCutoff", 0.25}}, AlphaMode::Mask, 0.25f, false},
-      {{{"alphaMode", "BLEND"}}, AlphaMode::Blend, 0.5f, true},
+      {nlohmann::json::object(), AlphaMode::Opaque, 0.5f, 0.0f, false, nullptr},
+      {{{"alphaMode", "MASK"}}, AlphaMode::Mask, 0.5f, 0.0f, false, nullptr},  // the spec's default cutoff
+      {{{"alphaMode", "MASK"}, {"alphaCutoff", 0.25}}, AlphaMode::Mask, 0.25f, 0.0f, false, nullptr},
+      {{{"alphaMode", "BLEND"}}, AlphaMode::Blend, 0.5f, 0.0f, true, nullptr},  // no warning any more
+      {{{"extensions", glass}}, AlphaMode::Opaque, 0.5f, 0.75f, true, nullptr},
+      {{{"extensions", over}}, AlphaMode::Opaque, 0.5f, 1.0f, true, "clamped to [0, 1]"},
+      {{{"extensions", textured}}, AlphaMode::Opaque, 0.5f, 1.0f, true, "transmissionTexture is not read"},
   };
   int i = 0;
   for (const Case& c : cases) {
@@ -201,7 +210,12 @@ TEST(SceneGltfAlpha, MaskKeepsItsCutoffBlendIsWarnedAsDrawnOpaque) {
     ASSERT_TRUE(load(g.writeGltf(dir, "a" + std::to_string(i++)), s, err, &warnings)) << err;
     EXPECT_EQ(s.materials[0].alphaMode, c.mode);
     EXPECT_FLOAT_EQ(s.materials[0].alphaCutoff, c.cutoff);
-    EXPECT_EQ(warned(warnings, {"material 0", "alphaMode BLEND is drawn opaque"}), c.warns) << joined(warnings);
+    EXPECT_FLOAT_EQ(s.materials[0].transmission, c.transmission);
+    EXPECT_EQ(s.materials[0].transparent(), c.transparent);
+    if (c.warning)
+      EXPECT_TRUE(warned(warnings, {"material 0", c.warning})) << joined(warnings);
+    else
+      EXPECT_TRUE(warnings.empty()) << joined(warnings);
   }
   TinyGltf bad;
   bad.json["materials"] = {{{"alphaMode", "GLASS"}}};

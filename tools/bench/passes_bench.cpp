@@ -4,6 +4,8 @@
 // dispatch (compute timestamps, DispatchDesc::timestamps) in rotation within one process, several
 // repeats per frame, and reports medians, spread and the ratio to the copy floor. No raster work is
 // inside the timed interval, so the per-pass split is reliable on lavapipe.
+// The *-depth variants run the same dispatch on a second context that declares the per-eye depth
+// outputs (ContextDesc::depthOutputFormat): their ratio to the plain variant is the output's cost.
 #include "scene/scene_description.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
@@ -30,6 +32,7 @@ struct Variant {
   uint32_t ss;
   float interaxial;  // < 0: the rig's
   std::vector<double> total, pass[3], cpu;
+  bool depth = false;  // writes the per-eye depth outputs (a context that declares them)
 };
 
 // Process CPU time in ms: on lavapipe the passes run on this process's threads, so this is the work
@@ -131,12 +134,42 @@ int main(int argc, char** argv) {
       {"exact-on-surface", DibrMode::Exact, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
       {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
       {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, {}, {}},
+      {"exact-microdisparity-depth", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
   };
+  vs.back().depth = true;
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
       if (v.name == "copy-floor" || v.name.find(filter) != std::string::npos) keep.push_back(v);
     vs = keep;
+  }
+  // The depth-output context: the renderer's formats (read off its targets) plus the R32F outputs.
+  Context* depthCtx = nullptr;
+  Image depthOut[2];
+  {
+    const GBufferTargets& g = renderer->cyclopean(1);
+    ContextDesc cd;
+    cd.physicalDevice = dev->physicalDevice();
+    cd.device = dev->device();
+    cd.maxInputWidth = 2 * width;
+    cd.maxInputHeight = 2 * height;
+    cd.depthFormat = g.depth.format;
+    cd.normalFormat = g.normal.format;
+    cd.normalEncoding = NormalEncoding::Octahedral;
+    cd.colorFormat = g.diffuse.format;
+    cd.outputFormat = renderer->layer(0).format;
+    cd.roughnessFormat = g.roughness.format;
+    cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+    if (createContext(cd, &depthCtx) != Result::Success) {
+      std::fprintf(stderr, "luster-passes-bench: creating the depth-output context failed\n");
+      return 1;
+    }
+    for (Image& im : depthOut) im = createImage(*dev, width, height, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
+    dev->submitAndWait([&](VkCommandBuffer cmd) {
+      for (Image& im : depthOut)
+        imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
+                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    });
   }
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -185,13 +218,20 @@ int main(int argc, char** argv) {
         d.searchSteps = v.steps;
         d.specularMode = v.specular;
         d.timestamps = pool;
+        Context* ctx = v.depth ? depthCtx : renderer->passes();
+        // The depth variant writes its own images; a scene with transparent draws makes the
+        // renderer's context declare depth outputs too (then every variant writes them).
+        for (int e = 0; e < 2; ++e) {
+          const Image* z = v.depth ? &depthOut[e] : renderer->eyeDepth(e);
+          if (z) d.depthOutputs[e] = {z->view, z->format, z->width, z->height};
+        }
         const VariantDesc variant = variantOf(d);
-        bool ok = createVariants(renderer->passes(), &variant, 1) == Result::Success;
+        bool ok = createVariants(ctx, &variant, 1) == Result::Success;
         const double cpu0 = cpuNowMs();
         dev->submitAndWait([&](VkCommandBuffer cmd) {
           vkCmdResetQueryPool(cmd, pool, 0, kTimestampCount);
           d.commandBuffer = cmd;
-          ok = ok && recordDispatch(renderer->passes(), d) == Result::Success;
+          ok = ok && recordDispatch(ctx, d) == Result::Success;
         });
         const double cpuMs = cpuNowMs() - cpu0;
         if (!ok) {
@@ -217,6 +257,9 @@ int main(int argc, char** argv) {
                 median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
+  vkDeviceWaitIdle(dev->device());
+  for (Image& im : depthOut) destroyImage(*dev, im);
+  destroyContext(depthCtx);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
     std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),
                  dev->validationErrors().empty() ? "" : dev->validationErrors()[0].c_str());
