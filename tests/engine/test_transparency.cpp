@@ -20,7 +20,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 using namespace luster;
@@ -189,6 +191,26 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
     EXPECT_GT(hidden, 100u) << "the post should cover a column of the pane";
     EXPECT_GT(otherOnly, 100u) << "the post should move between the eyes";
     EXPECT_EQ(shown, otherOnly) << "the pane must show where only the other eye sees the post";
+  }
+
+  // LUSTER_TRANSPARENCY_IMAGE=FILE.png: the four eye images for docs (performance | reference, left
+  // over right), e.g. docs/images/transparency_pane.png. Nothing is written otherwise.
+  if (const char* path = std::getenv("LUSTER_TRANSPARENCY_IMAGE"); path && GetParam() == Pane::Blend) {
+    FloatImage sheet;
+    sheet.width = 2 * kW;
+    sheet.height = 2 * kH;
+    sheet.pixels.assign(size_t(sheet.width) * sheet.height * 4, 0.0f);
+    for (int e = 0; e < 2; ++e) {
+      for (int m = 0; m < 2; ++m) {
+        const std::vector<float>& img = (m == 0 ? perf : ref).layers[e];
+        for (uint32_t y = 0; y < kH; ++y) {
+          std::copy_n(img.begin() + std::ptrdiff_t(size_t(y) * kW * 4), kW * 4,
+                      sheet.pixels.begin() + std::ptrdiff_t(((size_t(e) * kH + y) * sheet.width + m * kW) * 4));
+        }
+      }
+    }
+    std::string err;
+    EXPECT_TRUE(writePngTonemapped(path, sheet, 1.0f, err)) << err;
   }
 
   // Layers form: D + S per eye is the composite (within RGBA16F rounding of both, relative 2^-10).

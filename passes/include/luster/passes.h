@@ -174,6 +174,7 @@ struct VariantDesc {
 ///            XyzUnorm: A2B10G10R10_UNORM_PACK32, R8G8B8A8_UNORM, R16G16B16A16_UNORM
 ///   colour:  R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32, R32G32B32A32_SFLOAT
 ///   output:  R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R8G8B8A8_UNORM (storage-image capable)
+///   depth output (optional): R32_SFLOAT (storage-image capable)
 struct ContextDesc {
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
   /// Vulkan 1.3 with VK_KHR_push_descriptor and the shaderStorageImageWriteWithoutFormat feature enabled.
