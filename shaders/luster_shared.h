@@ -99,19 +99,19 @@ LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;   // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;  // uint[] from prepare
 LUSTER_CONST uint LUSTER_BIND_TILES_RANGE = 1;   // vec4[] per tile (lo_L, hi_L, lo_R, hi_R)
 // reproject.comp
-LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH = 0;     // sampler2D (copy floor only)
-LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;    // sampler2D (copy floor only)
-LUSTER_CONST uint LUSTER_BIND_REPRO_DIFFUSE = 2;   // sampler2D, linear
-LUSTER_CONST uint LUSTER_BIND_REPRO_SPECULAR = 3;  // sampler2D, linear
-LUSTER_CONST uint LUSTER_BIND_REPRO_DISP = 4;      // float[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;      // vec2[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_RANGE = 6;     // vec4[] per tile
-LUSTER_CONST uint LUSTER_BIND_REPRO_STATS = 7;     // uint[]
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT0 = 8;      // image2D: L / diffuse L / combined
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT1 = 9;      // image2D: R / diffuse R
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT2 = 10;     // image2D: specular L
-LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;     // image2D: specular R
-LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;    // float[] debug planes
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH = 0;         // sampler2D (copy floor only)
+LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;        // sampler2D (copy floor only)
+LUSTER_CONST uint LUSTER_BIND_REPRO_DIFFUSE = 2;       // sampler2D, linear
+LUSTER_CONST uint LUSTER_BIND_REPRO_SPECULAR = 3;      // sampler2D, linear
+LUSTER_CONST uint LUSTER_BIND_REPRO_DISP = 4;          // float[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_WBAR = 5;          // vec2[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_RANGE = 6;         // vec4[] per tile
+LUSTER_CONST uint LUSTER_BIND_REPRO_STATS = 7;         // uint[]
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT0 = 8;          // image2D: L / diffuse L / combined
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT1 = 9;          // image2D: R / diffuse R
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT2 = 10;         // image2D: specular L
+LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;         // image2D: specular R
+LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_L = 13;  // image2D r32f: left-eye depth (outputs[0] when absent)
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_R = 14;  // image2D r32f: right-eye depth
 
@@ -196,8 +196,8 @@ struct LusterReprojectParams {
   int inputWidth;
   int inputHeight;
   int tilesX;
-  float exposure;   // linear scale before tonemapping (sRGB encoding only)
-  float floorKeep;  // copy floor: 0 at run time, keeps the reads alive
+  float exposure;     // linear scale before tonemapping (sRGB encoding only)
+  float floorKeep;    // copy floor: 0 at run time, keeps the reads alive
   int depthReversed;  // depth outputs: 1 ReversedZ (nearest = largest, far = 0), 0 Standard
 };
 

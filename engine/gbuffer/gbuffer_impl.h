@@ -23,7 +23,7 @@ struct DrawItem {
   int32_t vertexOffset = 0;
   int material = 0;
   bool doubleSided = false, flip = false;
-  bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
+  bool masked = false;       // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
   bool transparent = false;  // BLEND or transmission: in Impl::transparentDraws, drawn per eye after the passes
   glm::vec3 centre{0.0f};    // world-space centre of the instance's bounds (back-to-front sort)
   LusterEngDraw push{};
@@ -51,13 +51,13 @@ struct GBufferPass::Impl {
   VkSampler nearest = VK_NULL_HANDLE;  // the scene-depth binding (texelFetch; no filtering of depth)
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
-  VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
+  VkPipeline pipeline[2] = {};                      // [alpha test]: opaque, MASK
+  VkPipeline forwardPipeline[2] = {};               // the same, created on the first recordForward
   VkPipeline transparentPipeline = VK_NULL_HANDLE;  // created on the first recordTransparent
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;             // opaque and masked: the G-buffer and the forward baseline
   std::vector<DrawItem> transparentDraws;  // BLEND and transmission, sorted back to front per eye
-  LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
+  LusterEngView viewTemplate{};            // lights and ambient; matrices filled per record
 
   ~Impl() {
     if (!device) return;

@@ -123,7 +123,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
-            (g.alphaTest ? " (alpha test)" : "") + (g.transparent ? " (transparent)" : "") + " (VkResult " + std::to_string(r) + ").";
+            (g.alphaTest ? " (alpha test)" : "") + (g.transparent ? " (transparent)" : "") + " (VkResult " +
+            std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;

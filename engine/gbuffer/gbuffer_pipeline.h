@@ -20,7 +20,7 @@ struct GBufferPipelineDesc {
   VkDevice device = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   bool forward = false;
-  bool alphaTest = false;                         ///< LUSTER_ENG_SPEC_ALPHA_TEST: the pipeline of alphaMode MASK draws
+  bool alphaTest = false;  ///< LUSTER_ENG_SPEC_ALPHA_TEST: the pipeline of alphaMode MASK draws
   /// LUSTER_ENG_SPEC_TRANSPARENT: two forwardFormat colour targets blended premultiplied (the eye's
   /// image, and the layer whose content only fades), no depth attachment (the shader tests depth).
   bool transparent = false;

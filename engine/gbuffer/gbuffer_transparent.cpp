@@ -18,9 +18,7 @@ constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BI
 constexpr VkAccessFlags2 kReadAccess =
     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
 
-bool fits(const Image* img, uint32_t w, uint32_t h) {
-  return img && img->view && img->width == w && img->height == h;
-}
+bool fits(const Image* img, uint32_t w, uint32_t h) { return img && img->view && img->width == w && img->height == h; }
 
 }  // namespace
 

@@ -121,7 +121,8 @@ float transmissionFactor(const tinygltf::Material& g, const std::string& where, 
   const auto it = g.extensions.find("KHR_materials_transmission");
   if (it == g.extensions.end()) return 0.0f;
   const double t = number(it->second, "transmissionFactor", 0.0);
-  if (t < 0.0 || t > 1.0) c.warn(where + ": KHR_materials_transmission factor " + std::to_string(t) + " clamped to [0, 1]");
+  if (t < 0.0 || t > 1.0)
+    c.warn(where + ": KHR_materials_transmission factor " + std::to_string(t) + " clamped to [0, 1]");
   if (it->second.Has("transmissionTexture"))
     c.warn(where + ": KHR_materials_transmission transmissionTexture is not read (the factor alone is used)");
   return static_cast<float>(std::min(std::max(t, 0.0), 1.0));

@@ -22,7 +22,7 @@ struct GpuFrameResult {
   uint32_t width = 0, height = 0;               ///< output size (W x H)
   std::vector<std::vector<cpu::Vec4>> outputs;  ///< one per output image of the form, RGBA32F
   std::vector<uint32_t> outputWidths, outputHeights;
-  std::vector<float> debug;  ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
+  std::vector<float> debug;                  ///< LUSTER_DEBUG_PLANES planes of W_in * H_in, if requested
   std::vector<float> depthLeft, depthRight;  ///< W x H per-eye depth outputs (runners made with depthOutputs)
   Statistics statistics{};
   double submitMs = 0.0;     ///< wall time of submit + wait of the dispatch (median of repeats)

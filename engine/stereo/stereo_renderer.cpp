@@ -280,9 +280,9 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   // writers (compute stores, or the two-view-render baseline's colour attachment writes).
   const VkAccessFlags2 anyRead = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
   const VkAccessFlags2 anyWrite = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-  for (Image* img : {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1],
-                     &m.warpedSpecular[0], &m.warpedSpecular[1], &m.eyeDepth[0], &m.eyeDepth[1], &m.scratchDepth[0],
-                     &m.scratchDepth[1]}) {
+  for (Image* img :
+       {&m.layers[0], &m.layers[1], &m.layers[2], &m.layers[3], &m.scratch[0], &m.scratch[1], &m.warpedSpecular[0],
+        &m.warpedSpecular[1], &m.eyeDepth[0], &m.eyeDepth[1], &m.scratchDepth[0], &m.scratchDepth[1]}) {
     if (!img->image) continue;  // the depth outputs exist for scenes with transparent draws only
     layerBarrier(cmd, *img, m.layersReady ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, m.layersReady ? anyRead | anyWrite : 0,
@@ -449,9 +449,7 @@ glm::mat4 StereoRenderer::projection(float yfov) const {
   return perspectiveReversedZ(yfov, float(impl_->width) / float(impl_->height), kNearPlane);
 }
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
-const Image* StereoRenderer::eyeDepth(int eye) const {
-  return impl_->transparent ? &impl_->eyeDepth[eye] : nullptr;
-}
+const Image* StereoRenderer::eyeDepth(int eye) const { return impl_->transparent ? &impl_->eyeDepth[eye] : nullptr; }
 uint32_t StereoRenderer::width() const { return impl_->width; }
 uint32_t StereoRenderer::height() const { return impl_->height; }
 

@@ -258,8 +258,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_L, depthOut ? d.depthOutputs[0].view : d.outputs[0].view);
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_R, depthOut ? d.depthOutputs[1].view : d.outputs[0].view);
   const int reversed = d.depthConvention == DepthConvention::ReversedZ ? 1 : 0;
-  const LusterReprojectParams rp{int(f.wo), int(f.ho),  int(f.wi), int(f.hi),
-                                 int(f.tilesX), d.exposure, 0.0f,     reversed};
+  const LusterReprojectParams rp{int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, reversed};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);

@@ -165,7 +165,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
   if (d.roughnessFormat != VK_FORMAT_UNDEFINED && !(features(d.roughnessFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat cannot be sampled on this device");
-  if (d.depthOutputFormat != VK_FORMAT_UNDEFINED && !(features(d.depthOutputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
+  if (d.depthOutputFormat != VK_FORMAT_UNDEFINED &&
+      !(features(d.depthOutputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.depthOutputFormat cannot be a storage image on this device");
   return c.result;
 }

@@ -22,8 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 using namespace luster;
 using namespace luster::engine;
@@ -112,8 +112,7 @@ bool render(Device& dev, const Scene& scene, Method method, OutputForm form, Fra
   s.rig.zeroParallaxDistance = 3.0f;
   const CameraPose pose{glm::vec3(0, 0, 3), glm::vec3(0)};
   bool ok = false;
-  if (dev.submitAndWait([&](VkCommandBuffer cmd) { ok = r->record(cmd, method, pose.world(), kYfov, s, err); }) <
-          0.0 ||
+  if (dev.submitAndWait([&](VkCommandBuffer cmd) { ok = r->record(cmd, method, pose.world(), kYfov, s, err); }) < 0.0 ||
       !ok) {
     ADD_FAILURE() << err;
     return false;
@@ -185,9 +184,10 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
         }
       }
     }
-    std::printf("%s eye: %d rows, worst edge offset %d px; post hides the pane at %zu px, other eye's post "
-                "columns %zu px, pane shown at %zu of them\n",
-                e == 0 ? "left" : "right", rows, worst, hidden, otherOnly, shown);
+    std::printf(
+        "%s eye: %d rows, worst edge offset %d px; post hides the pane at %zu px, other eye's post "
+        "columns %zu px, pane shown at %zu of them\n",
+        e == 0 ? "left" : "right", rows, worst, hidden, otherOnly, shown);
     EXPECT_GT(hidden, 100u) << "the post should cover a column of the pane";
     EXPECT_GT(otherOnly, 100u) << "the post should move between the eyes";
     EXPECT_EQ(shown, otherOnly) << "the pane must show where only the other eye sees the post";

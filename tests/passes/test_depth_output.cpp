@@ -161,8 +161,8 @@ TEST_P(DepthOutputGpuVsCpu, DepthIsTheCpuReferencesCopiedValue) {
           flipped = flipped || std::fabs(gpuSource[at] - cpuSource[at]) > 1e-3f;
         }
       }
-      EXPECT_TRUE(flipped) << (e == 0 ? "left" : "right") << " depth differs at " << o % wo << "," << o / wo
-                           << " (gpu " << g[o] << ", cpu " << r[o] << ") with the same sources";
+      EXPECT_TRUE(flipped) << (e == 0 ? "left" : "right") << " depth differs at " << o % wo << "," << o / wo << " (gpu "
+                           << g[o] << ", cpu " << r[o] << ") with the same sources";
     }
     EXPECT_LE(double(differ), 1e-3 * double(g.size())) << (e == 0 ? "left" : "right") << ": " << differ;
   }

@@ -269,7 +269,7 @@ struct DispatchDesc {
   /// Optional perceptual roughness (see the contract), same size as depth, format
   /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
   ImageRef roughness;
-  ImageRef outputs[4];        ///< see OutputForm for how many and which sizes
+  ImageRef outputs[4];  ///< see OutputForm for how many and which sizes
   /// Per-eye depth outputs [0] left, [1] right, W x H each for every OutputForm, format
   /// ContextDesc::depthOutputFormat, layout GENERAL, STORAGE usage, synchronised like the outputs.
   /// Required when the context declares depthOutputFormat, refused when it does not.
