@@ -13,6 +13,8 @@
 //     post, and shows where only the other eye sees it.
 //   * Layers form: D + S of each eye equals the StereoPair composite (the specular layer is faded
 //     by the pane's alpha, the pane's radiance goes with the diffuse).
+//   * The two-view-render baseline draws the pane the same way: it equals the reference within the
+//     storage rounding of its opaque part.
 #include "engine_test_util.h"
 
 #include "scene/mesh_utils.h"
@@ -155,14 +157,17 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
   for (int e = 0; e < 2; ++e) {
     SCOPED_TRACE(e == 0 ? "left eye" : "right eye");
     // Edges: rows where the reference shows the pane with the post's gap (4 transitions).
-    int rows = 0, worst = 0;
+    int rows = 0, worst = 0, exact = 0;
     for (uint32_t y = 0; y < kH; ++y) {
       const std::vector<int> r = transitions(ref.layers[e], refBare.layers[e], y);
       if (r.size() != 4) continue;
       ++rows;
       const std::vector<int> p = transitions(perf.layers[e], perfBare.layers[e], y);
       ASSERT_EQ(p.size(), r.size()) << "row " << y;
-      for (size_t i = 0; i < r.size(); ++i) worst = std::max(worst, std::abs(p[i] - r[i]));
+      for (size_t i = 0; i < r.size(); ++i) {
+        worst = std::max(worst, std::abs(p[i] - r[i]));
+        exact += p[i] == r[i] ? 1 : 0;
+      }
     }
     EXPECT_GT(rows, 60) << "the pane (80 px tall) with the post's gap should span most of its rows";
     EXPECT_LE(worst, 1) << "an edge of the pane's visible region moved by " << worst << " px";
@@ -185,9 +190,10 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
       }
     }
     std::printf(
-        "%s eye: %d rows, worst edge offset %d px; post hides the pane at %zu px, other eye's post "
+        "%s eye: %d rows, %d of %d edges at the same pixel, worst offset %d px; post hides the pane at %zu px, other "
+        "eye's post "
         "columns %zu px, pane shown at %zu of them\n",
-        e == 0 ? "left" : "right", rows, worst, hidden, otherOnly, shown);
+        e == 0 ? "left" : "right", rows, exact, 4 * rows, worst, hidden, otherOnly, shown);
     EXPECT_GT(hidden, 100u) << "the post should cover a column of the pane";
     EXPECT_GT(otherOnly, 100u) << "the post should move between the eyes";
     EXPECT_EQ(shown, otherOnly) << "the pane must show where only the other eye sees the post";
@@ -226,6 +232,23 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
     }
   }
   EXPECT_EQ(bad, 0u);
+
+  // The two-view-render baseline draws the transparents the same way over its forward render: it
+  // equals the physical reference within the storage rounding of the opaque part (B10G11R11 layers
+  // against one RGBA16F sum, tests/engine/test_two_view_render.cpp; relative 2^-5 on blue, the
+  // coarsest channel), faded by 1 - alpha, plus one more RGBA16F rounding of the blend.
+  Frame baseline;
+  ASSERT_TRUE(render(*dev, paneScene(GetParam()), Method::TwoViewRender, OutputForm::StereoPair, baseline));
+  size_t outside = 0;
+  for (int e = 0; e < 2; ++e) {
+    for (size_t p = 0; p < size_t(kW) * kH; ++p) {
+      for (size_t k = 0; k < 3; ++k) {
+        const float r = ref.layers[e][p * 4 + k];
+        outside += std::fabs(baseline.layers[e][p * 4 + k] - r) > (1.0f / 32 + 2.0f / 2048) * r + 2e-6f ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0u);
   expectNoValidationErrors(*dev);
 }
 
