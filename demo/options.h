@@ -1,6 +1,7 @@
 // luster-demo's command line.
 #pragma once
 
+#include "stereo/rig_controller.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -18,8 +19,9 @@ struct Options {
   engine::DevicePreference device = engine::DevicePreference::Auto;
   float exposure = 1.0f;
   engine::Method method = engine::Method::Performance;
-  engine::StereoSettings stereo;
-  int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)
+  engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (and Auto's microdisparity settings)
+  engine::RigOptions rig;         ///< --rig, --comfort-*: auto (default) or manual
+  int pngEvery = 1;               ///< write the per-frame PNGs every N frames (the last frame always)
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map
@@ -37,6 +39,7 @@ struct Options {
   int clickAt = -1;         ///< automation: a left click on output pixel (clickX, clickY) at this frame
   float clickX = 0, clickY = 0;
   bool saveAtExit = false;  ///< automation: write the constraints file when the viewer exits
+  int rigToggleAt = -1;     ///< automation: switch auto <-> manual rig (the R key) after this presented frame
 };
 
 /// The debug maps the viewer shows and --view names, in the M key's order, and their DebugPlane.

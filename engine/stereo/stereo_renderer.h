@@ -9,6 +9,11 @@
 //                        with the library's weights (a b = 0 dispatch: no reprojection, only w-bar).
 // Every method above writes the same four RGBA16F layer images (diffuse L/R, specular L/R, W x H,
 // alpha = 1 - hole) so that metrics compare like with like.
+// Transparent draws (alphaMode BLEND, KHR_materials_transmission) are in no G-buffer: after the
+// layers are written, the performance path, Identity, the two-view references and TwoViewRender
+// forward-shade them once per eye with that eye's camera and blend them over that eye's layers,
+// depth-tested against that eye's depth (the library's per-eye depth output, or the eye's own
+// G-buffer depth for TwoViewRender). The field's peers do not draw them.
 //
 // Timing baselines (StereoPair form only):
 //   TwoViewRender   what an application does for stereo without luster: each eye rendered
@@ -104,14 +109,24 @@ class StereoRenderer {
   /// `supersample` (1 or 4): s*W x s*H, depth = near / distance (reversed Z, see projection()).
   GBufferTargets& eyeTargets(int eye, uint32_t supersample);
   /// The centre camera's projection for field of view `yfov` (perspectiveReversedZ, near plane
-  /// kNearPlane), the one record() uses.
+  /// nearPlane()), the one record() uses.
   glm::mat4 projection(float yfov) const;
-  static constexpr float kNearPlane = 0.05f;
+  /// The near plane of every projection: the scene's (Scene::nearPlane, from its bounds).
+  float nearPlane() const;
+  /// The depth target of the last frame (the cyclopean G-buffer's, or the left eye's for the
+  /// two-view methods: parallel eyes see the same view distance), for the automatic rig's
+  /// measurement (RigController). SHADER_READ_ONLY_OPTIMAL after record(); null before a frame.
+  const Image* lastDepth() const;
   /// Reads back the four layers as RGBA float (after the command buffer completed).
   bool readLayers(std::vector<float> out[4]);
   /// Reads the per-pass timestamps of the last frame that dispatched the library.
   bool passTimes(PassTimes& out) const;
   luster::Context* passes() const;
+  /// Scenes with transparent draws only (nullptr otherwise): eye 0 (left) or 1 (right)'s depth
+  /// that the last frame's transparent draws were tested against, W x H R32_SFLOAT, GENERAL (the
+  /// library's per-eye depth output). The passes() context then declares depth outputs, so every
+  /// dispatch recorded with it must give two W x H R32_SFLOAT images (DispatchDesc::depthOutputs).
+  const Image* eyeDepth(int eye) const;
   uint32_t width() const;
   uint32_t height() const;
 

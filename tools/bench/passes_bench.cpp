@@ -4,6 +4,8 @@
 // dispatch (compute timestamps, DispatchDesc::timestamps) in rotation within one process, several
 // repeats per frame, and reports medians, spread and the ratio to the copy floor. No raster work is
 // inside the timed interval, so the per-pass split is reliable on lavapipe.
+// The *-depth variants run the same dispatch on a second context that declares the per-eye depth
+// outputs (ContextDesc::depthOutputFormat): their ratio to the plain variant is the output's cost.
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 #include "stereo/stereo_renderer.h"
@@ -33,6 +35,7 @@ struct Variant {
   float interaxial;  // < 0: the rig's
   std::vector<double> total, pass[3], cpu;
   bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
+  bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
 };
 
 // Process CPU time in ms: on lavapipe the passes run on this process's threads, so this is the work
@@ -225,7 +228,9 @@ int main(int argc, char** argv) {
       {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
       {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, {}, {}},
       {"exact-microdisparity-nostats", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}, {}, false},
+      {"exact-microdisparity-depth", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
   };
+  vs.back().depth = true;
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
@@ -235,12 +240,12 @@ int main(int argc, char** argv) {
   // The variants without statistics run on a context of their own (the counters are a context choice).
   Context* noStats = nullptr;
   {
-    const GBufferTargets& g = renderer->cyclopean(2);
+    const GBufferTargets& g = renderer->cyclopean(1);
     ContextDesc cd;
     cd.physicalDevice = dev->physicalDevice();
     cd.device = dev->device();
-    cd.maxInputWidth = g.width;
-    cd.maxInputHeight = g.height;
+    cd.maxInputWidth = 2 * width;
+    cd.maxInputHeight = 2 * height;
     cd.depthFormat = g.depth.format;
     cd.normalFormat = g.normal.format;
     cd.colorFormat = g.diffuse.format;
@@ -250,6 +255,34 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "luster-passes-bench: createContext (statistics off) failed\n");
       return 1;
     }
+  }
+  // The depth-output context: the renderer's formats (read off its targets) plus the R32F outputs.
+  Context* depthCtx = nullptr;
+  Image depthOut[2];
+  {
+    const GBufferTargets& g = renderer->cyclopean(1);
+    ContextDesc cd;
+    cd.physicalDevice = dev->physicalDevice();
+    cd.device = dev->device();
+    cd.maxInputWidth = 2 * width;
+    cd.maxInputHeight = 2 * height;
+    cd.depthFormat = g.depth.format;
+    cd.normalFormat = g.normal.format;
+    cd.normalEncoding = NormalEncoding::Octahedral;
+    cd.colorFormat = g.diffuse.format;
+    cd.outputFormat = renderer->layer(0).format;
+    cd.roughnessFormat = g.roughness.format;
+    cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+    if (createContext(cd, &depthCtx) != Result::Success) {
+      std::fprintf(stderr, "luster-passes-bench: creating the depth-output context failed\n");
+      return 1;
+    }
+    for (Image& im : depthOut) im = createImage(*dev, width, height, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
+    dev->submitAndWait([&](VkCommandBuffer cmd) {
+      for (Image& im : depthOut)
+        imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
+                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    });
   }
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -264,7 +297,7 @@ int main(int argc, char** argv) {
   for (int f = 0; f < frames; ++f) {
     const float t = frames == 1 ? 0.0f : float(f) / float(frames - 1);
     const glm::mat4 world = path.at(t).world();
-    const glm::mat4 proj = perspectiveReversedZ(path.yfov, float(width) / float(height), 0.05f);
+    const glm::mat4 proj = renderer->projection(path.yfov);  // the projection the G-buffer was rendered with
     for (uint32_t ss : {1u, 2u}) {
       bool need = false;
       for (auto& v : vs) need |= v.ss == ss;
@@ -305,8 +338,15 @@ int main(int argc, char** argv) {
         d.searchSteps = v.steps;
         d.specularMode = v.specular;
         d.timestamps = pool;
+        Context* ctx = v.depth ? depthCtx : (v.statistics ? renderer->passes() : noStats);
+        // The depth variant writes its own images; a scene with transparent draws makes the
+        // renderer's context declare depth outputs too (then every variant writes them, except the
+        // statistics-off one, whose context declares none).
+        for (int e = 0; e < 2; ++e) {
+          const Image* z = v.depth ? &depthOut[e] : (v.statistics ? renderer->eyeDepth(e) : nullptr);
+          if (z) d.depthOutputs[e] = {z->view, z->format, z->width, z->height};
+        }
         const VariantDesc variant = variantOf(d);
-        Context* ctx = v.statistics ? renderer->passes() : noStats;
         bool ok = createVariants(ctx, &variant, 1) == Result::Success;
         const double cpu0 = cpuNowMs();
         dev->submitAndWait([&](VkCommandBuffer cmd) {
@@ -339,6 +379,9 @@ int main(int argc, char** argv) {
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
   destroyContext(noStats);
+  vkDeviceWaitIdle(dev->device());
+  for (Image& im : depthOut) destroyImage(*dev, im);
+  destroyContext(depthCtx);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
     std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),
                  dev->validationErrors().empty() ? "" : dev->validationErrors()[0].c_str());

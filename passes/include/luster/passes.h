@@ -54,6 +54,17 @@
 //   projection's near plane: metres if the scene is in metres).
 // Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
 //   background). The `fast` and `search` modes do not detect holes (alpha 1).
+// Depth outputs (optional, ContextDesc::depthOutputFormat, DispatchDesc::depthOutputs). One W x H
+//   R32_SFLOAT storage image per eye, whatever the OutputForm (depth formats cannot be storage
+//   images: copy it into a depth attachment or sample it). Each eye sample writes the INPUT depth
+//   (the same convention as DispatchDesc::depth, clamped to [0,1], non-finite as the far plane) of
+//   the centre-view texel its reprojection chose: the nearer of the two texels the colour fetch
+//   blends (the one with weight >= 1/2). Holes get the depth of the background texel the fill
+//   chooses. For the parallel off-axis rig the eyes' depth equals the centre's at the same point
+//   (depth depends on view-space z alone), so the value is the eye's own depth of what it shows.
+//   With supersample s > 1 each output pixel holds the NEAREST of its s x s samples (the largest
+//   value for ReversedZ, the smallest for Standard): a transparent surface depth-tested against it
+//   is hidden only where something in front covers part of the pixel.
 // Roughness (DispatchDesc::roughness, optional). Sampled image, same size as depth, R8_UNORM or
 //   R16_SFLOAT as ContextDesc::roughnessFormat declares: PERCEPTUAL roughness as glTF defines it
 //   (GGX alpha = roughness^2), in the red channel; values are clamped to [0, 1], non-finite reads as
@@ -163,6 +174,7 @@ struct VariantDesc {
 ///            XyzUnorm: A2B10G10R10_UNORM_PACK32, R8G8B8A8_UNORM, R16G16B16A16_UNORM
 ///   colour:  R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32, R32G32B32A32_SFLOAT
 ///   output:  R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R8G8B8A8_UNORM (storage-image capable)
+///   depth output (optional): R32_SFLOAT (storage-image capable)
 struct ContextDesc {
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
   /// Vulkan 1.3 with VK_KHR_push_descriptor and the shaderStorageImageWriteWithoutFormat feature enabled.
@@ -177,6 +189,10 @@ struct ContextDesc {
   /// Optional roughness input (DispatchDesc::roughness): VK_FORMAT_R8_UNORM or VK_FORMAT_R16_SFLOAT.
   /// VK_FORMAT_UNDEFINED (the default): dispatches give none, and no roughness pipelines are made.
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;
+  /// Optional per-eye depth output (DispatchDesc::depthOutputs, see the contract): VK_FORMAT_R32_SFLOAT
+  /// (a storage image; depth formats cannot be). VK_FORMAT_UNDEFINED (the default): none, and the
+  /// reproject pipelines carry no depth writes. Declared, every dispatch must give both images.
+  VkFormat depthOutputFormat = VK_FORMAT_UNDEFINED;
   /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
   /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
   float maxDisparityPx = 128.0f;
@@ -257,7 +273,11 @@ struct DispatchDesc {
   /// Optional perceptual roughness (see the contract), same size as depth, format
   /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
   ImageRef roughness;
-  ImageRef outputs[4];        ///< see OutputForm for how many and which sizes
+  ImageRef outputs[4];  ///< see OutputForm for how many and which sizes
+  /// Per-eye depth outputs [0] left, [1] right, W x H each for every OutputForm, format
+  /// ContextDesc::depthOutputFormat, layout GENERAL, STORAGE usage, synchronised like the outputs.
+  /// Required when the context declares depthOutputFormat, refused when it does not.
+  ImageRef depthOutputs[2];
   float projection[16] = {};  ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   StereoParams stereo;  ///< the rig and the microdisparity settings
