@@ -16,6 +16,7 @@
 
 #ifdef __cplusplus
 #include <cstdint>
+#include <cstring>
 namespace luster::shader {
 using uint = uint32_t;
 using namespace luster::display;
@@ -57,6 +58,7 @@ LUSTER_CONST uint LUSTER_SPEC_DEBUG = 7;            // 1: write the debug maps
 LUSTER_CONST uint LUSTER_SPEC_WEIGHTS = 8;          // prepare: 1 computes w (microdisparity or debug maps)
 LUSTER_CONST uint LUSTER_SPEC_ROUGHNESS = 9;        // prepare: 1 reads the roughness input, w gets w_g
 LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the distance fade w_z
+LUSTER_CONST uint LUSTER_SPEC_FIRST_PERSON = 11;    // prepare, reproject: 1 with the first-person layer
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -90,6 +92,7 @@ LUSTER_CONST uint LUSTER_BIND_PREPARE_STATS = 5;        // uint[] LusterStats
 LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6;  // vec4[] constraints (x, y, h, eps)
 LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_PREPARE_ROUGHNESS = 8;    // sampler2D, nearest (the depth view when absent)
+LUSTER_CONST uint LUSTER_BIND_PREPARE_FP_MASK = 9;      // sampler2D, nearest: first-person mask (depth view when absent)
 // warpmap.comp
 LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
 LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)
@@ -170,7 +173,13 @@ struct LusterPrepareParams {
   // slope g = tan(angle) by (1 + g^2) dn, so |h| below slopeNoise * (1 + (g_l^2 + g_r^2) / 2) is noise
   // and is not counted (0 for 32-bit float normals: h exactly the paper's).
   float slopeNoise;
-  float _pad0;
+  // The first-person layer (LUSTER_SPEC_FIRST_PERSON only): the same terms with the layer's own rig,
+  // for pixels the mask marks (DispatchDesc::firstPerson; 0 and 1 otherwise).
+  float fpDispScale;      // f_px(input) * b_fp / 2
+  float fpQZeroParallax;  // 1 / zc_fp
+  float fpWb;             // input px
+  float fpFadeScale;
+  float fpFadeBias;  // 28 scalars: a 16-byte multiple with no padding
 };
 
 struct LusterWarpParams {
@@ -197,6 +206,30 @@ struct LusterReprojectParams {
   float floorKeep;  // copy floor: 0 at run time, keeps the reads alive
   int _pad0;
 };
+
+// The first-person layer travels with the disparity: the lowest mantissa bit of every stored
+// disparity is the pixel's layer (1 = first person) when LUSTER_SPEC_FIRST_PERSON is on, so the
+// reprojection's scan reads it with the disparity's own load. The bit moves a disparity by at most
+// one ulp (< 1e-5 px below 128 px). Without the layer the disparities are stored untouched.
+#ifdef __cplusplus
+LUSTER_INLINE float luster_with_layer(float d, bool firstPerson) {
+  uint32_t u = 0;
+  std::memcpy(&u, &d, 4);
+  u = (u & ~1u) | (firstPerson ? 1u : 0u);
+  std::memcpy(&d, &u, 4);
+  return d;
+}
+LUSTER_INLINE bool luster_is_first_person(float d) {
+  uint32_t u = 0;
+  std::memcpy(&u, &d, 4);
+  return (u & 1u) != 0u;
+}
+#else
+float luster_with_layer(float d, bool firstPerson) {
+  return uintBitsToFloat((floatBitsToUint(d) & ~1u) | (firstPerson ? 1u : 0u));
+}
+bool luster_is_first_person(float d) { return (floatBitsToUint(d) & 1u) != 0u; }
+#endif
 
 // Tile min/max buffer: [0, n) ordered min per tile then per tile row, [n, 2n) ordered max.
 LUSTER_INLINE uint luster_minmax_half(uint tilesX, uint tilesY) { return tilesX * tilesY + tilesY; }

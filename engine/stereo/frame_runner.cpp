@@ -31,6 +31,7 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
   cd.roughnessFormat = VK_FORMAT_R8_UNORM;  // frames with a roughness plane upload it as R8 (k / 255 is exact)
+  cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // frames with a first-person mask upload it as R8
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);
@@ -73,6 +74,16 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
     ok = ok && uploadImage(device_, roughness, bytes.data(), n);
   }
 
+  // Optional first-person mask, R8_UNORM: 255 where the reference's mask is >= 0.5 (what it tests).
+  const bool layered = !f.firstPersonMask.empty();
+  Image mask{};
+  if (layered) {
+    mask = createImage(device_, wi, hi, VK_FORMAT_R8_UNORM, inUsage);
+    std::vector<uint8_t> bytes(n);
+    for (uint32_t i = 0; i < n; ++i) bytes[i] = f.firstPersonMask[i] >= 0.5f ? 255 : 0;
+    ok = ok && uploadImage(device_, mask, bytes.data(), n);
+  }
+
   const uint32_t ss = s.supersample ? s.supersample : 1;
   const uint32_t wo = wi / ss, ho = hi / ss;
   const uint32_t count = outputCount(form);
@@ -95,6 +106,8 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   d.diffuse = {diffuse.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   d.specular = {specular.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   if (rough) d.roughness = {roughness.view, VK_FORMAT_R8_UNORM, wi, hi};
+  if (layered) d.firstPersonMask = {mask.view, VK_FORMAT_R8_UNORM, wi, hi};
+  d.firstPerson = s.firstPerson;
   for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
   std::memcpy(d.projection, s.projection, sizeof(d.projection));
   d.depthConvention = s.depthConvention;
@@ -205,6 +218,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   for (Image& o : outs) destroyImage(device_, o);
   for (Image* im : {&depth, &normal, &diffuse, &specular}) destroyImage(device_, *im);
   if (rough) destroyImage(device_, roughness);
+  if (layered) destroyImage(device_, mask);
   if (debugMaps) destroyBuffer(device_, debug);
   return result;
 }

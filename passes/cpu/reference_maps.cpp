@@ -35,6 +35,7 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   in.stereo = s.stereo;
   in.normalFormat = s.normalFormat;
   in.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
+  in.firstPerson = &s.firstPerson;
   shader::LusterPrepareParams p{};
   static thread_local std::string message;  // *error points here until the next call on this thread
   if (!deriveFrameConstants(in, p, message)) {
@@ -55,6 +56,11 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   k.glossInvKnee4 = p.glossInvKnee4;
   k.glossFloor = p.glossFloor;
   k.slopeNoise = p.slopeNoise;
+  k.fpDispScale = p.fpDispScale;
+  k.fpQZeroParallax = p.fpQZeroParallax;
+  k.fpWb = p.fpWb;
+  k.fpFadeScale = p.fpFadeScale;
+  k.fpFadeBias = p.fpFadeBias;
   return true;
 }
 
@@ -72,6 +78,10 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
   out.wz.assign(n, 0.0f);
   const bool rough = !f.roughness.empty();
   const bool fade = s.stereo.microdisparity.distanceFade;
+  const bool layered = !f.firstPersonMask.empty();
+  auto firstPerson = [&](int x, int y) {
+    return layered && f.firstPersonMask[size_t(y) * W + size_t(clampi(x, 0, W - 1))] >= 0.5f;
+  };
   out.wbarLeft.assign(n, 0.0f);
   out.wbarRight.assign(n, 0.0f);
   out.clamped = out.nonFinite = 0;
@@ -103,12 +113,14 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       const int xl = clampi(x - 1, 0, W - 1), xr = clampi(x + 1, 0, W - 1);
       const int yu = clampi(y - 1, 0, H - 1), yd = clampi(y + 1, 0, H - 1);
 
-      float d = k.dispScale * (q[i] - k.qZeroParallax);
+      // Each pixel with its layer's rig; with the layer the lowest bit of d carries it.
+      const bool fp = firstPerson(x, y);
+      float d = (fp ? k.fpDispScale : k.dispScale) * (q[i] - (fp ? k.fpQZeroParallax : k.qZeroParallax));
       if (std::fabs(d) > k.maxDisparity) {
         out.clamped++;
         d = std::min(std::max(d, -k.maxDisparity), k.maxDisparity);
       }
-      out.disparity[i] = d;
+      out.disparity[i] = layered ? shader::luster_with_layer(d, fp) : d;
 
       // w_c: curvature from the horizontal derivative of the slope, per output pixel.
       // The pixel's own normal must be valid too, though h_x does not read it.
@@ -142,7 +154,8 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       // w_z: smoothstep in q, 1 up to the fade distance, 0 from twice it (only with the fade on).
       float wz = 1.0f;
       if (fade) {
-        const float t = std::min(std::max(q[i] * k.fadeScale + k.fadeBias, 0.0f), 1.0f);
+        const float t =
+            std::min(std::max(q[i] * (fp ? k.fpFadeScale : k.fadeScale) + (fp ? k.fpFadeBias : k.fadeBias), 0.0f), 1.0f);
         wz = t * t * (3.0f - 2.0f * t);
       }
 
@@ -155,9 +168,11 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
         wg = k.glossFloor + (1.0f - k.glossFloor) / std::sqrt(1.0f + r2 * r2 * k.glossInvKnee4);
       }
 
-      float w = k.wb * wc * we * wa;
+      float w = (fp ? k.fpWb : k.wb) * wc * we * wa;
       if (rough) w *= wg;
       if (fade) w *= wz;
+      // The shift stops at the first-person layer's outline (never carried across the layers).
+      if (layered && (firstPerson(x - 1, y) != fp || firstPerson(x + 1, y) != fp)) w = 0.0f;
       w = finite(w) ? std::min(std::max(w, 0.0f), k.wMax) : 0.0f;
       out.wg[i] = wg;
       out.wz[i] = wz;

@@ -31,12 +31,18 @@ struct Row {
   float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
   float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
   int H = 1;
+  bool layered = false;  // the first-person layer: each disparity's lowest bit is its pixel's layer
+  // A depth discontinuity between neighbouring disparities (luster_cut): with the layer, also a layer change.
+  bool cut(float d0, float d1) const {
+    return std::fabs(d1 - d0) >= kStretchLimit ||
+           (layered && shader::luster_is_first_person(d0) != shader::luster_is_first_person(d1));
+  }
   // Weight of texel floor(s) + 1 in a row fetch at s (luster_side_weight): linear on a surface;
   // across a depth discontinuity the texel whose one-pixel footprint holds the sample, alone.
   float sideWeight(float s) const {
     const float i0 = std::floor(s), t = s - i0;
     const float d0 = d(int(i0)), d1 = d(int(i0) + 1);
-    return std::fabs(d1 - d0) >= kStretchLimit ? (t >= 0.5f ? 1.0f : 0.0f) : t;
+    return cut(d0, d1) ? (t >= 0.5f ? 1.0f : 0.0f) : t;
   }
   // Blend of the row's two texels at s (clamp-to-edge) with weight t on the second, each sanitised
   // before the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
@@ -79,43 +85,82 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f;
   // The last discontinuity passed before it: the mirror stops there (never another object's texels).
   float lastCut = g > 0 ? -1e30f : 1e30f;
+  // The first world cover, kept while the scan looks on for a first-person one (layered only):
+  // first person in front, whatever the disparities of the two layers say.
+  bool haveWorld = false;
+  EyeSample world;
+  Selection worldSel;
   for (int k = 0; k < count; ++k) {
     const int a = g > 0 ? aMin + k : aMax - k;
     const float d0 = r.d(a), d1 = r.d(a + 1);
     const float f0 = float(a) + float(g) * d0, f1 = float(a + 1) + float(g) * d1;
-    if (std::fabs(d1 - d0) < kStretchLimit) {
+    const bool fp0 = r.layered && shader::luster_is_first_person(d0);
+    const bool fp1 = r.layered && shader::luster_is_first_person(d1);
+    // A cover: take it if it is first person (or there is no layer), else keep the first world one.
+    auto cover = [&](float source, float w, bool firstPerson) {
+      if (!r.layered || firstPerson) {
+        out.source = source;
+        out.hole = source < 0.0f || source > float(r.W - 1);
+        sel.w = w;
+        return true;
+      }
+      if (!haveWorld) {
+        haveWorld = true;
+        world = out;
+        world.source = source;
+        world.hole = source < 0.0f || source > float(r.W - 1);
+        worldSel.w = w;
+      }
+      return false;
+    };
+    if (!r.cut(d0, d1)) {
       if (f0 <= x && x <= f1) {
-        out.source = float(a) + (x - f0) / (f1 - f0);
-        out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-        sel.w = out.source - std::floor(out.source);  // one surface: a linear blend
-        return;
+        const float src = float(a) + (x - f0) / (f1 - f0);
+        if (cover(src, src - std::floor(src), fp0)) return;  // one surface: a linear blend
       }
     } else {
       // Across a depth discontinuity each end keeps the half pixel of its own footprint, at its own
       // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1]. (Without this a
       // one-pixel rod would vanish and every silhouette would lose half a pixel.) Front-most first:
-      // ascending sigma for g > 0 means pixel a's half first.
+      // ascending sigma for g > 0 means pixel a's half first; with the layer a first-person half
+      // before a world one.
+      bool inHalf[2] = {false, false};
+      float src[2] = {0.0f, 0.0f};
       for (int side = 0; side < 2; ++side) {
         const bool isA = (side == 0) == (g > 0);
         const float lo0 = isA ? f0 : f1 - 0.5f, hi0 = isA ? f0 + 0.5f : f1;
-        if (lo0 <= x && x <= hi0) {
-          out.source = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
-          out.hole = out.source < 0.0f || out.source > float(r.W - 1);
-          // This end's own texel alone (no blend across the discontinuity): a, or a+1.
-          sel.w = isA || out.source >= float(a + 1) ? 0.0f : 1.0f;
-          return;
-        }
+        inHalf[side] = lo0 <= x && x <= hi0;
+        src[side] = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
+      }
+      int pick = -1;
+      for (int side = 0; side < 2 && pick < 0; ++side) {
+        const bool isA = (side == 0) == (g > 0);
+        if (inHalf[side] && (!r.layered || (isA ? fp0 : fp1))) pick = side;
+      }
+      const bool fpPick = pick >= 0 && r.layered;
+      if (pick < 0) pick = inHalf[0] ? 0 : (inHalf[1] ? 1 : -1);
+      if (pick >= 0) {
+        const bool isA = (pick == 0) == (g > 0);
+        // This end's own texel alone (no blend across the discontinuity): a, or a+1.
+        const float w = isA || src[pick] >= float(a + 1) ? 0.0f : 1.0f;
+        if (cover(src[pick], w, fpPick || !r.layered)) return;
       }
       if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
-        // A disocclusion: fill from the background (the farther end, smaller d).
+        // A disocclusion: fill from the background (the farther end, smaller d; the world end
+        // where the segment joins the layers).
         haveFallback = true;
-        const bool bgIsA = d0 < d1;
+        const bool bgIsA = fp0 != fp1 ? !fp0 : d0 < d1;
         fillIdx = float(bgIsA ? a : a + 1);
         fillPos = bgIsA ? f0 : f1;
         fillDir = bgIsA ? -1.0f : 1.0f;
       }
       if (!haveFallback) lastCut = float(a);
     }
+  }
+  if (haveWorld) {
+    out = world;
+    sel = worldSel;
+    return;
   }
   out.hole = true;
   if (haveFallback) {
@@ -146,7 +191,7 @@ void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t ste
     if (phi >= 0.0f) {
       if (k == 0) {
         out.source = sigma;
-      } else if (std::fabs(dHit - prevD) >= kStretchLimit) {
+      } else if (r.cut(prevD, dHit)) {
         out.source = x - float(g) * dHit;
       } else {
         const float t = prevPhi / (prevPhi - phi);
@@ -166,9 +211,15 @@ void selectSearch(const Row& r, int g, float x, float lo, float hi, uint32_t ste
 void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out) {
   const float c[4] = {0.0f, 1.0f / 3.0f, 2.0f / 3.0f, 1.0f};
   float best = -1e30f;
+  bool bestFp = false;
   for (float cj : c) {
     const float t = lo + cj * (hi - lo);
-    best = std::max(best, r.dNearest(x - float(g) * t));
+    const float d = r.dNearest(x - float(g) * t);
+    // With the layer: a first-person tap beats any world tap, the nearest within a layer.
+    const bool fp = r.layered && shader::luster_is_first_person(d);
+    const bool better = fp != bestFp ? fp : d > best;
+    best = better ? d : best;
+    bestFp = better ? fp : bestFp;
   }
   out.source = x - float(g) * best;
 }
@@ -178,6 +229,7 @@ void selectFast(const Row& r, int g, float x, float lo, float hi, EyeSample& out
 EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, const Settings& s, int g, int x, int y) {
   Row r{f, m, int(f.width), y};
   r.H = int(f.height);
+  r.layered = !f.firstPersonMask.empty();
   const auto& range = t.range[size_t(y / kTile) * t.tilesX + size_t(x / kTile)];
   const float lo = g > 0 ? range[0] : range[2];
   const float hi = g > 0 ? range[1] : range[3];

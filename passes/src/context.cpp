@@ -140,7 +140,8 @@ Result createObjects(Context& c) {
                   {LUSTER_BIND_PREPARE_STATS, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr},
-                  {LUSTER_BIND_PREPARE_ROUGHNESS, SMP, N}},
+                  {LUSTER_BIND_PREPARE_ROUGHNESS, SMP, N},
+                  {LUSTER_BIND_PREPARE_FP_MASK, SMP, N}},
                  sizeof(LusterPrepareParams), c.prepareLayout, c.preparePipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
@@ -181,16 +182,20 @@ Result createObjects(Context& c) {
       // the pipeline without them (the same code as before the terms existed).
       const uint32_t roughVariants = weights != 0 && c.desc.roughnessFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
       const uint32_t fadeVariants = weights != 0 ? 2 : 1;
+      const uint32_t fpVariants = c.desc.firstPersonMaskFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
       for (uint32_t rough = 0; rough < roughVariants; ++rough) {
         for (uint32_t fade = 0; fade < fadeVariants; ++fade) {
-          VkPipeline& pipe = c.prepare[weights][dbg][rough][fade];
-          pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
-                              {{LUSTER_SPEC_NORMAL_ENCODING, enc},
-                               {LUSTER_SPEC_DEBUG, dbg},
-                               {LUSTER_SPEC_WEIGHTS, weights},
-                               {LUSTER_SPEC_ROUGHNESS, rough},
-                               {LUSTER_SPEC_FADE, fade}});
-          if (!pipe) return Result::VulkanError;
+          for (uint32_t fp = 0; fp < fpVariants; ++fp) {
+            VkPipeline& pipe = c.prepare[weights][dbg][rough][fade][fp];
+            pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                                {{LUSTER_SPEC_NORMAL_ENCODING, enc},
+                                 {LUSTER_SPEC_DEBUG, dbg},
+                                 {LUSTER_SPEC_WEIGHTS, weights},
+                                 {LUSTER_SPEC_ROUGHNESS, rough},
+                                 {LUSTER_SPEC_FADE, fade},
+                                 {LUSTER_SPEC_FIRST_PERSON, fp}});
+            if (!pipe) return Result::VulkanError;
+          }
         }
       }
     }
@@ -277,14 +282,17 @@ const char* toString(Result r) {
   return "Unknown";
 }
 
-ReprojectKey reprojectKey(const VariantDesc& v, bool identity) {
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson) {
   using namespace shader;
   const bool floor = v.mode == DibrMode::CopyFloor;
   const bool micro = v.specularMode == SpecularMode::Microdisparity && !floor;
   // A copy floor ignores the rig; every other mode has an interaxial = 0 twin that copies.
   const uint32_t mode = identity && !floor ? LUSTER_MODE_IDENTITY : uint32_t(v.mode);
   const uint32_t steps = mode == LUSTER_MODE_SEARCH ? v.searchSteps : 1u;
-  return {mode, steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u, v.debugMaps ? 1u : 0u};
+  // Only the modes that read disparities have a first-person twin.
+  const bool layered = firstPerson && mode != LUSTER_MODE_IDENTITY && mode != LUSTER_MODE_COPY_FLOOR;
+  return {mode,           steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u,
+          v.debugMaps ? 1u : 0u, layered ? 1u : 0u};
 }
 
 VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& k) {
@@ -307,7 +315,8 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
                                {LUSTER_SPEC_ENCODING, k.encoding},
                                {LUSTER_SPEC_MICRODISPARITY, k.micro},
                                {LUSTER_SPEC_NORMAL_ENCODING, uint32_t(c.desc.normalEncoding)},
-                               {LUSTER_SPEC_DEBUG, k.debug}});
+                               {LUSTER_SPEC_DEBUG, k.debug},
+                               {LUSTER_SPEC_FIRST_PERSON, k.firstPerson}});
   if (!p) {
     c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
     return Result::VulkanError;
@@ -319,8 +328,11 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
 Result createVariantPipelines(Context& c, const VariantDesc* variants, uint32_t count) {
   for (uint32_t i = 0; i < count; ++i) {
     for (bool identity : {false, true}) {
-      const Result r = createReprojectPipeline(c, reprojectKey(variants[i], identity));
-      if (r != Result::Success) return r;
+      for (bool fp : {false, true}) {
+        if (fp && c.desc.firstPersonMaskFormat == VK_FORMAT_UNDEFINED) continue;
+        const Result r = createReprojectPipeline(c, reprojectKey(variants[i], identity, fp));
+        if (r != Result::Success) return r;
+      }
     }
   }
   return Result::Success;
@@ -377,7 +389,8 @@ void destroyContext(Context* c) {
   for (auto& byWeights : c->prepare)
     for (auto& byDebug : byWeights)
       for (auto& byRough : byDebug)
-        for (VkPipeline p : byRough) vkDestroyPipeline(dev, p, a);  // null handles are ignored
+        for (auto& byFade : byRough)
+          for (VkPipeline p : byFade) vkDestroyPipeline(dev, p, a);  // null handles are ignored
   for (VkPipeline p : {c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);

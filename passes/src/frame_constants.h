@@ -22,6 +22,8 @@ struct FrameInputs {
   StereoParams stereo;            ///< the constraints themselves are not read, only their count
   /// The normal input's format: its quantisation sets the curvature noise floor (slopeNoise).
   VkFormat normalFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  /// The first-person layer's rig when the frame has the layer; null: no layer (its constants 0).
+  const StereoParams* firstPerson = nullptr;
 };
 
 /// Angular quantisation (rad) of a normal format: about two steps of its encoding; 0 for 32-bit floats.

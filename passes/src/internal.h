@@ -16,9 +16,10 @@ namespace luster {
 /// mode is a LUSTER_MODE_* value (IDENTITY for b = 0).
 struct ReprojectKey {
   uint32_t mode, steps, supersample, form, encoding, micro, debug;
+  uint32_t firstPerson = 0;  ///< 1: the first-person layer (only for modes that read disparities)
   bool operator==(const ReprojectKey& o) const {
     return mode == o.mode && steps == o.steps && supersample == o.supersample && form == o.form &&
-           encoding == o.encoding && micro == o.micro && debug == o.debug;
+           encoding == o.encoding && micro == o.micro && debug == o.debug && firstPerson == o.firstPerson;
   }
 };
 
@@ -39,9 +40,10 @@ struct Context {
                    tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
   VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
                  reprojectModule = VK_NULL_HANDLE;
-  // prepare[weights][debug][roughness][fade] (roughness pipelines only with ContextDesc::roughnessFormat,
-  // roughness and fade only where weights are computed), warp[debug]
-  VkPipeline prepare[2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
+  // prepare[weights][debug][roughness][fade][firstPerson] (roughness pipelines only with
+  // ContextDesc::roughnessFormat, first-person ones only with firstPersonMaskFormat, roughness and fade
+  // only where weights are computed), warp[debug]
+  VkPipeline prepare[2][2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
   std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
 
   VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates
@@ -70,8 +72,14 @@ struct ValidatedDispatch {
 /// Checks every field; on success `out` holds the frame's constants and pipeline.
 Result validateDispatchDesc(const Context& c, const DispatchDesc& d, ValidatedDispatch& out, std::string& error);
 
-/// The reproject pipeline of a variant; `identity` for its interaxial = 0 twin.
-ReprojectKey reprojectKey(const VariantDesc& v, bool identity);
+/// The reproject pipeline of a variant; `identity` for its interaxial = 0 twin, `firstPerson` for
+/// its first-person-layer twin (ignored by the modes that read no disparity).
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson = false);
+/// Whether a dispatch has the first-person layer, and whether it reprojects at all (b = 0 for both layers: no).
+inline bool hasFirstPerson(const DispatchDesc& d) { return d.firstPersonMask.view != VK_NULL_HANDLE; }
+inline bool isIdentity(const DispatchDesc& d) {
+  return d.stereo.interaxial == 0.0f && (!hasFirstPerson(d) || d.firstPerson.interaxial == 0.0f);
+}
 /// The created pipeline of a key, VK_NULL_HANDLE if it was never created.
 VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& key);
 /// false with the reason in `why` (a suffix to the field name) when a variant is out of range.

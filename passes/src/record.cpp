@@ -110,7 +110,7 @@ FramePlan planFrame(const DispatchDesc& d) {
   f.outTilesY = groups(f.ho, LUSTER_TILE);
   f.debug = d.debugMaps != VK_NULL_HANDLE ? 1u : 0u;
   f.copyFloor = d.mode == DibrMode::CopyFloor;
-  f.identity = !f.copyFloor && d.stereo.interaxial == 0.0f;
+  f.identity = !f.copyFloor && isIdentity(d);
   f.micro = d.specularMode == SpecularMode::Microdisparity && !f.copyFloor;
   f.weights = f.micro || f.debug;
   f.runPrepare = !f.copyFloor && (!f.identity || f.weights);
@@ -206,8 +206,14 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     else
       p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.depth.view, d.depthLayout);
     const bool fade = f.weights && d.stereo.microdisparity.distanceFade;
+    // Without the first-person layer the mask binding repeats the depth view too (never read).
+    const bool fp = hasFirstPerson(d);
+    if (fp)
+      p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.firstPersonMask.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    else
+      p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.depth.view, d.depthLayout);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0]);
+                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0][fp ? 1 : 0]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
     vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);

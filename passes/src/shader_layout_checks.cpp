@@ -9,12 +9,13 @@
 
 namespace luster::shader {
 
-static_assert(sizeof(LusterPrepareParams) == 96, "LusterPrepareParams: 24 scalars");
+static_assert(sizeof(LusterPrepareParams) == 112, "LusterPrepareParams: 28 scalars");
 static_assert(offsetof(LusterPrepareParams, qScale) == 16, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, outputPerInput) == 60, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, invInputWidth) == 64, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, fadeScale) == 72, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, glossFloor) == 84, "LusterPrepareParams layout");
+static_assert(offsetof(LusterPrepareParams, fpDispScale) == 92, "LusterPrepareParams layout");
 static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
 static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
 static_assert(sizeof(LusterReprojectParams) == 32, "LusterReprojectParams layout");

@@ -66,6 +66,7 @@ FrameInputs frameInputs(const Context& c, const DispatchDesc& d) {
   in.maxDisparityPx = c.desc.maxDisparityPx;
   in.stereo = d.stereo;
   in.normalFormat = c.desc.normalFormat;
+  in.firstPerson = hasFirstPerson(d) ? &d.firstPerson : nullptr;
   return in;
 }
 
@@ -142,6 +143,9 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat,
            "ContextDesc.roughnessFormat must be VK_FORMAT_UNDEFINED, R8_UNORM or R16_SFLOAT");
   }
+  if (!oneOf(d.firstPersonMaskFormat, {VK_FORMAT_UNDEFINED, VK_FORMAT_R8_UNORM})) {
+    c.fail(Result::UnsupportedFormat, "ContextDesc.firstPersonMaskFormat must be VK_FORMAT_UNDEFINED or R8_UNORM");
+  }
   if (c.result != Result::Success) return c.result;
 
   // The device must actually support what the passes do with each format.
@@ -160,6 +164,9 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
   if (d.roughnessFormat != VK_FORMAT_UNDEFINED && !(features(d.roughnessFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat cannot be sampled on this device");
+  if (d.firstPersonMaskFormat != VK_FORMAT_UNDEFINED &&
+      !(features(d.firstPersonMaskFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
+    c.fail(Result::UnsupportedFormat, "ContextDesc.firstPersonMaskFormat cannot be sampled on this device");
   return c.result;
 }
 
@@ -186,6 +193,11 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
     if (c.require(cd.roughnessFormat != VK_FORMAT_UNDEFINED,
                   "DispatchDesc.roughness is given but ContextDesc.roughnessFormat is VK_FORMAT_UNDEFINED"))
       checkImage(c, d.roughness, "DispatchDesc.roughness", cd.roughnessFormat, wi, hi);
+  }
+  if (hasFirstPerson(d)) {  // optional; its rig is checked with the frame constants below
+    if (c.require(cd.firstPersonMaskFormat != VK_FORMAT_UNDEFINED,
+                  "DispatchDesc.firstPersonMask is given but ContextDesc.firstPersonMaskFormat is VK_FORMAT_UNDEFINED"))
+      checkImage(c, d.firstPersonMask, "DispatchDesc.firstPersonMask", cd.firstPersonMaskFormat, wi, hi);
   }
   c.require(d.depthLayout == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL ||
                 d.depthLayout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
@@ -246,7 +258,7 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   c.require(d.debugMapsOffset % 256 == 0, "DispatchDesc.debugMapsOffset must be a multiple of 256");
   c.require(d.frameSlot < cd.maxFramesInFlight, "DispatchDesc.frameSlot must be < ContextDesc.maxFramesInFlight");
   if (c.result != Result::Success) return c.result;
-  out.reproject = findReprojectPipeline(ctx, reprojectKey(variantOf(d), d.stereo.interaxial == 0.0f));
+  out.reproject = findReprojectPipeline(ctx, reprojectKey(variantOf(d), isIdentity(d), hasFirstPerson(d)));
   if (!out.reproject) {
     return c.fail(Result::InvalidArgument,
                   "the dispatch's variant (DispatchDesc mode, searchSteps, specularMode, form, encoding, supersample, "

@@ -13,11 +13,13 @@ layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
 layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
 layout(constant_id = LUSTER_SPEC_FADE) const uint LUSTER_FADE = 0;
+layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_NORMAL) uniform sampler2D luster_normal;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_ROUGHNESS) uniform sampler2D luster_roughness;
+layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_MASK) uniform sampler2D luster_fp_mask;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DISP, std430) writeonly buffer Disp { float luster_disp[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_WEIGHT, std430) writeonly buffer Weight { float luster_weight[]; };
 // [0, n): ordered min per tile then per tile row; [n, 2n): ordered max. n = tiles + tile rows.

@@ -18,6 +18,7 @@ layout(constant_id = LUSTER_SPEC_ENCODING) const uint LUSTER_ENCODING = LUSTER_E
 layout(constant_id = LUSTER_SPEC_MICRODISPARITY) const uint LUSTER_MICRO = 1;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
+layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 
 layout(push_constant) uniform Push { LusterReprojectParams P; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH) uniform sampler2D luster_depth;

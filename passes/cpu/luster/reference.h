@@ -32,6 +32,9 @@ struct Frame {
   std::vector<Vec4> specular;  ///< linear
   /// Optional perceptual roughness (what DispatchDesc::roughness samples to); empty: absent (no w_g).
   std::vector<float> roughness;
+  /// Optional first-person mask (what DispatchDesc::firstPersonMask samples to: >= 0.5 marks a
+  /// first-person pixel); empty: absent (one rig for every pixel, exactly as without the layer).
+  std::vector<float> firstPersonMask;
 };
 
 /// The subset of DispatchDesc the algorithm depends on (no Vulkan handles).
@@ -43,6 +46,9 @@ struct Settings {
   /// The rig and the microdisparity settings, as in DispatchDesc::stereo. Its constraint pointer
   /// and count are not read: the reference owns its constraints in `constraints`.
   StereoParams stereo;
+  /// The first-person layer's rig (DispatchDesc::firstPerson), used where Frame::firstPersonMask
+  /// marks a pixel. Always checked by deriveConstants (its defaults are valid).
+  StereoParams firstPerson = DispatchDesc{}.firstPerson;
   std::vector<Constraint> constraints;
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;
@@ -64,6 +70,8 @@ struct FrameConstants {
   float fadeScale = 0, fadeBias = 1;        ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
   float glossInvKnee4 = 0, glossFloor = 0;  ///< w_g = floor + (1 - floor) / sqrt(1 + r^4 * invKnee4)
   float slopeNoise = 0;                     ///< w_c's noise floor (rad), from Settings::normalFormat
+  /// The first-person layer's dispScale, qZeroParallax, wb (input px), fadeScale and fadeBias.
+  float fpDispScale = 0, fpQZeroParallax = 0, fpWb = 0, fpFadeScale = 0, fpFadeBias = 1;
 };
 
 /// Validates the projection and derives the constants. false: `error` names the problem.

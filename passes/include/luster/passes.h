@@ -59,6 +59,20 @@
 //   (GGX alpha = roughness^2), in the red channel; values are clamped to [0, 1], non-finite reads as
 //   1 (the most reduced shift, never 0). Given, w gets the glossiness term w_g (docs/passes.md);
 //   absent, w is exactly what it is without the term.
+// First-person layer (DispatchDesc::firstPersonMask, optional). Sampled image, same size as depth,
+//   format ContextDesc::firstPersonMaskFormat (R8_UNORM): a pixel is FIRST PERSON where the red
+//   channel is >= 0.5 (write 1 where the app drew its first-person geometry, 0 elsewhere; a stencil
+//   bit is copied into such a target). Those pixels get the layer's own rig, DispatchDesc::firstPerson:
+//   their disparity is +(f_px * b_fp / 2) * (1/z - 1/z_c,fp) (same units and sign as above), their
+//   microdisparity uses firstPerson.microdisparity.wb and its fade distance (fadeDistance, or
+//   kFadeZeroParallaxMultiple * z_c,fp; the fade itself is on when stereo.microdisparity.distanceFade
+//   is); every other microdisparity setting (c_max, edges, constraints, gloss) is the world's. The
+//   depth stays the camera's depth. Ordering rule: a first-person pixel is in front of every world
+//   pixel (it covers the world in both eyes wherever it lands, whatever the two disparities say), and
+//   a disocclusion is always filled from the world side; within a layer the nearer pixel wins. The
+//   microdisparity shift stops at the layer's outline (w = 0 where the mask changes horizontally).
+//   Absent (view VK_NULL_HANDLE): exactly today's result. The Exact and Fast modes apply the
+//   ordering rule; Search keeps its nearest-disparity march (docs/passes.md).
 // Microdisparity units. w_b and the documented clamp are in OUTPUT pixels; constraint positions in
 //   output pixels (pixel centres at +0.5); eps in 1 / output px^2.
 // ===============================================================================
@@ -177,6 +191,9 @@ struct ContextDesc {
   /// Optional roughness input (DispatchDesc::roughness): VK_FORMAT_R8_UNORM or VK_FORMAT_R16_SFLOAT.
   /// VK_FORMAT_UNDEFINED (the default): dispatches give none, and no roughness pipelines are made.
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;
+  /// Optional first-person mask (DispatchDesc::firstPersonMask): VK_FORMAT_R8_UNORM.
+  /// VK_FORMAT_UNDEFINED (the default): dispatches give none, and no first-person pipelines are made.
+  VkFormat firstPersonMaskFormat = VK_FORMAT_UNDEFINED;
   /// Largest |disparity| searched, in output pixels (1..512). Larger disparities (geometry near the
   /// near plane) are clamped to it and counted in Statistics::clampedDisparity.
   float maxDisparityPx = 128.0f;
@@ -253,10 +270,17 @@ struct DispatchDesc {
   /// Optional perceptual roughness (see the contract), same size as depth, format
   /// ContextDesc::roughnessFormat; view VK_NULL_HANDLE: absent (no w_g).
   ImageRef roughness;
+  /// Optional first-person mask (see the contract), same size as depth, format
+  /// ContextDesc::firstPersonMaskFormat; view VK_NULL_HANDLE: absent (one rig for every pixel).
+  ImageRef firstPersonMask;
   ImageRef outputs[4];        ///< see OutputForm for how many and which sizes
   float projection[16] = {};  ///< centre camera, column-major, Vulkan clip space (see contract)
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   StereoParams stereo;  ///< the rig and the microdisparity settings
+  /// The first-person layer's rig (only with firstPersonMask): interaxial b_fp >= 0 and z_c,fp > 0
+  /// (view-space units), microdisparity.wb and microdisparity.fadeDistance; its other fields are not
+  /// read. The defaults put the layer's zero parallax at arm's length with a smaller interaxial.
+  StereoParams firstPerson = {0.03f, 0.5f, {}};
   DibrMode mode = DibrMode::Exact;
   uint32_t searchSteps = 8;  ///< Search mode: 1..64
   SpecularMode specularMode = SpecularMode::Microdisparity;

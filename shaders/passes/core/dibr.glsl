@@ -1,5 +1,10 @@
 // Luster core: per eye sample source selection (gathered DIBR). Needs: LusterReprojectParams P,
-// buffer luster_disp[], spec constants LUSTER_MODE, LUSTER_STEPS.
+// buffer luster_disp[], spec constants LUSTER_MODE, LUSTER_STEPS, LUSTER_FIRST_PERSON.
+//
+// First-person layer (LUSTER_FIRST_PERSON): each disparity's lowest bit is its pixel's layer. The
+// layer has its own z_c, so "larger d = nearer" holds only within a layer; across layers the rule is
+// "first person in front": a first-person cover wins over any world cover, a segment joining the
+// layers is a discontinuity, and its background end is always the world one.
 //
 // Eye sign g: +1 left, -1 right. A centre pixel at sigma appears in the eye at sigma + g*d(sigma),
 // d = left-eye disparity (larger = nearer, for both eyes). A source reaching eye position x has
@@ -20,6 +25,12 @@ int luster_row;  // index of the current row's first element in luster_disp
 
 float luster_d(int x) { return luster_disp[luster_row + clamp(x, 0, P.inputWidth - 1)]; }
 float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
+// A depth discontinuity between two neighbouring disparities (with the layer: also a layer change).
+bool luster_cut(float d0, float d1) {
+  bool cut = abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX;
+  if (LUSTER_FIRST_PERSON != 0u) cut = cut || luster_is_first_person(d0) != luster_is_first_person(d1);
+  return cut;
+}
 
 // Weight of texel floor(s) + 1 in a row fetch at s. On one surface (|d1 - d0| below the stretch
 // limit the selection uses) it is the linear weight; across a depth discontinuity the fetch takes
@@ -30,7 +41,7 @@ float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
 float luster_side_weight(float s) {
   float i0 = floor(s), t = s - i0;
   float d0 = luster_d(int(i0)), d1 = luster_d(int(i0) + 1);
-  return abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX ? (t >= 0.5 ? 1.0 : 0.0) : t;
+  return luster_cut(d0, d1) ? (t >= 0.5 ? 1.0 : 0.0) : t;
 }
 
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
@@ -59,6 +70,10 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // footprint at its own disparity, so thin objects keep their width).
   int kind = -1;
   float f0 = 0.0, f1 = 0.0;
+  // The winning segment's start and eye positions (with the first-person layer the scan can go on
+  // past a world cover, looking for a first-person one).
+  int ka = 0;
+  float kf0 = 0.0, kf1 = 0.0;
   // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
   int a = g > 0 ? aMin : aMax;
   float dNext = luster_d(a + (g > 0 ? 0 : 1));
@@ -75,18 +90,43 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     }
     f0 = float(a) + fg * d0;
     f1 = float(a + 1) + fg * d1;
-    bool cont = abs(d1 - d0) < LUSTER_STRETCH_LIMIT_PX;
+    bool cont = !luster_cut(d0, d1);
     bool inC = cont && f0 <= x && x <= f1;
     bool inA = !cont && f0 <= x && x <= f0 + 0.5;
     bool inB = !cont && f1 - 0.5 <= x && x <= f1;
     if (inC || inA || inB) {
       // Front-most first: pixel a's half before pixel a+1's for g > 0, the other way for g < 0.
-      kind = inC ? 0 : (g > 0 ? (inA ? 1 : 2) : (inB ? 2 : 1));
-      break;
+      int k = inC ? 0 : (g > 0 ? (inA ? 1 : 2) : (inB ? 2 : 1));
+      if (LUSTER_FIRST_PERSON == 0u) {
+        kind = k;
+        ka = a;
+        kf0 = f0;
+        kf1 = f1;
+        break;
+      }
+      // First person in front: a first-person cover ends the scan (the first one is the nearest of
+      // its layer); the first world cover is kept while the scan looks on for one.
+      bool fpA = luster_is_first_person(d0), fpB = luster_is_first_person(d1);
+      bool coverA = inA && fpA, coverB = inB && fpB;
+      if (inC ? fpA : (coverA || coverB)) {
+        kind = inC ? 0 : (coverA && coverB ? k : (coverA ? 1 : 2));
+        ka = a;
+        kf0 = f0;
+        kf1 = f1;
+        break;
+      }
+      if (kind < 0) {
+        kind = k;
+        ka = a;
+        kf0 = f0;
+        kf1 = f1;
+      }
     }
     if (!haveFallback && !cont && min(f0, f1) <= x && x <= max(f0, f1)) {
-      haveFallback = true;  // a disocclusion: fill from the background (smaller d)
+      haveFallback = true;  // a disocclusion: fill from the background (smaller d; the world side)
       bool bgIsA = d0 < d1;
+      if (LUSTER_FIRST_PERSON != 0u && luster_is_first_person(d0) != luster_is_first_person(d1))
+        bgIsA = !luster_is_first_person(d0);
       fillIdx = float(bgIsA ? a : a + 1);
       fillPos = bgIsA ? f0 : f1;
       fillDir = bgIsA ? -1.0 : 1.0;
@@ -95,10 +135,11 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     a += g;
   }
   if (kind >= 0) {
-    r.sigma = kind == 0 ? float(a) + (x - f0) / (f1 - f0) : (kind == 1 ? float(a) + (x - f0) : float(a + 1) - (f1 - x));
+    r.sigma = kind == 0 ? float(ka) + (x - kf0) / (kf1 - kf0)
+                        : (kind == 1 ? float(ka) + (x - kf0) : float(ka + 1) - (kf1 - x));
     // The segment kind tells the side with no load: a continuous segment blends its two texels; a
     // half footprint across a discontinuity fetches its own texel alone (a for 1, a+1 for 2).
-    r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(a + 1) ? 0.0 : 1.0);
+    r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(ka + 1) ? 0.0 : 1.0);
     r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
     r.outOfRange = false;
     return r;
@@ -141,7 +182,7 @@ LusterSource luster_select_search(int g, float x, float lo, float hi) {
   bool found = phi >= 0.0;
   // A bracket across a depth discontinuity: the secant would land between the two surfaces (a ramp
   // of mixed colour through the disocclusion); it takes the hit surface's own mapping instead.
-  bool cut = abs(dHit - prevD) >= LUSTER_STRETCH_LIMIT_PX;
+  bool cut = luster_cut(prevD, dHit);
   float secant = prevSigma + (sigma - prevSigma) * (prevPhi / (prevPhi - phi));
   r.sigma = !found ? sigma : (k == 0u ? sigma : (cut ? x - fg * dHit : secant));
   r.outOfRange = !found;
@@ -154,9 +195,19 @@ LusterSource luster_select_fast(int g, float x, float lo, float hi) {
   r.hole = false;
   r.outOfRange = false;
   float best = -1e30;
+  bool bestFp = false;
   for (int j = 0; j < 4; ++j) {
     float t = lo + (float(j) / 3.0) * (hi - lo);
-    best = max(best, luster_d_nearest(x - float(g) * t));
+    float d = luster_d_nearest(x - float(g) * t);
+    if (LUSTER_FIRST_PERSON == 0u) {
+      best = max(best, d);
+    } else {
+      // First person in front: a first-person tap beats any world tap, the nearest within a layer.
+      bool fp = luster_is_first_person(d);
+      bool better = fp != bestFp ? fp : d > best;
+      best = better ? d : best;
+      bestFp = better ? fp : bestFp;
+    }
   }
   r.sigma = x - float(g) * best;
   r.w = 0.0;  // set by luster_select (two loads)

@@ -1,7 +1,7 @@
 // Luster core: disparity and the microdisparity weights of one centre pixel (paper section 3).
 // Needs: LusterPrepareParams P; sampler2D luster_depth, luster_normal; constraint buffer
 // luster_constraints[]; spec constants LUSTER_NORMAL_ENC, LUSTER_ROUGHNESS (with sampler2D
-// luster_roughness), LUSTER_FADE.
+// luster_roughness), LUSTER_FADE, LUSTER_FIRST_PERSON (with sampler2D luster_fp_mask).
 #ifndef LUSTER_WEIGHTS_GLSL
 #define LUSTER_WEIGHTS_GLSL
 
@@ -33,11 +33,22 @@ struct LusterWeights {
   float wc, we, wa, wg, wz, w;
 };
 
-// Disparity (left eye, input px) of one depth value, clamped to the search limit.
-float luster_disparity_of(float depth, out bool clamped) {
-  float d = P.dispScale * (luster_q(depth) - P.qZeroParallax);
+// Whether a centre pixel belongs to the first-person layer (always false without the layer).
+bool luster_first_person_at(ivec2 p) {
+  if (LUSTER_FIRST_PERSON == 0u) return false;
+  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
+  return texelFetch(luster_fp_mask, p, 0).r >= 0.5;
+}
+
+// Disparity (left eye, input px) of one depth value with its layer's rig, clamped to the search
+// limit; with the first-person layer its lowest bit carries the layer (luster_with_layer).
+float luster_disparity_of(float depth, bool fp, out bool clamped) {
+  float scale = fp ? P.fpDispScale : P.dispScale;
+  float q0 = fp ? P.fpQZeroParallax : P.qZeroParallax;
+  float d = scale * (luster_q(depth) - q0);
   clamped = abs(d) > P.maxDisparity;
-  return clamp(d, -P.maxDisparity, P.maxDisparity);
+  d = clamp(d, -P.maxDisparity, P.maxDisparity);
+  return LUSTER_FIRST_PERSON != 0u ? luster_with_layer(d, fp) : d;
 }
 
 // Only the disparity: what on-surface frames need (no normals, no curvature, no w).
@@ -45,7 +56,7 @@ LusterWeights luster_disparity_only(ivec2 p) {
   LusterWeights r;
   float depth = texelFetch(luster_depth, p, 0).r;
   r.nonFinite = !luster_finite(depth);
-  r.disparity = luster_disparity_of(depth, r.clamped);
+  r.disparity = luster_disparity_of(depth, luster_first_person_at(p), r.clamped);
   r.wc = r.we = r.wa = r.wg = r.wz = r.w = 0.0;
   return r;
 }
@@ -59,7 +70,8 @@ LusterWeights luster_weights(ivec2 p) {
   vec4 g1 = textureGather(luster_depth, (vec2(p) + 1.0) * vec2(P.invInputWidth, P.invInputHeight));
   bool nfC = !luster_finite(g0.y);
   float q = luster_q(g0.y);
-  r.disparity = luster_disparity_of(g0.y, r.clamped);
+  bool fp = luster_first_person_at(p);
+  r.disparity = luster_disparity_of(g0.y, fp, r.clamped);
 
   // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max.
   // The pixel's own normal must be valid too, though h_x does not read it.
@@ -96,7 +108,7 @@ LusterWeights luster_weights(ivec2 p) {
   // it for frames without the fade).
   r.wz = 1.0;
   if (LUSTER_FADE != 0u) {
-    float t = clamp(q * P.fadeScale + P.fadeBias, 0.0, 1.0);
+    float t = clamp(q * (fp ? P.fpFadeScale : P.fadeScale) + (fp ? P.fpFadeBias : P.fadeBias), 0.0, 1.0);
     r.wz = t * t * (3.0 - 2.0 * t);
   }
 
@@ -109,9 +121,13 @@ LusterWeights luster_weights(ivec2 p) {
     r.wg = P.glossFloor + (1.0 - P.glossFloor) / sqrt(1.0 + r2 * r2 * P.glossInvKnee4);
   }
 
-  float w = P.wb * r.wc * r.we * r.wa;
+  float w = (fp ? P.fpWb : P.wb) * r.wc * r.we * r.wa;
   if (LUSTER_ROUGHNESS != 0u) w *= r.wg;
   if (LUSTER_FADE != 0u) w *= r.wz;
+  // The shift stops at the first-person layer's outline: the warp never carries one layer's
+  // highlight onto the other.
+  if (LUSTER_FIRST_PERSON != 0u && (luster_first_person_at(p + ivec2(-1, 0)) != fp || luster_first_person_at(p + ivec2(1, 0)) != fp))
+    w = 0.0;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
   r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
   return r;
