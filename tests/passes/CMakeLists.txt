@@ -30,6 +30,10 @@ if(LUSTER_BUILD_ENGINE)
     SOURCES test_gloss_fade.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
+  luster_add_test(passes_first_person_tests
+    SOURCES test_first_person.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
   luster_add_test(passes_silhouette_tests
     SOURCES test_silhouettes.cpp
     LIBS luster_pass_test_support

@@ -236,6 +236,11 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
          d.roughness = {view, VK_FORMAT_R8_UNORM, kW, kH};
        },
        "roughnessFormat"},
+      {"first-person mask without a context format",
+       [view](DispatchDesc& d, auto&) {
+         d.firstPersonMask = {view, VK_FORMAT_R8_UNORM, kW, kH};
+       },
+       "firstPersonMaskFormat"},
       {"glossRoughness 0", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = 0.0f; },
        "glossRoughness"},
       {"glossRoughness negative", [](DispatchDesc& d, auto&) { d.stereo.microdisparity.glossRoughness = -0.3f; },
@@ -346,6 +351,8 @@ TEST_F(Validation, EveryInvalidContextArgumentIsRejectedAndNamed) {
        Result::UnsupportedFormat, "outputFormat"},
       {"roughness format R32", [](ContextDesc& c) { c.roughnessFormat = VK_FORMAT_R32_SFLOAT; },
        Result::UnsupportedFormat, "roughnessFormat"},
+      {"first-person mask format R8_UINT", [](ContextDesc& c) { c.firstPersonMaskFormat = VK_FORMAT_R8_UINT; },
+       Result::UnsupportedFormat, "firstPersonMaskFormat"},
   };
   for (const ContextCase& c : cases) {
     SCOPED_TRACE(c.name);
