@@ -70,6 +70,7 @@ struct StereoRenderer::Impl {
     cd.colorFormat = gbuffer->radianceFormat();
     cd.outputFormat = kLayerFormat;
     cd.roughnessFormat = GBufferPass::kRoughnessFormat;
+    cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // the first-person layer's mask (luster-passes-bench)
     cd.maxDisparityPx = kMaxDisparityPx;
     cd.onMessage = &Impl::onMessage;
     cd.messageUser = this;

@@ -29,6 +29,7 @@ struct Variant {
   SpecularMode specular;
   uint32_t ss;
   float interaxial;  // < 0: the rig's
+  bool firstPerson;  // the first-person layer on (a held-tool mask, DispatchDesc::firstPerson's defaults)
   std::vector<double> total, pass[3], cpu;
 };
 
@@ -124,13 +125,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<Variant> vs = {
-      {"copy-floor", DibrMode::CopyFloor, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
-      {"fast-on-surface", DibrMode::Fast, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
-      {"fast-microdisparity", DibrMode::Fast, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
-      {"search8-microdisparity", DibrMode::Search, 8, SpecularMode::Microdisparity, 1, -1, {}, {}},
-      {"exact-on-surface", DibrMode::Exact, 1, SpecularMode::OnSurface, 1, -1, {}, {}},
-      {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, {}, {}},
-      {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, {}, {}},
+      {"copy-floor", DibrMode::CopyFloor, 1, SpecularMode::OnSurface, 1, -1, false, {}, {}},
+      {"fast-on-surface", DibrMode::Fast, 1, SpecularMode::OnSurface, 1, -1, false, {}, {}},
+      {"fast-microdisparity", DibrMode::Fast, 1, SpecularMode::Microdisparity, 1, -1, false, {}, {}},
+      {"search8-microdisparity", DibrMode::Search, 8, SpecularMode::Microdisparity, 1, -1, false, {}, {}},
+      {"exact-on-surface", DibrMode::Exact, 1, SpecularMode::OnSurface, 1, -1, false, {}, {}},
+      {"exact-microdisparity", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, false, {}, {}},
+      {"exact-microdisparity-b0", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, 0.0f, false, {}, {}},
+      {"exact-microdisparity-fp", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, true, {}, {}},
   };
   if (!filter.empty()) {
     std::vector<Variant> keep;
@@ -145,6 +147,19 @@ int main(int argc, char** argv) {
   vkCreateQueryPool(dev->device(), &qi, nullptr, &pool);
   const double period = double(dev->properties().limits.timestampPeriod) * 1e-6;
   const StereoRig rig;
+  // The first-person variant's mask: a held tool's footprint, the lower right of the image (a
+  // fixed R8 mask over the scene's own depth, so the layer's cost is timed on the real G-buffer).
+  Image fpMask = createImage(*dev, width, height, VK_FORMAT_R8_UNORM,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+  {
+    std::vector<uint8_t> bytes(size_t(width) * height, 0);
+    for (uint32_t y = height * 11 / 20; y < height; ++y)
+      for (uint32_t x = width * 3 / 5; x < width * 17 / 20; ++x) bytes[size_t(y) * width + x] = 255;
+    if (!uploadImage(*dev, fpMask, bytes.data(), bytes.size())) {
+      std::fprintf(stderr, "luster-passes-bench: uploading the first-person mask failed\n");
+      return 1;
+    }
+  }
   std::printf("luster-passes-bench: %s, %ux%u, %d frames x %d repeats, device %s, %zu loader warnings\n",
               scenePath.empty() ? "default" : scenePath.c_str(), width, height, frames, repeats, dev->name().c_str(),
               warningCount);
@@ -184,6 +199,7 @@ int main(int argc, char** argv) {
         d.mode = v.mode;
         d.searchSteps = v.steps;
         d.specularMode = v.specular;
+        if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
         const VariantDesc variant = variantOf(d);
         bool ok = createVariants(renderer->passes(), &variant, 1) == Result::Success;
@@ -217,6 +233,8 @@ int main(int argc, char** argv) {
                 median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
+  vkDeviceWaitIdle(dev->device());
+  destroyImage(*dev, fpMask);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
     std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),
                  dev->validationErrors().empty() ? "" : dev->validationErrors()[0].c_str());
