@@ -10,8 +10,14 @@ target_include_directories(luster_demo_constraints PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(luster_demo_constraints PUBLIC luster::passes glm::glm PRIVATE nlohmann_json::nlohmann_json)
 luster_target_warnings(luster_demo_constraints)
 
+# The HUD drawn into each eye after the reprojection (no Vulkan objects): shared with tests/demo.
+add_library(luster_demo_hud STATIC hud.cpp)
+target_include_directories(luster_demo_hud PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(luster_demo_hud PUBLIC luster_image_io)
+luster_target_warnings(luster_demo_hud)
+
 add_executable(luster-demo main.cpp headless.cpp viewer.cpp viewer_ui.cpp viewer_anchors.cpp)
 target_link_libraries(luster-demo PRIVATE luster_stereo luster_scene luster_window luster_demo_constraints
-                      PkgConfig::IMGUI)
+                      luster_demo_hud PkgConfig::IMGUI)
 luster_target_warnings(luster-demo)
 target_include_directories(luster-demo PRIVATE ${PROJECT_SOURCE_DIR}/shaders)

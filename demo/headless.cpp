@@ -185,6 +185,12 @@ int runHeadless(const Options& o) {
     }
     FloatImage left, right;
     composite(layers, o.width, o.height, left, right);
+    // The HUD after the reprojection, at its own depth (demo/hud.h): never reprojected.
+    if (o.hud.enabled) {
+      const float shift = hudShiftPx(renderer->projection(path.yfov)[0][0], o.width, s.rig.interaxial,
+                                     s.rig.zeroParallaxDistance, o.hud.depth);
+      drawHudCrosshair(left, right, shift);
+    }
     char stem[64];
     std::snprintf(stem, sizeof(stem), "frame_%04d_", f);
     const std::string base = (fs::path(o.out) / stem).string();

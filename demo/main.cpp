@@ -35,6 +35,9 @@ const char* kHelp =
     "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
+    "  --hud on|off            headless: a crosshair drawn into each eye after the reprojection (default on)\n"
+    "  --hud-depth Z           view distance the HUD appears at, scene units (default 1.5): each eye shifts it\n"
+    "                          by +-(f_px b / 2)(1/Z - 1/zero-parallax) px, never reprojected\n"
     "  --help                  this text\n"
     "Viewer options:\n"
     "  --view V                anaglyph (default) | sbs | tb | left | right | w_c | w_e | w_a | w | wbar_L | wbar_R\n"
@@ -178,6 +181,13 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
     } else if (a == "--fade-distance") {
       if (!number(o.stereo.rig.microdisparity.fadeDistance, 0.0f, 1e9f)) return false;
       o.stereo.rig.microdisparity.distanceFade = true;
+    } else if (a == "--hud") {
+      if (!value()) return false;
+      if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0)
+        return error = "--hud must be on or off, not '" + std::string(v) + "'.", false;
+      o.hud.enabled = std::strcmp(v, "on") == 0;
+    } else if (a == "--hud-depth") {
+      if (!number(o.hud.depth, 1e-6f, 1e9f)) return false;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
     } else if (a == "--view") {

@@ -1,6 +1,7 @@
 // luster-demo's command line.
 #pragma once
 
+#include "hud.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
 
@@ -20,6 +21,7 @@ struct Options {
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;
   int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)
+  HudSettings hud;   ///< headless: the crosshair drawn into each eye after the reprojection
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map

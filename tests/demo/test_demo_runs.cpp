@@ -106,11 +106,46 @@ TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
   EXPECT_EQ(files, 3 * 2 + 4);  // anaglyph + sbs per frame, left/right PNG + EXR
 }
 
+TEST(DemoHeadless, TheCrosshairLandsAtTheHudDepthsOffsetInEachEye) {
+  // --hud-depth 1 with the default rig (b 0.065, z_c 3): each eye shifts the crosshair by
+  // +-(f_px b / 2)(1/1 - 1/3) px. The crosshair is the only difference between a run with and
+  // without the HUD; the middle of the changed columns is its centre.
+  const fs::path on = outDir("hud_on"), off = outDir("hud_off");
+  std::string log;
+  ASSERT_EQ(run(on, "--headless --hud on --hud-depth 1" + kCommon + " --out .", log), 0) << log;
+  ASSERT_EQ(run(off, "--headless --hud off" + kCommon + " --out .", log), 0) << log;
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  std::string loadError;
+  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, loadError)) << loadError;
+  const float yfov = path.yfov;  // the built-in walkthrough's field of view
+  const float fx = 1.0f / (std::tan(0.5f * yfov) * (148.0f / 92.0f));
+  const float shift = fx * 148.0f * 0.5f * 0.065f * 0.5f * (1.0f / 1.0f - 1.0f / 3.0f);
+  ASSERT_GT(shift, 1.0f) << "the test needs an offset larger than its tolerance";
+  for (int eye = 0; eye < 2; ++eye) {
+    luster::engine::FloatImage a, b;
+    std::string error;
+    const std::string name = eye == 0 ? "left.exr" : "right.exr";
+    ASSERT_TRUE(luster::engine::readExr((on / name).string(), a, error)) << error;
+    ASSERT_TRUE(luster::engine::readExr((off / name).string(), b, error)) << error;
+    int lo = 1 << 30, hi = -1;
+    for (uint32_t y = 0; y < a.height; ++y)
+      for (uint32_t x = 0; x < a.width; ++x)
+        for (uint32_t c = 0; c < 3; ++c)
+          if (a.at(x, y, c) != b.at(x, y, c)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
+    ASSERT_GE(hi, lo) << "no crosshair in " << name;
+    const float expected = 74.0f + (eye == 0 ? shift : -shift);
+    // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
+    EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << name;
+  }
+}
+
 TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
   REQUIRE_XVFB();
   const fs::path h = outDir("viewer_headless");
   std::string log;
-  ASSERT_EQ(run(h, "--headless" + kCommon + " --out .", log), 0) << log;
+  // The viewer presents the reprojected frame alone (--no-ui, no HUD): compare it without the HUD.
+  ASSERT_EQ(run(h, "--headless --hud off" + kCommon + " --out .", log), 0) << log;
   // Frame 2 of 3 (the last) in each view that has a headless counterpart; window = canvas size,
   // so window pixels are output pixels (no scaling) and --no-ui leaves the panel out.
   const std::vector<std::pair<std::string, std::string>> views = {{"anaglyph", "frame_0002_anaglyph.png"},

@@ -1,0 +1,34 @@
+// The demo's HUD: a crosshair (and, in the viewer, the control panel) drawn into each eye AFTER the
+// reprojection, at a set depth, so it is never reprojected (no holes, no warp, no microdisparity):
+// the way shipped stereo engines draw their UI. Its depth is a view distance: an element at
+// distance z_hud appears, like any point at that distance, shifted by
+//   +(f_px * b / 2) * (1/z_hud - 1/z_c) output px in the left eye and by the negative in the right
+// (the rig's b and z_c, f_px = m[0][0] * W / 2; luster/passes.h, "Stereo rig").
+#pragma once
+
+#include "io/image_io.h"
+
+#include <cstdint>
+
+namespace luster::demo {
+
+struct HudSettings {
+  bool enabled = true;
+  /// View distance of the HUD plane, scene units (> 0). The default puts it in front of the default
+  /// zero-parallax plane (3) so it floats just over the scene, nearer than the walkthrough's walls.
+  float depth = 1.5f;
+};
+
+/// The left eye's horizontal shift (output px) of a HUD element at distance `hudDepth`; the right
+/// eye's is the negative. `projXX` = m[0][0] of the centre projection, `width` the eye width.
+float hudShiftPx(float projXX, uint32_t width, float interaxial, float zeroParallax, float hudDepth);
+
+/// Draws a crosshair centred on the continuous position (cx, cy) (output px, pixel centres at +0.5)
+/// into a linear RGBA image: two bars of `arm` x `thickness` px, white, blended by the exact area
+/// each pixel shares with them (so a sub-pixel shift moves the drawn mass by exactly that much).
+void drawCrosshair(engine::FloatImage& image, float cx, float cy, float arm = 12.0f, float thickness = 2.0f);
+
+/// The crosshair in both eyes: at the image centre shifted by +-hudShiftPx.
+void drawHudCrosshair(engine::FloatImage& left, engine::FloatImage& right, float shiftPx);
+
+}  // namespace luster::demo
