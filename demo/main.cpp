@@ -35,6 +35,10 @@ const char* kHelp =
     "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
+    "  --first-person on|off   the scene's held tool (first-person layer, performance path) with its own rig\n"
+    "                          (default on; the other methods and luster-bench never draw it)\n"
+    "  --fp-interaxial B       the first-person layer's eye separation, scene units (default 0.03)\n"
+    "  --fp-zero-parallax Z    its zero-parallax distance, scene units (default 0.5: the tool near the screen)\n"
     "  --hud on|off            headless: a crosshair drawn into each eye after the reprojection (default on)\n"
     "  --hud-depth Z           view distance the HUD appears at, scene units (default 1.5): each eye shifts it\n"
     "                          by +-(f_px b / 2)(1/Z - 1/zero-parallax) px, never reprojected\n"
@@ -181,6 +185,15 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
     } else if (a == "--fade-distance") {
       if (!number(o.stereo.rig.microdisparity.fadeDistance, 0.0f, 1e9f)) return false;
       o.stereo.rig.microdisparity.distanceFade = true;
+    } else if (a == "--first-person") {
+      if (!value()) return false;
+      if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0)
+        return error = "--first-person must be on or off, not '" + std::string(v) + "'.", false;
+      o.stereo.firstPerson = std::strcmp(v, "on") == 0;
+    } else if (a == "--fp-interaxial") {
+      if (!number(o.stereo.firstPersonRig.interaxial, 0.0f, 1e6f)) return false;
+    } else if (a == "--fp-zero-parallax") {
+      if (!number(o.stereo.firstPersonRig.zeroParallaxDistance, 1e-6f, 1e9f)) return false;
     } else if (a == "--hud") {
       if (!value()) return false;
       if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0)

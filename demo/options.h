@@ -10,6 +10,7 @@
 namespace luster::demo {
 
 struct Options {
+  Options() { stereo.firstPerson = true; }  // the demo shows the held tool (luster-bench keeps it off)
   bool headless = false;
   int frames = 60;
   std::string out = "luster-out";

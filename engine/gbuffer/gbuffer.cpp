@@ -118,6 +118,8 @@ GBufferTargets GBufferPass::createTargets(uint32_t width, uint32_t height) {
   t.diffuse = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.specular = createImage(dev, width, height, impl_->radiance, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.roughness = createImage(dev, width, height, kRoughnessFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
+  t.firstPersonMask =
+      createImage(dev, width, height, kFirstPersonMaskFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | read);
   t.viewParams = createBuffer(dev, sizeof(LusterEngView),
                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   return t;
@@ -131,6 +133,7 @@ void GBufferPass::destroyTargets(GBufferTargets& t) {
   destroyImage(dev, t.diffuse);
   destroyImage(dev, t.specular);
   destroyImage(dev, t.roughness);
+  destroyImage(dev, t.firstPersonMask);
   destroyBuffer(dev, t.viewParams);
   t = GBufferTargets{};
 }
@@ -191,7 +194,7 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
 // Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
 // variants share the layout, the descriptors and the draw list.
 void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer,
-                                uint32_t width, uint32_t height) const {
+                                uint32_t width, uint32_t height, const glm::mat4* cameraWorld) const {
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -204,6 +207,7 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
   VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
   int currentMaterial = -1, currentPipeline = -1;
   for (const DrawItem& d : draws) {
+    if (d.firstPerson && !cameraWorld) continue;
     if (int(d.masked) != currentPipeline) {
       currentPipeline = int(d.masked);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes[currentPipeline]);
@@ -234,8 +238,16 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
     vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     vkCmdSetFrontFace(cmd, d.flip ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    LusterEngDraw push = d.push;
+    if (d.firstPerson) {  // held by the camera: object to camera, then camera to world
+      push.model = *cameraWorld * d.push.model;
+      const glm::mat3 n = glm::inverseTranspose(glm::mat3(push.model));
+      push.normal0 = glm::vec4(n[0], 0.0f);
+      push.normal1 = glm::vec4(n[1], 0.0f);
+      push.normal2 = glm::vec4(n[2], 0.0f);
+    }
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(LusterEngDraw),
-                       &d.push);
+                       &push);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
   }
 }
@@ -243,9 +255,12 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
 void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
   Impl& p = *impl_;
   p.updateView(cmd, t.viewParams, params);
+  // The first-person mask only in views that use the layer (else its attachment is VK_NULL_HANDLE:
+  // the shader's writes are discarded and the image keeps whatever it held).
+  Image* mask = params.firstPerson ? &t.firstPersonMask : nullptr;
   // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
-    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness, mask})
+    if (img) imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
   depthToAttachment(cmd, t.depth);
 
@@ -254,23 +269,26 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   VkClearValue far{};
   far.depthStencil = {0.0f, 0};  // reversed-Z: 0 is infinitely far
   const VkImageLayout attachment = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  VkRenderingAttachmentInfo color[4] = {
+  VkRenderingAttachmentInfo color[5] = {
       clearedAttachment(t.normal, attachment, black), clearedAttachment(t.diffuse, attachment, black),
-      clearedAttachment(t.specular, attachment, black), clearedAttachment(t.roughness, attachment, black)};
+      clearedAttachment(t.specular, attachment, black), clearedAttachment(t.roughness, attachment, black),
+      clearedAttachment(t.firstPersonMask, attachment, black)};
+  if (!mask) color[4].imageView = VK_NULL_HANDLE;
   VkRenderingAttachmentInfo depth = clearedAttachment(t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
   ri.renderArea = {{0, 0}, {t.width, t.height}};
   ri.layerCount = 1;
-  ri.colorAttachmentCount = 4;
+  ri.colorAttachmentCount = 5;
   ri.pColorAttachments = color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height);
+  const glm::mat4 cameraWorld = glm::inverse(params.view);
+  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height, params.firstPerson ? &cameraWorld : nullptr);
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
-  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness})
-    imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+  for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness, mask})
+    if (img) imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
                  kReadAccess);
   depthToReaders(cmd, t.depth);
@@ -307,7 +325,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
   ri.pColorAttachments = &colorAttachment;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.forwardPipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, p.forwardPipeline, t.viewParams, t.width, t.height, nullptr);
   vkCmdEndRendering(cmd);
 
   imageBarrier(cmd, color, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,

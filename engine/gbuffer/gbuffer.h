@@ -10,6 +10,9 @@
 //   specular  B10G11R11_UFLOAT     linear HDR radiance shaded from ViewParams::shadingEye
 //   roughness R8_UNORM             perceptual (glTF) roughness of the shading, for the glossiness
 //                                  term w_g of the passes (DispatchDesc::roughness); sky = 0
+//   first-person mask R8_UNORM     1 where a first-person instance (Instance::firstPerson) is the
+//                                  front-most surface, else 0 (DispatchDesc::firstPersonMask); written
+//                                  only by views with ViewParams::firstPerson, which also draw those instances
 // After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
 // to compute and fragment sampled reads and to transfer reads.
 //
@@ -32,6 +35,9 @@ struct ViewParams {
   glm::mat4 view{1.0f};        ///< world to view (inverse of the camera's world matrix)
   glm::mat4 projection{1.0f};  ///< perspectiveReversedZ (or an eyeProjection of it)
   glm::vec3 shadingEye{0.0f};  ///< world position the specular layer is shaded from
+  /// Draw the first-person instances (placed by inverse(view)) and write the first-person mask.
+  /// false: they are not drawn and the mask target is not touched.
+  bool firstPerson = false;
 };
 
 /// The four targets of one view plus its small per-view uniform buffer. Reusable every frame.
@@ -39,6 +45,7 @@ struct GBufferTargets {
   uint32_t width = 0, height = 0;
   Image depth, normal, diffuse, specular;
   Image roughness;    ///< R8_UNORM perceptual roughness (kRoughnessFormat)
+  Image firstPersonMask;  ///< R8_UNORM, 1 on first-person pixels (kFirstPersonMaskFormat); see ViewParams::firstPerson
   Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
 };
 
@@ -72,6 +79,7 @@ class GBufferPass {
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
   static constexpr VkFormat kForwardFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat kRoughnessFormat = VK_FORMAT_R8_UNORM;
+  static constexpr VkFormat kFirstPersonMaskFormat = VK_FORMAT_R8_UNORM;
 
  private:
   GBufferPass() = default;

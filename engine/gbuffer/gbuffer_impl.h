@@ -24,6 +24,7 @@ struct DrawItem {
   int material = 0;
   bool doubleSided = false, flip = false;
   bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
+  bool firstPerson = false;  // push.model is object to camera: drawn only with ViewParams::firstPerson
   LusterEngDraw push{};
 };
 
@@ -75,7 +76,7 @@ struct GBufferPass::Impl {
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
     return {device->device(), layout,         forward,      alphaTest,       kNormalFormat,
-            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat};
+            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, kFirstPersonMaskFormat};
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
@@ -83,8 +84,9 @@ struct GBufferPass::Impl {
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
+  /// `cameraWorld`: camera to world for the first-person draws (object to camera); null: they are skipped.
   void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer, uint32_t width,
-               uint32_t height) const;
+               uint32_t height, const glm::mat4* cameraWorld) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;

@@ -67,11 +67,11 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
-  VkPipelineColorBlendAttachmentState cb[4] = {};
+  VkPipelineColorBlendAttachmentState cb[5] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
-  // The forward variant has one colour target; its shader's locations 1 to 3 are never written
+  // The forward variant has one colour target; its shader's locations 1 to 4 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.forward ? 1u : 4u;
+  const uint32_t colorCount = g.forward ? 1u : 5u;
   VkPipelineColorBlendStateCreateInfo cbs{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cbs.attachmentCount = colorCount;
   cbs.pAttachments = cb;
@@ -80,7 +80,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dy.dynamicStateCount = 4;
   dy.pDynamicStates = dyn;
-  const VkFormat gbufferFormats[4] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat};
+  const VkFormat gbufferFormats[5] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat,
+                                      g.firstPersonFormat};
   VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rci.colorAttachmentCount = colorCount;
   rci.pColorAttachmentFormats = g.forward ? &g.forwardFormat : gbufferFormats;

@@ -26,6 +26,7 @@ struct GBufferPipelineDesc {
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
+  VkFormat firstPersonFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 4 (the first-person mask)
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

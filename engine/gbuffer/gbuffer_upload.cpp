@@ -56,7 +56,8 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     d.push.normal1 = glm::vec4(n[1], 0.0f);
     d.push.normal2 = glm::vec4(n[2], 0.0f);
     const float det = glm::determinant(glm::mat3(inst.transform));
-    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, 0.0f, 0.0f);
+    d.firstPerson = inst.firstPerson;
+    d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, inst.firstPerson ? 1.0f : 0.0f, 0.0f);
     draws.push_back(d);
   }
   // Opaque before masked (one pipeline switch; alpha-tested fragments come after the early-tested

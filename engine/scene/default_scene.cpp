@@ -35,10 +35,10 @@ struct Builder {
 
   // Every placement gets its own Mesh because the material lives on the mesh; the default
   // scene is small enough that sharing geometry is not worth an extra indirection.
-  void add(Mesh geometry, int mat, const glm::mat4& transform) {
+  void add(Mesh geometry, int mat, const glm::mat4& transform, bool firstPerson = false) {
     geometry.material = mat;
     scene.meshes.push_back(std::move(geometry));
-    scene.instances.push_back(Instance{static_cast<int>(scene.meshes.size()) - 1, transform, false});
+    scene.instances.push_back(Instance{static_cast<int>(scene.meshes.size()) - 1, transform, false, firstPerson});
   }
 
   void box(glm::vec3 size, glm::vec3 centre, int mat, float yawDeg = 0.0f) {
@@ -51,7 +51,7 @@ struct Builder {
   }
 
   // A rod from a to b (a cylinder's +Y axis rotated onto b - a).
-  void rod(float radius, glm::vec3 a, glm::vec3 b, int mat) {
+  void rod(float radius, glm::vec3 a, glm::vec3 b, int mat, bool firstPerson = false) {
     const glm::vec3 d = b - a;
     const float len = glm::length(d);
     const glm::vec3 axis = d / len;
@@ -59,7 +59,7 @@ struct Builder {
     const glm::vec3 c = glm::cross(glm::vec3(0, 1, 0), axis);
     if (glm::length(c) > 1e-6f)
       r = glm::rotate(glm::mat4(1.0f), std::acos(glm::clamp(axis.y, -1.0f, 1.0f)), glm::normalize(c));
-    add(makeCylinder(radius, len, 24), mat, glm::translate(glm::mat4(1.0f), 0.5f * (a + b)) * r);
+    add(makeCylinder(radius, len, 24), mat, glm::translate(glm::mat4(1.0f), 0.5f * (a + b)) * r, firstPerson);
   }
 };
 
@@ -142,6 +142,16 @@ Scene makeDefaultScene() {
   b.rod(0.015f, {0.0f, 0.0f, -10.8f}, {0.0f, 2.4f, -10.8f}, polished);
   b.rod(0.02f, {0.4f, 0.0f, -10.8f}, {0.4f, 2.4f, -10.8f}, polished);
 
+  // The held tool (first person, in CAMERA space: x right, y up, looking down -z): a polished
+  // chrome rod with a glossy ball tip, held low on the right, pointing ahead and inwards, 0.35 to
+  // 0.65 m from the eye. Drawn only with the first-person layer on (StereoSettings::firstPerson),
+  // so every other use of the scene (tests, luster-bench) is unchanged by it.
+  const int toolChrome = b.material("tool-chrome", {0.95f, 0.93f, 0.90f}, 1.0f, 0.1f);
+  const int toolGrip = b.material("tool-grip", {0.05f, 0.05f, 0.06f}, 0.0f, 0.3f);
+  const glm::vec3 grip0{0.24f, -0.30f, -0.36f}, grip1{0.20f, -0.24f, -0.46f}, tip{0.12f, -0.13f, -0.66f};
+  b.rod(0.022f, grip0, grip1, toolGrip, true);
+  b.rod(0.012f, grip1, tip, toolChrome, true);
+  b.add(makeUvSphere(0.028f, 48, 24), toolChrome, glm::translate(glm::mat4(1.0f), tip), true);
   // Lights: ceiling-height points along the corridor. ~12 cd at 1.5-2.5 m gives 2-5 lux on
   // the objects, i.e. diffuse radiance ~0.5-1 for light albedos: well exposed at exposure
   // 1 under ACES, with glossy highlights well above 1 as they should be.

@@ -18,6 +18,7 @@ void Scene::updateBounds() {
   glm::vec3 hi(-std::numeric_limits<float>::max());
   bool any = false;
   for (const Instance& inst : instances) {
+    if (inst.firstPerson) continue;  // placed relative to the camera, not in the world
     if (inst.mesh < 0 || static_cast<size_t>(inst.mesh) >= meshes.size()) continue;
     const Mesh& m = meshes[static_cast<size_t>(inst.mesh)];
     if (m.vertices.empty()) continue;

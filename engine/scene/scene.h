@@ -85,6 +85,9 @@ struct Instance {
   int mesh = 0;
   glm::mat4 transform{1.0f};
   bool flipWinding = false;
+  /// First-person geometry (a held tool): `transform` is object to CAMERA, not to world; drawn only
+  /// in views that ask for it (ViewParams::firstPerson), into the G-buffer's first-person mask too.
+  bool firstPerson = false;
 };
 
 /// KHR_lights_punctual, resolved to world space. Intensity in glTF units

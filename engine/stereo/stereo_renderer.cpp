@@ -70,7 +70,7 @@ struct StereoRenderer::Impl {
     cd.colorFormat = gbuffer->radianceFormat();
     cd.outputFormat = kLayerFormat;
     cd.roughnessFormat = GBufferPass::kRoughnessFormat;
-    cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // the first-person layer's mask (luster-passes-bench)
+    cd.firstPersonMaskFormat = GBufferPass::kFirstPersonMaskFormat;  // the first-person layer's mask
     cd.maxDisparityPx = kMaxDisparityPx;
     cd.onMessage = &Impl::onMessage;
     cd.messageUser = this;
@@ -287,9 +287,15 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     const bool identity = method == Method::Identity;
     const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
-    m.gbuffer->record(cmd, t, {view, proj, centreEye});
+    // The first-person layer: the held instances drawn into the G-buffer and its mask, their own rig.
+    const bool fp = s.firstPerson && !identity;
+    m.gbuffer->record(cmd, t, {view, proj, centreEye, fp});
     DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
     d.supersample = ss;
+    if (fp) {
+      d.firstPersonMask = ref(t.firstPersonMask);
+      d.firstPerson = s.firstPersonRig;
+    }
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
     std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
     d.stereo = s.rig;

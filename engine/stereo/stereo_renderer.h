@@ -71,6 +71,12 @@ struct StereoSettings {
   /// Hand the G-buffer's roughness target to the passes (DispatchDesc::roughness): w gets the
   /// glossiness term w_g (settings in rig.microdisparity). false: no roughness input, no w_g.
   bool roughness = false;
+  /// The first-person layer (performance path only): draw the scene's first-person instances
+  /// (Instance::firstPerson, held by the camera) into the cyclopean G-buffer and its mask, and give
+  /// the passes DispatchDesc::firstPersonMask with `firstPersonRig`. false (the default, what
+  /// luster-bench uses): those instances are not drawn at all, the frame is exactly as without them.
+  bool firstPerson = false;
+  StereoParams firstPersonRig = DispatchDesc{}.firstPerson;
 };
 
 /// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.

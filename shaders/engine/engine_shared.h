@@ -98,7 +98,7 @@ struct LusterEngDraw {
   vec4 normal0;  // columns of inverse-transpose(mat3(model)), xyz
   vec4 normal1;
   vec4 normal2;
-  vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
+  vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored), z 1 = first person, w unused
 };
 
 // ---------------------------------------------------------------------------

@@ -33,6 +33,7 @@ layout(location = 0) out vec4 outColor0;
 layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
 layout(location = 2) out vec4 outSpecular;
 layout(location = 3) out vec4 outRoughness;  // R8_UNORM: perceptual roughness (the passes' w_g input)
+layout(location = 4) out vec4 outFirstPerson;  // R8_UNORM: 1 on first-person draws (the passes' layer mask)
 
 const float PI = 3.14159265358979;
 
@@ -144,4 +145,5 @@ void main() {
   outDiffuse = vec4(diffuse, 1.0);
   outSpecular = vec4(specular, 1.0);
   outRoughness = vec4(roughness, 0.0, 0.0, 0.0);
+  outFirstPerson = vec4(draw.params.z, 0.0, 0.0, 0.0);
 }
