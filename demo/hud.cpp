@@ -22,7 +22,7 @@ float overlap(float x0, float x1, float y0, float y1, uint32_t px, uint32_t py) 
 
 void drawCrosshair(engine::FloatImage& img, float cx, float cy, float arm, float thickness) {
   // Two bars through (cx, cy): horizontal arm x thickness and vertical thickness x arm. Their
-  // union's coverage is a + b - a*b per pixel (the bars overlap only in the centre square).
+  // union's coverage is a + b - (the centre square's share) per pixel: the bars overlap only there.
   const float ha = 0.5f * arm, ht = 0.5f * thickness;
   const int x0 = std::max(0, int(std::floor(cx - ha))), x1 = std::min(int(img.width) - 1, int(std::ceil(cx + ha)));
   const int y0 = std::max(0, int(std::floor(cy - ha))), y1 = std::min(int(img.height) - 1, int(std::ceil(cy + ha)));

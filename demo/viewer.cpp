@@ -278,6 +278,11 @@ void Viewer::setDisplayParams(const FramePlan& plan) {
   pp_.hasMaps = plan.wantMaps ? 1 : 0;
   pp_.exposure = s_.exposure;
   pp_.shiftScale = kMaxShiftPx * float(ss);
+  // The HUD crosshair per eye at --hud-depth (demo/hud.h), drawn by the display pass after the
+  // reprojection. (The ImGui panel is still drawn once, over the composed window.)
+  pp_.hud = o_.hud.enabled ? 1 : 0;
+  pp_.hudShift = hudShiftPx(renderer_->projection(path_.yfov)[0][0], o_.width, plan.st.rig.interaxial,
+                            plan.st.rig.zeroParallaxDistance, o_.hud.depth);
   uint32_t cw = 0, ch = 0;
   engine::canvasSize(s_.view, o_.width, o_.height, o_.width * ss, o_.height * ss, cw, ch);
   engine::letterbox(cw, ch, ext.width, ext.height, pp_);

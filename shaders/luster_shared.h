@@ -92,7 +92,7 @@ LUSTER_CONST uint LUSTER_BIND_PREPARE_STATS = 5;        // uint[] LusterStats
 LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6;  // vec4[] constraints (x, y, h, eps)
 LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_PREPARE_ROUGHNESS = 8;    // sampler2D, nearest (the depth view when absent)
-LUSTER_CONST uint LUSTER_BIND_PREPARE_FP_MASK = 9;      // sampler2D, nearest: first-person mask (depth view when absent)
+LUSTER_CONST uint LUSTER_BIND_PREPARE_FP_MASK = 9;      // sampler2D, nearest: first-person mask (or depth)
 // warpmap.comp
 LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
 LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)

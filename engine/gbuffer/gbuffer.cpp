@@ -260,8 +260,9 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   Image* mask = params.firstPerson ? &t.firstPersonMask : nullptr;
   // Contents are discarded (UNDEFINED): everything is cleared. Waits for earlier readers (WAR).
   for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness, mask})
-    if (img) imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
-                 VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
+    if (img)
+      imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders,
+                   VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorRW);
   depthToAttachment(cmd, t.depth);
 
   VkClearValue black{};
@@ -288,9 +289,10 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
   for (Image* img : {&t.normal, &t.diffuse, &t.specular, &t.roughness, mask})
-    if (img) imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
-                 kReadAccess);
+    if (img)
+      imageBarrier(cmd, *img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kReaders,
+                   kReadAccess);
   depthToReaders(cmd, t.depth);
 }
 

@@ -44,9 +44,9 @@ struct ViewParams {
 struct GBufferTargets {
   uint32_t width = 0, height = 0;
   Image depth, normal, diffuse, specular;
-  Image roughness;    ///< R8_UNORM perceptual roughness (kRoughnessFormat)
+  Image roughness;        ///< R8_UNORM perceptual roughness (kRoughnessFormat)
   Image firstPersonMask;  ///< R8_UNORM, 1 on first-person pixels (kFirstPersonMaskFormat); see ViewParams::firstPerson
-  Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
+  Buffer viewParams;      ///< LusterEngView, written by record() with vkCmdUpdateBuffer
 };
 
 class GBufferPass {

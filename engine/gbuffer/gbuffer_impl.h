@@ -23,7 +23,7 @@ struct DrawItem {
   int32_t vertexOffset = 0;
   int material = 0;
   bool doubleSided = false, flip = false;
-  bool masked = false;  // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
+  bool masked = false;       // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
   bool firstPerson = false;  // push.model is object to camera: drawn only with ViewParams::firstPerson
   LusterEngDraw push{};
 };
@@ -75,7 +75,7 @@ struct GBufferPass::Impl {
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
-    return {device->device(), layout,         forward,      alphaTest,       kNormalFormat,
+    return {device->device(), layout,         forward,      alphaTest,        kNormalFormat,
             radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, kFirstPersonMaskFormat};
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {

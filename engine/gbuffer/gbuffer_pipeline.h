@@ -25,7 +25,7 @@ struct GBufferPipelineDesc {
   VkFormat radianceFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour targets 1 and 2
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
-  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
+  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;    ///< G-buffer variant, colour target 3
   VkFormat firstPersonFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 4 (the first-person mask)
 };
 

@@ -30,7 +30,7 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   std::unique_ptr<FrameRunner> r(new FrameRunner(device));
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
-  cd.roughnessFormat = VK_FORMAT_R8_UNORM;  // frames with a roughness plane upload it as R8 (k / 255 is exact)
+  cd.roughnessFormat = VK_FORMAT_R8_UNORM;        // frames with a roughness plane upload it as R8 (k / 255 is exact)
   cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // frames with a first-person mask upload it as R8
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();

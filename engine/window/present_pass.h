@@ -16,9 +16,10 @@ enum class DisplayView : int { Anaglyph = 0, SideBySide = 1, TopBottom = 2, Left
 /// Push constants of shaders/engine/present.frag (4-byte scalars only, 48 bytes).
 /// The display pass's push constants (engine_shared.h, shared with present.frag) with defaults.
 struct PresentParams : shader::LusterEngPresentParams {
-  PresentParams() : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f} {}
+  PresentParams()
+      : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f, 0, 0.0f, 0.0f, 0.0f} {}
 };
-static_assert(sizeof(PresentParams) == 48, "12 scalars, no padding, as std430 lays them out");
+static_assert(sizeof(PresentParams) == 64, "16 scalars, no padding, as std430 lays them out");
 
 /// The canvas a view draws (before letterboxing into the window).
 inline void canvasSize(DisplayView v, uint32_t outW, uint32_t outH, uint32_t inW, uint32_t inH, uint32_t& w,

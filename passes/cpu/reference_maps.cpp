@@ -154,8 +154,8 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       // w_z: smoothstep in q, 1 up to the fade distance, 0 from twice it (only with the fade on).
       float wz = 1.0f;
       if (fade) {
-        const float t =
-            std::min(std::max(q[i] * (fp ? k.fpFadeScale : k.fadeScale) + (fp ? k.fpFadeBias : k.fadeBias), 0.0f), 1.0f);
+        const float t = std::min(
+            std::max(q[i] * (fp ? k.fpFadeScale : k.fadeScale) + (fp ? k.fpFadeBias : k.fadeBias), 0.0f), 1.0f);
         wz = t * t * (3.0f - 2.0f * t);
       }
 

@@ -291,8 +291,10 @@ ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson)
   const uint32_t steps = mode == LUSTER_MODE_SEARCH ? v.searchSteps : 1u;
   // Only the modes that read disparities have a first-person twin.
   const bool layered = firstPerson && mode != LUSTER_MODE_IDENTITY && mode != LUSTER_MODE_COPY_FLOOR;
-  return {mode,           steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u,
-          v.debugMaps ? 1u : 0u, layered ? 1u : 0u};
+  ReprojectKey k{
+      mode, steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u, v.debugMaps ? 1u : 0u};
+  k.firstPerson = layered ? 1u : 0u;
+  return k;
 }
 
 VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& k) {

@@ -70,7 +70,8 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   const StereoParams* fp = d.firstPerson;
   if (fp) {
     const char* bad = nullptr;
-    if (!(std::isfinite(fp->interaxial) && fp->interaxial >= 0.0f)) bad = "firstPerson.interaxial must be finite and >= 0";
+    if (!(std::isfinite(fp->interaxial) && fp->interaxial >= 0.0f))
+      bad = "firstPerson.interaxial must be finite and >= 0";
     else if (!(std::isfinite(fp->zeroParallaxDistance) && fp->zeroParallaxDistance > 0.0f))
       bad = "firstPerson.zeroParallaxDistance must be finite and > 0";
     else if (!(fp->microdisparity.wb >= 0.0f && fp->microdisparity.wb <= kMaxShiftPx))
@@ -115,16 +116,15 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p.fpDispScale = fp ? m[0] * float(d.inputWidth) * 0.5f * fp->interaxial * 0.5f : 0.0f;
   p.fpQZeroParallax = fp ? 1.0f / fp->zeroParallaxDistance : 0.0f;
   p.fpWb = fp ? fp->microdisparity.wb * fss : 0.0f;
-  const float zFadeFp = !fp ? 0.0f
+  const float zFadeFp = !fp                                      ? 0.0f
                         : fp->microdisparity.fadeDistance > 0.0f ? fp->microdisparity.fadeDistance
                                                                  : kFadeZeroParallaxMultiple * fp->zeroParallaxDistance;
   p.fpFadeScale = md.distanceFade ? 2.0f * zFadeFp : 0.0f;
   p.fpFadeBias = md.distanceFade ? -1.0f : 1.0f;
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
-  const float derived[] = {p.qScale,        p.qBias,           p.qFar,       p.dispScale,
-                           p.qZeroParallax, p.maxDisparity,    p.wb,         p.wMax,
-                           p.fadeScale,     p.glossInvKnee4,   p.fpDispScale, p.fpQZeroParallax,
+  const float derived[] = {p.qScale,     p.qBias, p.qFar,      p.dispScale,     p.qZeroParallax, p.maxDisparity,
+                           p.wb,         p.wMax,  p.fadeScale, p.glossInvKnee4, p.fpDispScale,   p.fpQZeroParallax,
                            p.fpFadeScale};
   for (float v : derived) {
     if (!std::isfinite(v)) {

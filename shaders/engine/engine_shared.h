@@ -148,6 +148,11 @@ struct LusterEngPresentParams {
   float offsetX, offsetY;  // canvas origin, framebuffer px
   float scale;             // framebuffer px per canvas px
   float shiftScale;        // |w|, |wbar| (input px) drawn at full colour
+  // The HUD crosshair (demo/hud.h), drawn into each eye after the reprojection: at the eye image's
+  // centre shifted by +hudShift (left) / -hudShift (right) output px; hud 0: none.
+  int hud;
+  float hudShift;
+  float _pad0, _pad1;
 };
 
 // ---------------------------------------------------------------------------

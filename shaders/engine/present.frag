@@ -22,8 +22,30 @@ vec3 tonemap3(vec3 c) {
   return vec3(luster_tonemap(c.r), luster_tonemap(c.g), luster_tonemap(c.b));
 }
 vec3 srgb3(vec3 c) { return vec3(luster_srgb_encode(c.r), luster_srgb_encode(c.g), luster_srgb_encode(c.b)); }
-vec3 leftEye(ivec2 p) { return texelFetch(diffuseL, p, 0).rgb + texelFetch(specularL, p, 0).rgb; }
-vec3 rightEye(ivec2 p) { return texelFetch(diffuseR, p, 0).rgb + texelFetch(specularR, p, 0).rgb; }
+// The HUD crosshair over an eye's linear radiance, after the reprojection (never reprojected):
+// demo/hud.cpp's drawCrosshair (12 x 2 px bars, white, blended by the exact area each pixel
+// shares with them), centred on the eye image's centre shifted by `shift`.
+float overlapArea(vec4 r, vec2 px) {  // r = (x0, x1, y0, y1)
+  vec2 s = max(min(r.yw, px + 1.0) - max(r.xz, px), vec2(0.0));
+  return s.x * s.y;
+}
+vec3 withHud(vec3 c, ivec2 p, float shift) {
+  if (P.hud == 0) return c;
+  vec2 ctr = vec2(0.5 * float(P.outW) + shift, 0.5 * float(P.outH));
+  const float ha = 6.0, ht = 1.0;
+  vec2 px = vec2(p);
+  float a = overlapArea(vec4(ctr.x - ha, ctr.x + ha, ctr.y - ht, ctr.y + ht), px);
+  float b = overlapArea(vec4(ctr.x - ht, ctr.x + ht, ctr.y - ha, ctr.y + ha), px);
+  float m = overlapArea(vec4(ctr.x - ht, ctr.x + ht, ctr.y - ht, ctr.y + ht), px);
+  float cover = min(a + b - m, 1.0);
+  return cover > 0.0 ? c * (1.0 - cover) + cover : c;
+}
+vec3 leftEye(ivec2 p) {
+  return withHud(texelFetch(diffuseL, p, 0).rgb + texelFetch(specularL, p, 0).rgb, p, P.hudShift);
+}
+vec3 rightEye(ivec2 p) {
+  return withHud(texelFetch(diffuseR, p, 0).rgb + texelFetch(specularR, p, 0).rgb, p, -P.hudShift);
+}
 
 // Dubois (2001) least-squares red-cyan: the library's own definition (luster/display.h).
 vec3 anaglyph(vec3 l, vec3 r) {

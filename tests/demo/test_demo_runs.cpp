@@ -144,8 +144,8 @@ TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
   REQUIRE_XVFB();
   const fs::path h = outDir("viewer_headless");
   std::string log;
-  // The viewer presents the reprojected frame alone (--no-ui, no HUD): compare it without the HUD.
-  ASSERT_EQ(run(h, "--headless --hud off" + kCommon + " --out .", log), 0) << log;
+  // Both draw the HUD crosshair per eye (the viewer in its display pass, headless on the CPU).
+  ASSERT_EQ(run(h, "--headless" + kCommon + " --out .", log), 0) << log;
   // Frame 2 of 3 (the last) in each view that has a headless counterpart; window = canvas size,
   // so window pixels are output pixels (no scaling) and --no-ui leaves the panel out.
   const std::vector<std::pair<std::string, std::string>> views = {{"anaglyph", "frame_0002_anaglyph.png"},
