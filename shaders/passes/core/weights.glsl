@@ -126,8 +126,8 @@ LusterWeights luster_weights(ivec2 p) {
   if (LUSTER_FADE != 0u) w *= r.wz;
   // The shift stops at the first-person layer's outline: the warp never carries one layer's
   // highlight onto the other.
-  if (LUSTER_FIRST_PERSON != 0u && (luster_first_person_at(p + ivec2(-1, 0)) != fp || luster_first_person_at(p + ivec2(1, 0)) != fp))
-    w = 0.0;
+  bool outline = luster_first_person_at(p + ivec2(-1, 0)) != fp || luster_first_person_at(p + ivec2(1, 0)) != fp;
+  if (LUSTER_FIRST_PERSON != 0u && outline) w = 0.0;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
   r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
   return r;
