@@ -72,6 +72,31 @@ TEST(SceneDefault, HoldsSpheresPanelRodsAndLights) {
   EXPECT_NEAR(s.boundsMax.y - s.boundsMin.y, 3.2f, 0.3f);
 }
 
+TEST(SceneDefault, HoldsAGlossyFirstPersonToolInCameraSpace) {
+  // The held tool of the first-person layer: camera-space instances (x right, y up, ahead = -z),
+  // in front of the eye at arm's length, with a glossy metal part.
+  const Scene s = makeDefaultScene();
+  int held = 0;
+  bool glossyMetal = false;
+  for (const Instance& inst : s.instances) {
+    if (!inst.firstPerson) continue;
+    ++held;
+    const Mesh& m = s.meshes[static_cast<size_t>(inst.mesh)];
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? m.boundsMax.x : m.boundsMin.x, (c & 2) ? m.boundsMax.y : m.boundsMin.y,
+                             (c & 4) ? m.boundsMax.z : m.boundsMin.z);
+      const glm::vec3 p = glm::vec3(inst.transform * glm::vec4(corner, 1.0f));
+      EXPECT_LT(p.z, -0.3f) << "in front of the eye, beyond the near plane";
+      EXPECT_GT(p.z, -0.75f) << "at arm's length";
+      EXPECT_LT(std::fabs(p.x), 0.4f);
+    }
+    const Material& mat = s.materials[static_cast<size_t>(m.material)];
+    glossyMetal = glossyMetal || (mat.metallicFactor > 0.5f && mat.roughnessFactor <= 0.15f);
+  }
+  EXPECT_GE(held, 2);
+  EXPECT_TRUE(glossyMetal);
+}
+
 TEST(SceneDefault, WalkthroughIsSmoothAndInsideTheRoom) {
   const CameraPath path = defaultWalkthrough();
   ASSERT_GE(path.keys.size(), 6u);
