@@ -3,6 +3,7 @@
 #include "engine_test_util.h"
 
 #include "gbuffer/brdf_cpu.h"
+#include "scene/mesh_utils.h"
 #include "stereo.h"
 
 #include <glm/gtc/constants.hpp>
@@ -358,3 +359,54 @@ TEST_F(EngineGBuffer, DoubleSidedFacesCameraFromBelow) {
   EXPECT_NEAR(nWorld.y, -1.0f, 1e-2f);
   EXPECT_GT(both.normal.at(x, y, 2), 0.0f);
 }
+
+namespace {
+
+TEST_F(EngineGBuffer, FirstPersonInstancesFollowTheCameraAndFillTheMask) {
+  // A 0.1 m ball held 1 m ahead of the camera (Instance::firstPerson: camera-space transform).
+  Scene s = scene;
+  Mesh ball = makeUvSphere(0.1f, 32, 16);
+  ball.material = s.meshes[size_t(s.instances[0].mesh)].material;
+  s.meshes.push_back(ball);
+  Instance held;
+  held.mesh = int(s.meshes.size()) - 1;
+  held.transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, -1.0f));
+  held.firstPerson = true;
+  s.instances.push_back(held);
+  std::string err;
+  auto pass2 = GBufferPass::create(*dev, s, err);
+  ASSERT_TRUE(pass2) << err;
+  GBufferTargets t2 = pass2->createTargets(kW, kH);
+  for (const TestCamera& cam :
+       {makeCamera({0.0f, 1.6f, 4.5f}, {0.0f, 0.8f, 0.0f}), makeCamera({2.0f, 1.0f, 3.0f}, {-1.0f, 0.5f, -2.0f})}) {
+    // Without the layer the held ball is not drawn: the same depth as the scene without it.
+    GBufferImages plain, off, on;
+    ASSERT_TRUE(renderAndRead(*dev, *pass, targets, cam.params(), plain));
+    ASSERT_TRUE(renderAndRead(*dev, *pass2, t2, cam.params(), off));
+    EXPECT_EQ(plain.depth.pixels, off.depth.pixels);
+    ViewParams v = cam.params();
+    v.firstPerson = true;
+    ASSERT_TRUE(renderAndRead(*dev, *pass2, t2, v, on));
+    std::vector<uint8_t> mask;
+    ASSERT_TRUE(readbackImage(*dev, t2.firstPersonMask, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, mask));
+    ASSERT_EQ(mask.size(), size_t(kW) * kH);
+    // With it the ball sits at the image centre whatever the camera does, 0.9 m away (reversed-Z:
+    // depth = near / distance), and the mask is 1 exactly where it is the front-most surface.
+    EXPECT_NEAR(on.depth.at(kW / 2, kH / 2, 0), kZNear / 0.9f, 1e-4f);
+    size_t marked = 0, wrong = 0;
+    for (uint32_t y = 0; y < kH; ++y)
+      for (uint32_t x = 0; x < kW; ++x) {
+        const bool onBall = on.depth.at(x, y, 0) > kZNear / 1.1f;  // nearer than 1.1 m: only the ball is
+        marked += mask[size_t(y) * kW + x] == 255 ? 1 : 0;
+        wrong += (mask[size_t(y) * kW + x] == 255) != onBall ? 1 : 0;
+      }
+    EXPECT_EQ(wrong, 0u);
+    // The ball's disc: a sphere of radius 0.1 at distance 1 subtends tan(asin(0.1)), i.e. a disc of
+    // f * 0.1 / sqrt(1 - 0.01) px with f = (kH / 2) / tan(0.45); 5 % for the pixelated outline.
+    const double r = (kH / 2.0) / std::tan(0.45) * 0.1 / std::sqrt(1.0 - 0.01);
+    EXPECT_NEAR(double(marked), 3.14159 * r * r, 0.05 * 3.14159 * r * r);
+  }
+  pass2->destroyTargets(t2);
+}
+
+}  // namespace
