@@ -93,6 +93,7 @@ LUSTER_CONST uint LUSTER_BIND_PREPARE_CONSTRAINTS = 6;  // vec4[] constraints (x
 LUSTER_CONST uint LUSTER_BIND_PREPARE_DEBUG = 7;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_PREPARE_ROUGHNESS = 8;    // sampler2D, nearest (the depth view when absent)
 LUSTER_CONST uint LUSTER_BIND_PREPARE_FP_MASK = 9;      // sampler2D, nearest: first-person mask (or depth)
+LUSTER_CONST uint LUSTER_BIND_PREPARE_FP_TILES = 10;    // uint[] per tile: 1 = holds a first-person pixel
 // warpmap.comp
 LUSTER_CONST uint LUSTER_BIND_WARP_WEIGHT = 0;  // float[] w
 LUSTER_CONST uint LUSTER_BIND_WARP_WBAR = 1;    // vec2[] (wbar_L, wbar_R)
@@ -100,6 +101,10 @@ LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;   // float[] debug planes
 // tiles.comp
 LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;  // uint[] from prepare
 LUSTER_CONST uint LUSTER_BIND_TILES_RANGE = 1;   // vec4[] per tile (lo_L, hi_L, lo_R, hi_R)
+LUSTER_CONST uint LUSTER_BIND_TILES_FP = 2;      // uint[] per tile from prepare (first-person layer only)
+// With the first-person layer, the lowest bit of lo_L / lo_R says whether a first-person source can
+// reach the tile in that eye (luster_with_layer): where none can, the exact scan stops at its first
+// cover as without the layer.
 // reproject.comp
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH = 0;     // sampler2D (copy floor only)
 LUSTER_CONST uint LUSTER_BIND_REPRO_NORMAL = 1;    // sampler2D (copy floor only)

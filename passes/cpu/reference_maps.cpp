@@ -198,7 +198,7 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
   }
 }
 
-void computeTileRanges(const Maps& maps, TileRanges& t) {
+void computeTileRanges(const Maps& maps, TileRanges& t, bool firstPersonLayer) {
   const int W = int(maps.width), H = int(maps.height);
   t.tilesX = uint32_t((W + kTile - 1) / kTile);
   t.tilesY = uint32_t((H + kTile - 1) / kTile);
@@ -206,12 +206,14 @@ void computeTileRanges(const Maps& maps, TileRanges& t) {
   t.tileMin.assign(nt, std::numeric_limits<float>::infinity());
   t.tileMax.assign(nt, -std::numeric_limits<float>::infinity());
   t.range.assign(nt, {0, 0, 0, 0});
+  std::vector<bool> holdsFirstPerson(nt, false);
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < W; ++x) {
       const size_t ti = size_t(y / kTile) * t.tilesX + size_t(x / kTile);
       const float d = maps.disparity[size_t(y) * W + x];
       t.tileMin[ti] = std::min(t.tileMin[ti], d);
       t.tileMax[ti] = std::max(t.tileMax[ti], d);
+      if (firstPersonLayer && shader::luster_is_first_person(d)) holdsFirstPerson[ti] = true;
     }
   }
   const int TX = int(t.tilesX);
@@ -230,10 +232,14 @@ void computeTileRanges(const Maps& maps, TileRanges& t) {
         const int b = clampi(int(std::floor(s1)), 0, W - 1) / kTile;
         lo = std::numeric_limits<float>::infinity();
         hi = -lo;
+        bool reach = false;
         for (int j = a; j <= b; ++j) {
           lo = std::min(lo, t.tileMin[size_t(ty) * TX + j]);
           hi = std::max(hi, t.tileMax[size_t(ty) * TX + j]);
+          reach = reach || holdsFirstPerson[size_t(ty) * TX + j];
         }
+        // With the layer, lo's lowest bit: can a first-person source reach this tile (tiles.comp)?
+        if (firstPersonLayer) lo = shader::luster_with_layer(lo, reach);
       };
       auto& r = t.range[size_t(ty) * TX + tx];
       unionOver(float(x0) - rowHi - 1.0f, float(x1) - rowLo + 1.0f, r[0], r[1]);

@@ -87,6 +87,9 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   float lastCut = g > 0 ? -1e30f : 1e30f;
   // The first world cover, kept while the scan looks on for a first-person one (layered only):
   // first person in front, whatever the disparities of the two layers say.
+  // Only where a first-person source can reach the tile (the range's lo bit, computeTileRanges);
+  // elsewhere the first cover wins as without the layer.
+  const bool prefer = r.layered && shader::luster_is_first_person(lo);
   bool haveWorld = false;
   EyeSample world;
   Selection worldSel;
@@ -98,7 +101,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     const bool fp1 = r.layered && shader::luster_is_first_person(d1);
     // A cover: take it if it is first person (or there is no layer), else keep the first world one.
     auto cover = [&](float source, float w, bool firstPerson) {
-      if (!r.layered || firstPerson) {
+      if (!prefer || firstPerson) {
         out.source = source;
         out.hole = source < 0.0f || source > float(r.W - 1);
         sel.w = w;
@@ -135,15 +138,15 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       int pick = -1;
       for (int side = 0; side < 2 && pick < 0; ++side) {
         const bool isA = (side == 0) == (g > 0);
-        if (inHalf[side] && (!r.layered || (isA ? fp0 : fp1))) pick = side;
+        if (inHalf[side] && (!prefer || (isA ? fp0 : fp1))) pick = side;
       }
-      const bool fpPick = pick >= 0 && r.layered;
+      const bool fpPick = pick >= 0 && prefer;
       if (pick < 0) pick = inHalf[0] ? 0 : (inHalf[1] ? 1 : -1);
       if (pick >= 0) {
         const bool isA = (pick == 0) == (g > 0);
         // This end's own texel alone (no blend across the discontinuity): a, or a+1.
         const float w = isA || src[pick] >= float(a + 1) ? 0.0f : 1.0f;
-        if (cover(src[pick], w, fpPick || !r.layered)) return;
+        if (cover(src[pick], w, fpPick || !prefer)) return;
       }
       if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
         // A disocclusion: fill from the background (the farther end, smaller d; the world end
@@ -272,7 +275,7 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
   if (!deriveConstants(s, f.width, k, error)) return false;
   computeMaps(f, s, k, maps);
   TileRanges tiles;
-  computeTileRanges(maps, tiles);
+  computeTileRanges(maps, tiles, !f.firstPersonMask.empty());
 
   const uint32_t ss = s.supersample;
   const int Wi = int(f.width), Hi = int(f.height);

@@ -141,7 +141,8 @@ Result createObjects(Context& c) {
                   {LUSTER_BIND_PREPARE_CONSTRAINTS, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_DEBUG, BUF, nullptr},
                   {LUSTER_BIND_PREPARE_ROUGHNESS, SMP, N},
-                  {LUSTER_BIND_PREPARE_FP_MASK, SMP, N}},
+                  {LUSTER_BIND_PREPARE_FP_MASK, SMP, N},
+                  {LUSTER_BIND_PREPARE_FP_TILES, BUF, nullptr}},
                  sizeof(LusterPrepareParams), c.prepareLayout, c.preparePipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
@@ -150,7 +151,10 @@ Result createObjects(Context& c) {
                     {LUSTER_BIND_WARP_DEBUG, BUF, nullptr}},
                    sizeof(LusterWarpParams), c.warpLayout, c.warpPipeLayout);
   if (r == VK_SUCCESS)
-    r = makeLayout(c, {{LUSTER_BIND_TILES_MINMAX, BUF, nullptr}, {LUSTER_BIND_TILES_RANGE, BUF, nullptr}},
+    r = makeLayout(c,
+                   {{LUSTER_BIND_TILES_MINMAX, BUF, nullptr},
+                    {LUSTER_BIND_TILES_RANGE, BUF, nullptr},
+                    {LUSTER_BIND_TILES_FP, BUF, nullptr}},
                    sizeof(LusterTilesParams), c.tilesLayout, c.tilesPipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
@@ -204,6 +208,10 @@ Result createObjects(Context& c) {
   }
   c.tiles = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {});
   if (!c.tiles) return Result::VulkanError;
+  if (c.desc.firstPersonMaskFormat != VK_FORMAT_UNDEFINED) {
+    c.tilesFirstPerson = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {{LUSTER_SPEC_FIRST_PERSON, 1u}});
+    if (!c.tilesFirstPerson) return Result::VulkanError;
+  }
 
   // Intermediates, sized for the maxima, in one buffer.
   const VkDeviceSize align = std::max<VkDeviceSize>(c.properties.limits.minStorageBufferOffsetAlignment, 16);
@@ -222,6 +230,7 @@ Result createObjects(Context& c) {
   place(c.tileMinMax, VkDeviceSize(luster_minmax_half(uint32_t(tilesX), uint32_t(tilesY))) * 2 * 4);
   place(c.tileRange, tilesX * tilesY * 16);
   place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
+  place(c.firstPersonTiles, tilesX * tilesY * 4);
   // Every binding must fit the device's storage-buffer range (the largest is w-bar, 8 bytes per
   // input pixel), and the one allocation its allocation limit: refuse clearly instead of letting
   // a dispatch fail later.
@@ -393,7 +402,7 @@ void destroyContext(Context* c) {
       for (auto& byRough : byDebug)
         for (auto& byFade : byRough)
           for (VkPipeline p : byFade) vkDestroyPipeline(dev, p, a);  // null handles are ignored
-  for (VkPipeline p : {c->warp[0], c->warp[1], c->tiles}) vkDestroyPipeline(dev, p, a);
+  for (VkPipeline p : {c->warp[0], c->warp[1], c->tiles, c->tilesFirstPerson}) vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c->prepareModule, c->warpModule, c->tilesModule, c->reprojectModule})
     vkDestroyShaderModule(dev, m, a);
   for (VkPipelineLayout l : {c->preparePipeLayout, c->warpPipeLayout, c->tilesPipeLayout, c->reprojectPipeLayout})

@@ -44,11 +44,13 @@ struct Context {
   // ContextDesc::roughnessFormat, first-person ones only with firstPersonMaskFormat, roughness and fade
   // only where weights are computed), warp[debug]
   VkPipeline prepare[2][2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
+  VkPipeline tilesFirstPerson = VK_NULL_HANDLE;  // tiles with the layer's reach flags (only with the mask format)
   std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
 
   VkBuffer buffer = VK_NULL_HANDLE;  // all intermediates
   VkDeviceMemory memory = VK_NULL_HANDLE;
   Range disp, weight, wbar, tileMinMax, tileRange, constraints;
+  Range firstPersonTiles;                 // uint per tile: holds a first-person pixel (the layer's early exit)
   VkBuffer statsBuffer = VK_NULL_HANDLE;  // host-visible counters, one slot per frame in flight
   VkDeviceSize statsStride = 0;           // bytes between slots (the storage-buffer offset alignment)
   VkDeviceMemory statsMemory = VK_NULL_HANDLE;

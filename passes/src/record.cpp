@@ -136,6 +136,7 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
+    if (hasFirstPerson(d)) vkCmdFillBuffer(cmd, c.buffer, c.firstPersonTiles.offset, c.firstPersonTiles.size, 0u);
   }
   if (f.runPrepare && d.stereo.microdisparity.constraintCount > 0) {
     float packed[kMaxConstraints * 4];
@@ -199,6 +200,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, statsOffset, c->statsStride);
     p.buffer(LUSTER_BIND_PREPARE_CONSTRAINTS, c->buffer, c->constraints);
     p.buffer(LUSTER_BIND_PREPARE_DEBUG, debugBuffer, debugOffset, debugSize);
+    p.buffer(LUSTER_BIND_PREPARE_FP_TILES, c->buffer, c->firstPersonTiles);  // written only with the layer
     // Without a roughness input the binding repeats the depth view: the pipeline never reads it.
     const bool rough = f.weights && d.roughness.view != VK_NULL_HANDLE;
     if (rough)
@@ -235,8 +237,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     Push t;
     t.buffer(LUSTER_BIND_TILES_MINMAX, c->buffer, c->tileMinMax);
     t.buffer(LUSTER_BIND_TILES_RANGE, c->buffer, c->tileRange);
+    t.buffer(LUSTER_BIND_TILES_FP, c->buffer, c->firstPersonTiles);  // read only with the layer
     const LusterTilesParams tp{int(f.tilesX), int(f.tilesY), int(f.wi), 0};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->tiles);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hasFirstPerson(d) ? c->tilesFirstPerson : c->tiles);
     t.record(*c, cmd, c->tilesPipeLayout);
     vkCmdPushConstants(cmd, c->tilesPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(tp), &tp);
     vkCmdDispatch(cmd, groups(f.tilesX * f.tilesY, LUSTER_TILE_PASS_WG), 1, 1);

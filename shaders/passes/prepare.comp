@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_vote : require
 
 #include "luster_shared.h"
 
@@ -27,6 +28,7 @@ layout(set = 0, binding = LUSTER_BIND_PREPARE_TILES, std430) buffer Tiles { uint
 layout(set = 0, binding = LUSTER_BIND_PREPARE_STATS, std430) buffer Stats { uint luster_stats[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_CONSTRAINTS, std430) readonly buffer Constraints { vec4 luster_constraints[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_TILES, std430) buffer FpTiles { uint luster_fp_tiles[]; };
 
 #include "core/weights.glsl"
 
@@ -58,6 +60,7 @@ void main() {
   float hi = subgroupMax(inside ? d : -3.0e38);
   uint nClamped = subgroupAdd(clamped);
   uint nNonFinite = subgroupAdd(nonFinite);
+  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && subgroupAny(inside && luster_is_first_person(d));
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);
@@ -71,5 +74,6 @@ void main() {
     }
     if (nClamped != 0u) atomicAdd(luster_stats[LUSTER_STAT_CLAMPED], nClamped);
     if (nNonFinite != 0u) atomicAdd(luster_stats[LUSTER_STAT_NONFINITE], nNonFinite);
+    if (anyFirstPerson) atomicOr(luster_fp_tiles[tile], 1u);
   }
 }

@@ -7,9 +7,11 @@
 #include "core/common.glsl"
 
 layout(local_size_x = LUSTER_TILE_PASS_WG) in;
+layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 layout(push_constant) uniform Push { LusterTilesParams P; };
 layout(set = 0, binding = LUSTER_BIND_TILES_MINMAX, std430) readonly buffer Tiles { uint luster_tiles[]; };
 layout(set = 0, binding = LUSTER_BIND_TILES_RANGE, std430) writeonly buffer Range { vec4 luster_range[]; };
+layout(set = 0, binding = LUSTER_BIND_TILES_FP, std430) readonly buffer FpTiles { uint luster_fp_tiles[]; };
 
 void luster_union(int ty, float s0, float s1, out float lo, out float hi) {
   int n = int(luster_minmax_half(uint(P.tilesX), uint(P.tilesY)));
@@ -17,10 +19,13 @@ void luster_union(int ty, float s0, float s1, out float lo, out float hi) {
   int b = clamp(int(floor(s1)), 0, P.inputWidth - 1) / int(LUSTER_TILE);
   lo = 3.0e38;
   hi = -3.0e38;
+  bool reach = false;
   for (int j = a; j <= b; ++j) {
     lo = min(lo, luster_unorder_float(luster_tiles[ty * P.tilesX + j]));
     hi = max(hi, luster_unorder_float(luster_tiles[n + ty * P.tilesX + j]));
+    if (LUSTER_FIRST_PERSON != 0u) reach = reach || luster_fp_tiles[ty * P.tilesX + j] != 0u;
   }
+  if (LUSTER_FIRST_PERSON != 0u) lo = luster_with_layer(lo, reach);
 }
 
 void main() {

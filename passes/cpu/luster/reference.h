@@ -89,14 +89,17 @@ struct Maps {
 
 void computeMaps(const Frame& frame, const Settings& settings, const FrameConstants& k, Maps& maps);
 
-/// Per 8x8 tile: the disparity range [lo, hi] an eye sample of that tile must search.
+/// Per 8x8 tile: the disparity range [lo, hi] an eye sample of that tile must search. With the
+/// first-person layer the lowest bit of loLeft / loRight says whether a first-person source can
+/// reach the tile in that eye (as the GPU's tiles pass writes it).
 struct TileRanges {
   uint32_t tilesX = 0, tilesY = 0;
   std::vector<float> tileMin, tileMax;      ///< disparity over the tile's own pixels
   std::vector<std::array<float, 4>> range;  ///< (loLeft, hiLeft, loRight, hiRight)
 };
 
-void computeTileRanges(const Maps& maps, TileRanges& tiles);
+/// `firstPersonLayer`: the maps' disparities carry the layer bit (the frame has a first-person mask).
+void computeTileRanges(const Maps& maps, TileRanges& tiles, bool firstPersonLayer = false);
 
 /// One eye sample (input resolution) after source selection.
 struct EyeSample {

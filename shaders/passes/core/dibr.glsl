@@ -74,6 +74,8 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // past a world cover, looking for a first-person one).
   int ka = 0;
   float kf0 = 0.0, kf1 = 0.0;
+  // Whether a first-person source can reach this tile at all (the range's lo bit, tiles.comp).
+  bool fpReach = LUSTER_FIRST_PERSON != 0u && luster_is_first_person(lo);
   // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
   int a = g > 0 ? aMin : aMax;
   float dNext = luster_d(a + (g > 0 ? 0 : 1));
@@ -97,7 +99,7 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     if (inC || inA || inB) {
       // Front-most first: pixel a's half before pixel a+1's for g > 0, the other way for g < 0.
       int k = inC ? 0 : (g > 0 ? (inA ? 1 : 2) : (inB ? 2 : 1));
-      if (LUSTER_FIRST_PERSON == 0u) {
+      if (!fpReach) {
         kind = k;
         ka = a;
         kf0 = f0;
