@@ -180,7 +180,7 @@ int runHeadless(const Options& o) {
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded =
           renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo, error);
-      rig->record(cmd, renderer->lastDepth());
+      rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
     });
     if (!recorded || wall < 0.0) {
       std::fprintf(stderr, "luster-demo: %s\n", error.empty() ? "the rig's first measurement failed." : error.c_str());
@@ -198,7 +198,7 @@ int runHeadless(const Options& o) {
     bool recorded = true;
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded = renderer->record(cmd, o.method, world, path.yfov, s, error);
-      if (recorded) rig->record(cmd, renderer->lastDepth());
+      if (recorded) rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
     });
     if (!recorded || wall < 0.0) {
       if (error.empty()) error = "the frame's submit failed.";
@@ -223,6 +223,12 @@ int runHeadless(const Options& o) {
     }
     FloatImage left, right;
     composite(layers, o.width, o.height, left, right);
+    // The HUD after the reprojection, at its own depth (demo/hud.h): never reprojected.
+    if (o.hud.enabled) {
+      const float shift = hudShiftPx(renderer->projection(path.yfov)[0][0], o.width, s.rig.interaxial,
+                                     s.rig.zeroParallaxDistance, o.hud.depth);
+      drawHudCrosshair(left, right, shift);
+    }
     char stem[64];
     std::snprintf(stem, sizeof(stem), "frame_%04d_", f);
     const std::string base = (fs::path(o.out) / stem).string();

@@ -1,6 +1,7 @@
 // luster-demo's command line.
 #pragma once
 
+#include "hud.h"
 #include "stereo/rig_controller.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
@@ -10,6 +11,7 @@
 namespace luster::demo {
 
 struct Options {
+  Options() { stereo.firstPerson = true; }  // the demo shows the held tool (luster-bench keeps it off)
   bool headless = false;
   int frames = 60;
   std::string out = "luster-out";
@@ -22,6 +24,7 @@ struct Options {
   engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (and Auto's microdisparity settings)
   engine::RigOptions rig;         ///< --rig, --comfort-*: auto (default) or manual
   int pngEvery = 1;               ///< write the per-frame PNGs every N frames (the last frame always)
+  HudSettings hud;                ///< headless: the crosshair drawn into each eye after the reprojection
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map

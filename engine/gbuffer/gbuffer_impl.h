@@ -26,6 +26,7 @@ struct DrawItem {
   bool masked = false;       // alphaMode MASK: drawn with the alpha-test pipeline, after the opaque draws
   bool transparent = false;  // BLEND or transmission: in Impl::transparentDraws, drawn per eye after the passes
   glm::vec3 centre{0.0f};    // world-space centre of the instance's bounds (back-to-front sort)
+  bool firstPerson = false;  // push.model is object to camera: drawn only with ViewParams::firstPerson
   LusterEngDraw push{};
 };
 
@@ -81,8 +82,8 @@ struct GBufferPass::Impl {
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool transparent = false) const {
-    return {device->device(), layout,   forward,        alphaTest,    transparent,
-            kNormalFormat,    radiance, kForwardFormat, kDepthFormat, kRoughnessFormat};
+    return {device->device(), layout,         forward,      alphaTest,        transparent,           kNormalFormat,
+            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, kFirstPersonMaskFormat};
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
@@ -90,10 +91,11 @@ struct GBufferPass::Impl {
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  /// Every draw of `list`; `sceneDepth` is the LUSTER_ENG_BIND_SCENE_DEPTH image (nullptr: the 1x1
-  /// stand-in, for the variants that never read it).
+  /// Every draw of `list`; `cameraWorld`: camera to world for the first-person draws (object to
+  /// camera; null: they are skipped); `sceneDepth` is the LUSTER_ENG_BIND_SCENE_DEPTH image (nullptr:
+  /// the 1x1 stand-in, for the variants that never read it).
   void drawAll(VkCommandBuffer cmd, const std::vector<DrawItem>& list, const VkPipeline (&pipes)[2],
-               const Buffer& viewBuffer, uint32_t width, uint32_t height,
+               const Buffer& viewBuffer, uint32_t width, uint32_t height, const glm::mat4* cameraWorld,
                const VkDescriptorImageInfo* sceneDepth = nullptr) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {

@@ -69,11 +69,11 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   ds.depthTestEnable = g.transparent ? VK_FALSE : VK_TRUE;
   ds.depthWriteEnable = g.transparent ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
-  VkPipelineColorBlendAttachmentState cb[4] = {};
+  VkPipelineColorBlendAttachmentState cb[5] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
-  // The forward variant has one colour target; its shader's locations 1 to 3 are never written
+  // The forward variant has one colour target; its shader's locations 1 to 4 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.transparent ? 2u : g.forward ? 1u : 4u;
+  const uint32_t colorCount = g.transparent ? 2u : g.forward ? 1u : 5u;
   if (g.transparent) {
     // Premultiplied over on the eye's image: C = C_t + (1 - a) C; the second target (the specular
     // layer of the Layers form) only fades (the shader writes colour 0 there): S = (1 - a) S, so
@@ -98,7 +98,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dy.dynamicStateCount = 4;
   dy.pDynamicStates = dyn;
-  const VkFormat gbufferFormats[4] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat};
+  const VkFormat gbufferFormats[5] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat,
+                                      g.firstPersonFormat};
   VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rci.colorAttachmentCount = colorCount;
   rci.pColorAttachmentFormats = g.transparent ? transparentFormats : g.forward ? &g.forwardFormat : gbufferFormats;

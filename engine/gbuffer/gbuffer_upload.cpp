@@ -62,6 +62,9 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     const float transmission = mat ? mat->transmission : 0.0f;
     const float blend = mat && mat->alphaMode == AlphaMode::Blend ? 1.0f : 0.0f;
     d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, transmission, blend);
+    // The first-person flag rides in the w of the first normal column (params is full).
+    d.firstPerson = inst.firstPerson;
+    d.push.normal0.w = inst.firstPerson ? 1.0f : 0.0f;
     (d.transparent ? transparentDraws : draws).push_back(d);
   }
   // Opaque before masked (one pipeline switch; alpha-tested fragments come after the early-tested

@@ -42,7 +42,9 @@ class RigController {
 
   /// Records the depth copy (depth in SHADER_READ_ONLY_OPTIMAL, left so; its writes visible to
   /// transfer reads, as GBufferPass leaves them). No-op in Manual mode or for a null depth.
-  void record(VkCommandBuffer cmd, const Image* depth);
+  /// `firstPersonMask` (optional, R8, the depth's size, same layout rules): its marked pixels are
+  /// left out of the measurement, since the first-person layer has its own rig.
+  void record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask = nullptr);
   /// After the fence of the frame record() went into: measures that frame (znear: its near
   /// plane; hfov: the horizontal field of view, radians) and steps the smoother. Returns false
   /// when nothing new was measured (Manual, nothing recorded, or no geometry seen): the rig stays.
@@ -65,6 +67,8 @@ class RigController {
   bool measure(float znear, float hfov);
   Device* device_ = nullptr;
   Buffer buffer_{};
+  Buffer maskBuffer_{};  ///< the first-person mask's rows (R8), when record() was given one
+  bool maskRecorded_ = false;
   uint32_t maxWidth_ = 0;
   DepthSamples pending_;  ///< the layout of the last recorded copy (width, rows)
   bool recorded_ = false;

@@ -104,7 +104,7 @@ struct LusterEngMaterial {
 // Per draw (push constants, 128 bytes: the guaranteed minimum).
 struct LusterEngDraw {
   mat4 model;    // object to world
-  vec4 normal0;  // columns of inverse-transpose(mat3(model)), xyz
+  vec4 normal0;  // columns of inverse-transpose(mat3(model)), xyz; normal0.w 1 = first-person draw, else 0
   vec4 normal1;
   vec4 normal2;
   vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored),
@@ -158,6 +158,11 @@ struct LusterEngPresentParams {
   float offsetX, offsetY;  // canvas origin, framebuffer px
   float scale;             // framebuffer px per canvas px
   float shiftScale;        // |w|, |wbar| (input px) drawn at full colour
+  // The HUD crosshair (demo/hud.h), drawn into each eye after the reprojection: at the eye image's
+  // centre shifted by +hudShift (left) / -hudShift (right) output px; hud 0: none.
+  int hud;
+  float hudShift;
+  float _pad0, _pad1;
 };
 
 // ---------------------------------------------------------------------------

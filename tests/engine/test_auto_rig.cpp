@@ -116,6 +116,31 @@ TEST(AutoRig, MeasuresPercentilesSubjectAndSky) {
   EXPECT_FALSE(measureDepthRange(s, znear, 1).valid);
 }
 
+TEST(AutoRig, LeavesTheFirstPersonLayerOutOfTheMeasurement) {
+  // A world at z = 5 everywhere with a held tool at z = 0.3 over the lower-right quarter: with the
+  // tool's pixels excluded the range is the world's alone (the layer has a rig of its own), and
+  // the excluded pixels count neither as geometry nor as sky.
+  const float znear = 0.01f;
+  DepthSamples s;
+  s.width = 64;
+  s.rows = 64;
+  s.depth.assign(64 * 64, znear / 5.0f);
+  s.excluded.assign(64 * 64, 0);
+  for (uint32_t y = 32; y < 64; ++y)
+    for (uint32_t x = 32; x < 64; ++x) s.depth[y * 64 + x] = znear / 0.3f, s.excluded[y * 64 + x] = 1;
+  const DepthRange r = measureDepthRange(s, znear, 1);
+  ASSERT_TRUE(r.valid);
+  EXPECT_NEAR(r.nearestZ, 5.0f, 1e-4f);
+  EXPECT_NEAR(r.nearZ, 5.0f, 1e-4f);
+  EXPECT_EQ(r.skyFraction, 0.0f);
+  // Without the mask the tool is the near end, which is what the exclusion prevents.
+  s.excluded.clear();
+  EXPECT_NEAR(measureDepthRange(s, znear, 1).nearZ, 0.3f, 1e-5f);
+  // Everything excluded: nothing measured (the rig stays).
+  s.excluded.assign(64 * 64, 1);
+  EXPECT_FALSE(measureDepthRange(s, znear, 1).valid);
+}
+
 TEST(AutoRig, SmootherConvergesWithoutOvershootAndBoundedSteps) {
   const float hfov = 1.2f, W = 1000.0f, f = 0.5f * W / std::tan(0.5f * hfov);
   const ComfortBudget budget;

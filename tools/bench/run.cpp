@@ -123,7 +123,7 @@ bool planRig(const Options& o, engine::Device& dev, engine::StereoRenderer& rend
     bool ok = true;
     const double wall = dev.submitAndWait([&](VkCommandBuffer cmd) {
       ok = renderer.record(cmd, engine::Method::OneViewGBuffer, path.at(t).world(), path.yfov, {}, error);
-      if (ok) rig->record(cmd, renderer.lastDepth());
+      if (ok) rig->record(cmd, renderer.lastDepth(), renderer.lastFirstPersonMask());
     });
     if (!ok || wall < 0.0) return false;
     const auto start = std::chrono::steady_clock::now();
