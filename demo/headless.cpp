@@ -1,6 +1,7 @@
 // luster-demo --headless: the walkthrough, offscreen, through engine::StereoRenderer.
 #include "options.h"
 
+#include "gbuffer/environment.h"
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 
@@ -124,6 +125,14 @@ int runHeadless(const Options& o) {
   if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) {  // before anything is written
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
+  }
+  if (!o.environment.empty()) {
+    engine::setEnvironmentFile(scene, o.environment);
+    engine::EnvironmentImage check;  // refused before anything is written
+    if (!engine::loadEnvironmentFile(o.environment, check, error)) {
+      std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+      return 1;
+    }
   }
   const size_t warningCount = engine::printSceneWarnings("luster-demo", warnings);
   engine::DeviceOptions dopt;

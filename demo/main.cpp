@@ -16,6 +16,7 @@ const char* kHelp =
     "  --out DIR               output folder (default luster-out): per frame anaglyph + side-by-side PNG,\n"
     "                          last frame left/right PNG + EXR, frametimes.json, summary.txt\n"
     "  --scene FILE            .gltf, .glb or scene description .json (default: the built-in scene)\n"
+    "  --environment FILE      equirectangular .hdr/.exr lighting the scene (default: the procedural studio)\n"
     "  --size WxH              output size per eye (default 1280x720)\n"
     "  --dump DIR              write the last frame's inputs (depth, normal, diffuse, specular) and maps\n"
     "                          (w_c, w_e, w_a, w, wbar_L, wbar_R, hole_L, hole_R, w_g, w_z) as float EXR,\n"
@@ -103,9 +104,9 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (a == "--steps") o.stereo.searchSteps = uint32_t(n);
       if (a == "--supersample") o.stereo.supersample = uint32_t(n);
       if (a == "--png-every") o.pngEvery = n;
-    } else if (a == "--out" || a == "--scene" || a == "--dump") {
+    } else if (a == "--out" || a == "--scene" || a == "--dump" || a == "--environment") {
       if (!value()) return false;
-      (a == "--out" ? o.out : a == "--scene" ? o.scene : o.dump) = v;
+      (a == "--out" ? o.out : a == "--scene" ? o.scene : a == "--dump" ? o.dump : o.environment) = v;
     } else if (a == "--size") {
       if (!value()) return false;
       unsigned w = 0, h = 0;

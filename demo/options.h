@@ -13,6 +13,7 @@ struct Options {
   int frames = 60;
   std::string out = "luster-out";
   std::string scene;  ///< empty: the built-in default scene
+  std::string environment;  ///< --environment FILE: an equirectangular .hdr/.exr instead of the scene's
   uint32_t width = 1280, height = 720;
   std::string dump;  ///< empty: no dump of the last frame
   engine::DevicePreference device = engine::DevicePreference::Auto;

@@ -463,6 +463,7 @@ int runViewer(const Options& o) {
   };
   std::vector<std::string> warnings;
   if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return fail(error);
+  if (!o.environment.empty()) engine::setEnvironmentFile(scene, o.environment);
   if (const size_t n = engine::printSceneWarnings("luster-demo", warnings); n > 0)
     std::printf("luster-demo: %s: %zu triangles, %zu loader warnings\n", scene.name.c_str(), scene.triangleCount(), n);
   if (!engine::Window::initGlfw(error)) return fail(error);

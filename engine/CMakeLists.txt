@@ -8,8 +8,8 @@ add_subdirectory(scene)
 
 # --- vk: device, resources, G-buffer pass, image output
 add_subdirectory(vk)
+add_subdirectory(io)  # before gbuffer: the environment reads .hdr with stb_image
 add_subdirectory(gbuffer)
-add_subdirectory(io)
 add_subdirectory(stereo)
 add_subdirectory(metrics)
 add_subdirectory(window)

@@ -24,11 +24,13 @@ using shader::LusterEngView;
 // The shared header's structs must match std140/std430 exactly (vec4/mat4 at 16-byte offsets).
 static_assert(sizeof(LusterEngLight) == 64);
 static_assert(offsetof(LusterEngLight, spot) == 48);
-static_assert(sizeof(LusterEngView) == 160 + 64 * shader::LUSTER_ENG_MAX_LIGHTS);
+static_assert(sizeof(LusterEngView) == 160 + 64 * shader::LUSTER_ENG_MAX_LIGHTS + 64 + 16 + 16 * 9);
 static_assert(offsetof(LusterEngView, viewProj) == 64);
 static_assert(offsetof(LusterEngView, shadingEye) == 128);
 static_assert(offsetof(LusterEngView, ambient) == 144);
 static_assert(offsetof(LusterEngView, lights) == 160);
+static_assert(offsetof(LusterEngView, invViewProj) == 160 + 64 * shader::LUSTER_ENG_MAX_LIGHTS);
+static_assert(offsetof(LusterEngView, sh) == offsetof(LusterEngView, invViewProj) + 80);
 static_assert(sizeof(LusterEngMaterial) == 48 + 32 * shader::LUSTER_ENG_SLOT_COUNT);
 static_assert(offsetof(LusterEngMaterial, factors) == 16 && offsetof(LusterEngMaterial, uvRows) == 48);
 static_assert(sizeof(LusterEngDraw) == 128, "128 bytes: the guaranteed push-constant minimum");
@@ -63,6 +65,10 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
        nullptr},
       {shader::LUSTER_ENG_BIND_EMISSIVE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
+      {shader::LUSTER_ENG_BIND_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {shader::LUSTER_ENG_BIND_BRDF_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -80,7 +86,7 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
     return false;
   }
 
-  return buildPipelines(false, pipeline, error);
+  return buildPipelines(false, pipeline, error) && buildBackground(false, error);
 }
 
 std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
@@ -98,6 +104,12 @@ std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& sc
     error = "The device cannot render to R16G16_SNORM, which the G-buffer's normal target needs.";
     return nullptr;
   }
+  if (scene.environment.enabled) {
+    EnvironmentImage env;
+    if (!loadEnvironment(scene.environment, env, error) || !buildEnvironmentGpu(device, env, p.environment, error))
+      return nullptr;
+    p.hasEnvironment = true;
+  }
   if (!p.uploadMaterials(scene, error) || !p.uploadGeometry(scene, error) || !p.buildPipeline(error)) return nullptr;
   p.setLights(scene);
   return pass;
@@ -106,6 +118,10 @@ std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& sc
 GBufferPass::~GBufferPass() = default;
 
 VkFormat GBufferPass::radianceFormat() const { return impl_->radiance; }
+
+const EnvironmentGpu* GBufferPass::environment() const {
+  return impl_->hasEnvironment ? &impl_->environment : nullptr;
+}
 
 GBufferTargets GBufferPass::createTargets(uint32_t width, uint32_t height) {
   Device& dev = *impl_->device;
@@ -181,6 +197,7 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
   v.view = params.view;
   v.viewProj = params.projection * params.view;
   v.shadingEye = glm::vec4(params.shadingEye, 1.0f);
+  v.invViewProj = glm::inverse(v.viewProj);
   bufferBarrier(cmd, buffer.buffer, uniformReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdUpdateBuffer(cmd, buffer.buffer, 0, sizeof(v), &v);
@@ -188,10 +205,40 @@ void GBufferPass::Impl::updateView(VkCommandBuffer cmd, const Buffer& buffer, co
                 uniformReaders, VK_ACCESS_2_UNIFORM_READ_BIT);
 }
 
-// Every draw of the scene with `pipe`, inside a rendering scope the caller began. Both pipeline
-// variants share the layout, the descriptors and the draw list.
-void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer,
-                                uint32_t width, uint32_t height) const {
+// The whole descriptor set for one material's draws (push descriptors: 8 writes, cheap, no pools).
+void GBufferPass::Impl::pushMaterialSet(VkCommandBuffer cmd, const Buffer& viewBuffer, size_t m) const {
+  const VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
+  const VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
+  // Without an environment its slots hold the 1x1 white texture (the shader does not read them).
+  const VkDescriptorImageInfo images[6] = {
+      sampled(sampler, texture(baseTex[m], white)),
+      sampled(sampler, texture(mrTex[m], white)),
+      sampled(sampler, texture(normalTex[m], flatNormal)),
+      sampled(sampler, texture(emissiveTex[m], white)),
+      hasEnvironment ? sampled(environment.equirect, environment.chain) : sampled(sampler, white),
+      hasEnvironment ? sampled(environment.clamped, environment.lut) : sampled(sampler, white)};
+  VkWriteDescriptorSet w[shader::LUSTER_ENG_BINDING_COUNT] = {};
+  for (uint32_t i = 0; i < shader::LUSTER_ENG_BINDING_COUNT; ++i) {
+    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w[i].dstBinding = i;
+    w[i].descriptorCount = 1;
+  }
+  w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  w[0].pBufferInfo = &viewInfo;
+  w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  w[1].pBufferInfo = &matInfo;
+  for (int i = 0; i < 6; ++i) {
+    w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w[2 + i].pImageInfo = &images[i];
+  }
+  pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, shader::LUSTER_ENG_BINDING_COUNT, w);
+}
+
+// Every draw of the scene with `pipes`, then the background (when there is an environment),
+// inside a rendering scope the caller began. All variants share the layout, the descriptors and
+// the draw list.
+void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], VkPipeline backgroundPipe,
+                                const Buffer& viewBuffer, uint32_t width, uint32_t height) const {
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   VkRect2D scissor{{0, 0}, {width, height}};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -200,8 +247,6 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertices.buffer, &zero);
   vkCmdBindIndexBuffer(cmd, indices.buffer, 0, VK_INDEX_TYPE_UINT32);
 
-  VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
-  VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
   int currentMaterial = -1, currentPipeline = -1;
   for (const DrawItem& d : draws) {
     if (int(d.masked) != currentPipeline) {
@@ -209,26 +254,7 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes[currentPipeline]);
     }
     if (d.material != currentMaterial) {
-      // Push descriptors: the whole set per material run (6 writes, cheap, no pools to manage).
-      const size_t m = size_t(d.material);
-      VkDescriptorImageInfo images[4] = {
-          sampled(sampler, texture(baseTex[m], white)), sampled(sampler, texture(mrTex[m], white)),
-          sampled(sampler, texture(normalTex[m], flatNormal)), sampled(sampler, texture(emissiveTex[m], white))};
-      VkWriteDescriptorSet w[shader::LUSTER_ENG_BINDING_COUNT] = {};
-      for (uint32_t i = 0; i < shader::LUSTER_ENG_BINDING_COUNT; ++i) {
-        w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        w[i].dstBinding = i;
-        w[i].descriptorCount = 1;
-      }
-      w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-      w[0].pBufferInfo = &viewInfo;
-      w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      w[1].pBufferInfo = &matInfo;
-      for (int i = 0; i < 4; ++i) {
-        w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w[2 + i].pImageInfo = &images[i];
-      }
-      pushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, shader::LUSTER_ENG_BINDING_COUNT, w);
+      pushMaterialSet(cmd, viewBuffer, size_t(d.material));
       currentMaterial = d.material;
     }
     // glTF fronts are counter-clockwise; the projection's y flip keeps that on screen.
@@ -238,6 +264,13 @@ void GBufferPass::Impl::drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2
                        &d.push);
     vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
   }
+  if (!backgroundPipe) return;
+  // The sky: after the scene, where the depth is still the cleared 0.
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backgroundPipe);
+  if (currentMaterial < 0) pushMaterialSet(cmd, viewBuffer, baseTex.size() - 1);
+  vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+  vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 
 void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParams& params) {
@@ -265,7 +298,7 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
   ri.pColorAttachments = color;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.pipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, p.pipeline, p.background[0], t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   // Hand over: sampled reads in compute/fragment shaders, and transfer reads (readback, blits).
@@ -284,7 +317,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
             " R16G16B16A16_SFLOAT, like the depth it is drawn with";
     return false;
   }
-  if (!p.buildPipelines(true, p.forwardPipeline, error)) return false;
+  if (!p.buildPipelines(true, p.forwardPipeline, error) || !p.buildBackground(true, error)) return false;
   p.updateView(cmd, t.viewParams, params);
   // The colour target stays in GENERAL (an application's presentable image, also written by
   // compute elsewhere): order the draws after any earlier access, cleared like the G-buffer.
@@ -307,7 +340,7 @@ bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Im
   ri.pColorAttachments = &colorAttachment;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, p.forwardPipeline, t.viewParams, t.width, t.height);
+  p.drawAll(cmd, p.forwardPipeline, p.background[1], t.viewParams, t.width, t.height);
   vkCmdEndRendering(cmd);
 
   imageBarrier(cmd, color, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_GENERAL,

@@ -28,6 +28,8 @@
 
 namespace luster::engine {
 
+struct EnvironmentGpu;
+
 struct ViewParams {
   glm::mat4 view{1.0f};        ///< world to view (inverse of the camera's world matrix)
   glm::mat4 projection{1.0f};  ///< perspectiveReversedZ (or an eyeProjection of it)
@@ -45,7 +47,9 @@ struct GBufferTargets {
 class GBufferPass {
  public:
   /// Uploads the scene's meshes (one merged vertex + index buffer), materials and textures
-  /// (with mipmaps) and builds the pipeline. Returns nullptr with `error` filled on failure.
+  /// (with mipmaps) and builds the pipeline; with Scene::environment enabled, also loads and
+  /// prefilters the environment (environment_gpu.h) for image-based lighting and the background.
+  /// Returns nullptr with `error` filled on failure (e.g. a bad environment file).
   static std::unique_ptr<GBufferPass> create(Device& device, const Scene& scene, std::string& error);
   ~GBufferPass();
   GBufferPass(const GBufferPass&) = delete;
@@ -66,6 +70,9 @@ class GBufferPass {
   /// created on the first call; false with `error` if that fails or `color` does not fit.
   bool recordForward(VkCommandBuffer cmd, GBufferTargets& targets, const Image& color, const ViewParams& params,
                      std::string& error);
+
+  /// The scene's environment on the device (Scene::environment), nullptr when it has none.
+  const EnvironmentGpu* environment() const;
 
   VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/engine_shared.h"
+#include "gbuffer/environment_gpu.h"
 #include "gbuffer/gbuffer.h"
 #include "gbuffer/gbuffer_pipeline.h"
 
@@ -49,6 +50,10 @@ struct GBufferPass::Impl {
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline[2] = {};         // [alpha test]: opaque, MASK
   VkPipeline forwardPipeline[2] = {};  // the same, created on the first recordForward
+  // The environment (Scene::environment): lighting and the background draw ([forward]).
+  bool hasEnvironment = false;
+  EnvironmentGpu environment;
+  VkPipeline background[2] = {};
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;
   LusterEngView viewTemplate{};  // lights and ambient; matrices filled per record
@@ -57,12 +62,13 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1]})
+    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], background[0], background[1]})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
     if (sampler) vkDestroySampler(d, sampler, nullptr);
     for (auto& t : textures) destroyImage(*device, t);
+    destroyEnvironmentGpu(*device, environment);
     destroyImage(*device, white);
     destroyImage(*device, flatNormal);
     destroyBuffer(*device, vertices);
@@ -73,9 +79,14 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest) const {
-    return {device->device(), layout,         forward,      alphaTest,       kNormalFormat,
-            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat};
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool backgroundDraw = false) const {
+    return {device->device(), layout,       forward,         alphaTest,     kNormalFormat, radiance,
+            kForwardFormat,   kDepthFormat, kRoughnessFormat, backgroundDraw};
+  }
+  bool buildBackground(bool forward, std::string& error) {
+    VkPipeline& b = background[forward ? 1 : 0];
+    if (!hasEnvironment || b) return true;
+    return (b = createGBufferPipeline(pipelineDesc(forward, false, true), error)) != VK_NULL_HANDLE;
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
@@ -83,8 +94,9 @@ struct GBufferPass::Impl {
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], const Buffer& viewBuffer, uint32_t width,
-               uint32_t height) const;
+  void drawAll(VkCommandBuffer cmd, const VkPipeline (&pipes)[2], VkPipeline backgroundPipe, const Buffer& viewBuffer,
+               uint32_t width, uint32_t height) const;
+  void pushMaterialSet(VkCommandBuffer cmd, const Buffer& viewBuffer, size_t material) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;

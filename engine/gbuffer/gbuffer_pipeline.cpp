@@ -2,6 +2,8 @@
 #include "gbuffer/gbuffer_pipeline.h"
 
 #include "engine/engine_shared.h"
+#include "background.frag.spv.h"
+#include "background.vert.spv.h"
 #include "gbuffer.frag.spv.h"
 #include "gbuffer.vert.spv.h"
 #include "scene/scene.h"
@@ -14,8 +16,10 @@ namespace luster::engine {
 VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& error) {
   VkDevice d = g.device;
   VkShaderModule modules[2] = {};
-  const uint32_t* code[2] = {luster_spv_gbuffer_vert, luster_spv_gbuffer_frag};
-  const size_t sizes[2] = {sizeof(luster_spv_gbuffer_vert), sizeof(luster_spv_gbuffer_frag)};
+  const uint32_t* code[2] = {g.background ? luster_spv_background_vert : luster_spv_gbuffer_vert,
+                             g.background ? luster_spv_background_frag : luster_spv_gbuffer_frag};
+  const size_t sizes[2] = {g.background ? sizeof(luster_spv_background_vert) : sizeof(luster_spv_gbuffer_vert),
+                           g.background ? sizeof(luster_spv_background_frag) : sizeof(luster_spv_gbuffer_frag)};
   for (int i = 0; i < 2; ++i) {
     VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     mci.codeSize = sizes[i];
@@ -49,9 +53,9 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
       {4, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv1))},
   };
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = g.background ? 0 : 1;
   vi.pVertexBindingDescriptions = &vb;
-  vi.vertexAttributeDescriptionCount = 5;
+  vi.vertexAttributeDescriptionCount = g.background ? 0 : 5;
   vi.pVertexAttributeDescriptions = va;
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -65,7 +69,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = VK_TRUE;
+  ds.depthWriteEnable = g.background ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
   VkPipelineColorBlendAttachmentState cb[4] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
@@ -105,7 +109,7 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
-            (g.alphaTest ? " (alpha test)" : "") + " (VkResult " + std::to_string(r) + ").";
+            (g.alphaTest ? " (alpha test)" : "") + (g.background ? " (background)" : "") + " (VkResult " + std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;

@@ -26,6 +26,9 @@ struct GBufferPipelineDesc {
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
+  /// background.vert/.frag instead: one full-screen triangle at the sky's depth, no vertex input,
+  /// depth test GREATER_OR_EQUAL without writes (only pixels still at the cleared 0 pass).
+  bool background = false;
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

@@ -140,6 +140,10 @@ void GBufferPass::Impl::setLights(const Scene& scene) {
     g.spot = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
   }
   viewTemplate.ambient = glm::vec4(scene.ambient, float(count));
+  if (hasEnvironment) {
+    viewTemplate.environment = glm::vec4(1.0f, environment.lastLod, 0.0f, 0.0f);
+    for (int i = 0; i < 9; ++i) viewTemplate.sh[i] = environment.sh[i];
+  }
 }
 
 }  // namespace luster::engine

@@ -110,6 +110,15 @@ struct Camera {
   std::string name;
 };
 
+/// Image-based lighting (engine/gbuffer/environment.h): an HDR environment that lights the scene
+/// (irradiance SH into the diffuse layer, GGX prefiltered radiance into the specular layer) and is
+/// drawn as the background. Off in a Scene built by hand; loadAnyScene turns it on unless a scene
+/// description says "environment": false.
+struct EnvironmentSettings {
+  bool enabled = false;
+  std::string file;  ///< equirectangular .hdr or .exr (2:1); empty = the procedural studio
+};
+
 struct Scene {
   std::string name;
   std::vector<Mesh> meshes;
@@ -119,7 +128,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Camera> cameras;
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  ///< world-space AABB of all instances
-  glm::vec3 ambient{0.03f};                    ///< small constant ambient radiance
+  glm::vec3 ambient{0.03f};                    ///< small constant ambient radiance (unused with an environment)
+  EnvironmentSettings environment;
 
   /// Recomputes boundsMin/boundsMax from the instances' mesh bounds.
   void updateBounds();

@@ -136,23 +136,21 @@ void addLightsFromBounds(Scene& scene, const CameraPose& view) {
   toCamera = glm::length(toCamera) > 1e-12f ? glm::normalize(toCamera) : glm::vec3(0.0f, 0.0f, 1.0f);
   const glm::mat4 w = CameraPose{centre + toCamera, centre}.world();
   const glm::vec3 right(w[0]), up(w[1]);
-  struct Generated {
-    glm::vec3 dir;  // from the centre, camera frame
-    float lux;      // irradiance at the centre
-  };
-  // Key above and to the left of the camera, a weaker fill low on the right, a rim behind.
-  const Generated lights[3] = {{glm::normalize(toCamera - 0.6f * right + 0.7f * up), kKeyLux},
-                               {glm::normalize(toCamera + 0.9f * right - 0.1f * up), 0.35f * kKeyLux},
-                               {glm::normalize(-toCamera + 0.3f * right + 0.9f * up), 0.5f * kKeyLux}};
-  for (const Generated& g : lights) {
-    Light l;
-    l.type = Light::Type::Point;
-    // At kLightDistance radii from the centre: outside the bounding sphere, so outside the box.
-    const float d = kLightDistance * radius;
-    l.position = centre + g.dir * d;
-    l.intensity = g.lux * d * d;  // E = I / d^2 at the centre, whatever the scene's units
-    scene.lights.push_back(l);
-  }
+  // One key light above and to the left of the camera: the environment (Scene::environment) does
+  // the fill and the rim, and gives the gloss.
+  const glm::vec3 dir = glm::normalize(toCamera - 0.6f * right + 0.7f * up);
+  Light l;
+  l.type = Light::Type::Point;
+  // At kLightDistance radii from the centre: outside the bounding sphere, so outside the box.
+  const float d = kLightDistance * radius;
+  l.position = centre + dir * d;
+  l.intensity = kKeyLux * d * d;  // E = I / d^2 at the centre, whatever the scene's units
+  scene.lights.push_back(l);
+}
+
+void setEnvironmentFile(Scene& scene, const std::string& file) {
+  scene.environment.enabled = true;
+  scene.environment.file = file;
 }
 
 size_t printSceneWarnings(const char* program, const std::vector<std::string>& warnings) {
@@ -165,6 +163,7 @@ bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walk
   try {
     if (pathOrEmpty.empty()) {
       scene = makeDefaultScene();
+      scene.environment.enabled = true;
       walkthrough = defaultWalkthrough();
       return true;
     }
@@ -177,6 +176,7 @@ bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walk
       return false;
     }
     if (!loadGltf(pathOrEmpty, scene, error, warnings)) return false;
+    scene.environment.enabled = true;
     walkthrough = walkthroughFromScene(scene);
     if (scene.lights.empty()) addLightsFromBounds(scene, walkthrough.at(0.5f));
     return true;

@@ -233,7 +233,7 @@ bool parseWalkthrough(Parser& p, const json& j, const std::string& where, Camera
 }
 
 bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& out, CameraPath* walkthrough) {
-  if (!p.object(root, "$", {"name", "items", "lights", "walkthrough", "ambient"})) return false;
+  if (!p.object(root, "$", {"name", "items", "lights", "walkthrough", "ambient", "environment"})) return false;
   if (root.contains("name") && !p.string(root["name"], "name", out.name)) return false;
   if (!root.contains("items")) return p.fail("$", "missing 'items'");
   const json& items = root["items"];
@@ -258,6 +258,22 @@ bool parseDescription(Parser& p, const json& root, const fs::path& base, Scene& 
   }
   if (root.contains("ambient")) {
     if (!p.vec3(root["ambient"], "ambient", out.ambient) || !p.nonNegative(out.ambient, "ambient")) return false;
+  }
+  // Image-based lighting: on by default (the procedural studio); false turns it off; a string is an
+  // equirectangular .hdr/.exr relative to the description.
+  out.environment.enabled = true;
+  if (root.contains("environment")) {
+    const json& e = root["environment"];
+    if (e.is_boolean()) {
+      out.environment.enabled = e.get<bool>();
+    } else if (e.is_string()) {
+      fs::path f(e.get<std::string>());
+      if (f.is_relative()) f = base / f;
+      if (!fs::exists(f)) return p.fail("environment", "file not found: " + f.string());
+      out.environment.file = f.string();
+    } else {
+      return p.fail("environment", "must be false, true or the path of an equirectangular .hdr/.exr");
+    }
   }
   out.updateBounds();
   // The walkthrough first: generated lights are placed relative to its middle pose.

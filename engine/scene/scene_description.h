@@ -21,7 +21,8 @@ namespace luster::engine {
 bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkthrough, std::string& error,
                           std::vector<std::string>* warnings = nullptr);
 
-/// Opens whatever a tool is given: "" -> the default scene and walkthrough; ".gltf"/".glb" ->
+/// Opens whatever a tool is given, with the environment (Scene::environment) on, the procedural
+/// studio unless a description names a file or says "environment": false: "" -> the default scene and walkthrough; ".gltf"/".glb" ->
 /// loadGltf and walkthroughFromScene, plus addLightsFromBounds (for the walkthrough's middle
 /// pose) when the file has no light; ".json" -> loadSceneDescription. Anything else is refused.
 /// The loader's warnings (dropped primitives, unsupported optional extensions, textures
@@ -29,6 +30,10 @@ bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkt
 /// every program that loads a scene prints them (printSceneWarnings).
 bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error,
                   std::vector<std::string>* warnings = nullptr);
+
+/// `--environment FILE` of the programs that load scenes: image-based lighting on, from `file`
+/// (an equirectangular .hdr or .exr; checked when the G-buffer pass is created).
+void setEnvironmentFile(Scene& scene, const std::string& file);
 
 /// Prints each warning as one line "<program>: warning: <text>" on stderr; returns the count
 /// (for the program's summary line).
@@ -67,15 +72,14 @@ CameraPose framingPose(const Scene& scene, const glm::vec3& dir, float yfov);
 /// Generated lights keep to kLightDistance bounding radii from the centre: outside the bounding
 /// sphere, hence outside the bounding box, at any scene size.
 constexpr float kLightDistance = 3.0f;
-/// Irradiance of the key light at the bounds' centre (lux); the fill gives 0.35 and the rim 0.5
-/// of it.
+/// Irradiance of the generated key light at the bounds' centre (lux).
 constexpr float kKeyLux = 3.0f;
 
-/// Adds three point lights for a scene that has none, placed relative to the camera pose
-/// `view`: a key light above and to the left of the camera, a fill low on the right and a rim
-/// light behind the scene, all kLightDistance bounding radii from the bounds' centre (outside
-/// the bounds, never inside a lone object) and each scaled with the squared distance so the
-/// irradiance at the centre is the same at any scene size.
+/// Adds one point light for a scene that has none (the environment lights the rest), placed
+/// relative to the camera pose `view`: a key light above and to the left of the camera,
+/// kLightDistance bounding radii from the bounds' centre (outside the bounds, never inside a lone
+/// object) and scaled with the squared distance so its irradiance at the centre is kKeyLux at any
+/// scene size.
 void addLightsFromBounds(Scene& scene, const CameraPose& view);
 
 }  // namespace luster::engine

@@ -103,8 +103,9 @@ void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 s
 /// Uploads tightly packed texel data into mip 0 of `image` (final layout SHADER_READ_ONLY_OPTIMAL),
 /// generating the other mips with blits when image.mipLevels > 1.
 bool uploadImage(Device& device, Image& image, const void* data, size_t bytes);
-/// Reads mip 0 of `image` (in layout `layout`, left there afterwards) as tightly packed texels.
-bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std::vector<uint8_t>& out);
+/// Reads mip `mip` of `image` (in layout `layout`, left there afterwards) as tightly packed texels.
+bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std::vector<uint8_t>& out,
+                   uint32_t mip = 0);
 
 /// Bytes per texel of the formats the engine uses (0 for a format it does not know).
 uint32_t formatTexelBytes(VkFormat format);

@@ -271,22 +271,23 @@ bool uploadImage(Device& device, Image& image, const void* data, size_t bytes) {
   return ms >= 0.0;
 }
 
-bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std::vector<uint8_t>& out) {
+bool readbackImage(Device& device, const Image& image, VkImageLayout layout, std::vector<uint8_t>& out, uint32_t mip) {
   const uint32_t texel = formatTexelBytes(image.format);
-  if (!image.image || texel == 0) return false;
-  const size_t bytes = size_t(image.width) * image.height * texel;
+  if (!image.image || texel == 0 || mip >= image.mipLevels) return false;
+  const uint32_t w = std::max(image.width >> mip, 1u), h = std::max(image.height >> mip, 1u);
+  const size_t bytes = size_t(w) * h * texel;
   Staging staging(device, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   if (!staging.buffer.mapped) return false;
   const double ms = device.submitAndWait([&](VkCommandBuffer cmd) {
     // Whatever wrote the image before (a render pass, a compute pass) must finish first.
-    imageBarrier(cmd, image.image, image.aspect, 0, 1, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(cmd, image.image, image.aspect, mip, 1, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
-    region.imageSubresource = {image.aspect, 0, 0, 1};
-    region.imageExtent = {image.width, image.height, 1};
+    region.imageSubresource = {image.aspect, mip, 0, 1};
+    region.imageExtent = {w, h, 1};
     vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer.buffer, 1, &region);
-    imageBarrier(cmd, image.image, image.aspect, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+    imageBarrier(cmd, image.image, image.aspect, mip, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};

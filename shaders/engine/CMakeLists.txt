@@ -1,6 +1,6 @@
 # Engine shaders: the cyclopean G-buffer pass. Embedded as SPIR-V headers (luster_engine_shaders).
 luster_embed_shaders(TARGET luster_engine_shaders
-  SOURCES gbuffer.vert gbuffer.frag
+  SOURCES gbuffer.vert gbuffer.frag background.vert background.frag environment.comp
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine_shared.h ${LUSTER_SHADER_HEADERS})
 
 # The benchmark's peers (engine/stereo/peer_reproject.cpp): luster_peer_shaders.

@@ -20,8 +20,16 @@ using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
 using glm::abs;
+using glm::acos;
+using glm::atan;
+using glm::clamp;
+using glm::cos;
 using glm::dot;
+using glm::max;
 using glm::normalize;
+using glm::pow;
+using glm::sin;
+using glm::sqrt;
 #define LUSTER_ENG_CONST static constexpr
 #define LUSTER_ENG_INLINE inline
 #else
@@ -38,7 +46,9 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;    // sampler2D, sRGB (or a 1x1 white texture)
-LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 6;
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_ENVIRONMENT = 6;  // sampler2D: the prefiltered equirect mip chain (or 1x1)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BRDF_LUT = 7;     // sampler2D: the split-sum BRDF LUT, rg = (A, B)
+LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 8;
 
 // Specialization constant of gbuffer.frag: 0 = the G-buffer (normal, diffuse, specular targets),
 // 1 = its forward variant (one RGBA16F colour = diffuse + specular), the two-view-render baseline.
@@ -48,6 +58,8 @@ LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_FORWARD = 0;
 // discard fragments with alpha < cutoff. A pipeline of its own, so that opaque draws keep a shader
 // without discard (early depth test).
 LUSTER_ENG_CONST uint LUSTER_ENG_SPEC_ALPHA_TEST = 1;
+// background.frag has the LUSTER_ENG_SPEC_FORWARD constant too: the environment drawn where the
+// depth is still the cleared sky (0), into the diffuse target (or the forward colour).
 
 LUSTER_ENG_CONST uint LUSTER_ENG_MAX_LIGHTS = 16;  // lights past the 16th are ignored (logged)
 
@@ -73,6 +85,9 @@ struct LusterEngView {
   vec4 shadingEye;  // xyz world position the specular layer is shaded from
   vec4 ambient;     // rgb ambient radiance, w light count (as float)
   LusterEngLight lights[LUSTER_ENG_MAX_LIGHTS];
+  mat4 invViewProj;  // Vulkan clip to world (the background's view directions)
+  vec4 environment;  // x 1 = image-based lighting on (replaces the ambient terms), y the chain's last lod, zw unused
+  vec4 sh[9];        // irradiance SH: rgb = cosine-convolved coefficients (luster_eng_sh_irradiance), w unused
 };
 
 // Texture slots of a material, in the order of LusterEngMaterial::uvRows (engine Material::uvTransform).
@@ -100,6 +115,136 @@ struct LusterEngDraw {
   vec4 normal2;
   vec4 params;  // x material index (as float), y bitangent sign factor (-1 if mirrored), zw unused
 };
+
+// ---------------------------------------------------------------------------
+// Image-based lighting (engine/gbuffer/environment.h): an equirectangular environment, its GGX
+// prefiltered mip chain (level k holds roughness k / (levels - 1)), the split-sum BRDF LUT
+// (Karis 2013, "Real Shading in Unreal Engine 4") and 9 SH coefficients of irradiance
+// (Ramamoorthi & Hanrahan 2001). The math below is shared by the shaders and the CPU references.
+// ---------------------------------------------------------------------------
+LUSTER_ENG_CONST float LUSTER_ENG_PI = 3.14159265358979f;
+LUSTER_ENG_CONST uint LUSTER_ENG_ENV_WG = 8;  // environment.comp: 8x8 invocations per workgroup
+LUSTER_ENG_CONST int LUSTER_ENG_ENV_MODE_PREFILTER = 0;
+LUSTER_ENG_CONST int LUSTER_ENG_ENV_MODE_LUT = 1;
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_ENV_SOURCE = 0;  // environment.comp: sampler2D, the source with mips
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_ENV_OUT = 1;     // environment.comp: image2D rgba16f, one level
+
+// Push constants of environment.comp (8 scalars, 32 bytes, no padding).
+struct LusterEngEnvFilterParams {
+  int mode;  // LUSTER_ENG_ENV_MODE_*
+  int outWidth;
+  int outHeight;
+  int sampleCount;
+  float roughness;         // perceptual roughness of this level (prefilter)
+  float sourceLod;         // lod of the source whose texels match this level's (roughness 0)
+  float sourceTexelOmega;  // solid angle of a source level-0 texel at the equator: 2 pi^2 / (w h)
+  float unused;
+};
+
+// Equirectangular map: u = 0.5 at -Z, increasing towards +X; v = 0 at +Y (top row), 1 at -Y.
+LUSTER_ENG_INLINE vec2 luster_eng_equirect_uv(vec3 d) {
+  return vec2(0.5f + atan(d.x, -d.z) * (0.5f / LUSTER_ENG_PI), acos(clamp(d.y, -1.0f, 1.0f)) * (1.0f / LUSTER_ENG_PI));
+}
+LUSTER_ENG_INLINE vec3 luster_eng_equirect_dir(vec2 uv) {
+  float phi = (uv.x - 0.5f) * 2.0f * LUSTER_ENG_PI;
+  float theta = uv.y * LUSTER_ENG_PI;
+  return vec3(sin(theta) * sin(phi), cos(theta), -sin(theta) * cos(phi));
+}
+
+// Hammersley point i of n (radical inverse in base 2 by bit reversal).
+LUSTER_ENG_INLINE vec2 luster_eng_hammersley(uint i, uint n) {
+  uint b = i;
+  b = (b << 16u) | (b >> 16u);
+  b = ((b & 0x55555555u) << 1u) | ((b & 0xAAAAAAAAu) >> 1u);
+  b = ((b & 0x33333333u) << 2u) | ((b & 0xCCCCCCCCu) >> 2u);
+  b = ((b & 0x0F0F0F0Fu) << 4u) | ((b & 0xF0F0F0F0u) >> 4u);
+  b = ((b & 0x00FF00FFu) << 8u) | ((b & 0xFF00FF00u) >> 8u);
+  return vec2(float(i) / float(n), float(b) * 2.3283064365386963e-10f);
+}
+
+// A GGX-distributed half vector (alpha = roughness^2) around +Z, tangent space; pdf(H) = D * NH.
+LUSTER_ENG_INLINE vec3 luster_eng_ggx_half(vec2 xi, float alpha) {
+  float phi = 2.0f * LUSTER_ENG_PI * xi.x;
+  float cosTheta = sqrt((1.0f - xi.y) / (1.0f + (alpha * alpha - 1.0f) * xi.y));
+  float sinTheta = sqrt(max(1.0f - cosTheta * cosTheta, 0.0f));
+  return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+}
+
+// An orthonormal frame around n: column vectors t, b with (t, b, n) right-handed.
+LUSTER_ENG_INLINE vec3 luster_eng_tangent(vec3 n) {
+  vec3 up = abs(n.y) < 0.999f ? vec3(0.0f, 1.0f, 0.0f) : vec3(1.0f, 0.0f, 0.0f);
+  vec3 c = vec3(up.y * n.z - up.z * n.y, up.z * n.x - up.x * n.z, up.x * n.y - up.y * n.x);
+  return normalize(c);
+}
+
+// GGX D and the height-correlated Smith visibility (the G-buffer's point-light formulas).
+LUSTER_ENG_INLINE float luster_eng_ggx_d(float NH, float a2) {
+  float dd = NH * NH * (a2 - 1.0f) + 1.0f;
+  return a2 / (LUSTER_ENG_PI * dd * dd);
+}
+LUSTER_ENG_INLINE float luster_eng_smith_vis(float NL, float NV, float a2) {
+  return 0.5f / (NL * sqrt(NV * NV * (1.0f - a2) + a2) + NV * sqrt(NL * NL * (1.0f - a2) + a2));
+}
+
+// The split-sum BRDF integral at (N.V, roughness): specular albedo = F0 * A + B (Karis 2013),
+// `n` GGX importance samples.
+LUSTER_ENG_INLINE vec2 luster_eng_brdf_lut(float NV, float roughness, uint n) {
+  float alpha = roughness * roughness;
+  float a2 = alpha * alpha;
+  vec3 V = vec3(sqrt(max(1.0f - NV * NV, 0.0f)), 0.0f, NV);
+  float A = 0.0f;
+  float B = 0.0f;
+  for (uint i = 0u; i < n; ++i) {
+    vec3 H = luster_eng_ggx_half(luster_eng_hammersley(i, n), alpha);
+    float VH = dot(V, H);
+    vec3 L = 2.0f * VH * H - V;
+    float NL = L.z;
+    float NH = H.z;
+    if (NL > 0.0f && VH > 0.0f) {
+      // f * NL / pdf(L) with pdf(L) = D NH / (4 VH): Vis * 4 VH NL / NH.
+      float g = luster_eng_smith_vis(NL, NV, a2) * 4.0f * VH * NL / NH;
+      float fc = pow(1.0f - VH, 5.0f);
+      A += (1.0f - fc) * g;
+      B += fc * g;
+    }
+  }
+  return vec2(A, B) / float(n);
+}
+
+// Specular from the environment by the split sum, with the multiple-scattering energy
+// compensation of Fdez-Aguera 2019 / Filament (1 + F0 (1 / (A + B) - 1)): a white metal in a
+// uniform environment reflects it all (the white furnace).
+LUSTER_ENG_INLINE vec3 luster_eng_env_specular(vec3 prefiltered, vec3 F0, vec2 ab) {
+  vec3 single = F0 * ab.x + vec3(ab.y);
+  float e = max(ab.x + ab.y, 1e-4f);
+  return prefiltered * single * (vec3(1.0f) + F0 * (1.0f / e - 1.0f));
+}
+
+// The lod of the prefiltered chain for a roughness: level k holds roughness k / lastLod.
+LUSTER_ENG_INLINE float luster_eng_env_lod(float roughness, float lastLod) { return roughness * lastLod; }
+
+// Real SH basis (bands 0..2) at unit d, coefficient i in the usual order (00, 1-1, 10, 11, 2-2, 2-1, 20, 21, 22).
+LUSTER_ENG_INLINE float luster_eng_sh_basis(int i, vec3 d) {
+  if (i == 0) return 0.282095f;
+  if (i == 1) return 0.488603f * d.y;
+  if (i == 2) return 0.488603f * d.z;
+  if (i == 3) return 0.488603f * d.x;
+  if (i == 4) return 1.092548f * d.x * d.y;
+  if (i == 5) return 1.092548f * d.y * d.z;
+  if (i == 6) return 0.315392f * (3.0f * d.z * d.z - 1.0f);
+  if (i == 7) return 1.092548f * d.x * d.z;
+  return 0.546274f * (d.x * d.x - d.y * d.y);
+}
+// The cosine lobe's SH factors per band (A_0 = pi, A_1 = 2 pi / 3, A_2 = pi / 4).
+LUSTER_ENG_INLINE float luster_eng_sh_cosine(int i) {
+  return i == 0 ? LUSTER_ENG_PI : (i < 4 ? 2.0f * LUSTER_ENG_PI / 3.0f : LUSTER_ENG_PI / 4.0f);
+}
+// Irradiance at normal n from the cosine-convolved coefficients (radiance coefficients * A_l).
+LUSTER_ENG_INLINE vec3 luster_eng_sh_irradiance(vec4 sh[9], vec3 n) {
+  vec3 e = vec3(0.0f);
+  for (int i = 0; i < 9; ++i) e += vec3(sh[i]) * luster_eng_sh_basis(i, n);
+  return max(e, vec3(0.0f));
+}
 
 // ---------------------------------------------------------------------------
 // Octahedral normal encoding (Cigolle et al. 2014, "A Survey of Efficient Representations

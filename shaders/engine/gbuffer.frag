@@ -22,6 +22,8 @@ layout(set = 0, binding = LUSTER_ENG_BIND_BASECOLOR) uniform sampler2D baseColor
 layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRoughTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_EMISSIVE) uniform sampler2D emissiveTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_ENVIRONMENT) uniform sampler2D environmentTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_BRDF_LUT) uniform sampler2D brdfLut;
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
 layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
@@ -113,8 +115,21 @@ void main() {
 
   // Emission is view independent: it goes with the diffuse layer (reprojected to both eyes).
   vec3 emission = m.emissive.rgb * texture(emissiveTex, slotUv(m, LUSTER_ENG_SLOT_EMISSIVE)).rgb;
-  vec3 diffuse = view.ambient.rgb * diffuseColor + emission;
-  vec3 specular = view.ambient.rgb * F0 * LUSTER_ENG_AMBIENT_SPECULAR;
+  vec3 diffuse = emission;
+  vec3 specular = vec3(0.0);
+  if (view.environment.x > 0.5) {
+    // Image-based lighting replaces the ambient terms: irradiance from 9 SH coefficients into the
+    // (view-independent) diffuse layer, the split-sum specular from shadingEye's reflection
+    // direction into the specular layer.
+    diffuse += diffuseColor * (1.0 / PI) * luster_eng_sh_irradiance(view.sh, N);
+    vec3 R = 2.0 * dot(N, V) * N - V;
+    vec3 pre = textureLod(environmentTex, luster_eng_equirect_uv(R), luster_eng_env_lod(roughness, view.environment.y)).rgb;
+    vec2 ab = texture(brdfLut, vec2(NV, roughness)).rg;
+    specular += luster_eng_env_specular(pre, F0, ab);
+  } else {
+    diffuse += view.ambient.rgb * diffuseColor;
+    specular += view.ambient.rgb * F0 * LUSTER_ENG_AMBIENT_SPECULAR;
+  }
   int count = int(view.ambient.w);
   for (int i = 0; i < count; ++i) {
     vec3 L;

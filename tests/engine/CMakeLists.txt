@@ -5,5 +5,6 @@
 luster_add_test(engine_tests
   SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp test_stereo_rig.cpp
           test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_gbuffer_materials.cpp
-  LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support
+          test_environment.cpp test_environment_files.cpp
+  LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support ${LUSTER_STB_LIB}
   LABELS engine)

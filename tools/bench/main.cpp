@@ -12,6 +12,7 @@ namespace {
 const char* kHelp =
     "usage: luster-bench [options]\n"
     "  --scene FILE        scene description .json or glTF (default: the built-in scene)\n"
+    "  --environment FILE  equirectangular .hdr/.exr lighting the scene (default: the procedural studio)\n"
     "  --size WxH          output size per eye (default 1280x720)\n"
     "  --frames N          walkthrough frames, each renders every method (default 10; frame 0 is warm-up)\n"
     "  --error-frames N    frames compared against the references (default 3)\n"
@@ -53,6 +54,8 @@ int main(int argc, char** argv) {
     ++i;
     if (a == "--scene")
       o.scene = v;
+    else if (a == "--environment")
+      o.environment = v;
     else if (a == "--out")
       o.out = v;
     else if (a == "--size") {

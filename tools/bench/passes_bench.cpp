@@ -54,12 +54,12 @@ double pct(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string scenePath, filter;
+  std::string scenePath, filter, environmentPath;
   uint32_t width = 1280, height = 720;
   int frames = 3, repeats = 3;
   DevicePreference pref = DevicePreference::Auto;
   const char* usage =
-      "usage: luster-passes-bench [--scene F] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
+      "usage: luster-passes-bench [--scene F] [--environment F.hdr|F.exr] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
       "[--device cpu|gpu]\n";
   auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "luster-passes-bench: %s\n%s", why.c_str(), usage);
@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     if (a == "--scene") {
       scenePath = v;
+    } else if (a == "--environment") {
+      environmentPath = v;
     } else if (a == "--size") {
       unsigned w = 0, h = 0;
       char extra = 0;
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
     return 1;
   }
+  if (!environmentPath.empty()) setEnvironmentFile(scene, environmentPath);
   const size_t warningCount = printSceneWarnings("luster-passes-bench", warnings);
   DeviceOptions dopt;
   dopt.preference = pref;

@@ -113,6 +113,7 @@ bool run(const Options& o, Report& report, std::string& error) {
   engine::CameraPath path;
   std::vector<std::string> warnings;
   if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return false;
+  if (!o.environment.empty()) engine::setEnvironmentFile(scene, o.environment);
   const size_t warningCount = engine::printSceneWarnings("luster-bench", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;

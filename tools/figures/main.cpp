@@ -39,6 +39,7 @@ const char* kHelp =
     "usage: luster-figures [options]\n"
     "  --out DIR            output folder (default out/figures)\n"
     "  --scene FILE         scene description .json or glTF (default: the built-in scene)\n"
+    "  --environment FILE   equirectangular .hdr/.exr lighting the scene (default: the procedural studio)\n"
     "  --t T                walkthrough time in [0,1] (default 0.02)\n"
     "  --size WxH           output size per eye (default 640x360)\n"
     "  --device cpu|gpu     lavapipe or a GPU (default: $LUSTER_DEVICE, else a GPU if any)\n"
@@ -53,7 +54,7 @@ const char* kHelp =
     "                       constraints (defaults fit the default scene at t = 0.02 and 640x360)\n";
 
 struct Options {
-  std::string out = "out/figures", scene;
+  std::string out = "out/figures", scene, environment;
   float t = 0.02f;
   uint32_t width = 640, height = 360;
   DevicePreference device = DevicePreference::Auto;
@@ -112,6 +113,8 @@ int parseArguments(int argc, char** argv, Options& o) {
       o.out = v;
     else if (a == "--scene")
       o.scene = v;
+    else if (a == "--environment")
+      o.environment = v;
     else if (a == "--t") {
       if (!parseFloats(v, f, 1) || f[0] < 0.0f || f[0] > 1.0f) return fail("--t must be in [0,1]");
       o.t = f[0];
@@ -200,6 +203,7 @@ struct Session {
 bool openSession(const Options& o, Session& s, std::string& error) {
   std::vector<std::string> warnings;
   if (!loadAnyScene(o.scene, s.scene, s.path, error, &warnings)) return false;
+  if (!o.environment.empty()) setEnvironmentFile(s.scene, o.environment);
   s.warnings = printSceneWarnings("luster-figures", warnings);
   DeviceOptions dopt;
   dopt.preference = o.device;

@@ -19,6 +19,7 @@ namespace luster::gloss {
 
 bool openSession(const Options& o, const std::string& scene, Session& s, std::string& error) {
   if (!engine::loadAnyScene(scene, s.scene, s.path, error)) return false;
+  if (!o.environment.empty()) engine::setEnvironmentFile(s.scene, o.environment);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
   s.dev = engine::Device::create(dopt, error);
@@ -104,6 +105,7 @@ const char* kHelp =
     "usage: luster-gloss-study highlights|temporal [options]\n"
     "  --scene FILE     scene (repeatable; highlights default: the anisotropy-spheres and clearcoat-test\n"
     "                   assets; temporal default: the built-in scene)\n"
+    "  --environment F  equirectangular .hdr/.exr lighting the scenes (default: the procedural studio)\n"
     "  --out DIR        output folder (default out/gloss)\n"
     "  --size WxH       output size per eye (default 640x360)\n"
     "  --frames N       temporal: frames along the walkthrough (default 60, the demo's)\n"
@@ -126,6 +128,8 @@ int main(int argc, char** argv) {
       o.study = a;
     } else if (a == "--scene" && hasValue) {
       o.scenes.emplace_back(argv[++i]);
+    } else if (a == "--environment" && hasValue) {
+      o.environment = argv[++i];
     } else if (a == "--out" && hasValue) {
       o.out = argv[++i];
     } else if (a == "--size" && hasValue) {

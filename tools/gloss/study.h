@@ -15,6 +15,7 @@ namespace luster::gloss {
 struct Options {
   std::string study;  ///< "highlights" or "temporal"
   std::vector<std::string> scenes;
+  std::string environment;  ///< --environment FILE (.hdr/.exr); empty: each scene's
   std::string out = "out/gloss";
   uint32_t width = 640, height = 360;
   engine::DevicePreference device = engine::DevicePreference::Auto;
