@@ -36,7 +36,7 @@ TEST(SceneGeneratedLights, EveryLightLiesOutsideTheBoundsAtAnyScale) {
       Scene s = singleObject(mesh, scale, glm::vec3(3.0f, -2.0f, 1.0f) * scale);
       const CameraPath path = walkthroughFromScene(s);
       addLightsFromBounds(s, path.at(0.5f));
-      ASSERT_EQ(s.lights.size(), 3u);
+      ASSERT_EQ(s.lights.size(), 1u);  // one key light: the environment does the fill and the rim
       const glm::vec3 centre = 0.5f * (s.boundsMin + s.boundsMax);
       const float radius = 0.5f * glm::length(s.boundsMax - s.boundsMin);
       for (const Light& l : s.lights) {
@@ -47,9 +47,7 @@ TEST(SceneGeneratedLights, EveryLightLiesOutsideTheBoundsAtAnyScale) {
         EXPECT_GT(glm::length(l.position - centre), 1.5f * radius);
         // ... and the irradiance it gives the centre does not depend on the scene's size.
         const float lux = l.intensity / glm::dot(l.position - centre, l.position - centre);
-        EXPECT_NEAR(lux / kKeyLux, std::round(lux / kKeyLux * 100.0f) / 100.0f, 1e-3f);
-        EXPECT_GE(lux, 0.3f * kKeyLux);
-        EXPECT_LE(lux, 1.0f * kKeyLux * 1.0001f);
+        EXPECT_NEAR(lux, kKeyLux, 1e-3f * kKeyLux);
       }
       // The key light (the first) is on the camera's side of the object.
       const glm::vec3 toCamera = path.at(0.5f).position - centre;

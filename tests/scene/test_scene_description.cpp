@@ -70,7 +70,9 @@ TEST(SceneDescription, WithoutLightsOrWalkthroughTheyAreGenerated) {
   std::string err;
   ASSERT_TRUE(loadSceneDescription((dir / "plain.json").string(), s, &p, err)) << err;
   EXPECT_EQ(s.name, "plain");
-  EXPECT_EQ(s.lights.size(), 3u) << "key, fill and rim lights from the bounds";
+  EXPECT_EQ(s.lights.size(), 1u) << "one key light from the bounds (the environment does the rest)";
+  EXPECT_TRUE(s.environment.enabled) << "the procedural studio by default";
+  EXPECT_TRUE(s.environment.file.empty());
   EXPECT_GE(p.keys.size(), 2u);
   luster::test::writeText(dir / "room.json", R"({"items": [{"builtin": "default", "translate": [0, 0, 5]}]})");
   ASSERT_TRUE(loadSceneDescription((dir / "room.json").string(), s, &p, err)) << err;
@@ -101,6 +103,29 @@ TEST(SceneDescription, MalformedDescriptionsNameTheJsonPath) {
                 {"items[0].builtin", "'castle'", "known: default, heavy"});
   expectRefused(dir, R"({"items": [{"gltf": "${HOME}/x.gltf"}]})", {"unknown variable"});
   expectRefused(dir, R"({"items": [ )", {"bad JSON"});
+  expectRefused(dir, R"({"items": [{"builtin": "default"}], "environment": 3})", {"environment", "must be false"});
+  expectRefused(dir, R"({"items": [{"builtin": "default"}], "environment": "nowhere.hdr"})",
+                {"environment", "file not found", "nowhere.hdr"});
+}
+
+TEST(SceneDescription, EnvironmentKeyTurnsItOffOrNamesAFile) {
+  const fs::path dir = luster::test::freshDir();
+  TinyGltf().writeGltf(dir, "tri");
+  luster::test::writeText(dir / "sky.hdr", "a file; its contents are checked when the G-buffer pass loads it");
+  fs::create_directories(dir / "sub");
+  luster::test::writeText(dir / "sub" / "off.json", R"({"items": [{"gltf": "../tri.gltf"}], "environment": false})");
+  luster::test::writeText(dir / "sub" / "file.json", R"({"items": [{"gltf": "../tri.gltf"}], "environment": "../sky.hdr"})");
+  Scene s;
+  CameraPath p;
+  std::string err;
+  ASSERT_TRUE(loadSceneDescription((dir / "sub" / "off.json").string(), s, &p, err)) << err;
+  EXPECT_FALSE(s.environment.enabled);
+  EXPECT_EQ(s.lights.size(), 1u);  // the generated key light all the same
+  ASSERT_TRUE(loadSceneDescription((dir / "sub" / "file.json").string(), s, &p, err)) << err;
+  EXPECT_TRUE(s.environment.enabled);
+  EXPECT_TRUE(fs::equivalent(s.environment.file, dir / "sky.hdr")) << "relative to the description";
+  setEnvironmentFile(s, "other.exr");
+  EXPECT_EQ(s.environment.file, "other.exr");
 }
 
 TEST(SceneDescription, LoadAnySceneDispatchesOnTheExtension) {
@@ -109,11 +134,13 @@ TEST(SceneDescription, LoadAnySceneDispatchesOnTheExtension) {
   std::string err;
   ASSERT_TRUE(loadAnyScene("", s, p, err)) << err;
   EXPECT_EQ(s.name, "default");
+  EXPECT_TRUE(s.environment.enabled);
   EXPECT_EQ(p.keys.size(), defaultWalkthrough().keys.size());
   const fs::path dir = luster::test::freshDir();
   TinyGltf().writeGltf(dir, "tri");
   ASSERT_TRUE(loadAnyScene((dir / "tri.gltf").string(), s, p, err)) << err;
-  EXPECT_EQ(s.lights.size(), 3u) << "an unlit glTF gets key, fill and rim lights from its bounds";
+  EXPECT_EQ(s.lights.size(), 1u) << "an unlit glTF gets one key light from its bounds";
+  EXPECT_TRUE(s.environment.enabled) << "and the environment";
   for (const Light& l : s.lights) EXPECT_TRUE(std::isfinite(l.intensity) && l.intensity > 0.0f);
   EXPECT_GE(p.keys.size(), 2u);
   EXPECT_FALSE(loadAnyScene((dir / "tri.obj").string(), s, p, err));
