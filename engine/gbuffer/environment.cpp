@@ -59,11 +59,11 @@ EnvironmentImage makeStudioEnvironment(uint32_t width) {
   env.texels.resize(size_t(env.width) * env.height);
   const float texel = 2.0f * kPi / float(width);
   const Softbox boxes[3] = {
-      {directionAt(-40.0f, 30.0f), 16.0f * kDeg, 10.0f * kDeg, glm::vec3(8.0f, 7.7f, 7.4f)},  // key
-      {directionAt(75.0f, 12.0f), 9.0f * kDeg, 16.0f * kDeg, glm::vec3(2.6f, 2.7f, 2.9f)},       // fill
-      {directionAt(180.0f, 55.0f), 30.0f * kDeg, 5.0f * kDeg, glm::vec3(5.0f)},                  // strip
+      {directionAt(-140.0f, 30.0f), 16.0f * kDeg, 10.0f * kDeg, glm::vec3(8.0f, 7.7f, 7.4f)},  // key
+      {directionAt(120.0f, 12.0f), 9.0f * kDeg, 16.0f * kDeg, glm::vec3(2.6f, 2.7f, 2.9f)},      // fill
+      {directionAt(0.0f, 60.0f), 30.0f * kDeg, 5.0f * kDeg, glm::vec3(5.0f)},                    // strip
   };
-  const glm::vec3 sun = directionAt(120.0f, 50.0f);
+  const glm::vec3 sun = directionAt(-160.0f, 50.0f);
   const float sunRadius = 1.5f * kDeg;
   const glm::vec3 sunRadiance(450.0f, 410.0f, 350.0f);
   for (uint32_t y = 0; y < env.height; ++y)

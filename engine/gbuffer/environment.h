@@ -32,7 +32,9 @@ constexpr uint32_t kMaxSourceWidth = 2048;
 constexpr float kMaxRadiance = 65504.0f;
 
 /// The procedural studio, in HDR: a sky gradient, a darker ground, three rectangular softboxes
-/// (key front-left, fill right, a strip overhead behind) and a small warm sun disc.
+/// and a small warm sun disc. Placed for cameras that look down -Z from the +Z side (the
+/// generated walkthroughs): the key softbox and the sun behind the camera on its left (so
+/// surfaces facing the camera mirror them), a dimmer fill on the right, a strip overhead in front.
 EnvironmentImage makeStudioEnvironment(uint32_t width = kStudioWidth);
 
 /// A uniform environment of radiance `value` (the white furnace test).
