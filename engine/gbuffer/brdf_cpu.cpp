@@ -65,17 +65,31 @@ ShadingResult shadeCpu(const ShadingInput& in, const std::vector<Light>& lights,
   ShadingResult r;
   r.diffuse = ambient * albedo;
   r.specular = ambient * f0 * kAmbientSpecular;
+  // One GGX lobe's reflected radiance for light direction l and irradiance e.
+  auto lobe = [&](const glm::vec3& l, const glm::vec3& e, float a, const glm::vec3& fresnel0) {
+    const float nl = glm::dot(n, l);
+    const glm::vec3 h = glm::normalize(l + v);
+    const float nh = std::max(glm::dot(n, h), 0.0f);
+    const float vh = std::max(glm::dot(v, h), 0.0f);
+    const glm::vec3 f = fresnel0 + (glm::vec3(1.0f) - fresnel0) * std::pow(1.0f - vh, 5.0f);
+    return ggxD(nh, a) * smithGgxCorrelatedV(nl, nv, a) * f * nl * e;
+  };
+  const float coat = std::clamp(in.clearcoat, 0.0f, 1.0f);
+  const float coatRoughness = std::clamp(in.clearcoatRoughness, kMinRoughness, 1.0f);
+  glm::vec3 coatSpecular(0.0f);
   for (size_t i = 0; i < std::min(lights.size(), kMaxLights); ++i) {
     glm::vec3 l;
     const glm::vec3 e = lightIrradianceCpu(lights[i], in.position, l);
     const float nl = glm::dot(n, l);
     if (nl <= 0.0f) continue;
     r.diffuse += albedo / kPi * nl * e;
-    const glm::vec3 h = glm::normalize(l + v);
-    const float nh = std::max(glm::dot(n, h), 0.0f);
-    const float vh = std::max(glm::dot(v, h), 0.0f);
-    const glm::vec3 f = f0 + (glm::vec3(1.0f) - f0) * std::pow(1.0f - vh, 5.0f);
-    r.specular += ggxD(nh, alpha) * smithGgxCorrelatedV(nl, nv, alpha) * f * nl * e;
+    r.specular += lobe(l, e, alpha, f0);
+    if (coat > 0.0f) coatSpecular += lobe(l, e, coatRoughness * coatRoughness, glm::vec3(0.04f));
+  }
+  if (coat > 0.0f) {
+    const float fc = 0.04f + 0.96f * std::pow(1.0f - nv, 5.0f);
+    r.specular = r.specular * (1.0f - coat * fc) + coat * coatSpecular;
+    r.diffuse *= 1.0f - coat * (0.04f + 0.96f / 21.0f);
   }
   return r;
 }

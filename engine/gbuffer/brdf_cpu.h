@@ -3,6 +3,8 @@
 //
 //   diffuse  = (1 - metallic) * baseColor * (ambient + 1/pi * sum_l N.L * E_l)
 //   specular = ambient * F0 * 0.5 + sum_l D_GGX * V_SmithGGXCorrelated * F_Schlick * N.L * E_l
+// and with a clearcoat c (F0 0.04, its own roughness, the same normal here):
+//   specular = specular * (1 - c F_c(N.V)) + c * sum_l coat lobe,  diffuse *= 1 - c * (0.04 + 0.96/21)
 // with alpha = roughness^2, roughness clamped to >= 0.03, F0 = mix(0.04, baseColor, metallic),
 // E_l the KHR_lights_punctual irradiance (inverse square, range window, spot cone).
 #pragma once
@@ -22,6 +24,8 @@ struct ShadingInput {
   glm::vec3 baseColor{1.0f};
   float metallic = 0.0f;
   float roughness = 0.5f;
+  float clearcoat = 0.0f;           ///< KHR_materials_clearcoat factor (0 = none)
+  float clearcoatRoughness = 0.0f;  ///< its perceptual roughness (clamped like roughness)
 };
 
 struct ShadingResult {

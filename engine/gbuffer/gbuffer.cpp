@@ -31,8 +31,10 @@ static_assert(offsetof(LusterEngView, ambient) == 144);
 static_assert(offsetof(LusterEngView, lights) == 160);
 static_assert(offsetof(LusterEngView, invViewProj) == 160 + 64 * shader::LUSTER_ENG_MAX_LIGHTS);
 static_assert(offsetof(LusterEngView, sh) == offsetof(LusterEngView, invViewProj) + 80);
-static_assert(sizeof(LusterEngMaterial) == 48 + 32 * shader::LUSTER_ENG_SLOT_COUNT);
-static_assert(offsetof(LusterEngMaterial, factors) == 16 && offsetof(LusterEngMaterial, uvRows) == 48);
+static_assert(sizeof(LusterEngMaterial) == 64 + 32 * shader::LUSTER_ENG_SLOT_COUNT);
+static_assert(offsetof(LusterEngMaterial, factors) == 16 && offsetof(LusterEngMaterial, uvRows) == 64);
+static_assert(int(kSlotClearcoatRoughness) == shader::LUSTER_ENG_SLOT_CLEARCOAT_ROUGHNESS &&
+              sizeof(Material::uvTransform) / sizeof(TextureTransform) == size_t(shader::LUSTER_ENG_SLOT_COUNT));
 static_assert(sizeof(LusterEngDraw) == 128, "128 bytes: the guaranteed push-constant minimum");
 static_assert(offsetof(LusterEngDraw, normal0) == 64);
 static_assert(offsetof(LusterEngDraw, params) == 112);
@@ -69,6 +71,10 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
        nullptr},
       {shader::LUSTER_ENG_BIND_BRDF_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
+      {shader::LUSTER_ENG_BIND_CLEARCOAT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {shader::LUSTER_ENG_BIND_CLEARCOAT_ROUGHNESS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
   };
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -210,13 +216,15 @@ void GBufferPass::Impl::pushMaterialSet(VkCommandBuffer cmd, const Buffer& viewB
   const VkDescriptorBufferInfo viewInfo{viewBuffer.buffer, 0, VK_WHOLE_SIZE};
   const VkDescriptorBufferInfo matInfo{materials.buffer, 0, VK_WHOLE_SIZE};
   // Without an environment its slots hold the 1x1 white texture (the shader does not read them).
-  const VkDescriptorImageInfo images[6] = {
+  const VkDescriptorImageInfo images[8] = {
       sampled(sampler, texture(baseTex[m], white)),
       sampled(sampler, texture(mrTex[m], white)),
       sampled(sampler, texture(normalTex[m], flatNormal)),
       sampled(sampler, texture(emissiveTex[m], white)),
       hasEnvironment ? sampled(environment.equirect, environment.chain) : sampled(sampler, white),
-      hasEnvironment ? sampled(environment.clamped, environment.lut) : sampled(sampler, white)};
+      hasEnvironment ? sampled(environment.clamped, environment.lut) : sampled(sampler, white),
+      sampled(sampler, texture(clearcoatTex[m], white)),
+      sampled(sampler, texture(clearcoatRoughTex[m], white))};
   VkWriteDescriptorSet w[shader::LUSTER_ENG_BINDING_COUNT] = {};
   for (uint32_t i = 0; i < shader::LUSTER_ENG_BINDING_COUNT; ++i) {
     w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -227,7 +235,7 @@ void GBufferPass::Impl::pushMaterialSet(VkCommandBuffer cmd, const Buffer& viewB
   w[0].pBufferInfo = &viewInfo;
   w[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   w[1].pBufferInfo = &matInfo;
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < 8; ++i) {
     w[2 + i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     w[2 + i].pImageInfo = &images[i];
   }

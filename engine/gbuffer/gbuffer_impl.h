@@ -44,6 +44,7 @@ struct GBufferPass::Impl {
   std::vector<Image> textures;
   Image white, flatNormal;
   std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
+  std::vector<int> clearcoatTex, clearcoatRoughTex;
   std::vector<bool> masked;                                 // per material: alphaMode MASK
   VkSampler sampler = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;

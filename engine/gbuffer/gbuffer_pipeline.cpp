@@ -121,6 +121,7 @@ shader::LusterEngMaterial packMaterial(const Material& m, bool hasNormalMap) {
   g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, hasNormalMap ? 1.0f : 0.0f);
   // Opaque and BLEND draws never test alpha (their pipeline has no discard); the cutoff is kept.
   g.emissive = glm::vec4(m.emissiveFactor, m.alphaCutoff);
+  g.clearcoat = glm::vec4(m.clearcoatFactor, m.clearcoatRoughnessFactor, 0.0f, 0.0f);
   for (int s = 0; s < shader::LUSTER_ENG_SLOT_COUNT; ++s) {
     glm::vec3 r0, r1;
     m.uvTransform[s].rows(r0, r1);

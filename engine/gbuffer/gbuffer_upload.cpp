@@ -106,6 +106,8 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
     mrTex.push_back(tex(m.metallicRoughnessTexture));
     normalTex.push_back(nt);
     emissiveTex.push_back(tex(m.emissiveTexture));
+    clearcoatTex.push_back(tex(m.clearcoatTexture));
+    clearcoatRoughTex.push_back(tex(m.clearcoatRoughnessTexture));
     masked.push_back(m.alphaMode == AlphaMode::Mask);
   }
   const VkDeviceSize bytes = gpu.size() * sizeof(LusterEngMaterial);

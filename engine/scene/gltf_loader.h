@@ -9,7 +9,7 @@
 // TANGENT (generated from the UVs when missing), TEXCOORD_0 and TEXCOORD_1; sparse accessors;
 // the core metallic-roughness material with emission and alphaMode; textures decoded to RGBA8;
 // KHR_lights_punctual, KHR_mesh_quantization, KHR_texture_transform,
-// KHR_materials_emissive_strength and KHR_draco_mesh_compression.
+// KHR_materials_emissive_strength, KHR_draco_mesh_compression and KHR_materials_clearcoat.
 // Refused, with an error naming the file and the mesh/primitive/accessor/node at fault:
 // an asset.version other than 2.x or an unmet asset.minVersion, a file with no triangles to
 // draw, malformed containers or JSON, out-of-range indices of any kind, accessors that overrun
@@ -37,7 +37,7 @@ struct GltfLimits {
 /// Extensions a file may list in extensionsRequired (and the optional ones that are used rather
 /// than warned about): KHR_lights_punctual, KHR_mesh_quantization (integer vertex attributes,
 /// which the accessor reader converts), KHR_texture_transform, KHR_materials_emissive_strength
-/// and KHR_draco_mesh_compression.
+/// KHR_draco_mesh_compression and KHR_materials_clearcoat (factors and textures).
 const std::vector<std::string>& supportedRequiredGltfExtensions();
 
 /// Loads `path` into `out` (replacing its contents). Returns false with `error` set

@@ -160,6 +160,39 @@ void textureTransform(MatCtx& c, int texCoord, const tinygltf::ExtensionMap& ext
   }
 }
 
+// An extension's textureInfo object (a tinygltf::Value): its index, texCoord and KHR_texture_transform.
+bool extensionTexture(MatCtx& c, const tinygltf::Value& ext, const char* key, bool srgb, const std::string& where,
+                      int& texture, TextureTransform& transform, std::string& err) {
+  texture = -1;
+  transform = TextureTransform{};
+  if (!ext.IsObject() || !ext.Has(key) || !ext.Get(key).IsObject()) return true;
+  const tinygltf::Value& info = ext.Get(key);
+  const int index = static_cast<int>(number(info, "index", -1.0));
+  const int texCoord = static_cast<int>(number(info, "texCoord", 0.0));
+  tinygltf::ExtensionMap nested;
+  if (info.Has("extensions") && info.Get("extensions").IsObject())
+    for (const std::string& k : info.Get("extensions").Keys()) nested[k] = info.Get("extensions").Get(k);
+  textureTransform(c, texCoord, nested, where + " " + key, transform);
+  return convertTexture(c, index, srgb, where + " " + key, texture, err);
+}
+
+// KHR_materials_clearcoat: factor, roughness and their textures (R and G); the coat normal map is
+// not read (the coat uses the geometric normal, with a warning when a file has one).
+bool clearcoat(MatCtx& c, const tinygltf::Material& g, const std::string& where, Material& m, std::string& err) {
+  const auto it = g.extensions.find("KHR_materials_clearcoat");
+  if (it == g.extensions.end()) return true;
+  const tinygltf::Value& e = it->second;
+  m.clearcoatFactor = glm::clamp(static_cast<float>(number(e, "clearcoatFactor", 0.0)), 0.0f, 1.0f);
+  m.clearcoatRoughnessFactor = glm::clamp(static_cast<float>(number(e, "clearcoatRoughnessFactor", 0.0)), 0.0f, 1.0f);
+  if (e.IsObject() && e.Has("clearcoatNormalTexture"))
+    c.warn(where + ": KHR_materials_clearcoat clearcoatNormalTexture is not supported; the coat uses the surface's "
+                   "geometric normal");
+  return extensionTexture(c, e, "clearcoatTexture", false, where, m.clearcoatTexture, m.uvTransform[kSlotClearcoat],
+                          err) &&
+         extensionTexture(c, e, "clearcoatRoughnessTexture", false, where, m.clearcoatRoughnessTexture,
+                          m.uvTransform[kSlotClearcoatRoughness], err);
+}
+
 }  // namespace
 
 bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<std::string>* warnings,
@@ -182,7 +215,7 @@ bool convertMaterials(const tinygltf::Model& model, Scene& scene, std::vector<st
     if (g.emissiveFactor.size() == 3 && finiteAll(g.emissiveFactor))
       m.emissiveFactor = glm::max(glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]), 0.0f);
     m.emissiveFactor *= emissiveStrength(g, where, c);
-    if (!alphaMode(g, where, c, m, err)) return false;
+    if (!alphaMode(g, where, c, m, err) || !clearcoat(c, g, where, m, err)) return false;
     if (!convertTexture(c, pbr.baseColorTexture.index, true, where + " baseColorTexture", m.baseColorTexture, err) ||
         !convertTexture(c, pbr.metallicRoughnessTexture.index, false, where + " metallicRoughnessTexture",
                         m.metallicRoughnessTexture, err) ||

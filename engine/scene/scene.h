@@ -52,8 +52,13 @@ struct Material {
   int metallicRoughnessTexture = -1;  ///< glTF packing: G = roughness, B = metallic
   int normalTexture = -1;             ///< tangent-space normal map
   int emissiveTexture = -1;           ///< sRGB, multiplies emissiveFactor
-  /// Per texture slot (baseColor, metallicRoughness, normal, emissive: TextureSlot order).
-  TextureTransform uvTransform[4];
+  /// KHR_materials_clearcoat: a second, dielectric (F0 0.04) GGX lobe over the material.
+  float clearcoatFactor = 0.0f;            ///< 0 = no coat
+  float clearcoatRoughnessFactor = 0.0f;   ///< perceptual roughness of the coat
+  int clearcoatTexture = -1;               ///< R multiplies clearcoatFactor
+  int clearcoatRoughnessTexture = -1;      ///< G multiplies clearcoatRoughnessFactor
+  /// Per texture slot (TextureSlot order).
+  TextureTransform uvTransform[6];
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;  ///< Mask only: alpha < cutoff is cut out
   bool doubleSided = false;
@@ -61,7 +66,14 @@ struct Material {
 };
 
 /// Index of a texture slot in Material::uvTransform.
-enum TextureSlot : int { kSlotBaseColor = 0, kSlotMetallicRoughness = 1, kSlotNormal = 2, kSlotEmissive = 3 };
+enum TextureSlot : int {
+  kSlotBaseColor = 0,
+  kSlotMetallicRoughness = 1,
+  kSlotNormal = 2,
+  kSlotEmissive = 3,
+  kSlotClearcoat = 4,
+  kSlotClearcoatRoughness = 5,
+};
 
 struct Vertex {
   glm::vec3 position{0.0f};

@@ -32,7 +32,8 @@ void appendScene(Scene& dst, const Scene& src, const glm::mat4& transform) {
     dst.meshes.push_back(std::move(m));
   }
   for (Material m : src.materials) {
-    for (int* t : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture})
+    for (int* t : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture,
+                   &m.clearcoatTexture, &m.clearcoatRoughnessTexture})
       if (*t >= 0) *t += texBase;
     dst.materials.push_back(std::move(m));
   }

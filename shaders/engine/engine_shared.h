@@ -48,7 +48,9 @@ LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent spa
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;    // sampler2D, sRGB (or a 1x1 white texture)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_ENVIRONMENT = 6;  // sampler2D: the prefiltered equirect mip chain (or 1x1)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BRDF_LUT = 7;     // sampler2D: the split-sum BRDF LUT, rg = (A, B)
-LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 8;
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_CLEARCOAT = 8;            // sampler2D, R = clearcoat (or 1x1 white)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_CLEARCOAT_ROUGHNESS = 9;  // sampler2D, G = clearcoat roughness
+LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 10;
 
 // Specialization constant of gbuffer.frag: 0 = the G-buffer (normal, diffuse, specular targets),
 // 1 = its forward variant (one RGBA16F colour = diffuse + specular), the two-view-render baseline.
@@ -95,13 +97,20 @@ LUSTER_ENG_CONST int LUSTER_ENG_SLOT_BASECOLOR = 0;
 LUSTER_ENG_CONST int LUSTER_ENG_SLOT_METALROUGH = 1;
 LUSTER_ENG_CONST int LUSTER_ENG_SLOT_NORMAL = 2;
 LUSTER_ENG_CONST int LUSTER_ENG_SLOT_EMISSIVE = 3;
-LUSTER_ENG_CONST int LUSTER_ENG_SLOT_COUNT = 4;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_CLEARCOAT = 4;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_CLEARCOAT_ROUGHNESS = 5;
+LUSTER_ENG_CONST int LUSTER_ENG_SLOT_COUNT = 6;
+// KHR_materials_clearcoat: the coat's Fresnel at normal incidence (IOR 1.5), and its cosine-weighted
+// hemispherical average F0 + (1 - F0) / 21, which attenuates the (view-independent) diffuse layer.
+LUSTER_ENG_CONST float LUSTER_ENG_CLEARCOAT_F0 = 0.04f;
+LUSTER_ENG_CONST float LUSTER_ENG_CLEARCOAT_F_AVG = 0.04f + 0.96f / 21.0f;
 
 // Per material (storage buffer, std430).
 struct LusterEngMaterial {
   vec4 baseColorFactor;
   vec4 factors;   // x metallic, y roughness, z normal scale, w 1 = has a normal map
   vec4 emissive;  // rgb emissive radiance (factor * strength), w alpha cutoff (MASK draws)
+  vec4 clearcoat;  // x clearcoat factor, y clearcoat roughness factor, zw unused
   // KHR_texture_transform per slot s: uv' = (dot(uvRows[2s].xyz, (uv, 1)), dot(uvRows[2s+1].xyz,
   // (uv, 1))) with uv = TEXCOORD_1 when uvRows[2s].w > 0.5, else TEXCOORD_0.
   vec4 uvRows[2 * LUSTER_ENG_SLOT_COUNT];

@@ -24,6 +24,8 @@ layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex
 layout(set = 0, binding = LUSTER_ENG_BIND_EMISSIVE) uniform sampler2D emissiveTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_ENVIRONMENT) uniform sampler2D environmentTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_BRDF_LUT) uniform sampler2D brdfLut;
+layout(set = 0, binding = LUSTER_ENG_BIND_CLEARCOAT) uniform sampler2D clearcoatTex;
+layout(set = 0, binding = LUSTER_ENG_BIND_CLEARCOAT_ROUGHNESS) uniform sampler2D clearcoatRoughTex;
 layout(push_constant, std430) uniform DrawBlock { LusterEngDraw draw; };
 
 layout(constant_id = LUSTER_ENG_SPEC_FORWARD) const bool LUSTER_ENG_FORWARD = false;
@@ -66,6 +68,17 @@ vec3 lightIrradiance(LusterEngLight l, vec3 p, out vec3 L) {
   return l.radiance.rgb * atten;
 }
 
+// GGX specular (D * Vis * F) * N.L of one light for a lobe of alpha^2 = a2 and Fresnel F0.
+vec3 ggxLight(vec3 N, vec3 V, vec3 L, float NV, float a2, vec3 F0) {
+  float NL = dot(N, L);
+  if (NL <= 0.0) return vec3(0.0);
+  vec3 H = normalize(L + V);
+  float NH = max(dot(N, H), 0.0);
+  float VH = max(dot(V, H), 0.0);
+  vec3 F = F0 + (1.0 - F0) * pow(1.0 - VH, 5.0);
+  return luster_eng_ggx_d(NH, a2) * luster_eng_smith_vis(NL, NV, a2) * F * NL;
+}
+
 // The UV a texture slot samples: its set (TEXCOORD_0/1) through its KHR_texture_transform.
 vec2 slotUv(LusterEngMaterial m, int slot) {
   vec4 r0 = m.uvRows[2 * slot], r1 = m.uvRows[2 * slot + 1];
@@ -85,6 +98,7 @@ void main() {
   // Shading frame. Back faces only reach here for double-sided materials: flip to face them.
   vec3 N = normalize(inWorldNormal);
   if (!gl_FrontFacing) N = -N;
+  vec3 Ncoat = N;  // KHR_materials_clearcoat without a coat normal map: the geometric normal
   if (m.factors.w > 0.5) {
     vec3 T = inWorldTangent.xyz - N * dot(N, inWorldTangent.xyz);
     float tl = length(T);
@@ -104,6 +118,8 @@ void main() {
   vec3 Vcam = normalize(camPos - inWorldPos);
   float nv = dot(N, Vcam);
   if (nv < 0.01) N = normalize(N + (0.01 - nv) * Vcam);
+  float nvc = dot(Ncoat, Vcam);
+  if (nvc < 0.01) Ncoat = normalize(Ncoat + (0.01 - nvc) * Vcam);
 
   // BRDF, split: diffuse is view independent (it gets reprojected), specular uses shadingEye.
   vec3 V = normalize(view.shadingEye.xyz - inWorldPos);
@@ -115,6 +131,14 @@ void main() {
 
   // Emission is view independent: it goes with the diffuse layer (reprojected to both eyes).
   vec3 emission = m.emissive.rgb * texture(emissiveTex, slotUv(m, LUSTER_ENG_SLOT_EMISSIVE)).rgb;
+  // KHR_materials_clearcoat: a dielectric GGX lobe on top, into the specular layer.
+  float coat = clamp(m.clearcoat.x * texture(clearcoatTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT)).r, 0.0, 1.0);
+  float coatRoughness = clamp(m.clearcoat.y * texture(clearcoatRoughTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT_ROUGHNESS)).g,
+                              LUSTER_ENG_MIN_ROUGHNESS, 1.0);
+  float coatA2 = coatRoughness * coatRoughness * coatRoughness * coatRoughness;
+  float NVc = max(dot(Ncoat, V), 1e-4);
+  vec3 coatSpecular = vec3(0.0);
+
   vec3 diffuse = emission;
   vec3 specular = vec3(0.0);
   if (view.environment.x > 0.5) {
@@ -126,6 +150,12 @@ void main() {
     vec3 pre = textureLod(environmentTex, luster_eng_equirect_uv(R), luster_eng_env_lod(roughness, view.environment.y)).rgb;
     vec2 ab = texture(brdfLut, vec2(NV, roughness)).rg;
     specular += luster_eng_env_specular(pre, F0, ab);
+    if (coat > 0.0) {
+      vec3 Rc = 2.0 * dot(Ncoat, V) * Ncoat - V;
+      vec3 preC = textureLod(environmentTex, luster_eng_equirect_uv(Rc), luster_eng_env_lod(coatRoughness, view.environment.y)).rgb;
+      vec2 abC = texture(brdfLut, vec2(NVc, coatRoughness)).rg;
+      coatSpecular += luster_eng_env_specular(preC, vec3(LUSTER_ENG_CLEARCOAT_F0), abC);
+    }
   } else {
     diffuse += view.ambient.rgb * diffuseColor;
     specular += view.ambient.rgb * F0 * LUSTER_ENG_AMBIENT_SPECULAR;
@@ -135,16 +165,19 @@ void main() {
     vec3 L;
     vec3 E = lightIrradiance(view.lights[i], inWorldPos, L);
     float NL = dot(N, L);
-    if (NL <= 0.0) continue;
-    diffuse += diffuseColor * (1.0 / PI) * NL * E;
-    vec3 H = normalize(L + V);
-    float NH = max(dot(N, H), 0.0);
-    float VH = max(dot(V, H), 0.0);
-    float dd = NH * NH * (a2 - 1.0) + 1.0;
-    float D = a2 / (PI * dd * dd);
-    float Vis = 0.5 / (NL * sqrt(NV * NV * (1.0 - a2) + a2) + NV * sqrt(NL * NL * (1.0 - a2) + a2));
-    vec3 F = F0 + (1.0 - F0) * pow(1.0 - VH, 5.0);
-    specular += D * Vis * F * NL * E;
+    if (NL > 0.0) {
+      diffuse += diffuseColor * (1.0 / PI) * NL * E;
+      specular += ggxLight(N, V, L, NV, a2, F0) * E;
+    }
+    if (coat > 0.0) coatSpecular += ggxLight(Ncoat, V, L, NVc, coatA2, vec3(LUSTER_ENG_CLEARCOAT_F0)) * E;
+  }
+  if (coat > 0.0) {
+    // The coat reflects F_c of the light before it reaches the base (Khronos: base * (1 - coat *
+    // F_c(N.V)) + coat * coat lobe). The diffuse layer must not depend on the eye, so it is
+    // attenuated by the coat's hemispherical average Fresnel instead.
+    float Fc = LUSTER_ENG_CLEARCOAT_F0 + (1.0 - LUSTER_ENG_CLEARCOAT_F0) * pow(1.0 - NVc, 5.0);
+    specular = specular * (1.0 - coat * Fc) + coat * coatSpecular;
+    diffuse = emission + (diffuse - emission) * (1.0 - coat * LUSTER_ENG_CLEARCOAT_F_AVG);
   }
   // The radiance formats hold no NaN/negatives meaningfully; clamp to the B10G11R11 range.
   diffuse = clamp(diffuse, vec3(0.0), vec3(64512.0));

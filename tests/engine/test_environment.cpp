@@ -268,3 +268,71 @@ TEST_F(EngineEnvironment, WithoutAnEnvironmentTheShadingIsAsBefore) {
         ASSERT_EQ(rgbAt(g.diffuse, x, y), glm::vec3(0.0f));
       }
 }
+
+// KHR_materials_clearcoat: the coat adds a sharp dielectric lobe into the specular layer, from the
+// point lights (against the CPU BRDF) and from the environment, and keeps the energy sane.
+TEST_F(EngineEnvironment, ClearcoatAddsASharpLobeAndStaysEnergySane) {
+  Material red;
+  red.baseColorFactor = glm::vec4(0.7f, 0.1f, 0.08f, 1.0f);
+  red.metallicFactor = 0.0f;
+  red.roughnessFactor = 0.7f;
+  Material coated = red;
+  coated.clearcoatFactor = 1.0f;
+  coated.clearcoatRoughnessFactor = 0.08f;
+  Light key;
+  key.position = glm::vec3(2.0f, 3.0f, 3.0f);
+  key.intensity = 30.0f;
+  // Point lights only: the coat matches the CPU BRDF.
+  Scene lit = environmentSphere(coated, "");
+  lit.environment.enabled = false;
+  lit.lights = {key};
+  GBufferImages g;
+  ASSERT_TRUE(render(lit, g));
+  float worst = 0.0f;
+  forSpherePixels(view, g, [&](uint32_t x, uint32_t y, const Sample& smp) {
+    ShadingInput in;
+    const float z = kZNear / g.depth.at(x, y, 0);
+    const float nx = (float(x) + 0.5f) / float(kW) * 2.0f - 1.0f, ny = (float(y) + 0.5f) / float(kH) * 2.0f - 1.0f;
+    in.position = glm::vec3(view.world * glm::vec4(nx / view.proj[0][0] * z, ny / view.proj[1][1] * z, -z, 1.0f));
+    in.normal = smp.n;  // no normal map: the coat's normal is the same
+    in.eye = kEye;
+    in.baseColor = glm::vec3(red.baseColorFactor);
+    in.roughness = red.roughnessFactor;
+    in.clearcoat = 1.0f;
+    in.clearcoatRoughness = coated.clearcoatRoughnessFactor;
+    const ShadingResult want = shadeCpu(in, lit.lights, lit.ambient);
+    worst = std::max({worst, worstRatio(rgbAt(g.specular, x, y), want.specular, 2e-3f),
+                      worstRatio(rgbAt(g.diffuse, x, y), want.diffuse, 2e-3f)});
+  });
+  EXPECT_LT(worst, 1.0f);
+  // In the studio: more specular with the coat than without, and a brighter peak (a sharp lobe).
+  double sum[2] = {0.0, 0.0};
+  float peak[2] = {0.0f, 0.0f};
+  for (int c = 0; c < 2; ++c) {
+    ASSERT_TRUE(render(environmentSphere(c ? coated : red, ""), g));
+    forSpherePixels(view, g, [&](uint32_t x, uint32_t y, const Sample&) {
+      const glm::vec3 s = rgbAt(g.specular, x, y);
+      sum[c] += double(s.x + s.y + s.z);
+      peak[c] = std::max(peak[c], s.x);
+    });
+  }
+  EXPECT_GT(sum[1], 1.5 * sum[0]);
+  EXPECT_GT(peak[1], 3.0f * peak[0]);
+  // Energy: a coated white metal in a uniform environment of 1 stays within 5 % of 1 (what the
+  // coat reflects is taken from the base: base (1 - F_c) + coat ~ F_c).
+  const std::string file = (freshTestDir("engine") / "uniform.exr").string();
+  ASSERT_TRUE(writeEnvironmentExr(file, 64, [](const glm::vec3&) { return glm::vec3(1.0f); }));
+  Material white = metal(glm::vec3(1.0f), 0.5f);
+  white.clearcoatFactor = 1.0f;
+  ASSERT_TRUE(render(environmentSphere(white, file), g));
+  float lo = 1e9f, hi = 0.0f;
+  forSpherePixels(view, g, [&](uint32_t x, uint32_t y, const Sample&) {
+    lo = std::min(lo, rgbAt(g.specular, x, y).x);
+    hi = std::max(hi, rgbAt(g.specular, x, y).x);
+  });
+  EXPECT_GT(lo, 0.95f);
+  EXPECT_LT(hi, 1.05f);
+  std::printf("clearcoat: lights worst %.2f of the tolerance; studio specular sum x%.2f, peak x%.2f; furnace "
+              "[%.4f, %.4f]\n",
+              double(worst), sum[1] / sum[0], double(peak[1] / peak[0]), double(lo), double(hi));
+}

@@ -84,12 +84,13 @@ TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) 
   TinyGltf ok;
   ok.json["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization"};
   ok.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
-                               "KHR_materials_clearcoat", "EXT_meshopt_compression_not_required"};
+                               "KHR_materials_clearcoat", "KHR_materials_sheen", "EXT_meshopt_compression_not_required"};
   Scene s;
   std::string err;
   std::vector<std::string> warnings;
   ASSERT_TRUE(load(ok.writeGltf(dir, "ok"), s, err, &warnings)) << err;
-  EXPECT_TRUE(warned(warnings, {"optional extension KHR_materials_clearcoat", "not supported"})) << joined(warnings);
+  EXPECT_TRUE(warned(warnings, {"optional extension KHR_materials_sheen", "not supported"})) << joined(warnings);
+  EXPECT_FALSE(warned(warnings, {"KHR_materials_clearcoat"})) << "clearcoat is supported";
   EXPECT_TRUE(warned(warnings, {"optional extension EXT_meshopt_compression_not_required"})) << joined(warnings);
   EXPECT_FALSE(warned(warnings, {"KHR_texture_transform"})) << "a supported extension is not a warning";
   EXPECT_EQ(warnings.size(), 2u) << joined(warnings);
@@ -98,6 +99,34 @@ TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) 
   meshopt.json["extensionsRequired"] = {"KHR_texture_transform", "EXT_meshopt_compression"};
   EXPECT_FALSE(load(meshopt.writeGltf(dir, "meshopt"), s, err));
   EXPECT_NE(err.find("required extension EXT_meshopt_compression is not supported"), std::string::npos) << err;
+}
+
+TEST(SceneGltfExtensions, ClearcoatFactorsAndTexturesAreRead) {
+  const fs::path dir = luster::test::freshDir();
+  const nlohmann::json coat = {
+      {"clearcoatFactor", 0.8},
+      {"clearcoatRoughnessFactor", 0.2},
+      {"clearcoatTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2, 3}}}}}}}},
+      {"clearcoatRoughnessTexture", {{"index", 0}, {"texCoord", 1}}},
+      {"clearcoatNormalTexture", {{"index", 0}}}};
+  TinyGltf g = withMaterial({{"extensions", {{"KHR_materials_clearcoat", coat}}}});
+  Scene s;
+  std::string err;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(load(g.writeGltf(dir, "coat"), s, err, &warnings)) << err;
+  ASSERT_EQ(s.materials.size(), 1u);
+  const Material& m = s.materials[0];
+  EXPECT_FLOAT_EQ(m.clearcoatFactor, 0.8f);
+  EXPECT_FLOAT_EQ(m.clearcoatRoughnessFactor, 0.2f);
+  // The textures are read like the core ones (here their image is missing: the default, warned).
+  EXPECT_TRUE(warned(warnings, {"clearcoatTexture: image 0 could not be loaded"})) << joined(warnings);
+  EXPECT_TRUE(warned(warnings, {"clearcoatRoughnessTexture: image 0 could not be loaded"})) << joined(warnings);
+  EXPECT_EQ(m.uvTransform[kSlotClearcoat].scale, glm::vec2(2, 3));
+  EXPECT_EQ(m.uvTransform[kSlotClearcoatRoughness].texCoord, 1);
+  EXPECT_TRUE(warned(warnings, {"clearcoatNormalTexture is not supported"})) << joined(warnings);
+  TinyGltf plain = withMaterial({{"pbrMetallicRoughness", {{"roughnessFactor", 0.5}}}});
+  ASSERT_TRUE(load(plain.writeGltf(dir, "plain"), s, err)) << err;
+  EXPECT_EQ(s.materials[0].clearcoatFactor, 0.0f) << "no extension: no coat";
 }
 
 TEST(SceneGltfExtensions, TextureTransformIsReadPerSlotWithTheTexCoordOverride) {
