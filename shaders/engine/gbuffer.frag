@@ -132,9 +132,14 @@ void main() {
   // Emission is view independent: it goes with the diffuse layer (reprojected to both eyes).
   vec3 emission = m.emissive.rgb * texture(emissiveTex, slotUv(m, LUSTER_ENG_SLOT_EMISSIVE)).rgb;
   // KHR_materials_clearcoat: a dielectric GGX lobe on top, into the specular layer.
-  float coat = clamp(m.clearcoat.x * texture(clearcoatTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT)).r, 0.0, 1.0);
-  float coatRoughness = clamp(m.clearcoat.y * texture(clearcoatRoughTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT_ROUGHNESS)).g,
-                              LUSTER_ENG_MIN_ROUGHNESS, 1.0);
+  // (Uncoated materials, the usual case, skip its two texture reads: the branch is per material.)
+  float coat = 0.0;
+  float coatRoughness = 1.0;
+  if (m.clearcoat.x > 0.0) {
+    coat = clamp(m.clearcoat.x * texture(clearcoatTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT)).r, 0.0, 1.0);
+    coatRoughness = clamp(m.clearcoat.y * texture(clearcoatRoughTex, slotUv(m, LUSTER_ENG_SLOT_CLEARCOAT_ROUGHNESS)).g,
+                          LUSTER_ENG_MIN_ROUGHNESS, 1.0);
+  }
   float coatA2 = coatRoughness * coatRoughness * coatRoughness * coatRoughness;
   float NVc = max(dot(Ncoat, V), 1e-4);
   vec3 coatSpecular = vec3(0.0);

@@ -8,6 +8,7 @@
 
 #include "gbuffer/brdf_cpu.h"
 #include "gbuffer/environment_gpu.h"
+#include "scene/scene_description.h"
 #include "stereo.h"
 
 #include <algorithm>
@@ -335,4 +336,34 @@ TEST_F(EngineEnvironment, ClearcoatAddsASharpLobeAndStaysEnergySane) {
   std::printf("clearcoat: lights worst %.2f of the tolerance; studio specular sum x%.2f, peak x%.2f; furnace "
               "[%.4f, %.4f]\n",
               double(worst), sum[1] / sum[0], double(peak[1] / peak[0]), double(lo), double(hi));
+}
+
+// Not a test (disabled: no timing in tests): the G-buffer's cost of the environment, A/B in one
+// process in rotation on the default scene at 640x360. Run with
+// engine_tests --gtest_also_run_disabled_tests --gtest_filter='*EnvironmentCostAB*'.
+TEST_F(EngineEnvironment, DISABLED_EnvironmentCostAB) {
+  Scene scene[2];
+  std::unique_ptr<GBufferPass> passes[2];
+  GBufferTargets targets[2];
+  CameraPath path;
+  std::string err;
+  for (int e = 0; e < 2; ++e) {
+    ASSERT_TRUE(loadAnyScene("", scene[e], path, err)) << err;
+    scene[e].environment.enabled = e == 1;
+    passes[e] = GBufferPass::create(*dev, scene[e], err);
+    ASSERT_TRUE(passes[e]) << err;
+    targets[e] = passes[e]->createTargets(640, 360);
+  }
+  std::vector<double> ms[2];
+  for (int round = 0; round < 24; ++round)
+    for (int e = 0; e < 2; ++e) {
+      const ViewParams v = cyclopeanView(path, float(round % 8) / 7.0f, 640, 360);
+      const double t = dev->submitAndWait([&](VkCommandBuffer cmd) { passes[e]->record(cmd, targets[e], v); });
+      if (round >= 4) ms[e].push_back(t);  // the first rounds warm up
+    }
+  for (auto& m : ms) std::sort(m.begin(), m.end());
+  const double off = ms[0][ms[0].size() / 2], on = ms[1][ms[1].size() / 2];
+  std::printf("G-buffer 640x360, default scene: median %.2f ms without, %.2f ms with the environment (x%.3f)\n", off,
+              on, on / off);
+  for (int e = 0; e < 2; ++e) passes[e]->destroyTargets(targets[e]);
 }
