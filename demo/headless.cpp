@@ -169,7 +169,7 @@ int runHeadless(const Options& o) {
   int status = 0;
   for (int f = 0; f < o.frames && status == 0; ++f) {
     const bool last = f == o.frames - 1;
-    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
+    const float t = o.frames == 1 ? o.t : float(f) / float(o.frames - 1);
     const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = o.stereo;
     s.debugMaps = last ? debug.buffer : VK_NULL_HANDLE;

@@ -35,6 +35,7 @@ const char* kHelp =
     "  --fade                  distance fade w_z from 4 x the zero-parallax distance (to 8 x)\n"
     "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
+    "  --t T                   headless --frames 1: the walkthrough time in [0,1] it renders (default 0)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
     "  --help                  this text\n"
     "Viewer options:\n"
@@ -181,6 +182,8 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       o.stereo.rig.microdisparity.distanceFade = true;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
+    } else if (a == "--t") {
+      if (!number(o.t, 0.0f, 1.0f)) return false;
     } else if (a == "--view") {
       if (!value()) return false;
       static const char* const kViews[] = {"anaglyph", "sbs", "tb", "left", "right"};

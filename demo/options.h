@@ -12,12 +12,13 @@ struct Options {
   bool headless = false;
   int frames = 60;
   std::string out = "luster-out";
-  std::string scene;  ///< empty: the built-in default scene
+  std::string scene;        ///< empty: the built-in default scene
   std::string environment;  ///< --environment FILE: an equirectangular .hdr/.exr instead of the scene's
   uint32_t width = 1280, height = 720;
   std::string dump;  ///< empty: no dump of the last frame
   engine::DevicePreference device = engine::DevicePreference::Auto;
   float exposure = 1.0f;
+  float t = 0.0f;  ///< --t: the walkthrough time of a --frames 1 run
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;
   int pngEvery = 1;  ///< write the per-frame PNGs every N frames (the last frame always)

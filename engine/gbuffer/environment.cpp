@@ -26,8 +26,8 @@ glm::vec3 directionAt(float azimuthDeg, float elevationDeg) {
 }
 
 struct Softbox {
-  glm::vec3 centre;      // unit direction
-  float halfW, halfH;    // angular half sizes, radians
+  glm::vec3 centre;    // unit direction
+  float halfW, halfH;  // angular half sizes, radians
   glm::vec3 radiance;
 };
 
@@ -60,16 +60,16 @@ EnvironmentImage makeStudioEnvironment(uint32_t width) {
   const float texel = 2.0f * kPi / float(width);
   const Softbox boxes[3] = {
       {directionAt(-140.0f, 30.0f), 16.0f * kDeg, 10.0f * kDeg, glm::vec3(8.0f, 7.7f, 7.4f)},  // key
-      {directionAt(120.0f, 12.0f), 9.0f * kDeg, 16.0f * kDeg, glm::vec3(2.6f, 2.7f, 2.9f)},      // fill
-      {directionAt(0.0f, 60.0f), 30.0f * kDeg, 5.0f * kDeg, glm::vec3(5.0f)},                    // strip
+      {directionAt(120.0f, 12.0f), 9.0f * kDeg, 16.0f * kDeg, glm::vec3(2.6f, 2.7f, 2.9f)},    // fill
+      {directionAt(0.0f, 60.0f), 30.0f * kDeg, 5.0f * kDeg, glm::vec3(5.0f)},                  // strip
   };
   const glm::vec3 sun = directionAt(-160.0f, 50.0f);
   const float sunRadius = 1.5f * kDeg;
   const glm::vec3 sunRadiance(450.0f, 410.0f, 350.0f);
   for (uint32_t y = 0; y < env.height; ++y)
     for (uint32_t x = 0; x < env.width; ++x) {
-      const glm::vec3 d =
-          shader::luster_eng_equirect_dir(glm::vec2((float(x) + 0.5f) / float(env.width), (float(y) + 0.5f) / float(env.height)));
+      const glm::vec3 d = shader::luster_eng_equirect_dir(
+          glm::vec2((float(x) + 0.5f) / float(env.width), (float(y) + 0.5f) / float(env.height)));
       glm::vec3 c;
       if (d.y >= 0.0f) {  // the studio's backdrop: bright at the horizon, darker overhead
         const float t = std::pow(d.y, 0.6f);
@@ -158,7 +158,9 @@ bool loadEnvironmentFile(const std::string& path, EnvironmentImage& out, std::st
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(c[k]) || c[k] < 0.0f) {
         error = path + ": texel (" + std::to_string(i % env.width) + ", " + std::to_string(i / env.width) + ") is " +
-                (std::isnan(c[k]) ? "NaN" : std::isinf(c[k]) ? "infinite" : "negative") +
+                (std::isnan(c[k])   ? "NaN"
+                 : std::isinf(c[k]) ? "infinite"
+                                    : "negative") +
                 ": an environment must hold finite radiance >= 0";
         return false;
       }

@@ -6,8 +6,8 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -216,11 +216,11 @@ bool buildEnvironmentGpu(Device& device, const EnvironmentImage& env, Environmen
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seconds > 1.0 || reported) {
-      std::fprintf(stderr, "luster: environment: %s done (%.1f s)\n",
-                   lut ? "BRDF LUT" : ("prefiltered level " + std::to_string(level + 1) + "/" +
-                                       std::to_string(kPrefilterLevels))
-                                          .c_str(),
-                   seconds);
+      std::fprintf(
+          stderr, "luster: environment: %s done (%.1f s)\n",
+          lut ? "BRDF LUT"
+              : ("prefiltered level " + std::to_string(level + 1) + "/" + std::to_string(kPrefilterLevels)).c_str(),
+          seconds);
       reported = true;
     }
   }

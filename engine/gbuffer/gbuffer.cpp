@@ -125,9 +125,7 @@ GBufferPass::~GBufferPass() = default;
 
 VkFormat GBufferPass::radianceFormat() const { return impl_->radiance; }
 
-const EnvironmentGpu* GBufferPass::environment() const {
-  return impl_->hasEnvironment ? &impl_->environment : nullptr;
-}
+const EnvironmentGpu* GBufferPass::environment() const { return impl_->hasEnvironment ? &impl_->environment : nullptr; }
 
 GBufferTargets GBufferPass::createTargets(uint32_t width, uint32_t height) {
   Device& dev = *impl_->device;

@@ -45,7 +45,7 @@ struct GBufferPass::Impl {
   Image white, flatNormal;
   std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
   std::vector<int> clearcoatTex, clearcoatRoughTex;
-  std::vector<bool> masked;                                 // per material: alphaMode MASK
+  std::vector<bool> masked;  // per material: alphaMode MASK
   VkSampler sampler = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -63,7 +63,8 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], background[0], background[1]})
+    for (VkPipeline p :
+         {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], background[0], background[1]})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
@@ -81,8 +82,8 @@ struct GBufferPass::Impl {
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool backgroundDraw = false) const {
-    return {device->device(), layout,       forward,         alphaTest,     kNormalFormat, radiance,
-            kForwardFormat,   kDepthFormat, kRoughnessFormat, backgroundDraw};
+    return {device->device(), layout,         forward,      alphaTest,        kNormalFormat,
+            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, backgroundDraw};
   }
   bool buildBackground(bool forward, std::string& error) {
     VkPipeline& b = background[forward ? 1 : 0];

@@ -1,9 +1,9 @@
 // Luster engine: the G-buffer pass's graphics pipelines (see gbuffer_pipeline.h).
 #include "gbuffer/gbuffer_pipeline.h"
 
-#include "engine/engine_shared.h"
 #include "background.frag.spv.h"
 #include "background.vert.spv.h"
+#include "engine/engine_shared.h"
 #include "gbuffer.frag.spv.h"
 #include "gbuffer.vert.spv.h"
 #include "scene/scene.h"
@@ -109,7 +109,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   vkDestroyShaderModule(d, modules[1], nullptr);
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
-            (g.alphaTest ? " (alpha test)" : "") + (g.background ? " (background)" : "") + " (VkResult " + std::to_string(r) + ").";
+            (g.alphaTest ? " (alpha test)" : "") + (g.background ? " (background)" : "") + " (VkResult " +
+            std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;

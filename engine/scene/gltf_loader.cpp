@@ -22,9 +22,9 @@ namespace luster::engine {
 using namespace gltf_detail;
 
 const std::vector<std::string>& supportedRequiredGltfExtensions() {
-  static const std::vector<std::string> list = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
-                                                "KHR_materials_emissive_strength", "KHR_draco_mesh_compression",
-                                                "KHR_materials_clearcoat"};
+  static const std::vector<std::string> list = {"KHR_lights_punctual",        "KHR_mesh_quantization",
+                                                "KHR_texture_transform",      "KHR_materials_emissive_strength",
+                                                "KHR_draco_mesh_compression", "KHR_materials_clearcoat"};
   return list;
 }
 

@@ -185,8 +185,9 @@ bool clearcoat(MatCtx& c, const tinygltf::Material& g, const std::string& where,
   m.clearcoatFactor = glm::clamp(static_cast<float>(number(e, "clearcoatFactor", 0.0)), 0.0f, 1.0f);
   m.clearcoatRoughnessFactor = glm::clamp(static_cast<float>(number(e, "clearcoatRoughnessFactor", 0.0)), 0.0f, 1.0f);
   if (e.IsObject() && e.Has("clearcoatNormalTexture"))
-    c.warn(where + ": KHR_materials_clearcoat clearcoatNormalTexture is not supported; the coat uses the surface's "
-                   "geometric normal");
+    c.warn(where +
+           ": KHR_materials_clearcoat clearcoatNormalTexture is not supported; the coat uses the surface's "
+           "geometric normal");
   return extensionTexture(c, e, "clearcoatTexture", false, where, m.clearcoatTexture, m.uvTransform[kSlotClearcoat],
                           err) &&
          extensionTexture(c, e, "clearcoatRoughnessTexture", false, where, m.clearcoatRoughnessTexture,

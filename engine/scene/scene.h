@@ -53,10 +53,10 @@ struct Material {
   int normalTexture = -1;             ///< tangent-space normal map
   int emissiveTexture = -1;           ///< sRGB, multiplies emissiveFactor
   /// KHR_materials_clearcoat: a second, dielectric (F0 0.04) GGX lobe over the material.
-  float clearcoatFactor = 0.0f;            ///< 0 = no coat
-  float clearcoatRoughnessFactor = 0.0f;   ///< perceptual roughness of the coat
-  int clearcoatTexture = -1;               ///< R multiplies clearcoatFactor
-  int clearcoatRoughnessTexture = -1;      ///< G multiplies clearcoatRoughnessFactor
+  float clearcoatFactor = 0.0f;           ///< 0 = no coat
+  float clearcoatRoughnessFactor = 0.0f;  ///< perceptual roughness of the coat
+  int clearcoatTexture = -1;              ///< R multiplies clearcoatFactor
+  int clearcoatRoughnessTexture = -1;     ///< G multiplies clearcoatRoughnessFactor
   /// Per texture slot (TextureSlot order).
   TextureTransform uvTransform[6];
   AlphaMode alphaMode = AlphaMode::Opaque;

@@ -22,12 +22,11 @@ bool loadSceneDescription(const std::string& path, Scene& out, CameraPath* walkt
                           std::vector<std::string>* warnings = nullptr);
 
 /// Opens whatever a tool is given, with the environment (Scene::environment) on, the procedural
-/// studio unless a description names a file or says "environment": false: "" -> the default scene and walkthrough; ".gltf"/".glb" ->
-/// loadGltf and walkthroughFromScene, plus addLightsFromBounds (for the walkthrough's middle
-/// pose) when the file has no light; ".json" -> loadSceneDescription. Anything else is refused.
-/// The loader's warnings (dropped primitives, unsupported optional extensions, textures
-/// replaced by a default, BLEND drawn opaque, ...) are appended to `warnings` when given:
-/// every program that loads a scene prints them (printSceneWarnings).
+/// studio unless a description names a file or says "environment": false: "" -> the default scene and walkthrough;
+/// ".gltf"/".glb" -> loadGltf and walkthroughFromScene, plus addLightsFromBounds (for the walkthrough's middle pose)
+/// when the file has no light; ".json" -> loadSceneDescription. Anything else is refused. The loader's warnings
+/// (dropped primitives, unsupported optional extensions, textures replaced by a default, BLEND drawn opaque, ...) are
+/// appended to `warnings` when given: every program that loads a scene prints them (printSceneWarnings).
 bool loadAnyScene(const std::string& pathOrEmpty, Scene& scene, CameraPath& walkthrough, std::string& error,
                   std::vector<std::string>* warnings = nullptr);
 

@@ -40,15 +40,15 @@ using glm::sqrt;
 // ---------------------------------------------------------------------------
 // G-buffer pass: one push-descriptor set
 // ---------------------------------------------------------------------------
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_VIEW = 0;        // uniform LusterEngView
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_MATERIALS = 1;   // readonly buffer LusterEngMaterial[]
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;   // sampler2D, sRGB (or a 1x1 white texture)
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;  // sampler2D, G = roughness, B = metallic
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;   // sampler2D, tangent space (or flat)
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;    // sampler2D, sRGB (or a 1x1 white texture)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_VIEW = 0;         // uniform LusterEngView
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_MATERIALS = 1;    // readonly buffer LusterEngMaterial[]
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BASECOLOR = 2;    // sampler2D, sRGB (or a 1x1 white texture)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_METALROUGH = 3;   // sampler2D, G = roughness, B = metallic
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_NORMALMAP = 4;    // sampler2D, tangent space (or flat)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_EMISSIVE = 5;     // sampler2D, sRGB (or a 1x1 white texture)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_ENVIRONMENT = 6;  // sampler2D: the prefiltered equirect mip chain (or 1x1)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_BRDF_LUT = 7;     // sampler2D: the split-sum BRDF LUT, rg = (A, B)
-LUSTER_ENG_CONST uint LUSTER_ENG_BIND_CLEARCOAT = 8;            // sampler2D, R = clearcoat (or 1x1 white)
+LUSTER_ENG_CONST uint LUSTER_ENG_BIND_CLEARCOAT = 8;    // sampler2D, R = clearcoat (or 1x1 white)
 LUSTER_ENG_CONST uint LUSTER_ENG_BIND_CLEARCOAT_ROUGHNESS = 9;  // sampler2D, G = clearcoat roughness
 LUSTER_ENG_CONST uint LUSTER_ENG_BINDING_COUNT = 10;
 
@@ -108,8 +108,8 @@ LUSTER_ENG_CONST float LUSTER_ENG_CLEARCOAT_F_AVG = 0.04f + 0.96f / 21.0f;
 // Per material (storage buffer, std430).
 struct LusterEngMaterial {
   vec4 baseColorFactor;
-  vec4 factors;   // x metallic, y roughness, z normal scale, w 1 = has a normal map
-  vec4 emissive;  // rgb emissive radiance (factor * strength), w alpha cutoff (MASK draws)
+  vec4 factors;    // x metallic, y roughness, z normal scale, w 1 = has a normal map
+  vec4 emissive;   // rgb emissive radiance (factor * strength), w alpha cutoff (MASK draws)
   vec4 clearcoat;  // x clearcoat factor, y clearcoat roughness factor, zw unused
   // KHR_texture_transform per slot s: uv' = (dot(uvRows[2s].xyz, (uv, 1)), dot(uvRows[2s+1].xyz,
   // (uv, 1))) with uv = TEXCOORD_1 when uvRows[2s].w > 0.5, else TEXCOORD_0.

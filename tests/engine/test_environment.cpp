@@ -136,8 +136,9 @@ TEST_F(EngineEnvironment, MirrorSphereAndBackgroundMatchRayCasting) {
     const glm::vec3 r = 2.0f * s.nv * s.n - s.v;  // the ray cast: the mirror direction
     const glm::vec3 got = rgbAt(g.specular, x, y), want = gradient(r);
     worst = std::max(worst, worstRatio(got, want, 2e-3f));
-    EXPECT_LT(worstRatio(got, want, 2e-3f), 1.0f) << "pixel " << x << "," << y << " got " << got.x << "," << got.y
-                                                  << "," << got.z << " want " << want.x << "," << want.y << "," << want.z;
+    EXPECT_LT(worstRatio(got, want, 2e-3f), 1.0f)
+        << "pixel " << x << "," << y << " got " << got.x << "," << got.y << "," << got.z << " want " << want.x << ","
+        << want.y << "," << want.z;
     EXPECT_NEAR(rgbAt(g.diffuse, x, y).x, 0.0f, 1e-6f);  // a metal has no diffuse layer
   });
   EXPECT_GT(n, 2000);
@@ -333,9 +334,10 @@ TEST_F(EngineEnvironment, ClearcoatAddsASharpLobeAndStaysEnergySane) {
   });
   EXPECT_GT(lo, 0.95f);
   EXPECT_LT(hi, 1.05f);
-  std::printf("clearcoat: lights worst %.2f of the tolerance; studio specular sum x%.2f, peak x%.2f; furnace "
-              "[%.4f, %.4f]\n",
-              double(worst), sum[1] / sum[0], double(peak[1] / peak[0]), double(lo), double(hi));
+  std::printf(
+      "clearcoat: lights worst %.2f of the tolerance; studio specular sum x%.2f, peak x%.2f; furnace "
+      "[%.4f, %.4f]\n",
+      double(worst), sum[1] / sum[0], double(peak[1] / peak[0]), double(lo), double(hi));
 }
 
 // Not a test (disabled: no timing in tests): the G-buffer's cost of the environment, A/B in one

@@ -66,7 +66,8 @@ TEST(EnvironmentFiles, BadInputIsRefusedNamingFileAndProblem) {
   const char* words[3] = {"NaN", "infinite", "negative"};
   for (int b = 0; b < 3; ++b) {
     const std::string p = (dir / ("bad" + std::to_string(b) + ".exr")).string();
-    ASSERT_TRUE(writeEnvironmentExr(p, 16, [&](const glm::vec3& d) { return d.x > 0.9f ? glm::vec3(bad[b]) : glm::vec3(1.0f); }));
+    ASSERT_TRUE(writeEnvironmentExr(
+        p, 16, [&](const glm::vec3& d) { return d.x > 0.9f ? glm::vec3(bad[b]) : glm::vec3(1.0f); }));
     expectRefused(p, words[b]);
   }
 }

@@ -83,8 +83,9 @@ TEST(SceneGltfExtensions, RequiredAreSupportedOrRefusedByNameOptionalAreWarned) 
   const fs::path dir = luster::test::freshDir();
   TinyGltf ok;
   ok.json["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization"};
-  ok.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
-                               "KHR_materials_clearcoat", "KHR_materials_sheen", "EXT_meshopt_compression_not_required"};
+  ok.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                               "KHR_mesh_quantization", "KHR_materials_clearcoat",
+                               "KHR_materials_sheen",   "EXT_meshopt_compression_not_required"};
   Scene s;
   std::string err;
   std::vector<std::string> warnings;

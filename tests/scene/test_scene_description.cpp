@@ -114,7 +114,8 @@ TEST(SceneDescription, EnvironmentKeyTurnsItOffOrNamesAFile) {
   luster::test::writeText(dir / "sky.hdr", "a file; its contents are checked when the G-buffer pass loads it");
   fs::create_directories(dir / "sub");
   luster::test::writeText(dir / "sub" / "off.json", R"({"items": [{"gltf": "../tri.gltf"}], "environment": false})");
-  luster::test::writeText(dir / "sub" / "file.json", R"({"items": [{"gltf": "../tri.gltf"}], "environment": "../sky.hdr"})");
+  luster::test::writeText(dir / "sub" / "file.json",
+                          R"({"items": [{"gltf": "../tri.gltf"}], "environment": "../sky.hdr"})");
   Scene s;
   CameraPath p;
   std::string err;

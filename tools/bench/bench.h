@@ -11,7 +11,7 @@
 namespace luster::bench {
 
 struct Options {
-  std::string scene;  ///< empty: the default scene
+  std::string scene;        ///< empty: the default scene
   std::string environment;  ///< --environment FILE (.hdr/.exr); empty: the scene's
   uint32_t width = 1280, height = 720;
   int frames = 10;

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   int frames = 3, repeats = 3;
   DevicePreference pref = DevicePreference::Auto;
   const char* usage =
-      "usage: luster-passes-bench [--scene F] [--environment F.hdr|F.exr] [--size WxH] [--frames N] [--repeats N] [--only SUBSTR] "
+      "usage: luster-passes-bench [--scene F] [--environment F.hdr|F.exr] [--size WxH] [--frames N] [--repeats N] "
+      "[--only SUBSTR] "
       "[--device cpu|gpu]\n";
   auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "luster-passes-bench: %s\n%s", why.c_str(), usage);
