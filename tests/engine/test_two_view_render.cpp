@@ -76,8 +76,12 @@ std::vector<metrics::Rgba> sum(const Frame& f, int e) {
 TEST(TwoViewRender, EqualsThePhysicalReferenceCompositeWithinStorageRounding) {
   auto dev = makeValidatedDevice();
   ASSERT_TRUE(dev);
-  {
-    const Scene scene = makeDefaultScene();
+  // Without and with the environment (image-based lighting is view dependent too: each eye of
+  // both must shade it from its own position).
+  for (bool environment : {false, true}) {
+    SCOPED_TRACE(environment ? "with the environment" : "point lights only");
+    Scene scene = makeDefaultScene();
+    scene.environment.enabled = environment;
     const CameraPath path = defaultWalkthrough();
     std::string err;
     auto r = StereoRenderer::create(*dev, scene, kW, kH, err);
