@@ -1,6 +1,7 @@
 // luster-demo --headless: the walkthrough, offscreen, through engine::StereoRenderer.
 #include "options.h"
 
+#include "gbuffer/environment.h"
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 
@@ -132,6 +133,14 @@ int runHeadless(const Options& o) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
   }
+  if (!o.environment.empty()) {
+    engine::setEnvironmentFile(scene, o.environment);
+    engine::EnvironmentImage check;  // refused before anything is written
+    if (!engine::loadEnvironmentFile(o.environment, check, error)) {
+      std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+      return 1;
+    }
+  }
   const size_t warningCount = engine::printSceneWarnings("luster-demo", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
@@ -190,7 +199,7 @@ int runHeadless(const Options& o) {
   }
   for (int f = 0; f < o.frames && status == 0; ++f) {
     const bool last = f == o.frames - 1;
-    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
+    const float t = o.frames == 1 ? o.t : float(f) / float(o.frames - 1);
     const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = o.stereo;
     s.rig = rig->rig();

@@ -16,6 +16,7 @@ const char* kHelp =
     "  --out DIR               output folder (default luster-out): per frame anaglyph + side-by-side PNG,\n"
     "                          last frame left/right PNG + EXR, frametimes.json, summary.txt\n"
     "  --scene FILE            .gltf, .glb or scene description .json (default: the built-in scene)\n"
+    "  --environment FILE      equirectangular .hdr/.exr lighting the scene (default: the procedural studio)\n"
     "  --size WxH              output size per eye (default 1280x720)\n"
     "  --dump DIR              write the last frame's inputs (depth, normal, diffuse, specular) and maps\n"
     "                          (w_c, w_e, w_a, w, wbar_L, wbar_R, hole_L, hole_R, w_g, w_z) as float EXR,\n"
@@ -40,6 +41,7 @@ const char* kHelp =
     "  --fade                  distance fade w_z from 4 x the zero-parallax distance (to 8 x)\n"
     "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
+    "  --t T                   headless --frames 1: the walkthrough time in [0,1] it renders (default 0)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
     "  --first-person on|off   the scene's held tool (first-person layer, performance path) with its own rig\n"
     "                          (default on; the other methods and luster-bench never draw it)\n"
@@ -118,9 +120,9 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (a == "--steps") o.stereo.searchSteps = uint32_t(n);
       if (a == "--supersample") o.stereo.supersample = uint32_t(n);
       if (a == "--png-every") o.pngEvery = n;
-    } else if (a == "--out" || a == "--scene" || a == "--dump") {
+    } else if (a == "--out" || a == "--scene" || a == "--dump" || a == "--environment") {
       if (!value()) return false;
-      (a == "--out" ? o.out : a == "--scene" ? o.scene : o.dump) = v;
+      (a == "--out" ? o.out : a == "--scene" ? o.scene : a == "--dump" ? o.dump : o.environment) = v;
     } else if (a == "--size") {
       if (!value()) return false;
       unsigned w = 0, h = 0;
@@ -224,6 +226,8 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (!number(o.hud.depth, 1e-6f, 1e9f)) return false;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
+    } else if (a == "--t") {
+      if (!number(o.t, 0.0f, 1.0f)) return false;
     } else if (a == "--view") {
       if (!value()) return false;
       static const char* const kViews[] = {"anaglyph", "sbs", "tb", "left", "right"};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/engine_shared.h"
+#include "gbuffer/environment_gpu.h"
 #include "gbuffer/gbuffer.h"
 #include "gbuffer/gbuffer_pipeline.h"
 
@@ -46,8 +47,9 @@ struct GBufferPass::Impl {
   std::vector<Image> textures;
   Image white, flatNormal;
   std::vector<int> baseTex, mrTex, normalTex, emissiveTex;  // per material: texture image index or -1
-  std::vector<bool> masked;                                 // per material: alphaMode MASK
-  std::vector<bool> transparentMaterial;                    // per material: BLEND or transmission
+  std::vector<int> clearcoatTex, clearcoatRoughTex;
+  std::vector<bool> masked;               // per material: alphaMode MASK
+  std::vector<bool> transparentMaterial;  // per material: BLEND or transmission
   VkSampler sampler = VK_NULL_HANDLE;
   VkSampler nearest = VK_NULL_HANDLE;  // the scene-depth binding (texelFetch; no filtering of depth)
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
@@ -55,6 +57,10 @@ struct GBufferPass::Impl {
   VkPipeline pipeline[2] = {};                      // [alpha test]: opaque, MASK
   VkPipeline forwardPipeline[2] = {};               // the same, created on the first recordForward
   VkPipeline transparentPipeline = VK_NULL_HANDLE;  // created on the first recordTransparent
+  // The environment (Scene::environment): lighting and the background draw ([forward]).
+  bool hasEnvironment = false;
+  EnvironmentGpu environment;
+  VkPipeline background[2] = {};
   PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet = nullptr;
   std::vector<DrawItem> draws;             // opaque and masked: the G-buffer and the forward baseline
   std::vector<DrawItem> transparentDraws;  // BLEND and transmission, sorted back to front per eye
@@ -64,13 +70,15 @@ struct GBufferPass::Impl {
     if (!device) return;
     VkDevice d = device->device();
     vkDeviceWaitIdle(d);
-    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], transparentPipeline})
+    for (VkPipeline p : {pipeline[0], pipeline[1], forwardPipeline[0], forwardPipeline[1], transparentPipeline,
+                         background[0], background[1]})
       if (p) vkDestroyPipeline(d, p, nullptr);
     if (layout) vkDestroyPipelineLayout(d, layout, nullptr);
     if (setLayout) vkDestroyDescriptorSetLayout(d, setLayout, nullptr);
     if (sampler) vkDestroySampler(d, sampler, nullptr);
     if (nearest) vkDestroySampler(d, nearest, nullptr);
     for (auto& t : textures) destroyImage(*device, t);
+    destroyEnvironmentGpu(*device, environment);
     destroyImage(*device, white);
     destroyImage(*device, flatNormal);
     destroyBuffer(*device, vertices);
@@ -81,9 +89,16 @@ struct GBufferPass::Impl {
   bool uploadGeometry(const Scene& scene, std::string& error);
   bool uploadMaterials(const Scene& scene, std::string& error);
   bool buildPipeline(std::string& error);
-  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool transparent = false) const {
-    return {device->device(), layout,         forward,      alphaTest,        transparent,           kNormalFormat,
-            radiance,         kForwardFormat, kDepthFormat, kRoughnessFormat, kFirstPersonMaskFormat};
+  GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool transparent = false,
+                                   bool backgroundDraw = false) const {
+    return {device->device(),       layout,        forward,        alphaTest,    transparent,
+            kNormalFormat,          radiance,      kForwardFormat, kDepthFormat, kRoughnessFormat,
+            kFirstPersonMaskFormat, backgroundDraw};
+  }
+  bool buildBackground(bool forward, std::string& error) {
+    VkPipeline& b = background[forward ? 1 : 0];
+    if (!hasEnvironment || b) return true;
+    return (b = createGBufferPipeline(pipelineDesc(forward, false, false, true), error)) != VK_NULL_HANDLE;
   }
   bool buildPipelines(bool forward, VkPipeline (&out)[2], std::string& error) const {
     for (int a = 0; a < 2; ++a)
@@ -91,12 +106,15 @@ struct GBufferPass::Impl {
     return true;
   }
   void updateView(VkCommandBuffer cmd, const Buffer& buffer, const ViewParams& params) const;
-  /// Every draw of `list`; `cameraWorld`: camera to world for the first-person draws (object to
-  /// camera; null: they are skipped); `sceneDepth` is the LUSTER_ENG_BIND_SCENE_DEPTH image (nullptr:
-  /// the 1x1 stand-in, for the variants that never read it).
+  /// Every draw of `list`, then (backgroundPipe not null) the environment's background;
+  /// `cameraWorld`: camera to world for the first-person draws (object to camera; null: they are
+  /// skipped); `sceneDepth` is the LUSTER_ENG_BIND_SCENE_DEPTH image (nullptr: the 1x1 stand-in,
+  /// for the variants that never read it).
   void drawAll(VkCommandBuffer cmd, const std::vector<DrawItem>& list, const VkPipeline (&pipes)[2],
-               const Buffer& viewBuffer, uint32_t width, uint32_t height, const glm::mat4* cameraWorld,
-               const VkDescriptorImageInfo* sceneDepth = nullptr) const;
+               VkPipeline backgroundPipe, const Buffer& viewBuffer, uint32_t width, uint32_t height,
+               const glm::mat4* cameraWorld, const VkDescriptorImageInfo* sceneDepth = nullptr) const;
+  void pushMaterialSet(VkCommandBuffer cmd, const Buffer& viewBuffer, size_t material,
+                       const VkDescriptorImageInfo& sceneDepth) const;
   void setLights(const Scene& scene);
   const Image& texture(int index, const Image& fallback) const {
     return index >= 0 ? textures[size_t(index)] : fallback;

@@ -30,6 +30,9 @@ struct GBufferPipelineDesc {
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;    ///< G-buffer variant, colour target 3
   VkFormat firstPersonFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 4 (the first-person mask)
+  /// background.vert/.frag instead: one full-screen triangle at the sky's depth, no vertex input,
+  /// depth test GREATER_OR_EQUAL without writes (only pixels still at the cleared 0 pass).
+  bool background = false;
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

@@ -76,7 +76,7 @@ bool GBufferPass::recordTransparent(VkCommandBuffer cmd, const TransparentTarget
   const VkDescriptorImageInfo depth{p.nearest, t.depth->view, t.depthLayout};
   const VkPipeline pipes[2] = {p.transparentPipeline, p.transparentPipeline};
   vkCmdBeginRendering(cmd, &ri);
-  p.drawAll(cmd, sorted, pipes, viewBuffer, w, h, nullptr, &depth);
+  p.drawAll(cmd, sorted, pipes, VK_NULL_HANDLE, viewBuffer, w, h, nullptr, &depth);
   vkCmdEndRendering(cmd);
 
   for (const Image* img : {t.color, t.fade}) {

@@ -114,6 +114,8 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
     mrTex.push_back(tex(m.metallicRoughnessTexture));
     normalTex.push_back(nt);
     emissiveTex.push_back(tex(m.emissiveTexture));
+    clearcoatTex.push_back(tex(m.clearcoatTexture));
+    clearcoatRoughTex.push_back(tex(m.clearcoatRoughnessTexture));
     // A transparent material is never alpha-tested (its coverage blends instead).
     transparentMaterial.push_back(m.transparent());
     masked.push_back(m.alphaMode == AlphaMode::Mask && !m.transparent());
@@ -150,6 +152,10 @@ void GBufferPass::Impl::setLights(const Scene& scene) {
     g.spot = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
   }
   viewTemplate.ambient = glm::vec4(scene.ambient, float(count));
+  if (hasEnvironment) {
+    viewTemplate.environment = glm::vec4(1.0f, environment.lastLod, 0.0f, 0.0f);
+    for (int i = 0; i < 9; ++i) viewTemplate.sh[i] = environment.sh[i];
+  }
 }
 
 }  // namespace luster::engine

@@ -24,7 +24,8 @@ using namespace gltf_detail;
 const std::vector<std::string>& supportedRequiredGltfExtensions() {
   static const std::vector<std::string> list = {"KHR_lights_punctual",        "KHR_mesh_quantization",
                                                 "KHR_texture_transform",      "KHR_materials_emissive_strength",
-                                                "KHR_draco_mesh_compression", "KHR_materials_transmission"};
+                                                "KHR_draco_mesh_compression", "KHR_materials_transmission",
+                                                "KHR_materials_clearcoat"};
   return list;
 }
 
