@@ -62,6 +62,24 @@ struct Selection {
   float w = 0.0f;
 };
 
+// A half footprint wins (pixel a's, ending at f0 + 1/2 with its surface left of it, or pixel a+1's,
+// beginning at f1 - 1/2 with its surface right of it): when that silhouette lies inside the output
+// pixel's footprint [x - 1/2, x + 1/2] and the surface across it is farther, the pixel is partly
+// that farther surface, as a box-filtered render sees it. The fetch then takes the texel across the
+// edge (the other texel of the pair (a, a+1): the background's own edge texel) by the share of the
+// pixel beyond the silhouette, and only in the pixel holding the silhouette (not the stretched
+// segment beside it: that blend is the ghost contour). A one-texel-wide surface (a rod: its other
+// side discontinuous too) is not spread, so it keeps its full contrast. w: the one-side weight.
+float silhouetteWeight(const Row& r, float x, bool isA, int a, float f0, float f1, float w) {
+  const int own = isA ? a : a + 1, side = isA ? -1 : 1;
+  const float dIn = r.d(own), dOwnSide = r.d(own + side), dAcross = r.d(own - side);
+  const float share = isA ? f0 + 0.5f - (x - 0.5f) : x + 0.5f - (f1 - 0.5f);  // the winner's share
+  const bool blend = dAcross < dIn && std::fabs(dOwnSide - dIn) < kStretchLimit && share < 1.0f;
+  // Pixel a keeps texel a (w = 0), pixel a+1 texel a+1 (w = 1; at source = a+1 exactly the share
+  // is 1, so the pair (a+1, a+2) is never blended).
+  return blend ? (isA ? 1.0f - share : share) : w;
+}
+
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
 // for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
 void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
@@ -103,6 +121,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
           out.hole = out.source < 0.0f || out.source > float(r.W - 1);
           // This end's own texel alone (no blend across the discontinuity): a, or a+1.
           sel.w = isA || out.source >= float(a + 1) ? 0.0f : 1.0f;
+          sel.w = silhouetteWeight(r, x, isA, a, f0, f1, sel.w);
           return;
         }
       }

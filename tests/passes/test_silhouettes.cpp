@@ -1,7 +1,8 @@
 // Silhouettes and thin geometry after reprojection, on the GPU and the CPU reference (GPU = CPU is
 // checked here too): no colour blended across a depth discontinuity (no ghost contour beside a
-// silhouette), thin rods keep their contrast, and disocclusions are filled with the background's
-// own texture. Synthetic fronto-parallel layers, so every expected value is known exactly.
+// silhouette) except by coverage inside the pixel that holds the silhouette, thin rods keep their
+// contrast, and disocclusions are filled with the background's own texture. Synthetic
+// fronto-parallel layers, so every expected value is known exactly.
 //
 // Tolerances:
 //   * "no ghost": a background pixel may exceed the background by at most one 8-bit quantisation
@@ -144,6 +145,44 @@ TEST_F(Silhouettes, BrightSquareLeavesNoGhostInTheBackground) {
     EXPECT_GT(inside, 1000u) << "the square must be reprojected";
     EXPECT_GT(checked, 4000u);
   }
+}
+
+TEST_F(Silhouettes, ExactBlendsTheSilhouettePixelByCoverage) {
+  // The bright square over the dark wall again. Against a box-filtered (anti-aliased) render the
+  // pixel that holds a silhouette is partly each surface: exact mode, when the pixel's centre is on
+  // the nearer surface, blends the wall's own edge texel in by the share of the pixel beyond the
+  // silhouette (the square's footprint ends half a texel past its last texel). Every other pixel
+  // keeps one surface (the test above: nothing > 1 px off the silhouette changes).
+  const int p = 30, q = 59, top = 6, bottom = 25;
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const bool square = int(x) >= p && int(x) <= q && int(y) >= top && int(y) <= bottom;
+    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.5f} : Texel{9.0f + 0.17f * float(y), 0.05f, 0.0f};
+  });
+  const Outputs r = runBoth(f, layeredSettings(DibrMode::Exact));
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t blended = 0;
+  for (int img = 0; img < 4; ++img) {
+    const int g = img % 2 == 0 ? +1 : -1;
+    const float background = img < 2 ? 0.05f : 0.0f, foreground = img < 2 ? 0.95f : 0.5f;
+    for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
+      for (uint32_t y = uint32_t(top); y <= uint32_t(bottom); ++y) {
+        const Span s = eyeSpan(p, q, r.d(uint32_t(p), y), g);
+        // Each silhouette: the pixel x holding it, the square's share of that pixel.
+        for (const bool left : {true, false}) {
+          const float e = left ? s.lo : s.hi;
+          const int x = int(std::floor(e + 0.5f));
+          const float share = left ? float(x) + 0.5f - e : e - (float(x) - 0.5f);
+          if (share < 0.5f + 1e-3f || share > 1.0f - 1e-3f) continue;  // centre off the square, or a tie
+          const float v = (*out)[size_t(y) * kW + size_t(x)][0];
+          // 1e-4: the share comes from the disparity map (fp32 rounding of d, a few ulps of 100 px).
+          EXPECT_NEAR(v, share * foreground + (1.0f - share) * background, 1e-4f)
+              << "image " << img << " row " << y << (left ? " left" : " right") << " edge, share " << share;
+          ++blended;
+        }
+      }
+    }
+  }
+  EXPECT_GT(blended, 50u) << "the rows' sub-pixel phases must put many silhouettes inside a pixel";
 }
 
 TEST_F(Silhouettes, ThinRodsKeepTheirContrastInExactMode) {

@@ -33,6 +33,24 @@ float luster_side_weight(float s) {
   return abs(d1 - d0) >= LUSTER_STRETCH_LIMIT_PX ? (t >= 0.5 ? 1.0 : 0.0) : t;
 }
 
+// A half footprint wins (kind 1: pixel a's, ending at f0 + 1/2 with its surface left of it; kind 2:
+// pixel a+1's, beginning at f1 - 1/2 with its surface right of it): when that silhouette lies inside
+// the output pixel's footprint [x - 1/2, x + 1/2] and the surface across it is farther, the pixel
+// is partly that farther surface, as a box-filtered render sees it. The fetch then takes the
+// texel across the edge (the other texel of the pair: the background's own edge texel) by the
+// share of the pixel beyond the silhouette, and only there: the pixel holding the silhouette, not
+// the stretched segment beside it (the ghost contour). A one-texel-wide surface (a rod: its other
+// side discontinuous too) is not spread, so it keeps its full contrast. w: the one-side weight.
+float luster_silhouette_weight(int g, float x, int kind, int a, float f0, float f1, float w) {
+  int own = kind == 1 ? a : a + 1, side = kind == 1 ? -1 : 1;
+  float dIn = luster_d(own), dOwnSide = luster_d(own + side), dAcross = luster_d(own - side);
+  float share = kind == 1 ? f0 + 0.5 - (x - 0.5) : x + 0.5 - (f1 - 0.5);  // the winner's share
+  bool blend = dAcross < dIn && abs(dOwnSide - dIn) < LUSTER_STRETCH_LIMIT_PX && share < 1.0;
+  // The pair is (a, a+1): kind 1 keeps texel a (w = 0), kind 2 texel a+1 (w = 1; at sigma = a+1
+  // exactly the share is 1, so the pair (a+1, a+2) is never blended).
+  return blend ? (kind == 1 ? 1.0 - share : share) : w;
+}
+
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
 // every lane runs the loop body until the slowest lane is done, so the body is kept to one load and
 // a few compares: no division, no nested loop.)
@@ -99,6 +117,7 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     // The segment kind tells the side with no load: a continuous segment blends its two texels; a
     // half footprint across a discontinuity fetches its own texel alone (a for 1, a+1 for 2).
     r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(a + 1) ? 0.0 : 1.0);
+    r.w = kind == 0 ? r.w : luster_silhouette_weight(g, x, kind, a, f0, f1, r.w);
     r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
     r.outOfRange = false;
     return r;
