@@ -1,6 +1,7 @@
 // luster-demo --headless: the walkthrough, offscreen, through engine::StereoRenderer.
 #include "options.h"
 
+#include "gbuffer/environment.h"
 #include "io/image_io.h"
 #include "scene/scene_description.h"
 
@@ -132,6 +133,14 @@ int runHeadless(const Options& o) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
   }
+  if (!o.environment.empty()) {
+    engine::setEnvironmentFile(scene, o.environment);
+    engine::EnvironmentImage check;  // refused before anything is written
+    if (!engine::loadEnvironmentFile(o.environment, check, error)) {
+      std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
+      return 1;
+    }
+  }
   const size_t warningCount = engine::printSceneWarnings("luster-demo", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
@@ -180,7 +189,7 @@ int runHeadless(const Options& o) {
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded =
           renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo, error);
-      rig->record(cmd, renderer->lastDepth());
+      rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
     });
     if (!recorded || wall < 0.0) {
       std::fprintf(stderr, "luster-demo: %s\n", error.empty() ? "the rig's first measurement failed." : error.c_str());
@@ -190,7 +199,7 @@ int runHeadless(const Options& o) {
   }
   for (int f = 0; f < o.frames && status == 0; ++f) {
     const bool last = f == o.frames - 1;
-    const float t = o.frames == 1 ? 0.0f : float(f) / float(o.frames - 1);
+    const float t = o.frames == 1 ? o.t : float(f) / float(o.frames - 1);
     const glm::mat4 world = path.at(t).world();
     engine::StereoSettings s = o.stereo;
     s.rig = rig->rig();
@@ -199,7 +208,7 @@ int runHeadless(const Options& o) {
     bool recorded = true;
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded = renderer->record(cmd, o.method, world, path.yfov, s, error);
-      if (recorded) rig->record(cmd, renderer->lastDepth());
+      if (recorded) rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
     });
     if (!recorded || wall < 0.0) {
       if (error.empty()) error = "the frame's submit failed.";
@@ -224,6 +233,12 @@ int runHeadless(const Options& o) {
     }
     FloatImage left, right;
     composite(layers, o.width, o.height, left, right);
+    // The HUD after the reprojection, at its own depth (demo/hud.h): never reprojected.
+    if (o.hud.enabled) {
+      const float shift = hudShiftPx(renderer->projection(path.yfov)[0][0], o.width, s.rig.interaxial,
+                                     s.rig.zeroParallaxDistance, o.hud.depth);
+      drawHudCrosshair(left, right, shift);
+    }
     char stem[64];
     std::snprintf(stem, sizeof(stem), "frame_%04d_", f);
     const std::string base = (fs::path(o.out) / stem).string();

@@ -16,6 +16,7 @@ const char* kHelp =
     "  --out DIR               output folder (default luster-out): per frame anaglyph + side-by-side PNG,\n"
     "                          last frame left/right PNG + EXR, frametimes.json, summary.txt\n"
     "  --scene FILE            .gltf, .glb or scene description .json (default: the built-in scene)\n"
+    "  --environment FILE      equirectangular .hdr/.exr lighting the scene (default: the procedural studio)\n"
     "  --size WxH              output size per eye (default 1280x720)\n"
     "  --dump DIR              write the last frame's inputs (depth, normal, diffuse, specular) and maps\n"
     "                          (w_c, w_e, w_a, w, wbar_L, wbar_R, hole_L, hole_R, w_g, w_z) as float EXR,\n"
@@ -40,7 +41,15 @@ const char* kHelp =
     "  --fade                  distance fade w_z from 4 x the zero-parallax distance (to 8 x)\n"
     "  --fade-distance Z       distance fade from Z scene units (to 2 Z); implies --fade\n"
     "  --exposure X            linear scale before tonemapping the PNGs (default 1)\n"
+    "  --t T                   headless --frames 1: the walkthrough time in [0,1] it renders (default 0)\n"
     "  --png-every N           per-frame PNGs only every N frames (default 1)\n"
+    "  --first-person on|off   the scene's held tool (first-person layer, performance path) with its own rig\n"
+    "                          (default on; the other methods and luster-bench never draw it)\n"
+    "  --fp-interaxial B       the first-person layer's eye separation, scene units (default 0.03)\n"
+    "  --fp-zero-parallax Z    its zero-parallax distance, scene units (default 0.5: the tool near the screen)\n"
+    "  --hud on|off            headless: a crosshair drawn into each eye after the reprojection (default on)\n"
+    "  --hud-depth Z           view distance the HUD appears at, scene units (default 1.5): each eye shifts it\n"
+    "                          by +-(f_px b / 2)(1/Z - 1/zero-parallax) px, never reprojected\n"
     "  --help                  this text\n"
     "Viewer options:\n"
     "  --view V                anaglyph (default) | sbs | tb | left | right | w_c | w_e | w_a | w | wbar_L | wbar_R\n"
@@ -111,9 +120,9 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (a == "--steps") o.stereo.searchSteps = uint32_t(n);
       if (a == "--supersample") o.stereo.supersample = uint32_t(n);
       if (a == "--png-every") o.pngEvery = n;
-    } else if (a == "--out" || a == "--scene" || a == "--dump") {
+    } else if (a == "--out" || a == "--scene" || a == "--dump" || a == "--environment") {
       if (!value()) return false;
-      (a == "--out" ? o.out : a == "--scene" ? o.scene : o.dump) = v;
+      (a == "--out" ? o.out : a == "--scene" ? o.scene : a == "--dump" ? o.dump : o.environment) = v;
     } else if (a == "--size") {
       if (!value()) return false;
       unsigned w = 0, h = 0;
@@ -199,8 +208,26 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
     } else if (a == "--fade-distance") {
       if (!number(o.stereo.rig.microdisparity.fadeDistance, 0.0f, 1e9f)) return false;
       o.stereo.rig.microdisparity.distanceFade = true;
+    } else if (a == "--first-person") {
+      if (!value()) return false;
+      if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0)
+        return error = "--first-person must be on or off, not '" + std::string(v) + "'.", false;
+      o.stereo.firstPerson = std::strcmp(v, "on") == 0;
+    } else if (a == "--fp-interaxial") {
+      if (!number(o.stereo.firstPersonRig.interaxial, 0.0f, 1e6f)) return false;
+    } else if (a == "--fp-zero-parallax") {
+      if (!number(o.stereo.firstPersonRig.zeroParallaxDistance, 1e-6f, 1e9f)) return false;
+    } else if (a == "--hud") {
+      if (!value()) return false;
+      if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0)
+        return error = "--hud must be on or off, not '" + std::string(v) + "'.", false;
+      o.hud.enabled = std::strcmp(v, "on") == 0;
+    } else if (a == "--hud-depth") {
+      if (!number(o.hud.depth, 1e-6f, 1e9f)) return false;
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
+    } else if (a == "--t") {
+      if (!number(o.t, 0.0f, 1.0f)) return false;
     } else if (a == "--view") {
       if (!value()) return false;
       static const char* const kViews[] = {"anaglyph", "sbs", "tb", "left", "right"};

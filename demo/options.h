@@ -1,6 +1,7 @@
 // luster-demo's command line.
 #pragma once
 
+#include "hud.h"
 #include "stereo/rig_controller.h"
 #include "stereo/stereo_renderer.h"
 #include "vk/device.h"
@@ -10,18 +11,22 @@
 namespace luster::demo {
 
 struct Options {
+  Options() { stereo.firstPerson = true; }  // the demo shows the held tool (luster-bench keeps it off)
   bool headless = false;
   int frames = 60;
   std::string out = "luster-out";
-  std::string scene;  ///< empty: the built-in default scene
+  std::string scene;        ///< empty: the built-in default scene
+  std::string environment;  ///< --environment FILE: an equirectangular .hdr/.exr instead of the scene's
   uint32_t width = 1280, height = 720;
   std::string dump;  ///< empty: no dump of the last frame
   engine::DevicePreference device = engine::DevicePreference::Auto;
   float exposure = 1.0f;
+  float t = 0.0f;  ///< --t: the walkthrough time of a --frames 1 run
   engine::Method method = engine::Method::Performance;
   engine::StereoSettings stereo;  ///< stereo.rig: the manual rig (and Auto's microdisparity settings)
   engine::RigOptions rig;         ///< --rig, --comfort-*: auto (default) or manual
   int pngEvery = 1;               ///< write the per-frame PNGs every N frames (the last frame always)
+  HudSettings hud;                ///< headless: the crosshair drawn into each eye after the reprojection
 
   // The interactive viewer (demo/viewer.cpp); ignored by --headless.
   int view = 0;            ///< engine::DisplayView: 0 anaglyph .. 4 right eye, 5 a debug map

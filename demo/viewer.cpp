@@ -240,7 +240,7 @@ bool Viewer::startRig(std::string& error) {
     bool ok = true;
     dev_->submitAndWait([&](VkCommandBuffer cmd) {
       ok = renderer_->record(cmd, engine::Method::OneViewGBuffer, world, path_.yfov, s_.stereo, error);
-      if (ok) rig_->record(cmd, renderer_->lastDepth());
+      if (ok) rig_->record(cmd, renderer_->lastDepth(), renderer_->lastFirstPersonMask());
     });
     if (!ok) return false;
     rig_->prime(renderer_->nearPlane(), hfov_);
@@ -319,6 +319,11 @@ void Viewer::setDisplayParams(const FramePlan& plan) {
   pp_.hasMaps = plan.wantMaps ? 1 : 0;
   pp_.exposure = s_.exposure;
   pp_.shiftScale = kMaxShiftPx * float(ss);
+  // The HUD crosshair per eye at --hud-depth (demo/hud.h), drawn by the display pass after the
+  // reprojection. (The ImGui panel is still drawn once, over the composed window.)
+  pp_.hud = o_.hud.enabled ? 1 : 0;
+  pp_.hudShift = hudShiftPx(renderer_->projection(path_.yfov)[0][0], o_.width, plan.st.rig.interaxial,
+                            plan.st.rig.zeroParallaxDistance, o_.hud.depth);
   uint32_t cw = 0, ch = 0;
   engine::canvasSize(s_.view, o_.width, o_.height, o_.width * ss, o_.height * ss, cw, ch);
   engine::letterbox(cw, ch, ext.width, ext.height, pp_);
@@ -339,7 +344,8 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   if (!renderer_->record(cmd, s_.method(), plan.cameraWorld, path_.yfov, plan.st, error_)) status_ = 1;
-  rig_->record(cmd, renderer_->lastDepth());  // this frame's depth sets the next frame's rig
+  rig_->record(cmd, renderer_->lastDepth(),
+               renderer_->lastFirstPersonMask());  // this frame's depth sets the next frame's rig
   if (maps.buffer)
     engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -511,6 +517,7 @@ int runViewer(const Options& o) {
   };
   std::vector<std::string> warnings;
   if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return fail(error);
+  if (!o.environment.empty()) engine::setEnvironmentFile(scene, o.environment);
   if (const size_t n = engine::printSceneWarnings("luster-demo", warnings); n > 0)
     std::printf("luster-demo: %s: %zu triangles, %zu loader warnings\n", scene.name.c_str(), scene.triangleCount(), n);
   if (!engine::Window::initGlfw(error)) return fail(error);

@@ -11,6 +11,9 @@
 //   roughness R8_UNORM             perceptual (glTF) roughness of the shading, for the glossiness
 //                                  term w_g of the passes (DispatchDesc::roughness); sky = 0;
 //                                  written only when record()'s writeRoughness is true
+//   first-person mask R8_UNORM     1 where a first-person instance (Instance::firstPerson) is the
+//                                  front-most surface, else 0 (DispatchDesc::firstPersonMask); written
+//                                  only by views with ViewParams::firstPerson, which also draw those instances
 // After record() every target is in SHADER_READ_ONLY_OPTIMAL (depth too), its writes visible
 // to compute and fragment sampled reads and to transfer reads.
 //
@@ -29,24 +32,32 @@
 
 namespace luster::engine {
 
+struct EnvironmentGpu;
+
 struct ViewParams {
   glm::mat4 view{1.0f};        ///< world to view (inverse of the camera's world matrix)
   glm::mat4 projection{1.0f};  ///< perspectiveReversedZ (or an eyeProjection of it)
   glm::vec3 shadingEye{0.0f};  ///< world position the specular layer is shaded from
+  /// Draw the first-person instances (placed by inverse(view)) and write the first-person mask.
+  /// false: they are not drawn and the mask target is not touched.
+  bool firstPerson = false;
 };
 
 /// The four targets of one view plus its small per-view uniform buffer. Reusable every frame.
 struct GBufferTargets {
   uint32_t width = 0, height = 0;
   Image depth, normal, diffuse, specular;
-  Image roughness;    ///< R8_UNORM perceptual roughness (kRoughnessFormat)
-  Buffer viewParams;  ///< LusterEngView, written by record() with vkCmdUpdateBuffer
+  Image roughness;        ///< R8_UNORM perceptual roughness (kRoughnessFormat)
+  Image firstPersonMask;  ///< R8_UNORM, 1 on first-person pixels (kFirstPersonMaskFormat); see ViewParams::firstPerson
+  Buffer viewParams;      ///< LusterEngView, written by record() with vkCmdUpdateBuffer
 };
 
 class GBufferPass {
  public:
   /// Uploads the scene's meshes (one merged vertex + index buffer), materials and textures
-  /// (with mipmaps) and builds the pipeline. Returns nullptr with `error` filled on failure.
+  /// (with mipmaps) and builds the pipeline; with Scene::environment enabled, also loads and
+  /// prefilters the environment (environment_gpu.h) for image-based lighting and the background.
+  /// Returns nullptr with `error` filled on failure (e.g. a bad environment file).
   static std::unique_ptr<GBufferPass> create(Device& device, const Scene& scene, std::string& error);
   ~GBufferPass();
   GBufferPass(const GBufferPass&) = delete;
@@ -58,7 +69,7 @@ class GBufferPass {
 
   /// Records the clears and all draws. Several records (one per view, own targets or the same
   /// ones) may go into one command buffer: each orders itself after the previous readers.
-  /// `writeRoughness` false: the lean variant, three colour targets; `targets.roughness` is not
+  /// `writeRoughness` false: the lean variant, no roughness store; `targets.roughness` is not
   /// touched (it keeps an earlier record's contents and layout, or stays undefined).
   void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params, bool writeRoughness = true);
 
@@ -92,11 +103,15 @@ class GBufferPass {
   bool recordTransparent(VkCommandBuffer cmd, const TransparentTarget& target, const Buffer& viewBuffer,
                          const ViewParams& params, std::string& error);
 
+  /// The scene's environment on the device (Scene::environment), nullptr when it has none.
+  const EnvironmentGpu* environment() const;
+
   VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
   static constexpr VkFormat kForwardFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat kRoughnessFormat = VK_FORMAT_R8_UNORM;
+  static constexpr VkFormat kFirstPersonMaskFormat = VK_FORMAT_R8_UNORM;
 
  private:
   GBufferPass() = default;

@@ -1,6 +1,8 @@
 // Luster engine: the G-buffer pass's graphics pipelines (see gbuffer_pipeline.h).
 #include "gbuffer/gbuffer_pipeline.h"
 
+#include "background.frag.spv.h"
+#include "background.vert.spv.h"
 #include "engine/engine_shared.h"
 #include "gbuffer.frag.spv.h"
 #include "gbuffer.vert.spv.h"
@@ -14,8 +16,10 @@ namespace luster::engine {
 VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& error) {
   VkDevice d = g.device;
   VkShaderModule modules[2] = {};
-  const uint32_t* code[2] = {luster_spv_gbuffer_vert, luster_spv_gbuffer_frag};
-  const size_t sizes[2] = {sizeof(luster_spv_gbuffer_vert), sizeof(luster_spv_gbuffer_frag)};
+  const uint32_t* code[2] = {g.background ? luster_spv_background_vert : luster_spv_gbuffer_vert,
+                             g.background ? luster_spv_background_frag : luster_spv_gbuffer_frag};
+  const size_t sizes[2] = {g.background ? sizeof(luster_spv_background_vert) : sizeof(luster_spv_gbuffer_vert),
+                           g.background ? sizeof(luster_spv_background_frag) : sizeof(luster_spv_gbuffer_frag)};
   for (int i = 0; i < 2; ++i) {
     VkShaderModuleCreateInfo mci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     mci.codeSize = sizes[i];
@@ -52,9 +56,9 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
       {4, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv1))},
   };
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = g.background ? 0 : 1;
   vi.pVertexBindingDescriptions = &vb;
-  vi.vertexAttributeDescriptionCount = 5;
+  vi.vertexAttributeDescriptionCount = g.background ? 0 : 5;
   vi.pVertexAttributeDescriptions = va;
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -68,13 +72,20 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = g.transparent ? VK_FALSE : VK_TRUE;
-  ds.depthWriteEnable = g.transparent ? VK_FALSE : VK_TRUE;
+  ds.depthWriteEnable = g.transparent || g.background ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed-Z: nearer is larger
-  VkPipelineColorBlendAttachmentState cb[4] = {};
+  VkPipelineColorBlendAttachmentState cb[5] = {};
   for (auto& a : cb) a.colorWriteMask = 0xF;
-  // The forward variant has one colour target; its shader's locations 1 to 3 are never written
+  // The forward variant has one colour target; its shader's locations 1 to 4 are never written
   // (the specialization constant returns before them).
-  const uint32_t colorCount = g.transparent ? 2u : g.forward ? 1u : (g.roughness ? 4u : 3u);
+  // The G-buffer variants (lean or not, and the background) share one attachment layout of five
+  // slots (normal, diffuse, specular, roughness, first-person mask: the shaders' locations 0 to 4).
+  // The lean variant only compiles out the roughness store, and record() passes a VK_NULL_HANDLE
+  // view for that slot (as for the mask of views without the first-person layer): no clear and no
+  // store for it, while the background pipeline (which writes all five locations) and every draw
+  // stay compatible with the one rendering instance. Dropping the slot instead would renumber the
+  // mask's location 4 (dynamic rendering maps location i to attachment i).
+  const uint32_t colorCount = g.transparent ? 2u : g.forward ? 1u : 5u;
   if (g.transparent) {
     // Premultiplied over on the eye's image: C = C_t + (1 - a) C; the second target (the specular
     // layer of the Layers form) only fades (the shader writes colour 0 there): S = (1 - a) S, so
@@ -99,7 +110,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dy.dynamicStateCount = 4;
   dy.pDynamicStates = dyn;
-  const VkFormat gbufferFormats[4] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat};
+  const VkFormat gbufferFormats[5] = {g.normalFormat, g.radianceFormat, g.radianceFormat, g.roughnessFormat,
+                                      g.firstPersonFormat};
   VkPipelineRenderingCreateInfo rci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rci.colorAttachmentCount = colorCount;
   rci.pColorAttachmentFormats = g.transparent ? transparentFormats : g.forward ? &g.forwardFormat : gbufferFormats;
@@ -125,8 +137,8 @@ VkPipeline createGBufferPipeline(const GBufferPipelineDesc& g, std::string& erro
   if (r != VK_SUCCESS) {
     error = std::string("vkCreateGraphicsPipelines failed for the G-buffer pass") + (g.forward ? " (forward)" : "") +
             (g.alphaTest ? " (alpha test)" : "") + (g.transparent ? " (transparent)" : "") +
-            (!g.forward && !g.transparent && !g.roughness ? " (no roughness)" : "") + " (VkResult " +
-            std::to_string(r) + ").";
+            (!g.forward && !g.transparent && !g.background && !g.roughness ? " (no roughness)" : "") +
+            (g.background ? " (background)" : "") + " (VkResult " + std::to_string(r) + ").";
     return VK_NULL_HANDLE;
   }
   return pipeline;
@@ -138,6 +150,7 @@ shader::LusterEngMaterial packMaterial(const Material& m, bool hasNormalMap) {
   g.factors = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, hasNormalMap ? 1.0f : 0.0f);
   // Opaque and BLEND draws never test alpha (their pipeline has no discard); the cutoff is kept.
   g.emissive = glm::vec4(m.emissiveFactor, m.alphaCutoff);
+  g.clearcoat = glm::vec4(m.clearcoatFactor, m.clearcoatRoughnessFactor, 0.0f, 0.0f);
   for (int s = 0; s < shader::LUSTER_ENG_SLOT_COUNT; ++s) {
     glm::vec3 r0, r1;
     m.uvTransform[s].rows(r0, r1);

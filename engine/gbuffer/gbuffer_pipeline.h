@@ -4,8 +4,9 @@
 // LUSTER_ENG_SPEC_FORWARD picks the G-buffer (normal, diffuse, specular, roughness colour targets) or the
 // forward variant (one colour target, diffuse + specular); LUSTER_ENG_SPEC_ALPHA_TEST adds the
 // alpha test of glTF MASK materials (a discard, so opaque draws keep a pipeline without one);
-// LUSTER_ENG_SPEC_ROUGHNESS drops the G-buffer's roughness target (three colour targets). Everything else (vertex
-// input, depth test, dynamic state, layout) is shared, so both rasterise the same fragments.
+// LUSTER_ENG_SPEC_ROUGHNESS drops the G-buffer's roughness store (the lean variant; the five colour
+// target slots stay, see createGBufferPipeline). Everything else (vertex input, depth test,
+// dynamic state, layout) is shared, so all rasterise the same fragments.
 #pragma once
 
 #include "engine/engine_shared.h"
@@ -29,8 +30,14 @@ struct GBufferPipelineDesc {
   VkFormat radianceFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour targets 1 and 2
   VkFormat forwardFormat = VK_FORMAT_UNDEFINED;   ///< forward variant, its only colour target
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
-  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 3
-  bool roughness = true;  ///< LUSTER_ENG_SPEC_ROUGHNESS: the G-buffer variant writes colour target 3 (else 3 targets)
+  VkFormat roughnessFormat = VK_FORMAT_UNDEFINED;    ///< G-buffer variant, colour target 3
+  VkFormat firstPersonFormat = VK_FORMAT_UNDEFINED;  ///< G-buffer variant, colour target 4 (the first-person mask)
+  /// background.vert/.frag instead: one full-screen triangle at the sky's depth, no vertex input,
+  /// depth test GREATER_OR_EQUAL without writes (only pixels still at the cleared 0 pass).
+  bool background = false;
+  /// LUSTER_ENG_SPEC_ROUGHNESS: the G-buffer variant stores colour target 3. false (the lean variant):
+  /// the store is compiled out; the target keeps its slot (record() gives it a VK_NULL_HANDLE view).
+  bool roughness = true;
 };
 
 /// The pipeline, or VK_NULL_HANDLE with `error` filled.

@@ -62,6 +62,9 @@ bool GBufferPass::Impl::uploadGeometry(const Scene& scene, std::string& error) {
     const float transmission = mat ? mat->transmission : 0.0f;
     const float blend = mat && mat->alphaMode == AlphaMode::Blend ? 1.0f : 0.0f;
     d.push.params = glm::vec4(float(d.material), det < 0.0f ? -1.0f : 1.0f, transmission, blend);
+    // The first-person flag rides in the w of the first normal column (params is full).
+    d.firstPerson = inst.firstPerson;
+    d.push.normal0.w = inst.firstPerson ? 1.0f : 0.0f;
     (d.transparent ? transparentDraws : draws).push_back(d);
   }
   // Opaque before masked (one pipeline switch; alpha-tested fragments come after the early-tested
@@ -111,6 +114,8 @@ bool GBufferPass::Impl::uploadMaterials(const Scene& scene, std::string& error) 
     mrTex.push_back(tex(m.metallicRoughnessTexture));
     normalTex.push_back(nt);
     emissiveTex.push_back(tex(m.emissiveTexture));
+    clearcoatTex.push_back(tex(m.clearcoatTexture));
+    clearcoatRoughTex.push_back(tex(m.clearcoatRoughnessTexture));
     // A transparent material is never alpha-tested (its coverage blends instead).
     transparentMaterial.push_back(m.transparent());
     masked.push_back(m.alphaMode == AlphaMode::Mask && !m.transparent());
@@ -147,6 +152,10 @@ void GBufferPass::Impl::setLights(const Scene& scene) {
     g.spot = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
   }
   viewTemplate.ambient = glm::vec4(scene.ambient, float(count));
+  if (hasEnvironment) {
+    viewTemplate.environment = glm::vec4(1.0f, environment.lastLod, 0.0f, 0.0f);
+    for (int i = 0; i < 9; ++i) viewTemplate.sh[i] = environment.sh[i];
+  }
 }
 
 }  // namespace luster::engine

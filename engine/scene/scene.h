@@ -52,8 +52,13 @@ struct Material {
   int metallicRoughnessTexture = -1;  ///< glTF packing: G = roughness, B = metallic
   int normalTexture = -1;             ///< tangent-space normal map
   int emissiveTexture = -1;           ///< sRGB, multiplies emissiveFactor
-  /// Per texture slot (baseColor, metallicRoughness, normal, emissive: TextureSlot order).
-  TextureTransform uvTransform[4];
+  /// KHR_materials_clearcoat: a second, dielectric (F0 0.04) GGX lobe over the material.
+  float clearcoatFactor = 0.0f;           ///< 0 = no coat
+  float clearcoatRoughnessFactor = 0.0f;  ///< perceptual roughness of the coat
+  int clearcoatTexture = -1;              ///< R multiplies clearcoatFactor
+  int clearcoatRoughnessTexture = -1;     ///< G multiplies clearcoatRoughnessFactor
+  /// Per texture slot (TextureSlot order).
+  TextureTransform uvTransform[6];
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;  ///< Mask only: alpha < cutoff is cut out
   /// KHR_materials_transmission's transmissionFactor in [0, 1] (its texture is not read). > 0: the
@@ -66,7 +71,14 @@ struct Material {
 };
 
 /// Index of a texture slot in Material::uvTransform.
-enum TextureSlot : int { kSlotBaseColor = 0, kSlotMetallicRoughness = 1, kSlotNormal = 2, kSlotEmissive = 3 };
+enum TextureSlot : int {
+  kSlotBaseColor = 0,
+  kSlotMetallicRoughness = 1,
+  kSlotNormal = 2,
+  kSlotEmissive = 3,
+  kSlotClearcoat = 4,
+  kSlotClearcoatRoughness = 5,
+};
 
 struct Vertex {
   glm::vec3 position{0.0f};
@@ -90,6 +102,9 @@ struct Instance {
   int mesh = 0;
   glm::mat4 transform{1.0f};
   bool flipWinding = false;
+  /// First-person geometry (a held tool): `transform` is object to CAMERA, not to world; drawn only
+  /// in views that ask for it (ViewParams::firstPerson), into the G-buffer's first-person mask too.
+  bool firstPerson = false;
 };
 
 /// KHR_lights_punctual, resolved to world space. Intensity in glTF units
@@ -119,6 +134,14 @@ struct Camera {
 inline constexpr float kNearPlaneOfDiagonal = 0.005f;
 /// The largest near plane (the fixed value of earlier versions), and that of a scene without extent.
 inline constexpr float kMaxNearPlane = 0.05f;
+/// Image-based lighting (engine/gbuffer/environment.h): an HDR environment that lights the scene
+/// (irradiance SH into the diffuse layer, GGX prefiltered radiance into the specular layer) and is
+/// drawn as the background. Off in a Scene built by hand; loadAnyScene turns it on unless a scene
+/// description says "environment": false.
+struct EnvironmentSettings {
+  bool enabled = false;
+  std::string file;  ///< equirectangular .hdr or .exr (2:1); empty = the procedural studio
+};
 
 struct Scene {
   std::string name;
@@ -129,7 +152,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Camera> cameras;
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  ///< world-space AABB of all instances
-  glm::vec3 ambient{0.03f};                    ///< small constant ambient radiance
+  glm::vec3 ambient{0.03f};                    ///< small constant ambient radiance (unused with an environment)
+  EnvironmentSettings environment;
 
   /// Recomputes boundsMin/boundsMax from the instances' mesh bounds.
   void updateBounds();

@@ -51,15 +51,17 @@ DepthRange measureDepthRange(const DepthSamples& s, float znear, uint32_t column
     const float fy = (float(y) + 0.5f) / float(s.rows);
     const bool centralRow = fy >= lo && fy <= hi;
     for (uint32_t x = 0; x < s.width; x += columnStride) {
+      const size_t i = size_t(y) * s.width + x;
+      if (i < s.excluded.size() && s.excluded[i]) continue;
       ++total;
-      const float q = s.depth[size_t(y) * s.width + x];
+      const float q = s.depth[i];
       if (!std::isfinite(q) || !(q > 0.0f)) continue;  // sky (0) or a non-finite depth (the far plane)
       all.push_back(q);
       const float fx = (float(x) + 0.5f) / float(s.width);
       if (centralRow && fx >= lo && fx <= hi) centre.push_back(q);
     }
   }
-  if (all.empty()) return r;
+  if (all.empty() || total == 0) return r;
   r.valid = true;
   r.skyFraction = float(total - all.size()) / float(total);
   const float qNear = quantile(all, 1.0f - kRangePercentile);

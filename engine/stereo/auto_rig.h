@@ -53,6 +53,10 @@ inline constexpr float kCentralRegion = 0.5f;
 struct DepthSamples {
   uint32_t width = 0, rows = 0;
   std::vector<float> depth;
+  /// Empty, or one byte per depth sample: nonzero leaves the sample out of the measurement (it
+  /// counts neither as geometry nor as sky). The first-person layer's pixels, which have a rig
+  /// of their own, are left out this way.
+  std::vector<uint8_t> excluded;
 };
 
 /// The frame's depth range from its samples (znear: the projection's near plane). Every

@@ -21,7 +21,9 @@ std::unique_ptr<RigController> RigController::create(Device& device, uint32_t ma
   c->state_.values = {manual.interaxial, manual.zeroParallaxDistance};
   c->buffer_ = createBuffer(device, VkDeviceSize(maxDepthWidth) * kProbeRows * sizeof(float),
                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  if (!c->buffer_.mapped) {
+  c->maskBuffer_ =
+      createBuffer(device, VkDeviceSize(maxDepthWidth) * kProbeRows, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  if (!c->buffer_.mapped || !c->maskBuffer_.mapped) {
     error = "creating the automatic rig's depth readback buffer failed";
     return nullptr;
   }
@@ -30,10 +32,12 @@ std::unique_ptr<RigController> RigController::create(Device& device, uint32_t ma
 
 RigController::~RigController() {
   if (device_ && buffer_.buffer) destroyBuffer(*device_, buffer_);
+  if (device_ && maskBuffer_.buffer) destroyBuffer(*device_, maskBuffer_);
 }
 
-void RigController::record(VkCommandBuffer cmd, const Image* depth) {
+void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask) {
   recorded_ = false;
+  maskRecorded_ = false;
   if (!depth || depth->width > maxWidth_ || depth->height == 0) return;
   const uint32_t rows = std::min(kProbeRows, depth->height);
   constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
@@ -55,6 +59,23 @@ void RigController::record(VkCommandBuffer cmd, const Image* depth) {
                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
   bufferBarrier(cmd, buffer_.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  if (firstPersonMask && firstPersonMask->width == depth->width && firstPersonMask->height == depth->height) {
+    // The same rows of the mask (one byte a pixel), so the measurement can leave the layer out.
+    for (uint32_t k = 0; k < rows; ++k) {
+      regions[k].bufferOffset = VkDeviceSize(k) * depth->width;
+      regions[k].imageSubresource.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+    }
+    imageBarrier(cmd, *firstPersonMask, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    vkCmdCopyImageToBuffer(cmd, firstPersonMask->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, maskBuffer_.buffer, rows,
+                           regions.data());
+    imageBarrier(cmd, *firstPersonMask, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE, kReaders,
+                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    bufferBarrier(cmd, maskBuffer_.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    maskRecorded_ = true;
+  }
   pending_.width = depth->width;
   pending_.rows = rows;
   recorded_ = true;
@@ -65,6 +86,13 @@ bool RigController::measure(float znear, float hfov) {
   recorded_ = false;
   pending_.depth.resize(size_t(pending_.width) * pending_.rows);
   std::memcpy(pending_.depth.data(), buffer_.mapped, pending_.depth.size() * sizeof(float));
+  pending_.excluded.clear();
+  if (maskRecorded_) {
+    // R8_UNORM: the passes' rule, a pixel is first person where the mask is >= 0.5 (byte >= 128).
+    const auto* bytes = static_cast<const uint8_t*>(maskBuffer_.mapped);
+    pending_.excluded.resize(pending_.depth.size());
+    for (size_t i = 0; i < pending_.excluded.size(); ++i) pending_.excluded[i] = bytes[i] >= 128 ? 1 : 0;
+  }
   const DepthRange range = measureDepthRange(pending_, znear);
   if (!range.valid) return false;
   state_.range = range;

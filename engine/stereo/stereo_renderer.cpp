@@ -29,6 +29,7 @@ struct StereoRenderer::Impl {
   uint32_t width = 0, height = 0;
   float znear = kMaxNearPlane;
   const Image* lastDepth = nullptr;
+  const Image* lastFirstPersonMask = nullptr;  ///< set with lastDepth when the frame used the layer
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
   GBufferTargets eyes[2];
@@ -78,6 +79,7 @@ struct StereoRenderer::Impl {
     cd.outputFormat = kLayerFormat;
     cd.roughnessFormat = GBufferPass::kRoughnessFormat;
     if (transparent) cd.depthOutputFormat = kEyeDepthFormat;
+    cd.firstPersonMaskFormat = GBufferPass::kFirstPersonMaskFormat;  // the first-person layer's mask
     cd.maxDisparityPx = kMaxDisparityPx;
     cd.onMessage = &Impl::onMessage;
     cd.messageUser = this;
@@ -301,6 +303,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
     if (method == Method::OneViewGBuffer) {
       m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye}, s.roughness || s.roughnessTarget);
       m.lastDepth = &m.centreTargets(1).depth;
+      m.lastFirstPersonMask = nullptr;
       return true;  // the layers keep what they held: only the raster is measured
     }
     if (s.form != OutputForm::StereoPair) {
@@ -319,6 +322,7 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
         return false;
     }
     m.lastDepth = &m.eyes[0].depth;
+    m.lastFirstPersonMask = nullptr;
     return true;
   }
   if (method == Method::PeerCryEngine || method == Method::PeerInsomniac16) {
@@ -326,14 +330,22 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
                       centreEye, s, error))
       return false;
     m.lastDepth = &m.centreTargets(1).depth;
+    m.lastFirstPersonMask = nullptr;
   } else if (method == Method::Performance || method == Method::Identity) {
     const bool identity = method == Method::Identity;
     const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
     GBufferTargets& t = m.centreTargets(ss);
-    m.gbuffer->record(cmd, t, {view, proj, centreEye}, s.roughness || s.roughnessTarget);
+    // The first-person layer: the held instances drawn into the G-buffer and its mask, their own rig.
+    const bool fp = s.firstPerson && !identity;
+    m.gbuffer->record(cmd, t, {view, proj, centreEye, fp}, s.roughness || s.roughnessTarget);
     m.lastDepth = &t.depth;
+    m.lastFirstPersonMask = fp ? &t.firstPersonMask : nullptr;
     DispatchDesc d = m.baseDesc(cmd, t, s.form, s.roughness);
     d.supersample = ss;
+    if (fp) {
+      d.firstPersonMask = ref(t.firstPersonMask);
+      d.firstPerson = s.firstPersonRig;
+    }
     for (int i = 0; i < 4; ++i) d.outputs[i] = ref(m.layers[i]);
     std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
     d.stereo = s.rig;
@@ -365,7 +377,10 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
       const glm::vec3 shading = method == Method::TwoViewPhysical ? eyePosition(cameraWorld, s.rig, eye) : centreEye;
       GBufferTargets& t = m.eyeTargets(e, s.supersample);
       m.gbuffer->record(cmd, t, {ev, ep, shading}, s.roughness || s.roughnessTarget);
-      if (e == 0) m.lastDepth = &t.depth;
+      if (e == 0) {
+        m.lastDepth = &t.depth;
+        m.lastFirstPersonMask = nullptr;
+      }
       // The eye's own layers, through the library with b = 0 (an Exact dispatch with d = 0 is the
       // identity through the same colour fetch as the performance path, so b = 0 compares equal);
       // for the microdisparity reference its only other effect is the eye's own w-bar warp.
@@ -458,6 +473,7 @@ glm::mat4 StereoRenderer::projection(float yfov) const {
 }
 float StereoRenderer::nearPlane() const { return impl_->znear; }
 const Image* StereoRenderer::lastDepth() const { return impl_->lastDepth; }
+const Image* StereoRenderer::lastFirstPersonMask() const { return impl_->lastFirstPersonMask; }
 luster::Context* StereoRenderer::passes() const { return impl_->passes; }
 const Image* StereoRenderer::eyeDepth(int eye) const { return impl_->transparent ? &impl_->eyeDepth[eye] : nullptr; }
 uint32_t StereoRenderer::width() const { return impl_->width; }

@@ -78,8 +78,14 @@ struct StereoSettings {
   bool roughness = false;
   /// The G-buffer writes its roughness target even when the passes do not read it (for a
   /// readback: luster-demo --dump, luster-gloss-study). Without it and without `roughness` the
-  /// G-buffer runs its lean variant (three colour targets).
+  /// G-buffer runs its lean variant (no roughness store).
   bool roughnessTarget = false;
+  /// The first-person layer (performance path only): draw the scene's first-person instances
+  /// (Instance::firstPerson, held by the camera) into the cyclopean G-buffer and its mask, and give
+  /// the passes DispatchDesc::firstPersonMask with `firstPersonRig`. false (the default, what
+  /// luster-bench uses): those instances are not drawn at all, the frame is exactly as without them.
+  bool firstPerson = false;
+  StereoParams firstPersonRig = DispatchDesc{}.firstPerson;
 };
 
 /// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.
@@ -117,6 +123,9 @@ class StereoRenderer {
   /// two-view methods: parallel eyes see the same view distance), for the automatic rig's
   /// measurement (RigController). SHADER_READ_ONLY_OPTIMAL after record(); null before a frame.
   const Image* lastDepth() const;
+  /// The first-person mask of the last frame when it used the layer (else null), for the
+  /// automatic rig to leave those pixels out. Same size and layout rules as lastDepth().
+  const Image* lastFirstPersonMask() const;
   /// Reads back the four layers as RGBA float (after the command buffer completed).
   bool readLayers(std::vector<float> out[4]);
   /// Reads the per-pass timestamps of the last frame that dispatched the library.

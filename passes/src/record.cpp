@@ -110,7 +110,7 @@ FramePlan planFrame(const DispatchDesc& d) {
   f.outTilesY = groups(f.ho, LUSTER_TILE);
   f.debug = d.debugMaps != VK_NULL_HANDLE ? 1u : 0u;
   f.copyFloor = d.mode == DibrMode::CopyFloor;
-  f.identity = !f.copyFloor && d.stereo.interaxial == 0.0f;
+  f.identity = !f.copyFloor && isIdentity(d);
   f.micro = d.specularMode == SpecularMode::Microdisparity && !f.copyFloor;
   f.weights = f.micro || f.debug;
   f.runPrepare = !f.copyFloor && (!f.identity || f.weights);
@@ -136,6 +136,7 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
+    if (hasFirstPerson(d)) vkCmdFillBuffer(cmd, c.buffer, c.firstPersonTiles.offset, c.firstPersonTiles.size, 0u);
   }
   if (f.runPrepare && d.stereo.microdisparity.constraintCount > 0) {
     float packed[kMaxConstraints * 4];
@@ -199,6 +200,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     p.buffer(LUSTER_BIND_PREPARE_STATS, c->statsBuffer, statsOffset, c->statsStride);
     p.buffer(LUSTER_BIND_PREPARE_CONSTRAINTS, c->buffer, c->constraints);
     p.buffer(LUSTER_BIND_PREPARE_DEBUG, debugBuffer, debugOffset, debugSize);
+    p.buffer(LUSTER_BIND_PREPARE_FP_TILES, c->buffer, c->firstPersonTiles);  // written only with the layer
     // Without a roughness input the binding repeats the depth view: the pipeline never reads it.
     const bool rough = f.weights && d.roughness.view != VK_NULL_HANDLE;
     if (rough)
@@ -206,8 +208,14 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     else
       p.sampled(LUSTER_BIND_PREPARE_ROUGHNESS, d.depth.view, d.depthLayout);
     const bool fade = f.weights && d.stereo.microdisparity.distanceFade;
+    // Without the first-person layer the mask binding repeats the depth view too (never read).
+    const bool fp = hasFirstPerson(d);
+    if (fp)
+      p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.firstPersonMask.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    else
+      p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.depth.view, d.depthLayout);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0]);
+                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0][fp ? 1 : 0]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
     vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);
@@ -229,8 +237,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     Push t;
     t.buffer(LUSTER_BIND_TILES_MINMAX, c->buffer, c->tileMinMax);
     t.buffer(LUSTER_BIND_TILES_RANGE, c->buffer, c->tileRange);
+    t.buffer(LUSTER_BIND_TILES_FP, c->buffer, c->firstPersonTiles);  // read only with the layer
     const LusterTilesParams tp{int(f.tilesX), int(f.tilesY), int(f.wi), 0};
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c->tiles);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hasFirstPerson(d) ? c->tilesFirstPerson : c->tiles);
     t.record(*c, cmd, c->tilesPipeLayout);
     vkCmdPushConstants(cmd, c->tilesPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(tp), &tp);
     vkCmdDispatch(cmd, groups(f.tilesX * f.tilesY, LUSTER_TILE_PASS_WG), 1, 1);

@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_vote : require
 
 #include "luster_shared.h"
 
@@ -13,12 +14,14 @@ layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
 layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
 layout(constant_id = LUSTER_SPEC_FADE) const uint LUSTER_FADE = 0;
+layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_NORMAL) uniform sampler2D luster_normal;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_ROUGHNESS) uniform sampler2D luster_roughness;
+layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_MASK) uniform sampler2D luster_fp_mask;
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DISP, std430) writeonly buffer Disp { float luster_disp[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_WEIGHT, std430) writeonly buffer Weight { float luster_weight[]; };
 // [0, n): ordered min per tile then per tile row; [n, 2n): ordered max. n = tiles + tile rows.
@@ -26,6 +29,7 @@ layout(set = 0, binding = LUSTER_BIND_PREPARE_TILES, std430) buffer Tiles { uint
 layout(set = 0, binding = LUSTER_BIND_PREPARE_STATS, std430) buffer Stats { uint luster_stats[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_CONSTRAINTS, std430) readonly buffer Constraints { vec4 luster_constraints[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_TILES, std430) buffer FpTiles { uint luster_fp_tiles[]; };
 
 #include "core/weights.glsl"
 
@@ -58,6 +62,7 @@ void main() {
   // Without statistics (LUSTER_STATS = 0) the counts and their atomics are compiled out.
   uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(clamped) : 0u;
   uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(nonFinite) : 0u;
+  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && subgroupAny(inside && luster_is_first_person(d));
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);
@@ -71,5 +76,6 @@ void main() {
     }
     if (LUSTER_STATS != 0u && nClamped != 0u) atomicAdd(luster_stats[LUSTER_STAT_CLAMPED], nClamped);
     if (LUSTER_STATS != 0u && nNonFinite != 0u) atomicAdd(luster_stats[LUSTER_STAT_NONFINITE], nNonFinite);
+    if (anyFirstPerson) atomicOr(luster_fp_tiles[tile], 1u);
   }
 }

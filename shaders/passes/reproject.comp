@@ -19,6 +19,7 @@ layout(constant_id = LUSTER_SPEC_MICRODISPARITY) const uint LUSTER_MICRO = 1;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_DEPTH_OUTPUT) const uint LUSTER_DEPTH_OUT = 0;
+layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
 
 layout(push_constant) uniform Push { LusterReprojectParams P; };

@@ -123,7 +123,7 @@ bool planRig(const Options& o, engine::Device& dev, engine::StereoRenderer& rend
     bool ok = true;
     const double wall = dev.submitAndWait([&](VkCommandBuffer cmd) {
       ok = renderer.record(cmd, engine::Method::OneViewGBuffer, path.at(t).world(), path.yfov, {}, error);
-      if (ok) rig->record(cmd, renderer.lastDepth());
+      if (ok) rig->record(cmd, renderer.lastDepth(), renderer.lastFirstPersonMask());
     });
     if (!ok || wall < 0.0) return false;
     const auto start = std::chrono::steady_clock::now();
@@ -153,6 +153,7 @@ bool run(const Options& o, Report& report, std::string& error) {
   engine::CameraPath path;
   std::vector<std::string> warnings;
   if (!engine::loadAnyScene(o.scene, scene, path, error, &warnings)) return false;
+  if (!o.environment.empty()) engine::setEnvironmentFile(scene, o.environment);
   const size_t warningCount = engine::printSceneWarnings("luster-bench", warnings);
   engine::DeviceOptions dopt;
   dopt.preference = o.device;
