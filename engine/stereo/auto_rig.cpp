@@ -104,10 +104,24 @@ RigValues RigSmoother::step(const DepthRange& range, float hfov, const ComfortBu
   if (!primed_) {
     primed_ = true;
     current_ = target;
+    previousQ_ = 1.0f / range.nearZ;
+    havePrevious_ = true;
+    approaching_ = false;
     return current_;
   }
   current_.zeroParallax = moveTowards(current_.zeroParallax, target.zeroParallax, rate, maxLogStep);
-  const float fit = fitInteraxial(range, current_.zeroParallax, hfov, budget);
+  // The rig is used a frame after its measurement, so on a steady approach every frame would be a
+  // little over the crossed budget. Two approaching measurements in a row are taken as a trend and
+  // continued one frame (linearly in 1/z, at most doubling it); a single jump is not extrapolated,
+  // so a step in depth still converges without overshoot.
+  const float q = 1.0f / range.nearZ;
+  const bool approach = havePrevious_ && q > previousQ_;
+  DepthRange fitRange = range;
+  if (approach && approaching_) fitRange.nearZ = 1.0f / std::min(2.0f * q, q + (q - previousQ_));
+  approaching_ = approach;
+  previousQ_ = q;
+  havePrevious_ = true;
+  const float fit = fitInteraxial(fitRange, current_.zeroParallax, hfov, budget);
   current_.interaxial = fit <= current_.interaxial ? fit : moveTowards(current_.interaxial, fit, rate, maxLogStep);
   return current_;
 }

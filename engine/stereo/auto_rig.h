@@ -100,14 +100,19 @@ class RigSmoother {
   /// The first call (after reset) takes the frame's solution as it is.
   RigValues step(const DepthRange& range, float hfov, const ComfortBudget& budget);
   /// Starts from `values` (e.g. the manual rig when switching to auto).
-  void start(const RigValues& values) { primed_ = true, current_ = values; }
-  void reset() { primed_ = false; }
+  void start(const RigValues& values) {
+    primed_ = true, current_ = values, havePrevious_ = false, approaching_ = false;
+  }
+  void reset() { primed_ = false, havePrevious_ = false, approaching_ = false; }
   bool primed() const { return primed_; }
   const RigValues& current() const { return current_; }
 
  private:
   bool primed_ = false;
   RigValues current_;
+  // The trend of the near end (1 / nearZ) over the last two measurements (see step()).
+  float previousQ_ = 0.0f;
+  bool havePrevious_ = false, approaching_ = false;
 };
 
 }  // namespace luster::engine

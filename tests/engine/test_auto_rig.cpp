@@ -141,6 +141,28 @@ TEST(AutoRig, LeavesTheFirstPersonLayerOutOfTheMeasurement) {
   EXPECT_FALSE(measureDepthRange(s, znear, 1).valid);
 }
 
+TEST(AutoRig, ASteadyApproachKeepsTheBudgetOnTheFrameTheRigIsUsedIn) {
+  // The rig measured on frame k is used on frame k + 1. Approaching steadily (1 / z_near growing by
+  // the same step each frame), the smoother continues the trend one frame, so the parallax of frame
+  // k + 1's own near end stays within the crossed budget (1e-3 % of the width: float rounding). The
+  // same approach without the trend (the fit for the measured frame alone) would exceed it.
+  const float hfov = 1.2f, W = 1000.0f, f = 0.5f * W / std::tan(0.5f * hfov);
+  const ComfortBudget budget;
+  RigSmoother sm;
+  auto rangeAt = [](int k) { return range(1.0f / (0.2f + 0.02f * float(k)), 3.0f, 8.0f); };
+  sm.step(rangeAt(0), hfov, budget);
+  sm.step(rangeAt(1), hfov, budget);
+  float withoutTrend = 0.0f;
+  for (int k = 2; k < 30; ++k) {
+    const RigValues used = sm.step(rangeAt(k), hfov, budget);  // measured on k, used on k + 1
+    const float crossed = parallaxPx(used, rangeAt(k + 1).nearZ, f) / W * 100.0f;
+    EXPECT_LE(crossed, budget.crossedPercent + 1e-3f) << "frame " << k + 1;
+    const RigValues plain{fitInteraxial(rangeAt(k), used.zeroParallax, hfov, budget), used.zeroParallax};
+    withoutTrend = std::max(withoutTrend, parallaxPx(plain, rangeAt(k + 1).nearZ, f) / W * 100.0f);
+  }
+  EXPECT_GT(withoutTrend, budget.crossedPercent + 0.01f) << "the approach must be steep enough to need the trend";
+}
+
 TEST(AutoRig, SmootherConvergesWithoutOvershootAndBoundedSteps) {
   const float hfov = 1.2f, W = 1000.0f, f = 0.5f * W / std::tan(0.5f * hfov);
   const ComfortBudget budget;
