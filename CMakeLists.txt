@@ -1,5 +1,16 @@
 cmake_minimum_required(VERSION 3.25)
-project(luster VERSION 0.1.0 LANGUAGES CXX)
+# One version number: the public header's LUSTER_VERSION_* (what version() returns) is also the
+# CMake package's version (luster-config-version.cmake), read from the header here.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/passes/include/luster/passes.h" _luster_version_lines
+     REGEX "^#define LUSTER_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "LUSTER_VERSION_${_part} ([0-9]+)" _match "${_luster_version_lines}")
+  if(NOT _match)
+    message(FATAL_ERROR "passes/include/luster/passes.h lacks #define LUSTER_VERSION_${_part} N")
+  endif()
+  set(_luster_version_${_part} ${CMAKE_MATCH_1})
+endforeach()
+project(luster VERSION ${_luster_version_MAJOR}.${_luster_version_MINOR}.${_luster_version_PATCH} LANGUAGES CXX)
 
 # Options default on only when Luster is the top-level project, so that an
 # engine doing add_subdirectory(luster) gets just luster::passes.

@@ -94,9 +94,11 @@
 #include <cstddef>
 #include <cstdint>
 
-/// Library version (semantic versioning: the major changes when this header breaks source compatibility).
+/// Library version (semantic versioning: the major changes when this header breaks source compatibility;
+/// the minor when it gains API, e.g. 0.3: per-eye depth outputs, the first-person layer, optional
+/// statistics). CMakeLists.txt reads these three lines as the package version.
 #define LUSTER_VERSION_MAJOR 0
-#define LUSTER_VERSION_MINOR 2
+#define LUSTER_VERSION_MINOR 3
 #define LUSTER_VERSION_PATCH 0
 
 namespace luster {
