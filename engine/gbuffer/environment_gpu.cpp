@@ -45,18 +45,8 @@ struct FilterPipeline {
         {shader::LUSTER_ENG_BIND_ENV_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
          nullptr},
         {shader::LUSTER_ENG_BIND_ENV_OUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
-    VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    dci.bindingCount = 2;
-    dci.pBindings = b;
-    const VkPushConstantRange pcr{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(LusterEngEnvFilterParams)};
-    VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    lci.setLayoutCount = 1;
-    lci.pSetLayouts = &setLayout;
-    lci.pushConstantRangeCount = 1;
-    lci.pPushConstantRanges = &pcr;
-    if (vkCreateDescriptorSetLayout(d, &dci, nullptr, &setLayout) != VK_SUCCESS ||
-        vkCreatePipelineLayout(d, &lci, nullptr, &layout) != VK_SUCCESS) {
+    if (!createPushDescriptorLayout(d, b, 2, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(LusterEngEnvFilterParams), setLayout,
+                                    layout)) {
       error = "Could not create the environment prefilter's pipeline layout.";
       return false;
     }

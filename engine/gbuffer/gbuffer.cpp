@@ -81,18 +81,8 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
       {shader::LUSTER_ENG_BIND_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
        nullptr},
   };
-  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  dci.bindingCount = shader::LUSTER_ENG_BINDING_COUNT;
-  dci.pBindings = b;
-  VkPushConstantRange pcr{vf, 0, sizeof(LusterEngDraw)};
-  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  lci.setLayoutCount = 1;
-  lci.pSetLayouts = &setLayout;
-  lci.pushConstantRangeCount = 1;
-  lci.pPushConstantRanges = &pcr;
-  if (vkCreateDescriptorSetLayout(d, &dci, nullptr, &setLayout) != VK_SUCCESS ||
-      vkCreatePipelineLayout(d, &lci, nullptr, &layout) != VK_SUCCESS) {
+  if (!createPushDescriptorLayout(d, b, shader::LUSTER_ENG_BINDING_COUNT, vf, sizeof(LusterEngDraw), setLayout,
+                                  layout)) {
     error = "Could not create the G-buffer pipeline layout.";
     return false;
   }

@@ -64,18 +64,8 @@ struct PeerReprojectPass::Impl {
 
   bool makeLayout(const VkDescriptorSetLayoutBinding* b, uint32_t n, VkDescriptorSetLayout& set,
                   VkPipelineLayout& layout) const {
-    VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-    dci.bindingCount = n;
-    dci.pBindings = b;
-    if (vkCreateDescriptorSetLayout(device->device(), &dci, nullptr, &set) != VK_SUCCESS) return false;
-    const VkPushConstantRange pc{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(LusterEngPeerParams)};
-    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pli.setLayoutCount = 1;
-    pli.pSetLayouts = &set;
-    pli.pushConstantRangeCount = 1;
-    pli.pPushConstantRanges = &pc;
-    return vkCreatePipelineLayout(device->device(), &pli, nullptr, &layout) == VK_SUCCESS;
+    return createPushDescriptorLayout(device->device(), b, n, VK_SHADER_STAGE_COMPUTE_BIT, sizeof(LusterEngPeerParams),
+                                      set, layout);
   }
 
   VkPipeline makePipeline(VkShaderModule module, VkPipelineLayout layout, const VkSpecializationInfo* spec) const {

@@ -116,5 +116,11 @@ bool uploadBuffer(Device& device, Buffer& dst, const void* data, size_t bytes);
 /// vkCmdPushDescriptorSetKHR of `device` (VK_KHR_push_descriptor, which Device::create enables),
 /// or nullptr with `error` filled.
 PFN_vkCmdPushDescriptorSetKHR loadPushDescriptorSet(Device& device, std::string& error);
+/// The one-set layout every engine pass uses: a push-descriptor set of `bindings` and one push-constant
+/// range of `pushBytes` bytes at offset 0 for `pushStages`. On failure returns false; what was made is
+/// left in `set` / `layout` for the caller's usual cleanup.
+bool createPushDescriptorLayout(VkDevice device, const VkDescriptorSetLayoutBinding* bindings, uint32_t count,
+                                VkShaderStageFlags pushStages, uint32_t pushBytes, VkDescriptorSetLayout& set,
+                                VkPipelineLayout& layout);
 
 }  // namespace luster::engine

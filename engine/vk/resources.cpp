@@ -313,4 +313,21 @@ PFN_vkCmdPushDescriptorSetKHR loadPushDescriptorSet(Device& device, std::string&
   return fn;
 }
 
+bool createPushDescriptorLayout(VkDevice device, const VkDescriptorSetLayoutBinding* bindings, uint32_t count,
+                                VkShaderStageFlags pushStages, uint32_t pushBytes, VkDescriptorSetLayout& set,
+                                VkPipelineLayout& layout) {
+  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dci.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  dci.bindingCount = count;
+  dci.pBindings = bindings;
+  if (vkCreateDescriptorSetLayout(device, &dci, nullptr, &set) != VK_SUCCESS) return false;
+  const VkPushConstantRange pcr{pushStages, 0, pushBytes};
+  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &set;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &pcr;
+  return vkCreatePipelineLayout(device, &lci, nullptr, &layout) == VK_SUCCESS;
+}
+
 }  // namespace luster::engine

@@ -117,6 +117,9 @@ bool planRig(const Options& o, engine::Device& device, engine::StereoRenderer& r
              Report& report, std::string& error);
 /// The rig of walkthrough frame f: o.rig with that frame's interaxial and zero-parallax distance.
 engine::StereoRig rigOfFrame(const Options& o, const Report& report, int f);
+/// `base` with frame f's rig (rigOfFrame), the debug-map buffer and the output form (Layers or StereoPair).
+engine::StereoSettings settingsOfFrame(const Options& o, const Report& report, int f, engine::StereoSettings base,
+                                       VkBuffer debug, bool layers);
 
 std::vector<MethodSpec> methodList(const Options& o);
 /// Appends the peer methods (role "peer", tools/bench/peers.cpp) to `list`.

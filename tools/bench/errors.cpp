@@ -106,12 +106,7 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
   auto render = [&](MethodResult& m, int frame, VkBuffer debug, bool layers) {
     const float t = o.frames == 1 ? 0.0f : float(frame) / float(o.frames - 1);
     const glm::mat4 world = path.at(t).world();
-    engine::StereoSettings s = m.spec.settings;
-    const engine::StereoRig rig = rigOfFrame(o, report, frame);
-    s.rig.interaxial = rig.interaxial;
-    s.rig.zeroParallaxDistance = rig.zeroParallaxDistance;
-    s.debugMaps = debug;
-    s.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
+    const engine::StereoSettings s = settingsOfFrame(o, report, frame, m.spec.settings, debug, layers);
     bool ok = true;
     const double wall = dev.submitAndWait(
         [&](VkCommandBuffer cmd) { ok = renderer.record(cmd, m.spec.method, world, path.yfov, s, error); });

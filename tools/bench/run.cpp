@@ -139,6 +139,16 @@ bool planRig(const Options& o, engine::Device& dev, engine::StereoRenderer& rend
   return true;
 }
 
+engine::StereoSettings settingsOfFrame(const Options& o, const Report& report, int f, engine::StereoSettings base,
+                                       VkBuffer debug, bool layers) {
+  const engine::StereoRig rig = rigOfFrame(o, report, f);
+  base.rig.interaxial = rig.interaxial;
+  base.rig.zeroParallaxDistance = rig.zeroParallaxDistance;
+  base.debugMaps = debug;
+  base.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
+  return base;
+}
+
 engine::StereoRig rigOfFrame(const Options& o, const Report& r, int f) {
   engine::StereoRig rig = o.rig;
   if (f >= 0 && size_t(f) < r.rigFrames.size()) {
@@ -178,12 +188,7 @@ bool run(const Options& o, Report& report, std::string& error) {
   // four layers so that diffuse and specular can be compared separately.
   if (!planRig(o, *dev, *renderer, path, report, error)) return false;
   auto render = [&](MethodResult& m, int frame, const glm::mat4& world, VkBuffer debug, bool layers) {
-    engine::StereoSettings s = m.spec.settings;
-    const engine::StereoRig rig = rigOfFrame(o, report, frame);
-    s.rig.interaxial = rig.interaxial;
-    s.rig.zeroParallaxDistance = rig.zeroParallaxDistance;
-    s.debugMaps = debug;
-    s.form = layers ? OutputForm::Layers : OutputForm::StereoPair;
+    const engine::StereoSettings s = settingsOfFrame(o, report, frame, m.spec.settings, debug, layers);
     bool ok = true;
     const double wall = dev->submitAndWait(
         [&](VkCommandBuffer cmd) { ok = renderer->record(cmd, m.spec.method, world, path.yfov, s, error); });
