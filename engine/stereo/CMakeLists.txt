@@ -3,6 +3,7 @@
 add_library(luster_stereo STATIC
   frame_runner.cpp
   stereo_renderer.cpp
+  stereo_renderer_methods.cpp
   auto_rig.cpp
   rig_controller.cpp
   peer_reproject.cpp
