@@ -23,7 +23,7 @@ if(LUSTER_BUILD_ENGINE)
     LIBS luster_pass_test_support
     LABELS gpu passes)
   luster_add_test(passes_hard_case_tests
-    SOURCES test_hard_cases.cpp
+    SOURCES test_hard_cases_inputs.cpp test_hard_cases_geometry.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
   luster_add_test(passes_gloss_fade_tests
