@@ -45,4 +45,30 @@ void drawHudCrosshair(engine::FloatImage& left, engine::FloatImage& right, float
   drawCrosshair(right, cx - shiftPx, cy);
 }
 
+bool framebufferToEye(const engine::shader::LusterEngPresentParams& pp, float fbX, float fbY, bool hudShifted, float& x,
+                      float& y) {
+  enum { Anaglyph = 0, SideBySide = 1, TopBottom = 2, Left = 3, Right = 4, Map = 5 };  // engine::DisplayView
+  x = (fbX - pp.offsetX) / pp.scale;
+  y = (fbY - pp.offsetY) / pp.scale;
+  const float w = float(pp.outW), h = float(pp.outH);
+  float canvasW = w, canvasH = h;
+  bool leftEye = pp.view != Right;
+  if (pp.view == SideBySide) {
+    canvasW = 2.0f * w;
+    leftEye = x < w;
+  } else if (pp.view == TopBottom) {
+    canvasH = 2.0f * h;
+    leftEye = y < h;
+  } else if (pp.view == Map) {
+    canvasW = float(pp.inW), canvasH = float(pp.inH);
+  }
+  const bool inside = x >= 0.0f && y >= 0.0f && x < canvasW && y < canvasH;
+  if (pp.view == SideBySide && !leftEye) x -= w;
+  if (pp.view == TopBottom && !leftEye) y -= h;
+  if (pp.view == Map) x *= w / canvasW, y *= h / canvasH;
+  const bool shifted = hudShifted && pp.view != Anaglyph && pp.view != Map;
+  if (shifted) x -= leftEye ? pp.hudShift : -pp.hudShift;
+  return inside;
+}
+
 }  // namespace luster::demo

@@ -1,11 +1,12 @@
-// The demo's HUD: a crosshair (and, in the viewer, the control panel) drawn into each eye AFTER the
-// reprojection, at a set depth, so it is never reprojected (no holes, no warp, no microdisparity):
+// The demo's HUD: a crosshair (and, in the viewer, the control panel's UI layer) drawn into each eye
+// AFTER the reprojection, at a set depth, so it is never reprojected (no holes, no warp, no microdisparity):
 // the way shipped stereo engines draw their UI. Its depth is a view distance: an element at
 // distance z_hud appears, like any point at that distance, shifted by
 //   +(f_px * b / 2) * (1/z_hud - 1/z_c) output px in the left eye and by the negative in the right
 // (the rig's b and z_c, f_px = m[0][0] * W / 2; luster/passes.h, "Stereo rig").
 #pragma once
 
+#include "engine/engine_shared.h"
 #include "io/image_io.h"
 
 #include <cstdint>
@@ -30,5 +31,15 @@ void drawCrosshair(engine::FloatImage& image, float cx, float cy, float arm = 12
 
 /// The crosshair in both eyes: at the image centre shifted by +-hudShiftPx.
 void drawHudCrosshair(engine::FloatImage& left, engine::FloatImage& right, float shiftPx);
+
+/// Where a framebuffer position (px, e.g. the cursor) lands in an eye: undoes the display pass's
+/// letterbox (`pp` offsetX/offsetY/scale) and layout (`pp.view`: the half of a side-by-side or
+/// top-bottom canvas it lies in; a map view's input-size canvas is scaled to the eye size). With
+/// `hudShifted` it also undoes that eye's HUD shift (+pp.hudShift left, -pp.hudShift right), giving
+/// the position in the UI layer that present.frag shows there; the anaglyph fuses both eyes' layers
+/// at the unshifted position, so it gets no shift. (x, y) are eye output px (continuous, pixel
+/// centres at +0.5); false when the position lies outside the canvas (x, y still set).
+bool framebufferToEye(const engine::shader::LusterEngPresentParams& pp, float fbX, float fbY, bool hudShifted, float& x,
+                      float& y);
 
 }  // namespace luster::demo

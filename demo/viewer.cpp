@@ -1,21 +1,17 @@
 // luster-demo viewer: the frame loop. Per frame, one command buffer holds the stereo frame
-// (StereoRenderer::record), the display pass, the UI and, when asked, the screenshot copy; the
-// window waits on the fence before presenting, so every read-back below sees finished work.
-#include "viewer.h"
+// (StereoRenderer::record), the UI layer (ui_layer.h), the display pass that composes both and,
+// when asked, the screenshot copy; the window waits on the fence before presenting, so every
+// read-back (viewer_plan.cpp) sees finished work.
+#include "viewer_loop.h"
 
 #include "io/image_io.h"
 #include "scene/scene_description.h"
-#include "window/window.h"
 
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 
 namespace luster::demo {
 namespace {
@@ -28,95 +24,6 @@ void onKey(GLFWwindow*, int key, int, int action, int mods) {
     handleKey(*gState, key, mods);
 }
 void onScroll(GLFWwindow*, double, double dy) { gScroll += dy; }
-
-struct Resources {
-  engine::Device* dev = nullptr;
-  engine::Buffer maps{}, probes{};
-  uint32_t mapsSs = 0;
-  ~Resources() {
-    if (maps.buffer) engine::destroyBuffer(*dev, maps);
-    if (probes.buffer) engine::destroyBuffer(*dev, probes);
-  }
-};
-
-/// The viewer state the command line asks for, before any key is pressed.
-void applyOptions(const Options& o, const engine::Scene& scene, const engine::CameraPath& path, ViewerState& s) {
-  s.view = engine::DisplayView(o.view);
-  s.mapPlane = o.mapPlane;
-  s.stereo = o.stereo;
-  s.rigAuto = o.rig.mode == engine::RigMode::Auto;
-  s.exposure = o.exposure;
-  s.ui = o.ui;
-  s.freeWalk = o.freeWalk;
-  s.paused = o.paused;
-  s.walkFrames = std::max(1, o.frames);
-  s.twoView = o.method != engine::Method::Performance;
-  s.highlight = o.method == engine::Method::TwoViewPhysical    ? Highlight::Physical
-                : o.method == engine::Method::TwoViewOnSurface ? Highlight::OnSurface
-                : o.method == engine::Method::Performance && o.stereo.specular == SpecularMode::OnSurface
-                    ? Highlight::OnSurface
-                    : Highlight::Microdisparity;
-  s.moveSpeed = std::max(0.5f, 0.15f * glm::length(scene.boundsMax - scene.boundsMin));
-  s.camera.lookFrom(path.at(0.0f).world());
-  s.constraintsPath = o.constraints.empty() ? defaultConstraintsPath(o.scene) : o.constraints;
-}
-
-/// Loads the constraints file when it exists. A refused file named on the command line is an
-/// error (false, `error` set); a refused default file is only reported.
-bool loadStartupConstraints(const Options& o, ViewerState& s, std::string& error) {
-  if (!std::filesystem::exists(s.constraintsPath)) return true;
-  std::vector<Anchor> loaded;
-  if (!loadConstraints(s.constraintsPath, loaded, error)) {
-    error = "refused " + error;
-    if (!o.constraints.empty()) return false;  // asked for explicitly: do not go on without it
-    s.say(error);
-    return true;
-  }
-  s.constraints.replace(loaded);
-  s.say("loaded " + std::to_string(loaded.size()) + " constraints from " + s.constraintsPath);
-  return true;
-}
-
-/// Dear ImGui on the window's render pass; returns the descriptor pool it allocates from.
-VkDescriptorPool initImGui(engine::Device& dev, engine::Window& window) {
-  // Our callbacks first, so that the GLFW backend chains them.
-  glfwSetKeyCallback(window.glfw(), onKey);
-  glfwSetScrollCallback(window.glfw(), onScroll);
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the binary
-  ImGui::StyleColorsDark();
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8};
-  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-  dpi.maxSets = 8;
-  dpi.poolSizeCount = 1;
-  dpi.pPoolSizes = &poolSize;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  vkCreateDescriptorPool(dev.device(), &dpi, nullptr, &pool);
-  ImGui_ImplGlfw_InitForVulkan(window.glfw(), true);
-  ImGui_ImplVulkan_InitInfo ii{};
-  ii.Instance = dev.instance();
-  ii.PhysicalDevice = dev.physicalDevice();
-  ii.Device = dev.device();
-  ii.QueueFamily = dev.queueFamily();
-  ii.Queue = dev.queue();
-  ii.DescriptorPool = pool;
-  ii.MinImageCount = window.minImageCount();
-  ii.ImageCount = std::max(window.imageCount(), window.minImageCount());
-  ii.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-  ImGui_ImplVulkan_Init(&ii, window.renderPass());
-  dev.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-  ImGui_ImplVulkan_DestroyFontUploadObjects();
-  return pool;
-}
-
-void shutdownImGui(engine::Device& dev, VkDescriptorPool pool) {
-  ImGui_ImplVulkan_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  vkDestroyDescriptorPool(dev.device(), pool, nullptr);
-}
 
 /// Writes the swapchain copy of the last frame as a PNG; false on a write error.
 bool writeScreenshot(const engine::Window& window, const std::string& file, ViewerState& s, std::string& error) {
@@ -131,70 +38,7 @@ bool writeScreenshot(const engine::Window& window, const std::string& file, View
   return true;
 }
 
-/// What one loop iteration decided before recording: camera, constraints, settings, the click.
-struct FramePlan {
-  glm::mat4 cameraWorld{1.0f}, proj{1.0f};
-  std::vector<luster::Constraint> active;  ///< st.rig.microdisparity points into it: never copy a plan
-  Probes probes;
-  engine::StereoSettings st;
-  uint32_t ss = 1;
-  bool perf = true, wantMaps = false;
-  bool pick = false;
-  float pickX = 0, pickY = 0;
-  FramePlan() = default;
-  FramePlan(const FramePlan&) = delete;
-  FramePlan& operator=(const FramePlan&) = delete;
-};
-
-/// The window, device and everything the frame loop keeps between frames.
-class Viewer {
- public:
-  Viewer(const Options& o, const engine::Scene& scene, const engine::CameraPath& path)
-      : o_(o), scene_(scene), path_(path) {}
-
-  /// State from the options, constraints file, device, renderer, window, display pass, ImGui.
-  bool start(std::string& error);
-  /// Frames until the window closes, Esc, --quit-after or an error.
-  void run();
-  /// Final checks and saves, the summary line, teardown. Returns the exit code.
-  int finish();
-
- private:
-  /// One loop iteration; false ends the loop.
-  bool frame();
-  void planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& plan);
-  void setDisplayParams(const FramePlan& plan);
-  /// Records and presents the frame. false: an error ends the loop. A skipped frame (swapchain
-  /// rebuilt) leaves `presentedOne` false; `lastFrame` and `shot` are decided once a frame began.
-  bool recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFrame, bool& shot);
-  void readProbeVisibility(const FramePlan& plan);
-  void selectOrPlaceAnchor(const FramePlan& plan);
-  void takeScreenshotIfAsked(bool shot);
-  bool startRig(std::string& error);
-  void applyRigSwitch();
-  void advanceWalkthroughAndAutomation(GLFWwindow* gw);
-
-  const Options& o_;
-  const engine::Scene& scene_;
-  const engine::CameraPath& path_;
-  std::string error_;
-  ViewerState s_;
-  std::unique_ptr<engine::Device> dev_;
-  std::unique_ptr<engine::StereoRenderer> renderer_;
-  std::unique_ptr<engine::RigController> rig_;
-  float hfov_ = 0;
-  std::unique_ptr<engine::Window> window_;
-  std::unique_ptr<engine::PresentPass> present_;
-  Resources res_;
-  VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
-  FrameStats stats_;
-  Visibility visibility_;
-  uint32_t presented_ = 0;
-  int status_ = 0, shotCount_ = 0;
-  MouseLook mouse_;
-  double lastTime_ = 0;
-  engine::PresentParams pp_;
-};
+}  // namespace
 
 bool Viewer::start(std::string& error) {
   gState = &s_;
@@ -224,109 +68,19 @@ bool Viewer::start(std::string& error) {
   res_.dev = dev_.get();
   res_.probes =
       engine::createBuffer(*dev_, (kMaxConstraints + 1) * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  imguiPool_ = initImGui(*dev_, *window_);
+  // Our callbacks first, so that ImGui's GLFW backend chains them.
+  glfwSetKeyCallback(window_->glfw(), onKey);
+  glfwSetScrollCallback(window_->glfw(), onScroll);
+  ui_ = UiLayer::create(*dev_, *window_, o_.width, o_.height, error);
+  if (!ui_) return false;
   lastTime_ = glfwGetTime();
   return true;
-}
-
-// The rig controller, primed on the first frame's view as luster-demo --headless does, so that
-// frame k of the viewer has the rig of headless frame k.
-bool Viewer::startRig(std::string& error) {
-  rig_ = engine::RigController::create(*dev_, o_.width * 2, o_.rig.mode, o_.rig.budget, o_.stereo.rig, error);
-  if (!rig_) return false;
-  hfov_ = engine::horizontalFov(path_.yfov, o_.width, o_.height);
-  if (o_.rig.mode == engine::RigMode::Auto) {
-    const glm::mat4 world = s_.freeWalk ? s_.camera.world() : path_.at(0.0f).world();
-    bool ok = true;
-    dev_->submitAndWait([&](VkCommandBuffer cmd) {
-      ok = renderer_->record(cmd, engine::Method::OneViewGBuffer, world, path_.yfov, s_.stereo, error);
-      if (ok) rig_->record(cmd, renderer_->lastDepth(), renderer_->lastFirstPersonMask());
-    });
-    if (!ok) return false;
-    rig_->prime(renderer_->nearPlane(), hfov_);
-  }
-  s_.rig = rig_->state();
-  return true;
-}
-
-// The panel's or R's auto/manual switch; manual starts from the values auto had (no jump).
-void Viewer::applyRigSwitch() {
-  const engine::RigMode want = s_.rigAuto ? engine::RigMode::Auto : engine::RigMode::Manual;
-  if (want != rig_->state().mode) {
-    rig_->setMode(want);
-    if (want == engine::RigMode::Manual) {
-      s_.stereo.rig.interaxial = rig_->state().values.interaxial;
-      s_.stereo.rig.zeroParallaxDistance = rig_->state().values.zeroParallax;
-    }
-  }
-  if (want == engine::RigMode::Manual) rig_->setManual(s_.stereo.rig);
-  s_.rig = rig_->state();
 }
 
 void Viewer::run() {
   while (!glfwWindowShouldClose(window_->glfw()) && !s_.quit && status_ == 0) {
     if (!frame()) break;
   }
-}
-
-void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, FramePlan& plan) {
-  plan.ss = s_.stereo.supersample;
-  const glm::mat4 walkPose =
-      path_.at(s_.walkFrames == 1 ? 0.0f : float(s_.walkFrame) / float(s_.walkFrames - 1)).world();
-  walkWithKeysAndMouse(gw, io.WantCaptureKeyboard, io.WantCaptureMouse, walkPose, dt, s_, mouse_);
-  plan.cameraWorld = s_.freeWalk ? s_.camera.world() : walkPose;
-  plan.proj = renderer_->projection(path_.yfov);
-  if (gScroll != 0.0 && !io.WantCaptureMouse) s_.constraints.changeStrength(float(gScroll) * 0.25f);
-  gScroll = 0.0;
-
-  constraintsOnScreen(s_.constraints, visibility_, plan.cameraWorld, plan.proj, o_, plan.active, plan.probes);
-  stats_.activeConstraints = plan.active.size();
-  plan.perf = !s_.twoView;
-  plan.st = s_.stereo;
-  applyRigSwitch();
-  plan.st.rig.interaxial = s_.rig.values.interaxial;
-  plan.st.rig.zeroParallaxDistance = s_.rig.values.zeroParallax;
-  plan.st.specular = s_.highlight == Highlight::OnSurface ? SpecularMode::OnSurface : SpecularMode::Microdisparity;
-  plan.st.rig.microdisparity.constraints = plan.active.data();
-  plan.st.rig.microdisparity.constraintCount = uint32_t(plan.active.size());
-  plan.wantMaps = s_.view == engine::DisplayView::Map && plan.perf;
-  if (plan.wantMaps && res_.mapsSs != plan.ss) {  // the planes are at the supersampled input size
-    vkDeviceWaitIdle(dev_->device());
-    if (res_.maps.buffer) engine::destroyBuffer(*dev_, res_.maps);
-    res_.maps = engine::createBuffer(*dev_, debugMapsSize(o_.width * plan.ss, o_.height * plan.ss),
-                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
-    res_.mapsSs = plan.ss;
-  }
-  const engine::Image* layers[4] = {&renderer_->layer(0), &renderer_->layer(1), &renderer_->layer(2),
-                                    &renderer_->layer(3)};
-  present_->setInputs(layers, res_.maps.buffer, res_.maps.size);
-  plan.st.debugMaps = plan.wantMaps ? res_.maps.buffer : VK_NULL_HANDLE;
-
-  setDisplayParams(plan);
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.WantCaptureMouse)
-    plan.pick = cursorToOutput(gw, pp_, s_.view, plan.ss, plan.pickX, plan.pickY);
-  if (int(presented_) == o_.clickAt && o_.clickX < float(o_.width) && o_.clickY < float(o_.height))
-    plan.pick = true, plan.pickX = o_.clickX, plan.pickY = o_.clickY;
-}
-
-void Viewer::setDisplayParams(const FramePlan& plan) {
-  const uint32_t ss = plan.ss;
-  const VkExtent2D ext = window_->extent();
-  pp_.view = int(s_.view);
-  pp_.plane = int(kMapPlanes[s_.mapPlane % kMapCount]);
-  pp_.outW = int(o_.width), pp_.outH = int(o_.height);
-  pp_.inW = int(o_.width * ss), pp_.inH = int(o_.height * ss);
-  pp_.hasMaps = plan.wantMaps ? 1 : 0;
-  pp_.exposure = s_.exposure;
-  pp_.shiftScale = kMaxShiftPx * float(ss);
-  // The HUD crosshair per eye at --hud-depth (demo/hud.h), drawn by the display pass after the
-  // reprojection. (The ImGui panel is still drawn once, over the composed window.)
-  pp_.hud = o_.hud.enabled ? 1 : 0;
-  pp_.hudShift = hudShiftPx(renderer_->projection(path_.yfov)[0][0], o_.width, plan.st.rig.interaxial,
-                            plan.st.rig.zeroParallaxDistance, o_.hud.depth);
-  uint32_t cw = 0, ch = 0;
-  engine::canvasSize(s_.view, o_.width, o_.height, o_.width * ss, o_.height * ss, cw, ch);
-  engine::letterbox(cw, ch, ext.width, ext.height, pp_);
 }
 
 bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFrame, bool& shot) {
@@ -353,9 +107,10 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
   // Depth probes at the anchors' pixels (performance path: the cyclopean depth of this frame).
   if (plan.perf && !plan.probes.empty())
     recordDepthProbes(cmd, renderer_->cyclopean(plan.ss).depth, plan.probes, plan.ss, res_.probes);
+  // The panel into the UI layer (eye px), then the display pass composites it into each eye.
+  ui_->record(cmd, s_.ui);
   window_->beginRenderPass(cmd, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
   present_->record(cmd, window_->extent(), pp_);
-  if (s_.ui) ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
   vkCmdEndRenderPass(cmd);
   if (shot) window_->recordScreenshotCopy(cmd);
   const double ms = window_->endFrame(error_);
@@ -368,53 +123,6 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
   stats_.frameMs = presented_ == 1 ? ms : 0.9 * stats_.frameMs + 0.1 * ms;
   stats_.havePasses = renderer_->passTimes(stats_.passes);
   return true;
-}
-
-void Viewer::readProbeVisibility(const FramePlan& plan) {
-  if (!(plan.perf && !plan.probes.empty())) {
-    visibility_.clear();
-    return;
-  }
-  const auto& anchors = s_.constraints.anchors();
-  visibility_.assign(anchors.size(), {glm::vec3(NAN), true});
-  const float* d = static_cast<const float*>(res_.probes.mapped);
-  for (size_t k = 0; k < plan.probes.size(); ++k) {
-    const size_t i = size_t(plan.probes[k].first);
-    visibility_[i] = {anchors[i].position, anchorVisible(plan.probes[k].second, d[k], renderer_->nearPlane())};
-  }
-}
-
-void Viewer::selectOrPlaceAnchor(const FramePlan& plan) {
-  // Select an anchor near the click; otherwise read the cyclopean depth and place one there.
-  int nearest = -1;
-  for (const auto& [i, p] : plan.probes)
-    if (std::hypot(p.x - plan.pickX, p.y - plan.pickY) < 10.0f) nearest = i;
-  if (nearest >= 0) {
-    s_.constraints.select(nearest);
-    return;
-  }
-  const uint32_t ss = plan.ss;
-  if (!plan.perf) {  // the references keep no cyclopean G-buffer: render one for the pick
-    engine::StereoSettings ps = plan.st;
-    ps.debugMaps = VK_NULL_HANDLE;
-    dev_->submitAndWait([&](VkCommandBuffer c) {
-      renderer_->record(c, engine::Method::Performance, plan.cameraWorld, path_.yfov, ps, error_);
-    });
-  }
-  engine::Image& depth = renderer_->cyclopean(ss).depth;
-  std::vector<uint8_t> bytes;
-  const uint32_t px = std::min(uint32_t(plan.pickX * float(ss)), depth.width - 1);
-  const uint32_t py = std::min(uint32_t(plan.pickY * float(ss)), depth.height - 1);
-  if (!engine::readbackImage(*dev_, depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes)) return;
-  float z = 0;
-  std::memcpy(&z, &bytes[(size_t(py) * depth.width + px) * 4], 4);
-  const float ox = (float(px) + 0.5f) / float(ss), oy = (float(py) + 0.5f) / float(ss);
-  if (!(z > 0.0f)) {
-    s_.say("no surface under the cursor (sky)");
-  } else if (!s_.constraints.add(
-                 {unprojectPixel(ox, oy, z, plan.cameraWorld, plan.proj, o_.width, o_.height), 1.0f, 1e-3f})) {
-    s_.say("at most 256 constraints");
-  }
 }
 
 void Viewer::takeScreenshotIfAsked(bool shot) {
@@ -430,32 +138,22 @@ void Viewer::takeScreenshotIfAsked(bool shot) {
   }
 }
 
-void Viewer::advanceWalkthroughAndAutomation(GLFWwindow* gw) {
-  if (!s_.freeWalk && (!s_.paused || s_.stepOnce)) s_.walkFrame = (s_.walkFrame + 1) % s_.walkFrames;
-  s_.stepOnce = false;
-  if (o_.viewCycle > 0 && presented_ % uint32_t(o_.viewCycle) == 0) nextViewInCycle(s_);
-  if (o_.rigToggleAt >= 0 && presented_ == uint32_t(o_.rigToggleAt) + 1) s_.rigAuto = !s_.rigAuto;
-  if (o_.resizeAt >= 0 && presented_ == uint32_t(o_.resizeAt) + 1)
-    glfwSetWindowSize(gw, int(o_.resizeWidth), int(o_.resizeHeight));
-}
-
 bool Viewer::frame() {
   glfwPollEvents();
   const double now = glfwGetTime();
   const float dt = float(std::min(0.1, now - lastTime_));
   stats_.loopMs = 0.9 * stats_.loopMs + 0.1 * (now - lastTime_) * 1000.0;
   lastTime_ = now;
-  ImGui_ImplVulkan_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
+  ui_->newFrame(pp_);  // the cursor against the frame on screen (pp_ is still its parameters)
   const ImGuiIO& io = ImGui::GetIO();
   GLFWwindow* gw = window_->glfw();
 
   FramePlan plan;
-  planFrame(gw, io, dt, plan);
+  planFrame(gw, io, dt, gScroll, plan);
+  gScroll = 0.0;
   if (s_.ui) {
     drawPanel(s_, stats_, dev_->name());
-    drawAnchorMarkers(s_, plan.probes, plan.active, pp_, plan.ss);
+    drawAnchorMarkers(s_, plan.probes, plan.active);
   }
   ImGui::Render();
 
@@ -487,7 +185,7 @@ int Viewer::finish() {
       status_ = 1;
   }
   vkDeviceWaitIdle(dev_->device());
-  shutdownImGui(*dev_, imguiPool_);
+  ui_.reset();  // ImGui's GLFW backend gives the window its callbacks back: before the window goes
   const VkExtent2D ext = window_->extent();
   std::printf("luster-demo: presented %u frames, %u swapchain recreations, final window %ux%u\n", presented_,
               window_->recreations(), ext.width, ext.height);
@@ -504,8 +202,6 @@ int Viewer::finish() {
   }
   return status_;
 }
-
-}  // namespace
 
 int runViewer(const Options& o) {
   std::string error;

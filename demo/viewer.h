@@ -1,5 +1,6 @@
-// luster-demo's interactive viewer: the state shared by the frame loop (viewer.cpp), the
-// control panel / keyboard / walking (viewer_ui.cpp) and the constraints on screen (viewer_anchors.cpp).
+// luster-demo's interactive viewer: the state shared by the frame loop (viewer.cpp, viewer_plan.cpp,
+// viewer_loop.h), the control panel / keyboard / walking (viewer_ui.cpp) and the constraints on
+// screen (viewer_anchors.cpp).
 #pragma once
 
 #include "constraints.h"
@@ -80,18 +81,18 @@ using Visibility = std::vector<std::pair<glm::vec3, bool>>;
 using Probes = std::vector<std::pair<int, ProjectedAnchor>>;  ///< anchor index, where it projects
 
 /// Window cursor to output pixel of the cyclopean view (eye views are taken as cyclopean: the
-/// click lands within the disparity of the intended point, which the depth read-back absorbs).
-bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss, float& x,
-                    float& y);
+/// click lands within the disparity of the intended point, which the depth read-back absorbs);
+/// `pp` the display parameters of the frame on screen. False outside the canvas.
+bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, float& x, float& y);
 /// The anchors on screen become this frame's constraints (occlusion from the last frame's probes:
 /// one frame late while the camera moves, exact when it stands still); each gets a depth probe.
 void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility, const glm::mat4& cameraWorld,
                          const glm::mat4& proj, const Options& o, std::vector<luster::Constraint>& active,
                          Probes& probes);
 /// Rings (falloff radius) and dots at the anchors: yellow selected, white active, grey hidden
-/// (between ImGui::NewFrame and ImGui::Render).
-void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active,
-                       const engine::PresentParams& pp, uint32_t ss);
+/// (between ImGui::NewFrame and ImGui::Render). Drawn in the UI layer (eye output px), so each eye
+/// shows them at the HUD depth like the panel.
+void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active);
 /// Copies the cyclopean depth at each probe's pixel into `buffer` (one float each), host-visible
 /// once the frame's fence has signalled.
 void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss,

@@ -2,6 +2,8 @@
 // the depth probes that decide their visibility, the click that places them, the file keys.
 #include "viewer.h"
 
+#include "hud.h"
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -10,31 +12,14 @@
 
 namespace luster::demo {
 
-bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss, float& x,
-                    float& y) {
+bool cursorToOutput(GLFWwindow* w, const engine::PresentParams& pp, float& x, float& y) {
   double cx = 0, cy = 0;
   int ww = 1, wh = 1, fw = 1, fh = 1;
   glfwGetCursorPos(w, &cx, &cy);
   glfwGetWindowSize(w, &ww, &wh);
   glfwGetFramebufferSize(w, &fw, &fh);
-  x = (float(cx) * float(fw) / float(ww) - pp.offsetX) / pp.scale;
-  y = (float(cy) * float(fh) / float(wh) - pp.offsetY) / pp.scale;
-  if (view == engine::DisplayView::SideBySide && x >= float(pp.outW)) x -= float(pp.outW);
-  if (view == engine::DisplayView::TopBottom && y >= float(pp.outH)) y -= float(pp.outH);
-  if (view == engine::DisplayView::Map) x /= float(ss), y /= float(ss);
-  return x >= 0 && y >= 0 && x < float(pp.outW) && y < float(pp.outH);
+  return framebufferToEye(pp, float(cx) * float(fw) / float(ww), float(cy) * float(fh) / float(wh), false, x, y);
 }
-
-namespace {
-
-/// Output pixel to window (for drawing the anchor markers); the left/top copy of a stereo layout.
-ImVec2 outputToWindow(const engine::PresentParams& pp, engine::DisplayView view, uint32_t ss, float x, float y,
-                      float dx, float dy) {
-  if (view == engine::DisplayView::Map) x *= float(ss), y *= float(ss);
-  return ImVec2(pp.offsetX + (x + dx) * pp.scale, pp.offsetY + (y + dy) * pp.scale);
-}
-
-}  // namespace
 
 void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility, const glm::mat4& cameraWorld,
                          const glm::mat4& proj, const Options& o, std::vector<luster::Constraint>& active,
@@ -49,8 +34,7 @@ void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility,
   }
 }
 
-void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active,
-                       const engine::PresentParams& pp, uint32_t ss) {
+void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active) {
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const auto& anchors = s.constraints.anchors();
   for (const auto& [i, probe] : probes) {
@@ -60,16 +44,9 @@ void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::ve
     const ImU32 col = i == s.constraints.selected() ? IM_COL32(255, 220, 0, 255)
                       : on                          ? IM_COL32(255, 255, 255, 220)
                                                     : IM_COL32(120, 120, 120, 200);
-    const float radius = 1.0f / std::sqrt(anchors[size_t(i)].falloff) * pp.scale *
-                         (s.view == engine::DisplayView::Map ? float(ss) : 1.0f);
-    const bool two = s.view == engine::DisplayView::SideBySide || s.view == engine::DisplayView::TopBottom;
-    for (int k = 0; k < (two ? 2 : 1); ++k) {
-      const ImVec2 c = outputToWindow(pp, s.view, ss, p.x, p.y,
-                                      s.view == engine::DisplayView::SideBySide ? float(k * pp.outW) : 0.0f,
-                                      s.view == engine::DisplayView::TopBottom ? float(k * pp.outH) : 0.0f);
-      dl->AddCircle(c, radius, col, 32, 1.5f);
-      dl->AddCircleFilled(c, 3.0f, col);
-    }
+    const float radius = 1.0f / std::sqrt(anchors[size_t(i)].falloff);  // output px, as the UI layer's
+    dl->AddCircle(ImVec2(p.x, p.y), radius, col, 32, 1.5f);
+    dl->AddCircleFilled(ImVec2(p.x, p.y), 3.0f, col);
   }
 }
 

@@ -20,6 +20,7 @@ struct PresentPass::Impl {
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkSampler sampler = VK_NULL_HANDLE;
+  VkSampler uiSampler = VK_NULL_HANDLE;  // bilinear, transparent black outside the UI layer
   Buffer dummy{};  // bound when there are no debug maps, so the set is always complete
 };
 
@@ -29,18 +30,19 @@ std::unique_ptr<PresentPass> PresentPass::create(Device& device, VkRenderPass re
   Impl& m = *p->impl_;
   m.device = &device;
   VkDevice d = device.device();
-  VkDescriptorSetLayoutBinding b[5]{};
-  for (uint32_t i = 0; i < 5; ++i) {
+  // 0-3 the layers, 4 the debug maps, 5 the UI layer.
+  VkDescriptorSetLayoutBinding b[6]{};
+  for (uint32_t i = 0; i < 6; ++i) {
     b[i].binding = i;
-    b[i].descriptorType = i < 4 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    b[i].descriptorType = i != 4 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     b[i].descriptorCount = 1;
     b[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
   }
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = 5;
+  dci.bindingCount = 6;
   dci.pBindings = b;
   VkPushConstantRange pc{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(PresentParams)};
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 5},
                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 1;
@@ -49,9 +51,15 @@ std::unique_ptr<PresentPass> PresentPass::create(Device& device, VkRenderPass re
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;  // texelFetch only: no filtering wanted
   sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  // The UI layer is sampled at a sub-pixel HUD shift: bilinear moves it by exactly that amount.
+  VkSamplerCreateInfo uci = sci;
+  uci.magFilter = uci.minFilter = VK_FILTER_LINEAR;
+  uci.addressModeU = uci.addressModeV = uci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  uci.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
   if (vkCreateDescriptorSetLayout(d, &dci, nullptr, &m.setLayout) != VK_SUCCESS ||
       vkCreateDescriptorPool(d, &pci, nullptr, &m.pool) != VK_SUCCESS ||
-      vkCreateSampler(d, &sci, nullptr, &m.sampler) != VK_SUCCESS) {
+      vkCreateSampler(d, &sci, nullptr, &m.sampler) != VK_SUCCESS ||
+      vkCreateSampler(d, &uci, nullptr, &m.uiSampler) != VK_SUCCESS) {
     error = "creating the display pass's descriptor objects failed.";
     return nullptr;
   }
@@ -138,30 +146,33 @@ PresentPass::~PresentPass() {
   if (m.pool) vkDestroyDescriptorPool(d, m.pool, nullptr);
   if (m.setLayout) vkDestroyDescriptorSetLayout(d, m.setLayout, nullptr);
   if (m.sampler) vkDestroySampler(d, m.sampler, nullptr);
+  if (m.uiSampler) vkDestroySampler(d, m.uiSampler, nullptr);
   if (m.dummy.buffer) destroyBuffer(*m.device, m.dummy);
 }
 
-void PresentPass::setInputs(const Image* const layers[4], VkBuffer maps, VkDeviceSize mapsBytes) {
+void PresentPass::setInputs(const Image* const layers[4], VkBuffer maps, VkDeviceSize mapsBytes, const Image& ui) {
   Impl& m = *impl_;
-  VkDescriptorImageInfo img[4];
-  VkWriteDescriptorSet w[5]{};
-  for (uint32_t i = 0; i < 4; ++i) {
-    img[i] = {m.sampler, layers[i]->view, VK_IMAGE_LAYOUT_GENERAL};  // StereoRenderer leaves them GENERAL
+  // Bindings 0-3 the layers (StereoRenderer leaves them GENERAL), 5 the UI layer, 4 the maps.
+  VkDescriptorImageInfo img[5];
+  for (uint32_t i = 0; i < 4; ++i) img[i] = {m.sampler, layers[i]->view, VK_IMAGE_LAYOUT_GENERAL};
+  img[4] = {m.uiSampler, ui.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet w[6]{};
+  for (uint32_t i = 0; i < 5; ++i) {
     w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w[i].dstSet = m.set;
-    w[i].dstBinding = i;
+    w[i].dstBinding = i < 4 ? i : 5;
     w[i].descriptorCount = 1;
     w[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     w[i].pImageInfo = &img[i];
   }
   VkDescriptorBufferInfo buf{maps ? maps : m.dummy.buffer, 0, maps ? mapsBytes : VK_WHOLE_SIZE};
-  w[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w[4].dstSet = m.set;
-  w[4].dstBinding = 4;
-  w[4].descriptorCount = 1;
-  w[4].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  w[4].pBufferInfo = &buf;
-  vkUpdateDescriptorSets(m.device->device(), 5, w, 0, nullptr);
+  w[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w[5].dstSet = m.set;
+  w[5].dstBinding = 4;
+  w[5].descriptorCount = 1;
+  w[5].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  w[5].pBufferInfo = &buf;
+  vkUpdateDescriptorSets(m.device->device(), 6, w, 0, nullptr);
 }
 
 void PresentPass::record(VkCommandBuffer cmd, VkExtent2D extent, const PresentParams& params) {

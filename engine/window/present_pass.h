@@ -1,6 +1,7 @@
 // Luster engine: the viewer's display pass. A full-screen triangle inside the window's render
 // pass that composes the displayed image from the stereo renderer's four layers (anaglyph,
-// side-by-side, top-bottom, one eye) or shows one plane of the library's debug maps.
+// side-by-side, top-bottom, one eye) or shows one plane of the library's debug maps, with a UI
+// layer composited into each eye.
 #pragma once
 
 #include "engine/engine_shared.h"
@@ -13,11 +14,10 @@ namespace luster::engine {
 
 enum class DisplayView : int { Anaglyph = 0, SideBySide = 1, TopBottom = 2, Left = 3, Right = 4, Map = 5 };
 
-/// Push constants of shaders/engine/present.frag (4-byte scalars only, 48 bytes).
 /// The display pass's push constants (engine_shared.h, shared with present.frag) with defaults.
 struct PresentParams : shader::LusterEngPresentParams {
   PresentParams()
-      : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f, 0, 0.0f, 0.0f, 0.0f} {}
+      : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f, 0, 0.0f, 0, 0.0f} {}
 };
 static_assert(sizeof(PresentParams) == 64, "16 scalars, no padding, as std430 lays them out");
 
@@ -44,9 +44,11 @@ class PresentPass {
   PresentPass(const PresentPass&) = delete;
   PresentPass& operator=(const PresentPass&) = delete;
 
-  /// Points the descriptor set at the layers (GENERAL layout) and the debug-map buffer (may be
-  /// null). Call only while no submitted frame uses the set (the viewer waits every frame).
-  void setInputs(const Image* const layers[4], VkBuffer maps, VkDeviceSize mapsBytes);
+  /// Points the descriptor set at the layers (GENERAL layout), the debug-map buffer (may be null)
+  /// and the UI layer `ui` (RGBA, premultiplied display colour at the eye size, sampled bilinear
+  /// in SHADER_READ_ONLY_OPTIMAL layout, transparent outside; drawn where params.ui is 1). Call only
+  /// while no submitted frame uses the set (the viewer waits every frame).
+  void setInputs(const Image* const layers[4], VkBuffer maps, VkDeviceSize mapsBytes, const Image& ui);
   /// Records the draw; the render pass must be active. Sets viewport and scissor to `extent`.
   void record(VkCommandBuffer cmd, VkExtent2D extent, const PresentParams& params);
 

@@ -297,7 +297,7 @@ LUSTER_ENG_INLINE vec3 luster_eng_oct_decode(vec2 e) {
 }
 
 // ---------------------------------------------------------------------------
-// Viewer display pass (present.frag): push constants, 12 scalars (48 bytes, no padding)
+// Viewer display pass (present.frag): push constants, 16 scalars (64 bytes, no padding)
 // ---------------------------------------------------------------------------
 // The debug planes the map view colours specially (luster::DebugPlane values; static_asserted in
 // engine/window/present_pass.cpp).
@@ -320,7 +320,10 @@ struct LusterEngPresentParams {
   // centre shifted by +hudShift (left) / -hudShift (right) output px; hud 0: none.
   int hud;
   float hudShift;
-  float _pad0, _pad1;
+  // The UI layer (binding 5: the demo's ImGui panel, premultiplied display colour, eye output px)
+  // composited over each eye at the same +-hudShift; ui 0: none.
+  int ui;
+  float _pad0;
 };
 
 // ---------------------------------------------------------------------------

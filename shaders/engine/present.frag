@@ -1,6 +1,7 @@
 #version 460
 // Luster viewer display pass: composes the window image from the stereo renderer's four layers
-// (L = D_L + S_L, R = D_R + S_R) or from one debug-map plane of the library.
+// (L = D_L + S_L, R = D_R + S_R) or from one debug-map plane of the library, with the UI layer
+// (the demo's ImGui panel) composited into each eye at the HUD depth.
 // The display transform is luster/display.h's tonemap + sRGB encode, written into a UNORM
 // swapchain image: the same bytes as the headless PNGs, so a screenshot compares with them.
 #extension GL_GOOGLE_include_directive : require
@@ -12,6 +13,8 @@ layout(set = 0, binding = 1) uniform sampler2D diffuseR;
 layout(set = 0, binding = 2) uniform sampler2D specularL;
 layout(set = 0, binding = 3) uniform sampler2D specularR;
 layout(set = 0, binding = 4, std430) readonly buffer Maps { float maps[]; };
+// Premultiplied display (sRGB-encoded) colour at the eye output size; bilinear, transparent outside.
+layout(set = 0, binding = 5) uniform sampler2D uiLayer;
 
 layout(push_constant, std430) uniform Params { LusterEngPresentParams P; };
 
@@ -45,6 +48,25 @@ vec3 leftEye(ivec2 p) {
 }
 vec3 rightEye(ivec2 p) {
   return withHud(texelFetch(diffuseR, p, 0).rgb + texelFetch(specularR, p, 0).rgb, p, -P.hudShift);
+}
+
+// The UI layer over one eye's display colour `c` (tonemapped, sRGB-encoded: the panel's colours
+// are display colours), premultiplied "over". `e` is the continuous position in the eye (output
+// px, pixel centres at +0.5); the eye's layer is drawn shifted by `shift` px like the crosshair,
+// so it is sampled at e - shift, bilinear: a sub-pixel shift moves it by exactly that amount.
+vec3 withUi(vec3 c, vec2 e, float shift) {
+  if (P.ui == 0) return c;
+  vec4 u = texture(uiLayer, (e - vec2(shift, 0.0)) / vec2(P.outW, P.outH));
+  return u.rgb + c * (1.0 - u.a);
+}
+float srgbDecode(float c) {  // the inverse of luster_srgb_encode
+  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+// The same over a tonemapped linear colour (the anaglyph mixes the eyes in linear light).
+vec3 withUiLinear(vec3 c, vec2 e, float shift) {
+  if (P.ui == 0) return c;
+  vec3 d = withUi(srgb3(c), e, shift);
+  return vec3(srgbDecode(d.r), srgbDecode(d.g), srgbDecode(d.b));
 }
 
 // Dubois (2001) least-squares red-cyan: the library's own definition (luster/display.h).
@@ -81,18 +103,24 @@ void main() {
     return;
   }
   vec3 c;
+  const float s = P.hudShift;
   if (P.view == 0) {
-    c = min(srgb3(anaglyph(tonemap3(leftEye(p)), tonemap3(rightEye(p)))), vec3(1.0));
+    vec3 l = withUiLinear(tonemap3(leftEye(p)), q, s), r = withUiLinear(tonemap3(rightEye(p)), q, -s);
+    c = min(srgb3(anaglyph(l, r)), vec3(1.0));
   } else if (P.view == 1) {
-    c = srgb3(tonemap3(p.x < P.outW ? leftEye(p) : rightEye(ivec2(p.x - P.outW, p.y))));
+    bool left = p.x < P.outW;
+    ivec2 e = ivec2(left ? p.x : p.x - P.outW, p.y);
+    c = withUi(srgb3(tonemap3(left ? leftEye(e) : rightEye(e))), q - vec2(left ? 0 : P.outW, 0), left ? s : -s);
   } else if (P.view == 2) {
-    c = srgb3(tonemap3(p.y < P.outH ? leftEye(p) : rightEye(ivec2(p.x, p.y - P.outH))));
+    bool left = p.y < P.outH;
+    ivec2 e = ivec2(p.x, left ? p.y : p.y - P.outH);
+    c = withUi(srgb3(tonemap3(left ? leftEye(e) : rightEye(e))), q - vec2(0, left ? 0 : P.outH), left ? s : -s);
   } else if (P.view == 3) {
-    c = srgb3(tonemap3(leftEye(p)));
+    c = withUi(srgb3(tonemap3(leftEye(p))), q, s);
   } else if (P.view == 4) {
-    c = srgb3(tonemap3(rightEye(p)));
-  } else {
-    c = mapColour(p);
+    c = withUi(srgb3(tonemap3(rightEye(p))), q, -s);
+  } else {  // the maps (input size): one unshifted panel stretched over the canvas
+    c = withUi(mapColour(p), q * vec2(P.outW, P.outH) / vec2(P.inW, P.inH), 0.0);
   }
   outColor = vec4(c, 1.0);
 }

@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -205,6 +207,101 @@ TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
     EXPECT_LE(over1, 0.001) << view;
     EXPECT_GT(spread(d / "shot.png"), 0.03) << view << " screenshot looks blank";
   }
+}
+
+/// Bounding box of the pixels of columns [x0, x1) where two same-sized images differ by more than
+/// `threshold` in some channel (empty: hi < lo).
+struct Box {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+};
+Box changedBox(const luster::engine::FloatImage& a, const luster::engine::FloatImage& b, uint32_t x0, uint32_t x1,
+               float threshold) {
+  Box box;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = x0; x < x1; ++x)
+      for (uint32_t c = 0; c < 3; ++c)
+        if (std::abs(a.at(x, y, c) - b.at(x, y, c)) > threshold) {
+          box.x0 = std::min(box.x0, int(x - x0)), box.x1 = std::max(box.x1, int(x - x0));
+          box.y0 = std::min(box.y0, int(y)), box.y1 = std::max(box.y1, int(y));
+        }
+  return box;
+}
+
+// The ImGui panel is drawn into each eye after the reprojection, at --hud-depth: shifted by +s px in
+// the left eye and -s in the right (s = (f_px b / 2)(1/Z - 1/z_c), as the crosshair), so in a
+// side-by-side screenshot the left half's panel sits 2s px right of the right half's. --no-ui
+// leaves it out (the shot equals the headless frame, which has no panel).
+TEST(DemoViewer, ThePanelIsDrawnPerEyeAtTheHudDepth) {
+  REQUIRE_XVFB();
+  const fs::path d = outDir("viewer_panel_per_eye");
+  const uint32_t w = 320, h = 180;
+  const std::string args =
+      " --size 320x180 --frames 3 --device cpu --view sbs --rig manual --hud-depth 1 --constraints none.json";
+  std::string log;
+  ASSERT_EQ(run(d, "--headless --out ." + args, log), 0) << log;
+  ASSERT_EQ(run(d, args + " --quit-after 3 --screenshot ui.png", log, true), 0) << log;
+  ASSERT_EQ(run(d, args + " --quit-after 3 --no-ui --screenshot noui.png", log, true), 0) << log;
+  int maxDiff = 0;
+  double over1 = 0;
+  std::string error;
+  ASSERT_TRUE(compare(d / "noui.png", d / "frame_0002_sbs.png", maxDiff, over1, error)) << error;
+  EXPECT_LE(maxDiff, 2) << "--no-ui: the screenshot is not the panel-free headless frame";  // as ScreenshotsMatch...
+  luster::engine::FloatImage ui, noui;
+  ASSERT_TRUE(luster::engine::readPng((d / "ui.png").string(), ui, error)) << error;
+  ASSERT_TRUE(luster::engine::readPng((d / "noui.png").string(), noui, error)) << error;
+  ASSERT_EQ(ui.width, 2 * w);
+  ASSERT_EQ(ui.height, h);
+
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
+  const float fx = 1.0f / (std::tan(0.5f * path.yfov) * (float(w) / float(h)));
+  const float shift = fx * float(w) * 0.5f * 0.065f * 0.5f * (1.0f / 1.0f - 1.0f / 3.0f);
+  ASSERT_GT(2.0f * shift, 3.0f) << "the test needs an offset well over its tolerance";
+  ASSERT_LT(shift, 7.0f) << "the right eye's panel (at x = 8 - s) must not leave the eye";
+
+  // The panel is there in each half: a large changed region (it fills most of a 320 x 180 eye),
+  // and nowhere else than where the panel starts (x = 8 +- s, y = 8) in each eye.
+  const Box l = changedBox(ui, noui, 0, w, 0.02f), r = changedBox(ui, noui, w, 2 * w, 0.02f);
+  ASSERT_GT(l.x1 - l.x0, 100) << "no panel in the left eye";
+  ASSERT_GT(r.x1 - r.x0, 100) << "no panel in the right eye";
+  EXPECT_GT(l.y1 - l.y0, 60);
+  EXPECT_GT(r.y1 - r.y0, 60);
+  EXPECT_NEAR(float(l.x0), 8.0f + shift, 1.5f);
+  EXPECT_NEAR(float(r.x0), 8.0f - shift, 1.5f);
+
+  // The offset, sub-pixel: the horizontal shift d that best maps the right half's panel onto the
+  // left half's (least squares over the panel's inside, then a parabola through the minimum). The
+  // panel's content is the same in both eyes; only its 20 % see-through background differs (the
+  // scene's own disparity), so the minimum is sharp. Expected 2s; +-1 px allows for that
+  // background and the parabola's bias on bilinearly resampled text.
+  const int rows0 = std::max(l.y0, r.y0) + 2, rows1 = std::min(l.y1, r.y1) - 2;
+  const int cols0 = r.x0 + 12, cols1 = std::min(l.x1, r.x1) - 24;
+  ASSERT_GT(cols1 - cols0, 100);
+  auto ssd = [&](int dx) {
+    double sum = 0;
+    for (int y = rows0; y < rows1; ++y)
+      for (int x = cols0; x < cols1; ++x)
+        for (uint32_t c = 0; c < 3; ++c) {
+          const double e = double(ui.at(uint32_t(x + dx), uint32_t(y), c)) - ui.at(w + uint32_t(x), uint32_t(y), c);
+          sum += e * e;
+        }
+    return sum;
+  };
+  int best = 0;
+  std::vector<double> cost(25);
+  for (int dx = 0; dx < 25; ++dx) {
+    cost[size_t(dx)] = ssd(dx);
+    if (cost[size_t(dx)] < cost[size_t(best)]) best = dx;
+  }
+  ASSERT_GT(best, 0);
+  ASSERT_LT(best, 24);
+  const double cm = cost[size_t(best - 1)], c0 = cost[size_t(best)], cp = cost[size_t(best + 1)];
+  const double measured = best + 0.5 * (cm - cp) / (cm - 2.0 * c0 + cp);
+  std::printf("panel offset between the eyes: measured %.3f px, expected 2s = %.3f px (s = %.3f); left edges %d / %d"
+              " (expected %.2f / %.2f)\n",
+              measured, 2.0 * double(shift), double(shift), l.x0, r.x0, 8.0 + double(shift), 8.0 - double(shift));
+  EXPECT_NEAR(measured, 2.0 * double(shift), 1.0);
 }
 
 TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
