@@ -16,9 +16,18 @@ xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 320x180 --frames 60 --pau
   --click-at 0 112,95 --constraints "$tmp/c.json" --save-at-exit > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
 sed -i 's/"strength": 1.0/"strength": 3.0/' "$tmp/c.json"
 for v in w_a w wbar_L; do name=constraint_$v; shot --no-ui --view "$v" --constraints "$tmp/c.json"; done
+# The panel in the anaglyph, at --hud-depth 4: near the auto rig's zero-parallax distance here
+# (~4.8), so its two eye copies (and the anchor rings, drawn with it) lie ~2.6 px apart and it reads
+# without glasses; the default 1.5 puts them ~28 px apart at this size.
 name=constraint_panel
 xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 960x540 --frames 60 --pause --quit-after 8 \
-  --constraints "$tmp/c.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+  --hud-depth 4 --constraints "$tmp/c.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+# The panel per eye at the HUD depth: side-by-side, manual rig (b 0.065, z_c 3), --hud-depth 1:
+# s = (f_px b / 2)(1/1 - 1/3) = 6.75 px at 640 px, so the left eye's panel sits 13.5 px right of the right eye's.
+name=sbs_panel
+xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 640x360 --frames 60 --pause --quit-after 8 --view sbs \
+  --rig manual --hud-depth 1 --constraints "$tmp/none.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 ||
+  { cat "$tmp/log"; exit 1; }
 cp "$tmp/c.json" "$out/example.constraints.json"
 rm -rf "$tmp"
 ls -l "$out"

@@ -298,9 +298,10 @@ TEST(DemoViewer, ThePanelIsDrawnPerEyeAtTheHudDepth) {
   ASSERT_LT(best, 24);
   const double cm = cost[size_t(best - 1)], c0 = cost[size_t(best)], cp = cost[size_t(best + 1)];
   const double measured = best + 0.5 * (cm - cp) / (cm - 2.0 * c0 + cp);
-  std::printf("panel offset between the eyes: measured %.3f px, expected 2s = %.3f px (s = %.3f); left edges %d / %d"
-              " (expected %.2f / %.2f)\n",
-              measured, 2.0 * double(shift), double(shift), l.x0, r.x0, 8.0 + double(shift), 8.0 - double(shift));
+  std::printf(
+      "panel offset between the eyes: measured %.3f px, expected 2s = %.3f px (s = %.3f); left edges %d / %d"
+      " (expected %.2f / %.2f)\n",
+      measured, 2.0 * double(shift), double(shift), l.x0, r.x0, 8.0 + double(shift), 8.0 - double(shift));
   EXPECT_NEAR(measured, 2.0 * double(shift), 1.0);
 }
 
