@@ -21,7 +21,8 @@ struct PresentPass::Impl {
   VkDescriptorSet set = VK_NULL_HANDLE;
   VkSampler sampler = VK_NULL_HANDLE;
   VkSampler uiSampler = VK_NULL_HANDLE;  // bilinear, transparent black outside the UI layer
-  Buffer dummy{};                        // bound when there are no debug maps, so the set is always complete
+  // Bound when there are no debug maps, so the set is always complete.
+  Buffer dummy{};
 };
 
 std::unique_ptr<PresentPass> PresentPass::create(Device& device, VkRenderPass renderPass, std::string& error) {

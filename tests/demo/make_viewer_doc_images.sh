@@ -21,9 +21,10 @@ for v in w_a w wbar_L; do name=constraint_$v; shot --no-ui --view "$v" --constra
 # without glasses; the default 1.5 puts them ~28 px apart at this size.
 name=constraint_panel
 xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 960x540 --frames 60 --pause --quit-after 8 \
-  --hud-depth 4 --constraints "$tmp/c.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+  --hud-depth 4 --constraints "$tmp/c.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 ||
+  { cat "$tmp/log"; exit 1; }
 # The panel per eye at the HUD depth: side-by-side, manual rig (b 0.065, z_c 3), --hud-depth 1:
-# s = (f_px b / 2)(1/1 - 1/3) = 6.75 px at 640 px, so the left eye's panel sits 13.5 px right of the right eye's.
+# s = (f_px b / 2)(1/1 - 1/3) = 6.75 px at 640 px: the left eye's panel sits 13.5 px right of the right eye's.
 name=sbs_panel
 xvfb-run -a -s "-screen 0 1920x1080x24" "$demo" --size 640x360 --frames 60 --pause --quit-after 8 --view sbs \
   --rig manual --hud-depth 1 --constraints "$tmp/none.json" --screenshot "$out/$name.png" > "$tmp/log" 2>&1 ||

@@ -288,16 +288,16 @@ TEST(DemoViewer, ThePanelIsDrawnPerEyeAtTheHudDepth) {
         }
     return sum;
   };
-  int best = 0;
   std::vector<double> cost(25);
-  for (int dx = 0; dx < 25; ++dx) {
-    cost[size_t(dx)] = ssd(dx);
-    if (cost[size_t(dx)] < cost[size_t(best)]) best = dx;
+  size_t best = 0;
+  for (size_t dx = 0; dx < cost.size(); ++dx) {
+    cost[dx] = ssd(int(dx));
+    if (cost[dx] < cost[best]) best = dx;
   }
-  ASSERT_GT(best, 0);
-  ASSERT_LT(best, 24);
-  const double cm = cost[size_t(best - 1)], c0 = cost[size_t(best)], cp = cost[size_t(best + 1)];
-  const double measured = best + 0.5 * (cm - cp) / (cm - 2.0 * c0 + cp);
+  ASSERT_GT(best, 0u) << "no minimum inside the searched shifts";
+  ASSERT_LT(best, cost.size() - 1) << "no minimum inside the searched shifts";
+  const double cm = cost[best - 1], c0 = cost[best], cp = cost[best + 1];
+  const double measured = double(best) + 0.5 * (cm - cp) / (cm - 2.0 * c0 + cp);
   std::printf(
       "panel offset between the eyes: measured %.3f px, expected 2s = %.3f px (s = %.3f); left edges %d / %d"
       " (expected %.2f / %.2f)\n",
