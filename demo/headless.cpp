@@ -236,7 +236,7 @@ int runHeadless(const Options& o) {
     // The HUD after the reprojection, at its own depth (demo/hud.h): never reprojected.
     if (o.hud.enabled) {
       const float shift = hudShiftPx(renderer->projection(path.yfov)[0][0], o.width, s.rig.interaxial,
-                                     s.rig.zeroParallaxDistance, o.hud.depth);
+                                     s.rig.zeroParallaxDistance, hudDepthOf(o.hud, s.rig.zeroParallaxDistance));
       drawHudCrosshair(left, right, shift);
     }
     char stem[64];

@@ -15,10 +15,22 @@ namespace luster::demo {
 
 struct HudSettings {
   bool enabled = true;
-  /// View distance of the HUD plane, scene units (> 0). The default puts it in front of the default
-  /// zero-parallax plane (3) so it floats just over the scene, nearer than the walkthrough's walls.
-  float depth = 1.5f;
+  /// View distance of the HUD plane, scene units (> 0), or 0 for automatic: kAutoHudDepthOfZeroParallax
+  /// times the frame's zero-parallax distance, so the HUD floats just in front of the screen plane
+  /// whatever the rig (a fixed distance would leave the comfort budget when the automatic rig moves
+  /// the screen plane out: 1.5 against z_c 4.8 is ~19 px per eye at 1280 px).
+  float depth = 0.0f;
 };
+
+/// The automatic HUD depth as a fraction of z_c. At 0.75 the HUD's crossed parallax is a third of
+/// the parallax of infinity, f_px b / z_c (f_px b (1/(0.75 z_c) - 1/z_c) = f_px b / (3 z_c)), so it
+/// stays within a third of the rig's uncrossed budget, which the automatic rig keeps.
+inline constexpr float kAutoHudDepthOfZeroParallax = 0.75f;
+
+/// The HUD's view distance for a frame whose zero-parallax distance is `zeroParallax`.
+inline float hudDepthOf(const HudSettings& hud, float zeroParallax) {
+  return hud.depth > 0.0f ? hud.depth : kAutoHudDepthOfZeroParallax * zeroParallax;
+}
 
 /// The left eye's horizontal shift (output px) of a HUD element at distance `hudDepth`; the right
 /// eye's is the negative. `projXX` = m[0][0] of the centre projection, `width` the eye width.

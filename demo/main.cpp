@@ -48,8 +48,8 @@ const char* kHelp =
     "  --fp-interaxial B       the first-person layer's eye separation, scene units (default 0.03)\n"
     "  --fp-zero-parallax Z    its zero-parallax distance, scene units (default 0.5: the tool near the screen)\n"
     "  --hud on|off            headless: a crosshair drawn into each eye after the reprojection (default on)\n"
-    "  --hud-depth Z           view distance the HUD appears at, scene units (default 1.5): each eye shifts it\n"
-    "                          by +-(f_px b / 2)(1/Z - 1/zero-parallax) px, never reprojected\n"
+    "  --hud-depth Z|auto      view distance the HUD appears at, scene units (default auto: 0.75 x the\n"
+    "                          zero-parallax distance): each eye shifts it by +-(f_px b / 2)(1/Z - 1/z_c) px\n"
     "  --help                  this text\n"
     "Viewer options:\n"
     "  --view V                anaglyph (default) | sbs | tb | left | right | w_c | w_e | w_a | w | wbar_L | wbar_R\n"
@@ -223,7 +223,12 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
         return error = "--hud must be on or off, not '" + std::string(v) + "'.", false;
       o.hud.enabled = std::strcmp(v, "on") == 0;
     } else if (a == "--hud-depth") {
-      if (!number(o.hud.depth, 1e-6f, 1e9f)) return false;
+      if (i + 1 < argc && std::strcmp(argv[i + 1], "auto") == 0) {
+        ++i;
+        o.hud.depth = 0.0f;
+      } else if (!number(o.hud.depth, 1e-6f, 1e9f)) {
+        return false;
+      }
     } else if (a == "--exposure") {
       if (!number(o.exposure, 1e-6f, 1e6f)) return false;
     } else if (a == "--t") {

@@ -138,7 +138,7 @@ void Viewer::setDisplayParams(const FramePlan& plan) {
   pp_.hud = o_.hud.enabled ? 1 : 0;
   pp_.ui = s_.ui ? 1 : 0;
   pp_.hudShift = hudShiftPx(renderer_->projection(path_.yfov)[0][0], o_.width, plan.st.rig.interaxial,
-                            plan.st.rig.zeroParallaxDistance, o_.hud.depth);
+                            plan.st.rig.zeroParallaxDistance, hudDepthOf(o_.hud, plan.st.rig.zeroParallaxDistance));
   uint32_t cw = 0, ch = 0;
   engine::canvasSize(s_.view, o_.width, o_.height, o_.width * ss, o_.height * ss, cw, ch);
   engine::letterbox(cw, ch, ext.width, ext.height, pp_);

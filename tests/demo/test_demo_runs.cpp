@@ -131,9 +131,14 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
     EXPECT_EQ(luster::test::readText(m / name), luster::test::readText(i / name)) << name;
 
   const std::pair<const char*, const char*> refused[] = {
-      {"--interaxial 0.1 --rig auto", "--rig auto"},  {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
-      {"--comfort-crossed 0", "--comfort-crossed"},   {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
-      {"--comfort-crossed two", "--comfort-crossed"}, {"--rig sideways", "--rig must be auto or manual"},
+      {"--interaxial 0.1 --rig auto", "--rig auto"},
+      {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
+      {"--comfort-crossed 0", "--comfort-crossed"},
+      {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
+      {"--comfort-crossed two", "--comfort-crossed"},
+      {"--rig sideways", "--rig must be auto or manual"},
+      {"--hud-depth 0", "--hud-depth"},
+      {"--hud-depth far", "--hud-depth"},
   };
   for (const auto& [args, message] : refused) {
     const fs::path d = outDir("rig_refused");
@@ -144,36 +149,46 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
 }
 
 TEST(DemoHeadless, TheCrosshairLandsAtTheHudDepthsOffsetInEachEye) {
-  // --hud-depth 1 with the manual rig (b 0.065, z_c 3): each eye shifts the crosshair by
-  // +-(f_px b / 2)(1/1 - 1/3) px. The crosshair is the only difference between a run with and
-  // without the HUD; the middle of the changed columns is its centre.
-  const fs::path on = outDir("hud_on"), off = outDir("hud_off");
-  std::string log;
-  ASSERT_EQ(run(on, "--headless --rig manual --hud on --hud-depth 1" + kCommon + " --out .", log), 0) << log;
-  ASSERT_EQ(run(off, "--headless --rig manual --hud off" + kCommon + " --out .", log), 0) << log;
+  // With the manual rig (b 0.065) each eye shifts the crosshair by +-(f_px b / 2)(1/Z - 1/z_c) px:
+  // --hud-depth 1 at z_c 3, and the automatic depth (Z = 0.75 z_c) at z_c 0.5 (a near screen plane,
+  // so that its smaller shift, f_px b / (6 z_c), is still larger than the tolerance). The crosshair
+  // is the only difference between a run with and without the HUD; the middle of the changed
+  // columns is its centre.
+  struct Case {
+    std::string name, args;
+    float zeroParallax, depth;
+  };
+  const Case cases[] = {{"hud_depth_1", "--hud-depth 1", 3.0f, 1.0f},
+                        {"hud_depth_auto", "--zero-parallax 0.5 --hud-depth auto", 0.5f, 0.375f}};
   luster::engine::Scene scene;
   luster::engine::CameraPath path;
   std::string loadError;
   ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, loadError)) << loadError;
   const float yfov = path.yfov;  // the built-in walkthrough's field of view
   const float fx = 1.0f / (std::tan(0.5f * yfov) * (148.0f / 92.0f));
-  const float shift = fx * 148.0f * 0.5f * 0.065f * 0.5f * (1.0f / 1.0f - 1.0f / 3.0f);
-  ASSERT_GT(shift, 1.0f) << "the test needs an offset larger than its tolerance";
-  for (int eye = 0; eye < 2; ++eye) {
-    luster::engine::FloatImage a, b;
-    std::string error;
-    const std::string name = eye == 0 ? "left.exr" : "right.exr";
-    ASSERT_TRUE(luster::engine::readExr((on / name).string(), a, error)) << error;
-    ASSERT_TRUE(luster::engine::readExr((off / name).string(), b, error)) << error;
-    int lo = 1 << 30, hi = -1;
-    for (uint32_t y = 0; y < a.height; ++y)
-      for (uint32_t x = 0; x < a.width; ++x)
-        for (uint32_t c = 0; c < 3; ++c)
-          if (a.at(x, y, c) != b.at(x, y, c)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
-    ASSERT_GE(hi, lo) << "no crosshair in " << name;
-    const float expected = 74.0f + (eye == 0 ? shift : -shift);
-    // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
-    EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << name;
+  for (const Case& c : cases) {
+    const fs::path on = outDir(c.name + "_on"), off = outDir(c.name + "_off");
+    std::string log;
+    ASSERT_EQ(run(on, "--headless --rig manual --hud on " + c.args + kCommon + " --out .", log), 0) << log;
+    ASSERT_EQ(run(off, "--headless --rig manual --hud off " + c.args + kCommon + " --out .", log), 0) << log;
+    const float shift = fx * 148.0f * 0.5f * 0.065f * 0.5f * (1.0f / c.depth - 1.0f / c.zeroParallax);
+    ASSERT_GT(shift, 1.0f) << c.name << ": the test needs an offset larger than its tolerance";
+    for (int eye = 0; eye < 2; ++eye) {
+      luster::engine::FloatImage a, b;
+      std::string error;
+      const std::string name = eye == 0 ? "left.exr" : "right.exr";
+      ASSERT_TRUE(luster::engine::readExr((on / name).string(), a, error)) << error;
+      ASSERT_TRUE(luster::engine::readExr((off / name).string(), b, error)) << error;
+      int lo = 1 << 30, hi = -1;
+      for (uint32_t y = 0; y < a.height; ++y)
+        for (uint32_t x = 0; x < a.width; ++x)
+          for (uint32_t ch = 0; ch < 3; ++ch)
+            if (a.at(x, y, ch) != b.at(x, y, ch)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
+      ASSERT_GE(hi, lo) << c.name << ": no crosshair in " << name;
+      const float expected = 74.0f + (eye == 0 ? shift : -shift);
+      // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
+      EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << c.name << " " << name;
+    }
   }
 }
 
