@@ -1,6 +1,7 @@
 # luster::passes — the product: the embeddable reprojection pass library. Depends on Vulkan alone.
 add_library(luster_passes
   src/context.cpp
+  src/pipelines.cpp
   src/frame_constants.cpp
   src/record.cpp
   src/validate.cpp

@@ -65,6 +65,16 @@ struct Context {
 FrameInputs frameInputs(const Context& c, const DispatchDesc& d);
 
 Result validateContextDesc(const ContextDesc& desc, std::string& error);
+
+/// The Result of a failed Vulkan call (out of memory, or any other error).
+Result fromVk(VkResult r);
+/// Layouts, shader modules and the prepare, warpmap, tiles and declared reproject pipelines
+/// (pipelines.cpp).
+Result createPipelines(Context& c);
+/// The reproject pipelines of `count` variants and their b = 0 and first-person twins.
+Result createVariantPipelines(Context& c, const VariantDesc* variants, uint32_t count);
+/// Destroys what createPipelines and createVariantPipelines made (null handles are skipped).
+void destroyPipelines(Context& c);
 /// What validation finds out about a dispatch, so recording never derives or looks it up again.
 struct ValidatedDispatch {
   shader::LusterPrepareParams constants{};  ///< the frame's derived constants
