@@ -16,20 +16,6 @@ constexpr VkFormat kUiFormat = VK_FORMAT_R8G8B8A8_UNORM;  // display colour, as 
 
 /// One colour attachment: cleared, drawn by ImGui, left for the display pass to sample.
 VkRenderPass createUiRenderPass(VkDevice d) {
-  VkAttachmentDescription att{};
-  att.format = kUiFormat;
-  att.samples = VK_SAMPLE_COUNT_1_BIT;
-  att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  att.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;  // cleared every frame
-  att.finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-  VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-  VkSubpassDescription sub{};
-  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  sub.colorAttachmentCount = 1;
-  sub.pColorAttachments = &ref;
   // Before: the last frame's display pass has finished sampling the layer. After: this frame's
   // display pass samples what ImGui wrote.
   VkSubpassDependency dep[2]{};
@@ -44,15 +30,7 @@ VkRenderPass createUiRenderPass(VkDevice d) {
   dep[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
   dep[1].dstStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT;
   dep[1].dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-  VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-  rpi.attachmentCount = 1;
-  rpi.pAttachments = &att;
-  rpi.subpassCount = 1;
-  rpi.pSubpasses = &sub;
-  rpi.dependencyCount = 2;
-  rpi.pDependencies = dep;
-  VkRenderPass rp = VK_NULL_HANDLE;
-  return vkCreateRenderPass(d, &rpi, nullptr, &rp) == VK_SUCCESS ? rp : VK_NULL_HANDLE;
+  return engine::createColorRenderPass(d, kUiFormat, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, dep, 2);
 }
 
 }  // namespace
@@ -69,21 +47,14 @@ std::unique_ptr<UiLayer> UiLayer::create(engine::Device& device, engine::Window&
     error = "creating the UI layer's image or render pass failed.";
     return nullptr;
   }
-  VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fci.renderPass = u->renderPass_;
-  fci.attachmentCount = 1;
-  fci.pAttachments = &u->image_.view;
-  fci.width = width;
-  fci.height = height;
-  fci.layers = 1;
+  u->framebuffer_ = engine::createFramebuffer(d, u->renderPass_, u->image_.view, {width, height});
   VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
   dpi.maxSets = 8;
   dpi.poolSizeCount = 1;
   dpi.pPoolSizes = &poolSize;
-  if (vkCreateFramebuffer(d, &fci, nullptr, &u->framebuffer_) != VK_SUCCESS ||
-      vkCreateDescriptorPool(d, &dpi, nullptr, &u->pool_) != VK_SUCCESS) {
+  if (!u->framebuffer_ || vkCreateDescriptorPool(d, &dpi, nullptr, &u->pool_) != VK_SUCCESS) {
     error = "creating the UI layer's framebuffer or descriptor pool failed.";
     return nullptr;
   }

@@ -1,5 +1,6 @@
 add_library(luster_engine STATIC
   device.cpp
+  render_pass.cpp
   resources.cpp
 )
 target_include_directories(luster_engine PUBLIC ${PROJECT_SOURCE_DIR}/engine)

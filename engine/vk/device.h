@@ -100,6 +100,17 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
+/// One synchronization2 global memory barrier (every resource), e.g. a copy made visible to the host.
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+/// A render pass of one subpass and one colour attachment of `format`: cleared on load, stored, left in
+/// `finalLayout`, with the caller's `dependencyCount` external dependencies. VK_NULL_HANDLE on failure.
+VkRenderPass createColorRenderPass(VkDevice device, VkFormat format, VkImageLayout finalLayout,
+                                   const VkSubpassDependency* dependencies, uint32_t dependencyCount);
+/// A one-layer framebuffer of the single attachment `view` for `renderPass`. VK_NULL_HANDLE on failure.
+VkFramebuffer createFramebuffer(VkDevice device, VkRenderPass renderPass, VkImageView view, VkExtent2D extent);
+
 /// Uploads tightly packed texel data into mip 0 of `image` (final layout SHADER_READ_ONLY_OPTIMAL),
 /// generating the other mips with blits when image.mipLevels > 1.
 bool uploadImage(Device& device, Image& image, const void* data, size_t bytes);

@@ -137,20 +137,6 @@ std::unique_ptr<Window> Window::create(Device& device, const WindowDesc& desc, s
   }
 
   VkDevice d = device.device();
-  VkAttachmentDescription att{};
-  att.format = m.surfaceFormat.format;
-  att.samples = VK_SAMPLE_COUNT_1_BIT;
-  att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  att.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  att.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  att.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  att.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-  VkSubpassDescription sub{};
-  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  sub.colorAttachmentCount = 1;
-  sub.pColorAttachments = &colorRef;
   // The acquire semaphore is waited on at COLOR_ATTACHMENT_OUTPUT; the layout transition must
   // come after it, and after last frame's screenshot copy of the same image.
   VkSubpassDependency dep{};
@@ -159,20 +145,13 @@ std::unique_ptr<Window> Window::create(Device& device, const WindowDesc& desc, s
   dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
   dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
   dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT;
-  VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-  rp.attachmentCount = 1;
-  rp.pAttachments = &att;
-  rp.subpassCount = 1;
-  rp.pSubpasses = &sub;
-  rp.dependencyCount = 1;
-  rp.pDependencies = &dep;
+  m.renderPass = createColorRenderPass(d, m.surfaceFormat.format, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, &dep, 1);
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pi.queueFamilyIndex = device.queueFamily();
   VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  if (vkCreateRenderPass(d, &rp, nullptr, &m.renderPass) != VK_SUCCESS ||
-      vkCreateCommandPool(d, &pi, nullptr, &m.pool) != VK_SUCCESS ||
+  if (!m.renderPass || vkCreateCommandPool(d, &pi, nullptr, &m.pool) != VK_SUCCESS ||
       vkCreateSemaphore(d, &si, nullptr, &m.acquired) != VK_SUCCESS ||
       vkCreateFence(d, &fi, nullptr, &m.fence) != VK_SUCCESS) {
     error = "creating the window's render pass, command pool or sync objects failed.";
@@ -264,19 +243,12 @@ bool Window::recreate(std::string& error) {
     vi.format = m.surfaceFormat.format;
     vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
-    VkFramebuffer fb = VK_NULL_HANDLE;
     VkSemaphore sem = VK_NULL_HANDLE;
     VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     if (vkCreateImageView(d, &vi, nullptr, &view) != VK_SUCCESS) return error = "vkCreateImageView failed.", false;
     m.views.push_back(view);
-    VkFramebufferCreateInfo fi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-    fi.renderPass = m.renderPass;
-    fi.attachmentCount = 1;
-    fi.pAttachments = &view;
-    fi.width = ext.width;
-    fi.height = ext.height;
-    fi.layers = 1;
-    if (vkCreateFramebuffer(d, &fi, nullptr, &fb) != VK_SUCCESS) return error = "vkCreateFramebuffer failed.", false;
+    const VkFramebuffer fb = createFramebuffer(d, m.renderPass, view, ext);
+    if (!fb) return error = "vkCreateFramebuffer failed.", false;
     m.framebuffers.push_back(fb);
     if (vkCreateSemaphore(d, &si, nullptr, &sem) != VK_SUCCESS) return error = "vkCreateSemaphore failed.", false;
     m.renderDone.push_back(sem);
@@ -342,15 +314,8 @@ void Window::recordScreenshotCopy(VkCommandBuffer cmd) {
   imageBarrier(cmd, m.images[m.imageIndex], VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
-  VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  di.memoryBarrierCount = 1;
-  di.pMemoryBarriers = &host;
-  vkCmdPipelineBarrier2(cmd, &di);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                VK_ACCESS_2_HOST_READ_BIT);
   m.shotExtent = m.extent;
   m.shotRecorded = true;
 }
