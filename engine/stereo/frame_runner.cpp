@@ -21,6 +21,17 @@ ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint3
   return cd;
 }
 
+void applyReferenceSettings(const cpu::Settings& s, DispatchDesc& d) {
+  std::memcpy(d.projection, s.projection, sizeof(d.projection));
+  d.depthConvention = s.depthConvention;
+  d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
+  d.stereo.microdisparity.constraints = s.constraints.data();
+  d.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
+  d.mode = s.mode;
+  d.searchSteps = s.searchSteps;
+  d.specularMode = s.specular;
+}
+
 void FrameRunner::onMessage(Result, const char* message, void* user) {
   static_cast<FrameRunner*>(user)->lastMessage_ = message;
 }
@@ -118,14 +129,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   d.firstPerson = s.firstPerson;
   for (uint32_t i = 0; i < count; ++i) d.outputs[i] = {outs[i].view, VK_FORMAT_R32G32B32A32_SFLOAT, ow, oh};
   for (uint32_t e = 0; e < depthCount; ++e) d.depthOutputs[e] = {outs[count + e].view, VK_FORMAT_R32_SFLOAT, wo, ho};
-  std::memcpy(d.projection, s.projection, sizeof(d.projection));
-  d.depthConvention = s.depthConvention;
-  d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
-  d.stereo.microdisparity.constraints = s.constraints.data();
-  d.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
-  d.mode = s.mode;
-  d.searchSteps = s.searchSteps;
-  d.specularMode = s.specular;
+  applyReferenceSettings(s, d);
   d.form = form;
   d.encoding = encoding;
   d.exposure = exposure;
@@ -166,15 +170,10 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
       }
       d.commandBuffer = cmd;
       result = recordDispatch(context_, d);
-      VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      mb.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-      mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-      mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-      mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
-      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dep.memoryBarrierCount = 1;
-      dep.pMemoryBarriers = &mb;
-      vkCmdPipelineBarrier2(cmd, &dep);
+      // The outputs are read back next (copies, then the host).
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
     });
     if (result != Result::Success) error = lastMessage_;
     if (out.submitMs < 0.0 && result == Result::Success) {

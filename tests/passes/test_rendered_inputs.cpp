@@ -198,14 +198,7 @@ class RenderedInputs : public GpuTest {
     d.diffuse = {targets.diffuse.view, targets.diffuse.format, wi, hi};
     d.specular = {targets.specular.view, targets.specular.format, wi, hi};
     for (int i = 0; i < 4; ++i) d.outputs[i] = {outs[i].view, kOut, kW, kH};
-    std::memcpy(d.projection, s.projection, sizeof(d.projection));
-    d.depthConvention = s.depthConvention;
-    d.stereo = s.stereo;  // the reference keeps its constraints in its own vector
-    d.stereo.microdisparity.constraints = s.constraints.data();
-    d.stereo.microdisparity.constraintCount = uint32_t(s.constraints.size());
-    d.mode = s.mode;
-    d.searchSteps = s.searchSteps;
-    d.specularMode = s.specular;
+    engine::applyReferenceSettings(s, d);
     d.form = OutputForm::Layers;
     d.encoding = OutputEncoding::Linear;
     d.debugMaps = debug.buffer;
@@ -223,15 +216,10 @@ class RenderedInputs : public GpuTest {
       }
       d.commandBuffer = cmd;
       result = recordDispatch(context_, d);
-      VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      mb.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-      mb.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-      mb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-      mb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
-      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dep.memoryBarrierCount = 1;
-      dep.pMemoryBarriers = &mb;
-      vkCmdPipelineBarrier2(cmd, &dep);
+      // The outputs are read back next (copies, then the host).
+      engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                            VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
     });
     ASSERT_EQ(result, Result::Success) << message_;
     ASSERT_GE(ms, 0.0) << "submit failed";
