@@ -11,6 +11,7 @@ add_library(luster_scene STATIC
   gltf_loader.cpp
   default_scene.cpp
   heavy_scene.cpp
+  scene_builder.cpp
   scene_description.cpp
   scene_compose.cpp
 )

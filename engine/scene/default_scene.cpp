@@ -8,6 +8,7 @@
 #include "scene/default_scene.h"
 
 #include "scene/mesh_utils.h"
+#include "scene/scene_builder.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -18,19 +19,11 @@ namespace luster::engine {
 
 namespace {
 
-constexpr float kDeg = 0.01745329252f;
-
 struct Builder {
   Scene scene;
 
   int material(const char* name, glm::vec3 color, float metallic, float roughness) {
-    Material m;
-    m.name = name;
-    m.baseColorFactor = glm::vec4(color, 1.0f);
-    m.metallicFactor = metallic;
-    m.roughnessFactor = roughness;
-    scene.materials.push_back(m);
-    return static_cast<int>(scene.materials.size()) - 1;
+    return addMaterial(scene, name, color, metallic, roughness);
   }
 
   // Every placement gets its own Mesh because the material lives on the mesh; the default
@@ -42,7 +35,7 @@ struct Builder {
   }
 
   void box(glm::vec3 size, glm::vec3 centre, int mat, float yawDeg = 0.0f) {
-    const glm::mat4 t = glm::rotate(glm::translate(glm::mat4(1.0f), centre), yawDeg * kDeg, glm::vec3(0, 1, 0));
+    const glm::mat4 t = glm::rotate(glm::translate(glm::mat4(1.0f), centre), yawDeg * kDegree, glm::vec3(0, 1, 0));
     add(makeBox(size), mat, t);
   }
 
@@ -70,8 +63,6 @@ Scene makeDefaultScene() {
   b.scene.name = "default";
   b.scene.ambient = glm::vec3(0.03f);
   using R = DefaultRoom;
-  const float len = R::kMaxZ - R::kMinZ, width = R::kMaxX - R::kMinX, height = R::kMaxY - R::kMinY;
-  const float midZ = 0.5f * (R::kMinZ + R::kMaxZ), t = 0.1f;  // wall thickness, outside the room
 
   // Room: matte-ish and coloured so that diffuse shading gives a stable, low-disparity-error
   // background against which the highlights' disparity stands out.
@@ -80,12 +71,14 @@ Scene makeDefaultScene() {
   const int leftM = b.material("wall-blue", {0.35f, 0.45f, 0.60f}, 0.0f, 0.8f);
   const int rightM = b.material("wall-terracotta", {0.65f, 0.35f, 0.25f}, 0.0f, 0.75f);
   const int endM = b.material("wall-end", {0.70f, 0.70f, 0.65f}, 0.0f, 0.85f);
-  b.box({width + 2 * t, t, len + 2 * t}, {0.0f, R::kMinY - 0.5f * t, midZ}, floorM);
-  b.box({width + 2 * t, t, len + 2 * t}, {0.0f, R::kMaxY + 0.5f * t, midZ}, ceilM);
-  b.box({t, height, len}, {R::kMinX - 0.5f * t, 0.5f * height, midZ}, leftM);
-  b.box({t, height, len}, {R::kMaxX + 0.5f * t, 0.5f * height, midZ}, rightM);
-  b.box({width, height, t}, {0.0f, 0.5f * height, R::kMinZ - 0.5f * t}, endM);
-  b.box({width, height, t}, {0.0f, 0.5f * height, R::kMaxZ + 0.5f * t}, endM);
+  const RoomSlabs room = roomSlabs({R::kMinX, R::kMinY, R::kMinZ}, {R::kMaxX, R::kMaxY, R::kMaxZ},
+                                   0.1f);  // walls 0.1 m thick, outside the room
+  b.box(room.floor.size, room.floor.centre, floorM);
+  b.box(room.ceiling.size, room.ceiling.centre, ceilM);
+  b.box(room.left.size, room.left.centre, leftM);
+  b.box(room.right.size, room.right.centre, rightM);
+  b.box(room.back.size, room.back.centre, endM);
+  b.box(room.front.size, room.front.centre, endM);
 
   const int lacquer = b.material("white-lacquer", {0.85f, 0.85f, 0.82f}, 0.0f, 0.15f);
   const int chrome = b.material("chrome", {0.95f, 0.95f, 0.95f}, 1.0f, 0.05f);
@@ -162,22 +155,15 @@ Scene makeDefaultScene() {
                  {{0.8f, 2.7f, -4.5f}, neutral},
                  {{-0.8f, 2.7f, -7.5f}, cool},
                  {{0.8f, 2.7f, -10.5f}, warm}};
-  for (const auto& l : lights) {
-    Light light;
-    light.type = Light::Type::Point;
-    light.position = l.p;
-    light.color = l.c;
-    light.intensity = 12.0f;
-    b.scene.lights.push_back(light);
-  }
+  for (const auto& l : lights) addPointLight(b.scene, l.p, l.c, 12.0f);
   b.scene.updateBounds();
   return std::move(b.scene);
 }
 
 CameraPath defaultWalkthrough() {
   CameraPath path;
-  path.yfov = 60.0f * kDeg;
-  const float eye = 1.6f;
+  path.yfov = kWalkthroughYfov;
+  const float eye = kWalkthroughEyeHeight;
   // Each key looks at one object group; positions weave gently so the path is not a line.
   path.keys = {
       {{0.0f, eye, -0.5f}, {0.0f, 1.1f, -3.0f}},    // entrance: both pedestals

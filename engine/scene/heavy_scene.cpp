@@ -8,6 +8,7 @@
 #include "scene/heavy_scene.h"
 
 #include "scene/mesh_utils.h"
+#include "scene/scene_builder.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -18,21 +19,13 @@ namespace luster::engine {
 
 namespace {
 
-constexpr float kDeg = 0.01745329252f;
-
 struct Builder {
   Scene scene;
   std::vector<Mesh> shapes;                   // unit geometry, material-less
   std::map<std::pair<int, int>, int> meshOf;  // (shape, material) -> scene mesh
 
   int material(const char* name, glm::vec3 color, float metallic, float roughness) {
-    Material m;
-    m.name = name;
-    m.baseColorFactor = glm::vec4(color, 1.0f);
-    m.metallicFactor = metallic;
-    m.roughnessFactor = roughness;
-    scene.materials.push_back(m);
-    return int(scene.materials.size()) - 1;
+    return addMaterial(scene, name, color, metallic, roughness);
   }
 
   int shape(Mesh m) {
@@ -65,8 +58,7 @@ Scene makeHeavyScene() {
   b.scene.name = "heavy";
   b.scene.ambient = glm::vec3(0.03f);
   using H = HeavyHall;
-  const float len = H::kMaxZ - H::kMinZ, width = H::kMaxX - H::kMinX, height = H::kMaxY - H::kMinY;
-  const float midZ = 0.5f * (H::kMinZ + H::kMaxZ), t = 0.2f;  // wall thickness, outside the hall
+  const float height = H::kMaxY - H::kMinY;
 
   // Shapes. Tessellation is what a close-up-ready game asset has: silhouettes stay round at 720p
   // from a metre away. Triangles per instance in the comments.
@@ -81,12 +73,14 @@ Scene makeHeavyScene() {
   const int wallM = b.material("plaster", {0.55f, 0.50f, 0.45f}, 0.0f, 0.8f);
   const int ceilM = b.material("ceiling", {0.80f, 0.80f, 0.78f}, 0.0f, 0.9f);
   const int endM = b.material("wall-end", {0.45f, 0.50f, 0.58f}, 0.0f, 0.85f);
-  b.place(box, floorM, scaled({0.0f, H::kMinY - 0.5f * t, midZ}, {width + 2 * t, t, len + 2 * t}));
-  b.place(box, ceilM, scaled({0.0f, H::kMaxY + 0.5f * t, midZ}, {width + 2 * t, t, len + 2 * t}));
-  b.place(box, wallM, scaled({H::kMinX - 0.5f * t, 0.5f * height, midZ}, {t, height, len}));
-  b.place(box, wallM, scaled({H::kMaxX + 0.5f * t, 0.5f * height, midZ}, {t, height, len}));
-  b.place(box, endM, scaled({0.0f, 0.5f * height, H::kMinZ - 0.5f * t}, {width, height, t}));
-  b.place(box, endM, scaled({0.0f, 0.5f * height, H::kMaxZ + 0.5f * t}, {width, height, t}));
+  const RoomSlabs hall = roomSlabs({H::kMinX, H::kMinY, H::kMinZ}, {H::kMaxX, H::kMaxY, H::kMaxZ},
+                                   0.2f);  // walls 0.2 m thick, outside the hall
+  b.place(box, floorM, scaled(hall.floor.centre, hall.floor.size));
+  b.place(box, ceilM, scaled(hall.ceiling.centre, hall.ceiling.size));
+  b.place(box, wallM, scaled(hall.left.centre, hall.left.size));
+  b.place(box, wallM, scaled(hall.right.centre, hall.right.size));
+  b.place(box, endM, scaled(hall.back.centre, hall.back.size));
+  b.place(box, endM, scaled(hall.front.centre, hall.front.size));
 
   // Twelve glossy materials: six metals and six dielectrics, roughness 0.05 to 0.7.
   const int glossy[12] = {
@@ -138,7 +132,7 @@ Scene makeHeavyScene() {
   for (int k = 0; k < 8; ++k) {
     const float x = k % 2 ? 5.0f : -5.0f, z = -3.5f - 3.5f * float(k);
     b.place(box, plinthM, scaled({x, 0.15f, z}, {0.3f, 0.3f, 0.4f}));
-    const glm::mat4 upright = glm::rotate(at({x, 0.3f + 0.75f, z}), 90.0f * kDeg, glm::vec3(0, 0, 1));
+    const glm::mat4 upright = glm::rotate(at({x, 0.3f + 0.75f, z}), 90.0f * kDegree, glm::vec3(0, 0, 1));
     b.place(torus, glossy[(3 * k + 2) % 12], upright);
   }
 
@@ -147,22 +141,16 @@ Scene makeHeavyScene() {
   // exposed like the default scene (diffuse radiance ~0.5-1 for light albedos).
   const glm::vec3 warm(1.0f, 0.92f, 0.80f), neutral(1.0f), cool(0.85f, 0.92f, 1.0f);
   const glm::vec3 colours[3] = {warm, neutral, cool};
-  for (int k = 0; k < 10; ++k) {
-    Light l;
-    l.type = Light::Type::Point;
-    l.position = glm::vec3(k % 2 ? 2.5f : -2.5f, 5.0f, -1.5f - 3.0f * float(k));
-    l.color = colours[k % 3];
-    l.intensity = 40.0f;
-    b.scene.lights.push_back(l);
-  }
+  for (int k = 0; k < 10; ++k)
+    addPointLight(b.scene, glm::vec3(k % 2 ? 2.5f : -2.5f, 5.0f, -1.5f - 3.0f * float(k)), colours[k % 3], 40.0f);
   b.scene.updateBounds();
   return std::move(b.scene);
 }
 
 CameraPath heavyWalkthrough() {
   CameraPath path;
-  path.yfov = 60.0f * kDeg;
-  const float eye = 1.6f;
+  path.yfov = kWalkthroughYfov;
+  const float eye = kWalkthroughEyeHeight;
   // Down the aisle (|x| <= 0.4, clear of the objects at |x| >= 1.65), looking at a group each.
   path.keys = {
       {{0.0f, eye, -0.5f}, {0.0f, 1.2f, -8.0f}},     // the hall from the entrance
