@@ -51,7 +51,7 @@ endif()
 # GPU against the CPU reference on rendered G-buffers (default scene, webxr-garage if present).
 if(LUSTER_BUILD_ENGINE)
   luster_add_test(passes_rendered_tests
-    SOURCES test_rendered_inputs.cpp
+    SOURCES test_rendered_inputs.cpp rendered_inputs.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
 endif()
