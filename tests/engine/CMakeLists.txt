@@ -3,7 +3,8 @@
 # benchmark peers against their CPU reference, and the materials and generated lights/framing of
 # loaded glTF scenes, and transparency drawn per eye after the passes.
 luster_add_test(engine_tests
-  SOURCES test_device.cpp test_gbuffer.cpp test_image_io.cpp test_scenes.cpp test_stereo_rig.cpp
+  SOURCES test_device.cpp test_gbuffer.cpp test_gbuffer_instances.cpp gbuffer_test_scene.cpp test_image_io.cpp
+          test_scenes.cpp test_stereo_rig.cpp
           test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_gbuffer_materials.cpp
           test_auto_rig.cpp test_transparency.cpp test_environment.cpp test_environment_files.cpp
   LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support ${LUSTER_STB_LIB}
