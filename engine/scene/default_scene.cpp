@@ -148,24 +148,22 @@ Scene makeDefaultScene() {
   // Lights: ceiling-height points along the corridor. ~12 cd at 1.5-2.5 m gives 2-5 lux on
   // the objects, i.e. diffuse radiance ~0.5-1 for light albedos: well exposed at exposure
   // 1 under ACES, with glossy highlights well above 1 as they should be.
-  const glm::vec3 warm(1.0f, 0.92f, 0.80f), neutral(1.0f), cool(0.85f, 0.92f, 1.0f);
+  const glm::vec3 neutral(1.0f);
   const struct {
     glm::vec3 p, c;
-  } lights[4] = {{{-0.8f, 2.7f, -1.5f}, warm},
+  } lights[4] = {{{-0.8f, 2.7f, -1.5f}, kWarmWhite},
                  {{0.8f, 2.7f, -4.5f}, neutral},
-                 {{-0.8f, 2.7f, -7.5f}, cool},
-                 {{0.8f, 2.7f, -10.5f}, warm}};
+                 {{-0.8f, 2.7f, -7.5f}, kCoolWhite},
+                 {{0.8f, 2.7f, -10.5f}, kWarmWhite}};
   for (const auto& l : lights) addPointLight(b.scene, l.p, l.c, 12.0f);
   b.scene.updateBounds();
   return std::move(b.scene);
 }
 
 CameraPath defaultWalkthrough() {
-  CameraPath path;
-  path.yfov = kWalkthroughYfov;
   const float eye = kWalkthroughEyeHeight;
   // Each key looks at one object group; positions weave gently so the path is not a line.
-  path.keys = {
+  return walkthroughPath({
       {{0.0f, eye, -0.5f}, {0.0f, 1.1f, -3.0f}},    // entrance: both pedestals
       {{0.2f, eye, -1.8f}, {-1.3f, 1.0f, -2.5f}},   // chrome sphere close up
       {{-0.2f, eye, -3.0f}, {1.0f, 0.4f, -4.0f}},   // gold sphere
@@ -174,8 +172,7 @@ CameraPath defaultWalkthrough() {
       {{-0.2f, eye, -7.4f}, {1.65f, 0.9f, -8.6f}},  // roughness sweep
       {{0.3f, eye, -8.8f}, {-0.8f, 0.6f, -10.3f}},  // box crease
       {{0.0f, eye, -9.4f}, {0.0f, 1.3f, -11.5f}},   // thin rods against the end wall
-  };
-  return path;
+  });
 }
 
 }  // namespace luster::engine

@@ -139,8 +139,7 @@ Scene makeHeavyScene() {
   // Lights: ten points at 5 m over the aisle, alternating sides, every 3 m. 40 cd at the 3.5 to
   // 5 m to the objects gives 2 to 3 lux from the nearest light and as much again from the others:
   // exposed like the default scene (diffuse radiance ~0.5-1 for light albedos).
-  const glm::vec3 warm(1.0f, 0.92f, 0.80f), neutral(1.0f), cool(0.85f, 0.92f, 1.0f);
-  const glm::vec3 colours[3] = {warm, neutral, cool};
+  const glm::vec3 colours[3] = {kWarmWhite, glm::vec3(1.0f), kCoolWhite};
   for (int k = 0; k < 10; ++k)
     addPointLight(b.scene, glm::vec3(k % 2 ? 2.5f : -2.5f, 5.0f, -1.5f - 3.0f * float(k)), colours[k % 3], 40.0f);
   b.scene.updateBounds();
@@ -148,11 +147,9 @@ Scene makeHeavyScene() {
 }
 
 CameraPath heavyWalkthrough() {
-  CameraPath path;
-  path.yfov = kWalkthroughYfov;
   const float eye = kWalkthroughEyeHeight;
   // Down the aisle (|x| <= 0.4, clear of the objects at |x| >= 1.65), looking at a group each.
-  path.keys = {
+  return walkthroughPath({
       {{0.0f, eye, -0.5f}, {0.0f, 1.2f, -8.0f}},     // the hall from the entrance
       {{0.4f, eye, -4.0f}, {-3.0f, 0.6f, -7.0f}},    // left spheres
       {{-0.4f, eye, -8.0f}, {5.0f, 1.1f, -14.0f}},   // a torus on the right
@@ -161,8 +158,7 @@ CameraPath heavyWalkthrough() {
       {{0.4f, eye, -20.0f}, {-5.0f, 1.1f, -24.5f}},  // a torus on the left
       {{-0.2f, eye, -24.0f}, {3.0f, 0.5f, -26.6f}},  // right spheres
       {{0.0f, eye, -27.0f}, {0.0f, 2.5f, -32.0f}},   // the end wall
-  };
-  return path;
+  });
 }
 
 }  // namespace luster::engine

@@ -1,6 +1,8 @@
 // Luster engine: helpers of the procedural scenes (see scene_builder.h).
 #include "scene/scene_builder.h"
 
+#include <utility>
+
 namespace luster::engine {
 
 int addMaterial(Scene& scene, const char* name, glm::vec3 color, float metallic, float roughness) {
@@ -20,6 +22,13 @@ void addPointLight(Scene& scene, glm::vec3 position, glm::vec3 color, float inte
   light.color = color;
   light.intensity = intensity;
   scene.lights.push_back(light);
+}
+
+CameraPath walkthroughPath(std::vector<CameraPose> keys) {
+  CameraPath path;
+  path.yfov = kWalkthroughYfov;
+  path.keys = std::move(keys);
+  return path;
 }
 
 RoomSlabs roomSlabs(glm::vec3 innerMin, glm::vec3 innerMax, float thickness) {

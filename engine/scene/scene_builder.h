@@ -1,5 +1,5 @@
 // Luster engine: what the procedural scenes (default_scene.cpp, heavy_scene.cpp) build alike:
-// materials, point lights, the six slabs that close a room, and the walkthrough's camera.
+// materials, point lights and their tints, the six slabs that close a room, and the walkthrough's camera.
 #pragma once
 
 #include "scene/scene.h"
@@ -12,6 +12,11 @@ constexpr float kDegree = 0.01745329252f;
 constexpr float kWalkthroughEyeHeight = 1.6f;
 /// Vertical field of view of the built-in walkthroughs.
 constexpr float kWalkthroughYfov = 60.0f * kDegree;
+/// The light tints of the built-in scenes: warm (tungsten-like) and cool (daylight-like) whites.
+const glm::vec3 kWarmWhite(1.0f, 0.92f, 0.80f), kCoolWhite(0.85f, 0.92f, 1.0f);
+
+/// A built-in walkthrough: the key poses `keys`, field of view kWalkthroughYfov.
+CameraPath walkthroughPath(std::vector<CameraPose> keys);
 
 /// Appends an opaque metallic-roughness material to `scene`; returns its index.
 int addMaterial(Scene& scene, const char* name, glm::vec3 color, float metallic, float roughness);
