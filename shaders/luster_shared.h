@@ -194,7 +194,13 @@ struct LusterPrepareParams {
   float fpQZeroParallax;  // 1 / zc_fp
   float fpWb;             // input px
   float fpFadeScale;
-  float fpFadeBias;  // 28 scalars: a 16-byte multiple with no padding
+  float fpFadeBias;
+  // w_c measures the slope in the frame of the centre pixel's view ray (rotated about the vertical
+  // axis), not of the view axis: u = tan of the ray's horizontal angle = (x + 1/2) * rayScale + rayBias.
+  float rayScale;  // 2 / (inputWidth * m[0][0])
+  float rayBias;   // (m[2][0] - 1) / m[0][0]
+  float _pad0;     // 32 scalars: a 16-byte multiple, the whole 128 bytes push constants are sure to have
+  float _pad1;
 };
 
 struct LusterWarpParams {

@@ -56,6 +56,8 @@ bool deriveConstants(const Settings& s, uint32_t inputWidth, FrameConstants& k, 
   k.glossInvKnee4 = p.glossInvKnee4;
   k.glossFloor = p.glossFloor;
   k.slopeNoise = p.slopeNoise;
+  k.rayScale = p.rayScale;
+  k.rayBias = p.rayBias;
   k.fpDispScale = p.fpDispScale;
   k.fpQZeroParallax = p.fpQZeroParallax;
   k.fpWb = p.fpWb;
@@ -94,17 +96,18 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
     q[i] = finite(d) ? std::max(std::min(std::max(d, 0.0f), 1.0f) * k.qScale + k.qBias, 0.0f) : k.qFar;
   }
   // Slope g_x = n_x / n_z in our view space (z toward the viewer) equals the paper's -n_x / n_z
-  // (z away); its sign does not depend on the normal's orientation. The denominator keeps at least
-  // 1e-4 |n|: silhouettes get huge slopes (w_c = 0), a level floor (n_x = n_z = 0) slope 0.
-  // NaN marks a zero or non-finite normal.
-  std::vector<float> g(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3& nv = f.normal[i];
+  // (z away); its sign does not depend on the normal's orientation. Measured in the frame of the
+  // view ray x / -z = u (the centre pixel's: the normal turned about the vertical axis by atan u),
+  // so a camera turn does not change it. The denominator keeps at least 1e-4 |n|: silhouettes get
+  // huge slopes (w_c = 0), a level floor (n_x = n_z = 0) slope 0. NaN marks a zero or non-finite normal.
+  auto slope = [&](size_t i, float u) {
+    const Vec3& n0 = f.normal[i];
+    const float nv[3] = {n0[0] + u * n0[2], n0[1] * std::sqrt(1.0f + u * u), n0[2] - u * n0[0]};
     const float len = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
     const bool ok = finite(len) && len > 0.0f;
     const float denom = std::max(std::fabs(nv[2]), kSlopeEps * len) * (nv[2] < 0.0f ? -1.0f : 1.0f);
-    g[i] = ok ? nv[0] / denom : std::numeric_limits<float>::quiet_NaN();
-  }
+    return ok ? nv[0] / denom : std::numeric_limits<float>::quiet_NaN();
+  };
 
   const float ssInv = 1.0f / float(s.supersample);
   for (int y = 0; y < H; ++y) {
@@ -124,13 +127,16 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
 
       // w_c: curvature from the horizontal derivative of the slope, per output pixel.
       // The pixel's own normal must be valid too, though h_x does not read it.
-      const float gl = g[size_t(y) * W + xl], gr = g[size_t(y) * W + xr];
+      const float u = (float(x) + 0.5f) * k.rayScale + k.rayBias;
+      const float gl = slope(size_t(y) * W + xl, u), gr = slope(size_t(y) * W + xr, u), gc = slope(i, u);
       // |h| less what the normal format's quantisation can cause: (1 + g^2) per radian of error.
       const float noiseL = k.slopeNoise * (1.0f + gl * gl), noiseR = k.slopeNoise * (1.0f + gr * gr);
-      const float h = std::max(std::fabs((gr - gl) * 0.5f) - 0.5f * (noiseL + noiseR), 0.0f) * float(s.supersample);
+      // Per on-axis pixel of view angle: a pixel at u spans 1 / (1 + u^2) of an on-axis pixel's angle.
+      const float h = std::max(std::fabs((gr - gl) * 0.5f) - 0.5f * (noiseL + noiseR), 0.0f) * float(s.supersample) *
+                      (1.0f + u * u);
       // Edge-on pixel, unless it and its neighbours share one slope (a plane through the view axis).
-      const bool planar = std::fabs(g[i] - gl) <= noiseL && std::fabs(gr - g[i]) <= noiseR;
-      const bool ownOk = finite(g[i]) && (planar || std::fabs(g[i]) < kMaxOwnSlope);
+      const bool planar = std::fabs(gc - gl) <= noiseL && std::fabs(gr - gc) <= noiseR;
+      const bool ownOk = finite(gc) && (planar || std::fabs(gc) < kMaxOwnSlope);
       const float wc = ownOk && finite(h)
                            ? std::min(std::max(1.0f - std::fabs(h) / s.stereo.microdisparity.cmax, 0.0f), 1.0f)
                            : 0.0f;

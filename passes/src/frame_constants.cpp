@@ -112,6 +112,9 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p.glossInvKnee4 = 1.0f / (knee2 * knee2);
   p.glossFloor = md.glossFloor;
   p.slopeNoise = normalQuantisation(d.normalFormat);
+  // The view ray through input pixel x: x_view / -z_view = (x_ndc + m[2][0]) / m[0][0].
+  p.rayScale = 2.0f / (float(d.inputWidth) * m[0]);
+  p.rayBias = (m[2 * 4 + 0] - 1.0f) / m[0];
   // The first-person layer: the same formulas with its own b, z_c, w_b and fade distance.
   p.fpDispScale = fp ? m[0] * float(d.inputWidth) * 0.5f * fp->interaxial * 0.5f : 0.0f;
   p.fpQZeroParallax = fp ? 1.0f / fp->zeroParallaxDistance : 0.0f;
@@ -123,9 +126,9 @@ bool deriveFrameConstants(const FrameInputs& d, shader::LusterPrepareParams& p, 
   p.fpFadeBias = md.distanceFade ? -1.0f : 1.0f;
   // Finite inputs can still overflow here (a huge focal length times the interaxial): refuse
   // rather than hand the shaders an inf or a NaN.
-  const float derived[] = {p.qScale,     p.qBias, p.qFar,      p.dispScale,     p.qZeroParallax, p.maxDisparity,
-                           p.wb,         p.wMax,  p.fadeScale, p.glossInvKnee4, p.fpDispScale,   p.fpQZeroParallax,
-                           p.fpFadeScale};
+  const float derived[] = {p.qScale,      p.qBias,    p.qFar,      p.dispScale,     p.qZeroParallax, p.maxDisparity,
+                           p.wb,          p.wMax,     p.fadeScale, p.glossInvKnee4, p.fpDispScale,   p.fpQZeroParallax,
+                           p.fpFadeScale, p.rayScale, p.rayBias};
   for (float v : derived) {
     if (!std::isfinite(v)) {
       error =

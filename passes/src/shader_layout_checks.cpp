@@ -9,7 +9,8 @@
 
 namespace luster::shader {
 
-static_assert(sizeof(LusterPrepareParams) == 112, "LusterPrepareParams: 28 scalars");
+static_assert(sizeof(LusterPrepareParams) == 128, "LusterPrepareParams: 32 scalars");
+static_assert(offsetof(LusterPrepareParams, rayScale) == 112, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, qScale) == 16, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, outputPerInput) == 60, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, invInputWidth) == 64, "LusterPrepareParams layout");

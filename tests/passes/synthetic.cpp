@@ -231,6 +231,15 @@ cpu::Frame planarFrame(uint32_t W, uint32_t H, float z) {
   return f;
 }
 
+cpu::Vec3 edgeOnNormal(const cpu::Settings& settings, uint32_t inputWidth, uint32_t x) {
+  cpu::FrameConstants k;
+  const char* why = nullptr;
+  if (!cpu::deriveConstants(settings, inputWidth, k, &why)) return {0.0f, 0.0f, 0.0f};
+  const float u = (float(x) + 0.5f) * k.rayScale + k.rayBias;
+  const float inv = 1.0f / std::sqrt(1.0f + u * u);
+  return {inv, 0.0f, u * inv};
+}
+
 float maxRadiance(const std::vector<cpu::Vec4>& layer) {
   float m = 0.0f;
   for (const cpu::Vec4& c : layer) {

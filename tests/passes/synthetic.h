@@ -60,6 +60,10 @@ SyntheticScene scaledScene(const SyntheticScene& scene, float k);
 /// diffuse and specular patterns (values in [0.05, 1]), alpha 1.
 cpu::Frame planarFrame(uint32_t width, uint32_t height, float z);
 
+/// A unit normal seen exactly edge-on from input column x (perpendicular to that column's view
+/// ray x/-z = u, which w_c measures its slope against): (1, 0, u) / sqrt(1 + u^2).
+cpu::Vec3 edgeOnNormal(const cpu::Settings& settings, uint32_t inputWidth, uint32_t x);
+
 /// Largest finite RGB value of an image layer (0 if none).
 float maxRadiance(const std::vector<cpu::Vec4>& layer);
 

@@ -157,9 +157,10 @@ TEST(GlossAndFade, AbsentInputsAndDefaultsKeepTodaysMapsBitForBit) {
 }
 
 TEST(StableCurvature, APlaneThroughTheViewAxisKeepsItsShift) {
-  // A corridor wall seen straight down the corridor: n = (1, 0, 0) in view space, n_z = 0, so its
-  // slope is at the 1e4 clamp on every pixel. It is a plane (the slope does not change), so w_c = 1;
-  // a single such pixel among facing ones stays edge-on (w_c = 0).
+  // A corridor wall seen straight down the corridor: n = (1, 0, 0) in view space, n_z = 0. Its
+  // slope in each pixel's view-ray frame is -1/u, large near the middle column and at the 1e4
+  // clamp where u = 0; it is a plane (the three slopes of every pixel agree), so w_c = 1. A single
+  // pixel whose normal is perpendicular to its own view ray, among facing ones, stays edge-on (w_c = 0).
   cpu::Settings s = planeSettings();
   cpu::Frame f = planarFrame(16, 8, 3.0f);
   for (auto& n : f.normal) n = {1.0f, 0.0f, 0.0f};
@@ -170,19 +171,21 @@ TEST(StableCurvature, APlaneThroughTheViewAxisKeepsItsShift) {
   cpu::computeMaps(f, s, k, m);
   for (size_t i = 0; i < m.wc.size(); ++i) EXPECT_EQ(m.wc[i], 1.0f) << i;
   cpu::Frame one = planarFrame(16, 8, 3.0f);
-  one.normal[4 * 16 + 8] = {1.0f, 0.0f, 0.0f};
+  one.normal[4 * 16 + 8] = edgeOnNormal(s, 16, 8);
   cpu::computeMaps(one, s, k, m);
   EXPECT_EQ(m.wc[4 * 16 + 8], 0.0f) << "an isolated edge-on pixel is a silhouette";
 }
 
 TEST(StableCurvature, OneQuantisationStepOfTheNormalIsNotCurvature) {
-  // A plane seen at a grazing angle (n_z = 0.01, slope ~100) whose normals step by one
-  // quantisation step of R16G16_SNORM octahedral (3e-5 rad): exact slopes differ by (1 + g^2) 3e-5
-  // ~ 0.3 per pixel, ten times c_max. Declared as R16G16_SNORM normals, that is noise: w_c = 1.
-  // Declared as exact floats (no noise floor) the same normals read as curvature: w_c = 0.
+  // A plane seen at a grazing angle from pixel 8's view ray (n_z = 0.01 in that ray's frame,
+  // slope ~100) whose normals step by one quantisation step of R16G16_SNORM octahedral (3e-5 rad):
+  // exact slopes differ by (1 + g^2) 3e-5 ~ 0.3 per pixel, ten times c_max. Declared as R16G16_SNORM
+  // normals, that is noise: w_c = 1. Declared as exact floats (no noise floor) the same normals read
+  // as curvature: w_c = 0.
   cpu::Settings s = planeSettings();
   cpu::Frame f = planarFrame(16, 8, 3.0f);
-  const float a0 = std::atan2(1.0f, 0.01f);
+  const cpu::Vec3 ray = edgeOnNormal(s, 16, 8);  // (cos b, 0, sin b), b = atan(u): the ray frame's angle
+  const float a0 = std::atan2(1.0f, 0.01f) - std::atan2(ray[2], ray[0]);
   for (size_t i = 0; i < f.normal.size(); ++i) {
     const float a = a0 + ((i % 16) / 2 % 2 ? 3e-5f : 0.0f);  // pairs of columns, so x - 1 and x + 1 differ
     f.normal[i] = {std::sin(a), 0.0f, std::cos(a)};
@@ -198,6 +201,39 @@ TEST(StableCurvature, OneQuantisationStepOfTheNormalIsNotCurvature) {
   };
   EXPECT_EQ(wcAt(VK_FORMAT_R16G16_SNORM), 1.0f);
   EXPECT_EQ(wcAt(VK_FORMAT_R32G32B32A32_SFLOAT), 0.0f);
+}
+
+TEST(StableCurvature, ACameraTurnKeepsASpheresCurvatureWeight) {
+  // The same sphere (radius 1 at distance 4) on the view axis and after the camera turned by 20
+  // degrees (docs/passes.md, "Temporal behaviour"): w_c, measured in each pixel's view-ray frame
+  // and per on-axis pixel of view angle, describes the sphere, not where it lies on the screen
+  // (measured: 0.144 and 0.143). With the paper's slope against the view axis, per pixel, the
+  // turned sphere's mean w_c was 0.207 against 0.166 (+24 %): the tolerance of 5 % tells them apart.
+  const uint32_t W = 384, H = 256;
+  float proj[16];
+  projection(1.2f, float(W) / float(H), proj);
+  const cpu::Settings s = defaultSettings(proj);
+  auto meanWc = [&](float angle) {
+    SyntheticScene sc;
+    sc.floor = sc.backWall = false;
+    sc.spheres = {{4.0f * std::sin(angle), 0.0f, -4.0f * std::cos(angle), 1.0f, {0.8f, 0.2f, 0.2f}}};
+    const cpu::Frame f = render(sc, W, H, proj);
+    const std::vector<int> ids = objectIds(sc, W, H, proj);
+    cpu::FrameConstants k;
+    const char* why = nullptr;
+    EXPECT_TRUE(cpu::deriveConstants(s, W, k, &why)) << why;
+    cpu::Maps m;
+    cpu::computeMaps(f, s, k, m);
+    double sum = 0.0;
+    size_t n = 0;
+    for (size_t i = 0; i < ids.size(); ++i)
+      if (ids[i] == 0) sum += m.wc[i], ++n;
+    EXPECT_GT(n, 1000u);
+    return sum / double(std::max<size_t>(n, 1));
+  };
+  const double onAxis = meanWc(0.0f), turned = meanWc(0.349f);
+  EXPECT_GT(onAxis, 0.1) << "the sphere should keep a shift on its middle";
+  EXPECT_NEAR(turned, onAxis, 0.05 * onAxis) << "mean w_c on the view axis " << onAxis << ", turned " << turned;
 }
 
 class GlossFadeGpu : public GpuTest {};

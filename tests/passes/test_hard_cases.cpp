@@ -127,15 +127,20 @@ class HardCases : public GpuTest {
 const DibrMode kModes[] = {DibrMode::Fast, DibrMode::Search, DibrMode::Exact};
 
 TEST_F(HardCases, ZeroNzSilhouettesGetNoMicrodisparityButLevelSurfacesDo) {
-  // Contract (passes.h, "Normals"): the slope n_x / n_z is taken with |n_z| >= 1e-4 |n|. With
-  // n_z = 0 everywhere, every pixel whose normal has n_x != 0 (or whose neighbours' do) is seen
+  // Contract (passes.h, "Normals"): the slope n_x / n_z, in the frame of the pixel's view ray
+  // x/-z = u, is taken with |n_z| >= 1e-4 |n|. With every normal perpendicular to its own pixel's
+  // ray (n_z = u n_x), every pixel whose normal has n_x != 0 (or whose neighbours' do) is seen
   // edge-on: w_c = 0. A surface seen level (n_x = n_z = 0, like a floor from a level camera) keeps
   // slope 0 and therefore w_c = 1 where its neighbours are level too. Zero normals (the back wall's
   // (0,0,1) becomes (0,0,0)) are invalid: w_c = 0.
   cpu::Frame f;
   cpu::Settings s;
   sceneFrame(96, 64, f, s);
-  for (auto& n : f.normal) n = {n[0], n[1], 0.0f};
+  for (size_t i = 0; i < f.normal.size(); ++i) {
+    cpu::Vec3& n = f.normal[i];
+    const cpu::Vec3 e = edgeOnNormal(s, f.width, uint32_t(i % f.width));  // e_z / e_x = u
+    n = {n[0], n[1], n[0] * e[2] / e[0]};
+  }
   const uint32_t W = f.width;
   auto level = [&](size_t i) { return f.normal[i][0] == 0.0f && f.normal[i][1] != 0.0f; };
   size_t levelCount = 0;
@@ -159,16 +164,16 @@ TEST_F(HardCases, FlippedNormalsGiveTheSameWeights) {
   cpu::Settings s;
   sceneFrame(96, 64, f, s);
   const Both base = runBoth(f, s);
-  cpu::Frame all = f, zOnly = f;
+  // The whole normal negated: the same surface line, the same slope. (Flipping n_z alone is a
+  // different surface off the view axis, mirrored about the image plane: w_c measures the slope
+  // in the frame of each pixel's view ray, where that mirror changes it; on the axis it did not.)
+  cpu::Frame all = f;
   for (auto& n : all.normal) n = {-n[0], -n[1], -n[2]};
-  for (auto& n : zOnly.normal) n = {n[0], n[1], -n[2]};  // "wrong sign" n_z (back-facing convention)
-  for (const cpu::Frame* g : {&all, &zOnly}) {
-    const Both b = runBoth(*g, s);
-    for (uint32_t p = 0; p < 6; ++p) {
-      for (size_t i = 0; i < b.maps.w.size(); ++i) {
-        ASSERT_EQ(cpuPlane(b.maps, p)[i], cpuPlane(base.maps, p)[i]) << kPlaneNames[p] << " cpu at " << i;
-        ASSERT_EQ(b.plane(p)[i], base.plane(p)[i]) << kPlaneNames[p] << " gpu at " << i;
-      }
+  const Both b = runBoth(all, s);
+  for (uint32_t p = 0; p < 6; ++p) {
+    for (size_t i = 0; i < b.maps.w.size(); ++i) {
+      ASSERT_EQ(cpuPlane(b.maps, p)[i], cpuPlane(base.maps, p)[i]) << kPlaneNames[p] << " cpu at " << i;
+      ASSERT_EQ(b.plane(p)[i], base.plane(p)[i]) << kPlaneNames[p] << " gpu at " << i;
     }
   }
 }
@@ -280,8 +285,8 @@ TEST_F(HardCases, NonFiniteNormalsZeroTheCurvatureWeightAround) {
 
 TEST_F(HardCases, InvalidNormalPixelItselfGetsNoMicrodisparity) {
   // Contract (passes.h, "Normals"): a zero or non-finite normal means infinite curvature, for the
-  // pixel itself as well as for its neighbours, and a pixel seen edge-on (n_z = 0, n_x != 0) gets
-  // w_c = 0 too. The central difference h(x) = (g(x+1) - g(x-1)) / 2 never reads g(x), so the
+  // pixel itself as well as for its neighbours, and a pixel seen edge-on (its normal perpendicular
+  // to its view ray) gets w_c = 0 too. The central difference h(x) = (g(x+1) - g(x-1)) / 2 never reads g(x), so the
   // pixel's own normal must be checked separately (this test found that it was not).
   const uint32_t W = 64, H = 16;
   float proj[16];
@@ -290,7 +295,7 @@ TEST_F(HardCases, InvalidNormalPixelItselfGetsNoMicrodisparity) {
   const size_t bad[3] = {size_t(5) * W + 20, size_t(8) * W + 30, size_t(11) * W + 40};
   f.normal[bad[0]] = {kNaN, kNaN, kNaN};
   f.normal[bad[1]] = {0.0f, 0.0f, 0.0f};
-  f.normal[bad[2]] = {1.0f, 0.0f, 0.0f};  // n_z = 0: grazing
+  f.normal[bad[2]] = edgeOnNormal(s, W, 40);  // perpendicular to its view ray: grazing
   const Both b = runBoth(f, s);
   for (size_t i : bad) {
     EXPECT_EQ(b.maps.w[i], 0.0f) << "CPU reference: pixel " << i << " with an invalid normal has w_c " << b.maps.wc[i];

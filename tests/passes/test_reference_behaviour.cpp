@@ -139,7 +139,10 @@ TEST(ReferenceBehaviour, WarpMapsAreFoldFreeOnRandomWeightMaps) {
 
 TEST(ReferenceBehaviour, CurvatureWeightSmallSphereGetsLessShiftThanLargeSphere) {
   // Paper Fig. 7a: higher curvature (smaller sphere, same distance) -> smaller w_c -> smaller w.
-  const uint32_t W = 192, H = 128;
+  // At 384 x 256 the large sphere is ~54 px in radius, so |h| ~ 1/54 < c_max = 0.03 on its middle
+  // (at 192 x 128 it was ~27 px: |h| > c_max nearly everywhere, mean w 1e-5, and the test compared
+  // two nearly empty maps; with w_c in the view ray's frame, per on-axis pixel, it was exactly 0).
+  const uint32_t W = 384, H = 256;
   float proj[16];
   cpu::Settings s = sceneSettings(W, H, proj);
   SyntheticScene sc;

@@ -25,8 +25,14 @@ struct Camera {
   glm::mat4 viewProj, invViewProj;
 };
 
+float bilinear(const std::vector<float>& m, int x0, int y0, float fx, float fy, uint32_t W) {
+  auto at = [&](int xx, int yy) { return m[size_t(yy) * W + size_t(xx)]; };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+         fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
 struct Sample {
-  std::vector<float> depth, wbar[2], we, wc;
+  std::vector<float> depth, wbar[2], we, wc, w;
   Camera cam;
 };
 
@@ -62,6 +68,7 @@ int runTemporal(const Options& o) {
                        d + debugPlaneOffset(DebugPlane::WbarRight, W, H) + n);
     out.we.assign(d + debugPlaneOffset(DebugPlane::We, W, H), d + debugPlaneOffset(DebugPlane::We, W, H) + n);
     out.wc.assign(d + debugPlaneOffset(DebugPlane::Wc, W, H), d + debugPlaneOffset(DebugPlane::Wc, W, H) + n);
+    out.w.assign(d + debugPlaneOffset(DebugPlane::W, W, H), d + debugPlaneOffset(DebugPlane::W, W, H) + n);
     out.cam.viewProj = proj * glm::inverse(world);
     out.cam.invViewProj = glm::inverse(out.cam.viewProj);
     return true;
@@ -71,7 +78,10 @@ int runTemporal(const Options& o) {
   // Why the large changes happen: the pixel's own w_c changed (curvature from the normals), or an
   // edge (w_e = 0) lies within the warp map's reach along the row (w-bar is a min over 4 px).
   size_t large = 0, largeWc = 0, largeEdgeNear = 0;
-  std::vector<float> where(n, 0.0f);  // large changes per pixel over the walkthrough (jitter.png)
+  size_t byCause[4] = {0, 0, 0, 0};
+  std::vector<size_t> byPair(size_t(std::max(o.frames, 1)), 0);
+  std::vector<float> causeWhere(n * 3, 0.0f);  // causes.png: red toggled, green graded, blue ramp
+  std::vector<float> where(n, 0.0f);           // large changes per pixel over the walkthrough (jitter.png)
   std::vector<float> firstFrame;
   size_t largeBefore = 0, worstCount = 0;
   int worstFrame = -1;
@@ -141,7 +151,21 @@ int runTemporal(const Options& o) {
                                                fx * prev.wc[size_t(y0) * W + size_t(x0 + 1)]) +
                                    fy * ((1 - fx) * prev.wc[size_t(y0 + 1) * W + size_t(x0)] +
                                          fx * prev.wc[size_t(y0 + 1) * W + size_t(x0 + 1)]);
-            largeWc += std::fabs(cur.wc[i] - wcBefore) > 0.25f ? 1 : 0;
+            const bool wcChanged = std::fabs(cur.wc[i] - wcBefore) > 0.25f;
+            largeWc += wcChanged ? 1 : 0;
+            // Cause, first match: the pixel's own w_c toggled (0 in one frame) or changed gradedly
+            // (both frames > 0), or w-bar is limited by a neighbour's w in one of the frames (the
+            // gather's ramp beside a crease or an edge), or neither.
+            const float wBefore = bilinear(prev.w, x0, y0, fx, fy, W), wNow = cur.w[i];
+            const float wbBefore = std::fabs(before), wbNow = std::fabs(now);
+            size_t cause = 3;
+            if (wcChanged)
+              cause = std::min(cur.wc[i], wcBefore) < 0.05f ? 0 : 1;
+            else if (wbNow < wNow - 0.05f || wbBefore < wBefore - 0.05f)
+              cause = 2;
+            ++byCause[cause];
+            causeWhere[i * 3 + std::min<size_t>(cause, 2)] += 1.0f;
+            ++byPair[size_t(f)];
             bool edge = false;
             for (int dx = -4; dx <= 4; ++dx) {
               const int xx = std::min(std::max(int(x) + dx, 0), int(W) - 1);
@@ -182,6 +206,9 @@ int runTemporal(const Options& o) {
         engine::writePngDirect(o.out + "/worst_wc_after.png", worstB, werr))
       std::printf("frames %d -> %d have the most large changes (%zu): worst_wc_before.png, worst_wc_after.png\n",
                   worstFrame - 1, worstFrame, worstCount);
+    engine::FloatImage causes{W, H, 3, causeWhere};
+    for (float& v : causes.pixels) v = std::min(1.0f, std::sqrt(v / 4.0f));
+    engine::writePngDirect(o.out + "/causes.png", causes, werr);
     if (engine::writePngDirect(o.out + "/jitter.png", img, werr))
       std::printf("wrote %s/jitter.png (red: where w-bar changed by > 0.25 px, over the walkthrough)\n", o.out.c_str());
   }
@@ -204,6 +231,21 @@ int runTemporal(const Options& o) {
       large, 100.0 * double(large) / double(changes.size()),
       100.0 * double(largeWc) / double(std::max<size_t>(large, 1)),
       100.0 * double(largeEdgeNear) / double(std::max<size_t>(large, 1)));
+  const double lg = double(std::max<size_t>(large, 1));
+  std::printf(
+      "cause of the changes > 0.25 px: own w_c toggled (0 in one frame) %.1f %%, own w_c changed gradedly %.1f "
+      "%%, w-bar limited by a neighbour's w (ramp beside a crease or edge) %.1f %%, other (own w_c changed by < 0.25, "
+      "w by up to w_b times that) "
+      "%.1f %%\n",
+      100.0 * double(byCause[0]) / lg, 100.0 * double(byCause[1]) / lg, 100.0 * double(byCause[2]) / lg,
+      100.0 * double(byCause[3]) / lg);
+  std::vector<size_t> order;  // frame pair (f - 1 -> f) by its count of large changes
+  for (size_t k = 1; k < byPair.size(); ++k) order.push_back(k);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return byPair[a] > byPair[b]; });
+  std::printf("frame pairs with the most changes > 0.25 px:");
+  for (size_t k = 0; k < std::min<size_t>(5, order.size()); ++k)
+    std::printf("%s %zu->%zu %.1f %%", k ? "," : "", order[k] - 1, order[k], 100.0 * double(byPair[order[k]]) / lg);
+  std::printf("\n");
   return 0;
 }
 

@@ -70,6 +70,7 @@ struct FrameConstants {
   float fadeScale = 0, fadeBias = 1;        ///< w_z = smoothstep(clamp(q * fadeScale + fadeBias, 0, 1))
   float glossInvKnee4 = 0, glossFloor = 0;  ///< w_g = floor + (1 - floor) / sqrt(1 + r^4 * invKnee4)
   float slopeNoise = 0;                     ///< w_c's noise floor (rad), from Settings::normalFormat
+  float rayScale = 0, rayBias = 0;          ///< w_c's view-ray frame: u = (x + 1/2) * rayScale + rayBias
   /// The first-person layer's dispScale, qZeroParallax, wb (input px), fadeScale and fadeBias.
   float fpDispScale = 0, fpQZeroParallax = 0, fpWb = 0, fpFadeScale = 0, fpFadeBias = 1;
 };

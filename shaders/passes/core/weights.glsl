@@ -12,13 +12,17 @@ float luster_q(float d) {
   return luster_finite(d) ? max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0) : P.qFar;
 }
 
-// Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away.
+// Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away,
+// measured in the frame of the view ray x / -z = u: the normal turned about the vertical axis by
+// atan u (n_x' = n_x + u n_z, n_z' = n_z - u n_x, all times sqrt(1 + u^2)), so that a camera turn
+// does not change it (docs/passes.md, "Temporal behaviour"); u = 0 is the paper's slope.
 // The denominator is kept at least 1e-4 |n| in magnitude: an edge-on silhouette (n_x != 0) gets a
 // huge slope and so w_c = 0, while a floor seen level (n_x = n_z = 0) keeps slope 0. Zero or
 // non-finite normals return false: no microdisparity.
-bool luster_slope(ivec2 p, out float g) {
+bool luster_slope(ivec2 p, float u, out float g) {
   p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
-  vec3 n = luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+  vec3 n0 = luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+  vec3 n = vec3(n0.x + u * n0.z, n0.y * sqrt(1.0 + u * u), n0.z - u * n0.x);
   float len = length(n);
   bool ok = luster_finite(len) && len > 0.0;
   float denom = max(abs(n.z), LUSTER_SPHERE_SLOPE_EPS * len) * (n.z < 0.0 ? -1.0 : 1.0);
@@ -73,16 +77,19 @@ LusterWeights luster_weights(ivec2 p) {
   bool fp = luster_first_person_at(p);
   r.disparity = luster_disparity_of(g0.y, fp, r.clamped);
 
-  // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max.
+  // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max, with the three slopes in
+  // the centre pixel's ray frame (a plane's slopes stay equal: h = 0 on planes).
   // The pixel's own normal must be valid too, though h_x does not read it.
   float gl, gr, gc;
-  bool okL = luster_slope(p + ivec2(-1, 0), gl);
-  bool okR = luster_slope(p + ivec2(1, 0), gr);
-  bool okC = luster_slope(p, gc);
+  float u = (float(p.x) + 0.5) * P.rayScale + P.rayBias;  // all three in the centre pixel's ray frame
+  bool okL = luster_slope(p + ivec2(-1, 0), u, gl);
+  bool okR = luster_slope(p + ivec2(1, 0), u, gr);
+  bool okC = luster_slope(p, u, gc);
   // |h| less the slope error the normal format's quantisation can cause: a slope g = tan(angle)
   // moves by (1 + g^2) per radian of normal error (docs/passes.md, "Temporal behaviour").
   float noiseL = P.slopeNoise * (1.0 + gl * gl), noiseR = P.slopeNoise * (1.0 + gr * gr);
-  float h = max(abs((gr - gl) * 0.5) - 0.5 * (noiseL + noiseR), 0.0) * P.curvatureScale;
+  // Per on-axis pixel of view angle: a pixel at u spans 1 / (1 + u^2) of an on-axis pixel's angle.
+  float h = max(abs((gr - gl) * 0.5) - 0.5 * (noiseL + noiseR), 0.0) * P.curvatureScale * (1.0 + u * u);
   // The pixel itself seen edge-on, unless it and both neighbours have the same slope (within the
   // noise): then it is a plane through the view axis (a corridor wall seen straight on), which is
   // smooth in screen space; only a slope that changes there is a silhouette.
