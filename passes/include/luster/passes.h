@@ -29,9 +29,10 @@
 // Normals (DispatchDesc::normal). Sampled image, VIEW-SPACE unit normal (x right, y up, z toward
 //   the viewer), encoded as ContextDesc::normalEncoding says. Zero or non-finite normals are
 //   allowed: they mean "infinite curvature" and the pixel and its two horizontal neighbours get no
-//   microdisparity. The slope n_x / n_z is taken with |n_z| >= 1e-4 |n|, so an edge-on silhouette
-//   gets w_c = 0 while a floor seen level (n_x = n_z = 0) has slope 0, and a pixel whose slope
-//   equals both neighbours' (a plane through the view axis, e.g. a corridor wall) is not edge-on.
+//   microdisparity. The slope n_x / n_z is taken in the frame of the pixel's view ray (the normal
+//   turned about the vertical axis; the paper's slope on the view axis) with |n_z| >= 1e-4 |n|, so
+//   a silhouette seen edge-on gets w_c = 0 while a floor seen level (n_x = n_z = 0) has slope 0,
+//   and a pixel whose slope equals both neighbours' (a plane, e.g. a corridor wall) is not edge-on.
 //   Slope differences that the quantisation of ContextDesc::normalFormat can cause are not counted
 //   as curvature (none for 32-bit float normals). Front- and back-facing normals are handled alike
 //   (the slope does not depend on the normal's sign).
