@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -129,9 +131,14 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
     EXPECT_EQ(luster::test::readText(m / name), luster::test::readText(i / name)) << name;
 
   const std::pair<const char*, const char*> refused[] = {
-      {"--interaxial 0.1 --rig auto", "--rig auto"},  {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
-      {"--comfort-crossed 0", "--comfort-crossed"},   {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
-      {"--comfort-crossed two", "--comfort-crossed"}, {"--rig sideways", "--rig must be auto or manual"},
+      {"--interaxial 0.1 --rig auto", "--rig auto"},
+      {"--rig manual --comfort-crossed 3", "--comfort-crossed"},
+      {"--comfort-crossed 0", "--comfort-crossed"},
+      {"--comfort-uncrossed 10.5", "--comfort-uncrossed"},
+      {"--comfort-crossed two", "--comfort-crossed"},
+      {"--rig sideways", "--rig must be auto or manual"},
+      {"--hud-depth 0", "--hud-depth"},
+      {"--hud-depth far", "--hud-depth"},
   };
   for (const auto& [args, message] : refused) {
     const fs::path d = outDir("rig_refused");
@@ -142,36 +149,46 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
 }
 
 TEST(DemoHeadless, TheCrosshairLandsAtTheHudDepthsOffsetInEachEye) {
-  // --hud-depth 1 with the manual rig (b 0.065, z_c 3): each eye shifts the crosshair by
-  // +-(f_px b / 2)(1/1 - 1/3) px. The crosshair is the only difference between a run with and
-  // without the HUD; the middle of the changed columns is its centre.
-  const fs::path on = outDir("hud_on"), off = outDir("hud_off");
-  std::string log;
-  ASSERT_EQ(run(on, "--headless --rig manual --hud on --hud-depth 1" + kCommon + " --out .", log), 0) << log;
-  ASSERT_EQ(run(off, "--headless --rig manual --hud off" + kCommon + " --out .", log), 0) << log;
+  // With the manual rig (b 0.065) each eye shifts the crosshair by +-(f_px b / 2)(1/Z - 1/z_c) px:
+  // --hud-depth 1 at z_c 3, and the automatic depth (Z = 0.75 z_c) at z_c 0.5 (a near screen plane,
+  // so that its smaller shift, f_px b / (6 z_c), is still larger than the tolerance). The crosshair
+  // is the only difference between a run with and without the HUD; the middle of the changed
+  // columns is its centre.
+  struct Case {
+    std::string name, args;
+    float zeroParallax, depth;
+  };
+  const Case cases[] = {{"hud_depth_1", "--hud-depth 1", 3.0f, 1.0f},
+                        {"hud_depth_auto", "--zero-parallax 0.5 --hud-depth auto", 0.5f, 0.375f}};
   luster::engine::Scene scene;
   luster::engine::CameraPath path;
   std::string loadError;
   ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, loadError)) << loadError;
   const float yfov = path.yfov;  // the built-in walkthrough's field of view
   const float fx = 1.0f / (std::tan(0.5f * yfov) * (148.0f / 92.0f));
-  const float shift = fx * 148.0f * 0.5f * 0.065f * 0.5f * (1.0f / 1.0f - 1.0f / 3.0f);
-  ASSERT_GT(shift, 1.0f) << "the test needs an offset larger than its tolerance";
-  for (int eye = 0; eye < 2; ++eye) {
-    luster::engine::FloatImage a, b;
-    std::string error;
-    const std::string name = eye == 0 ? "left.exr" : "right.exr";
-    ASSERT_TRUE(luster::engine::readExr((on / name).string(), a, error)) << error;
-    ASSERT_TRUE(luster::engine::readExr((off / name).string(), b, error)) << error;
-    int lo = 1 << 30, hi = -1;
-    for (uint32_t y = 0; y < a.height; ++y)
-      for (uint32_t x = 0; x < a.width; ++x)
-        for (uint32_t c = 0; c < 3; ++c)
-          if (a.at(x, y, c) != b.at(x, y, c)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
-    ASSERT_GE(hi, lo) << "no crosshair in " << name;
-    const float expected = 74.0f + (eye == 0 ? shift : -shift);
-    // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
-    EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << name;
+  for (const Case& c : cases) {
+    const fs::path on = outDir(c.name + "_on"), off = outDir(c.name + "_off");
+    std::string log;
+    ASSERT_EQ(run(on, "--headless --rig manual --hud on " + c.args + kCommon + " --out .", log), 0) << log;
+    ASSERT_EQ(run(off, "--headless --rig manual --hud off " + c.args + kCommon + " --out .", log), 0) << log;
+    const float shift = fx * 148.0f * 0.5f * 0.065f * 0.5f * (1.0f / c.depth - 1.0f / c.zeroParallax);
+    ASSERT_GT(shift, 1.0f) << c.name << ": the test needs an offset larger than its tolerance";
+    for (int eye = 0; eye < 2; ++eye) {
+      luster::engine::FloatImage a, b;
+      std::string error;
+      const std::string name = eye == 0 ? "left.exr" : "right.exr";
+      ASSERT_TRUE(luster::engine::readExr((on / name).string(), a, error)) << error;
+      ASSERT_TRUE(luster::engine::readExr((off / name).string(), b, error)) << error;
+      int lo = 1 << 30, hi = -1;
+      for (uint32_t y = 0; y < a.height; ++y)
+        for (uint32_t x = 0; x < a.width; ++x)
+          for (uint32_t ch = 0; ch < 3; ++ch)
+            if (a.at(x, y, ch) != b.at(x, y, ch)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
+      ASSERT_GE(hi, lo) << c.name << ": no crosshair in " << name;
+      const float expected = 74.0f + (eye == 0 ? shift : -shift);
+      // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
+      EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << c.name << " " << name;
+    }
   }
 }
 
@@ -205,6 +222,102 @@ TEST(DemoViewer, ScreenshotsMatchTheHeadlessFrame) {
     EXPECT_LE(over1, 0.001) << view;
     EXPECT_GT(spread(d / "shot.png"), 0.03) << view << " screenshot looks blank";
   }
+}
+
+/// Bounding box of the pixels of columns [x0, x1) where two same-sized images differ by more than
+/// `threshold` in some channel (empty: hi < lo).
+struct Box {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+};
+Box changedBox(const luster::engine::FloatImage& a, const luster::engine::FloatImage& b, uint32_t x0, uint32_t x1,
+               float threshold) {
+  Box box;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = x0; x < x1; ++x)
+      for (uint32_t c = 0; c < 3; ++c)
+        if (std::abs(a.at(x, y, c) - b.at(x, y, c)) > threshold) {
+          box.x0 = std::min(box.x0, int(x - x0)), box.x1 = std::max(box.x1, int(x - x0));
+          box.y0 = std::min(box.y0, int(y)), box.y1 = std::max(box.y1, int(y));
+        }
+  return box;
+}
+
+// The ImGui panel is drawn into each eye after the reprojection, at --hud-depth: shifted by +s px in
+// the left eye and -s in the right (s = (f_px b / 2)(1/Z - 1/z_c), as the crosshair), so in a
+// side-by-side screenshot the left half's panel sits 2s px right of the right half's. --no-ui
+// leaves it out (the shot equals the headless frame, which has no panel).
+TEST(DemoViewer, ThePanelIsDrawnPerEyeAtTheHudDepth) {
+  REQUIRE_XVFB();
+  const fs::path d = outDir("viewer_panel_per_eye");
+  const uint32_t w = 320, h = 180;
+  const std::string args =
+      " --size 320x180 --frames 3 --device cpu --view sbs --rig manual --hud-depth 1 --constraints none.json";
+  std::string log;
+  ASSERT_EQ(run(d, "--headless --out ." + args, log), 0) << log;
+  ASSERT_EQ(run(d, args + " --quit-after 3 --screenshot ui.png", log, true), 0) << log;
+  ASSERT_EQ(run(d, args + " --quit-after 3 --no-ui --screenshot noui.png", log, true), 0) << log;
+  int maxDiff = 0;
+  double over1 = 0;
+  std::string error;
+  ASSERT_TRUE(compare(d / "noui.png", d / "frame_0002_sbs.png", maxDiff, over1, error)) << error;
+  EXPECT_LE(maxDiff, 2) << "--no-ui: the screenshot is not the panel-free headless frame";  // as ScreenshotsMatch...
+  luster::engine::FloatImage ui, noui;
+  ASSERT_TRUE(luster::engine::readPng((d / "ui.png").string(), ui, error)) << error;
+  ASSERT_TRUE(luster::engine::readPng((d / "noui.png").string(), noui, error)) << error;
+  ASSERT_EQ(ui.width, 2 * w);
+  ASSERT_EQ(ui.height, h);
+
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
+  const float fx = 1.0f / (std::tan(0.5f * path.yfov) * (float(w) / float(h)));
+  const float shift = fx * float(w) * 0.5f * 0.065f * 0.5f * (1.0f / 1.0f - 1.0f / 3.0f);
+  ASSERT_GT(2.0f * shift, 3.0f) << "the test needs an offset well over its tolerance";
+  ASSERT_LT(shift, 7.0f) << "the right eye's panel (at x = 8 - s) must not leave the eye";
+
+  // The panel is there in each half: a large changed region (it fills most of a 320 x 180 eye),
+  // and nowhere else than where the panel starts (x = 8 +- s, y = 8) in each eye.
+  const Box l = changedBox(ui, noui, 0, w, 0.02f), r = changedBox(ui, noui, w, 2 * w, 0.02f);
+  ASSERT_GT(l.x1 - l.x0, 100) << "no panel in the left eye";
+  ASSERT_GT(r.x1 - r.x0, 100) << "no panel in the right eye";
+  EXPECT_GT(l.y1 - l.y0, 60);
+  EXPECT_GT(r.y1 - r.y0, 60);
+  EXPECT_NEAR(float(l.x0), 8.0f + shift, 1.5f);
+  EXPECT_NEAR(float(r.x0), 8.0f - shift, 1.5f);
+
+  // The offset, sub-pixel: the horizontal shift d that best maps the right half's panel onto the
+  // left half's (least squares over the panel's inside, then a parabola through the minimum). The
+  // panel's content is the same in both eyes; only its 20 % see-through background differs (the
+  // scene's own disparity), so the minimum is sharp. Expected 2s; +-1 px allows for that
+  // background and the parabola's bias on bilinearly resampled text.
+  const int rows0 = std::max(l.y0, r.y0) + 2, rows1 = std::min(l.y1, r.y1) - 2;
+  const int cols0 = r.x0 + 12, cols1 = std::min(l.x1, r.x1) - 24;
+  ASSERT_GT(cols1 - cols0, 100);
+  auto ssd = [&](int dx) {
+    double sum = 0;
+    for (int y = rows0; y < rows1; ++y)
+      for (int x = cols0; x < cols1; ++x)
+        for (uint32_t c = 0; c < 3; ++c) {
+          const double e = double(ui.at(uint32_t(x + dx), uint32_t(y), c)) - ui.at(w + uint32_t(x), uint32_t(y), c);
+          sum += e * e;
+        }
+    return sum;
+  };
+  std::vector<double> cost(25);
+  size_t best = 0;
+  for (size_t dx = 0; dx < cost.size(); ++dx) {
+    cost[dx] = ssd(int(dx));
+    if (cost[dx] < cost[best]) best = dx;
+  }
+  ASSERT_GT(best, 0u) << "no minimum inside the searched shifts";
+  ASSERT_LT(best, cost.size() - 1) << "no minimum inside the searched shifts";
+  const double cm = cost[best - 1], c0 = cost[best], cp = cost[best + 1];
+  const double measured = double(best) + 0.5 * (cm - cp) / (cm - 2.0 * c0 + cp);
+  std::printf(
+      "panel offset between the eyes: measured %.3f px, expected 2s = %.3f px (s = %.3f); left edges %d / %d"
+      " (expected %.2f / %.2f)\n",
+      measured, 2.0 * double(shift), double(shift), l.x0, r.x0, 8.0 + double(shift), 8.0 - double(shift));
+  EXPECT_NEAR(measured, 2.0 * double(shift), 1.0);
 }
 
 TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
