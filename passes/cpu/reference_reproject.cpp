@@ -108,6 +108,28 @@ float silhouetteWeight(const Row& r, float x, bool isA, int a, float f0, float f
   return blend ? (isA ? 1.0f - share : share) : w;
 }
 
+// The hole fill's offset into the background's run (luster_fold_into_run): the run is the texels
+// start, start + dir, ... on one surface inside the image; a mirror offset m that passes the run's
+// far end is reflected back from there (period 2L for L texels), so the fill never reaches the
+// texels of the object beyond. Checks at most ceil(m) texels.
+float foldIntoRun(const Row& r, int start, int dir, float m) {
+  const int need = int(std::ceil(m));
+  int len = 1;
+  float dPrev = r.d(start);
+  for (int k = 1; k <= need; ++k) {
+    const int i = start + dir * k;
+    const float dk = r.d(i);
+    if (i < 0 || i > r.W - 1 || r.cut(dPrev, dk)) break;
+    len = k + 1;
+    dPrev = dk;
+  }
+  const float period = 2.0f * float(len);
+  float u = m + 0.5f;
+  u = u - period * std::floor(u / period);
+  u = u > float(len) ? period - u : u;
+  return std::min(std::max(u - 0.5f, 0.0f), float(len - 1));
+}
+
 // Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
 // for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
 void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
@@ -120,11 +142,11 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   const bool pastBorder = aLo < -1 || aHi > r.W - 1;
   const int count = aMax - aMin + 1;
   bool haveFallback = false;
-  // The first disocclusion met: its background end (index, eye position) and the
-  // direction away from the foreground, along which the fill mirrors the background.
-  float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f;
-  // The last discontinuity passed before it: the mirror stops there (never another object's texels).
-  float lastCut = g > 0 ? -1e30f : 1e30f;
+  // The first disocclusion met: its segment, its background end (index, eye position), the
+  // direction away from the foreground, along which the fill mirrors the background, and the
+  // foreground end's eye position (the coverage of the pixel beside the silhouette).
+  int fillSeg = 0;
+  float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f, fgPos = 0.0f;
   // The first world cover, kept while the scan looks on for a first-person one (layered only):
   // first person in front, whatever the disparities of the two layers say.
   // Only where a first-person source can reach the tile (the range's lo bit, computeTileRanges);
@@ -193,11 +215,12 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         // where the segment joins the layers).
         haveFallback = true;
         const bool bgIsA = fp0 != fp1 ? !fp0 : d0 < d1;
+        fillSeg = a;
         fillIdx = float(bgIsA ? a : a + 1);
         fillPos = bgIsA ? f0 : f1;
         fillDir = bgIsA ? -1.0f : 1.0f;
+        fgPos = bgIsA ? f1 : f0;
       }
-      if (!haveFallback) lastCut = float(a);
     }
   }
   if (haveWorld) {
@@ -206,17 +229,26 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     return;
   }
   out.hole = true;
-  if (haveFallback) {
-    // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
-    // position): the background's texture continues into the hole, from background texels only.
-    const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
-    out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
-  } else {
+  if (!haveFallback) {
     out.outOfRange = !pastBorder;
     const float dEdge = r.d(int(x));
     out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
+    sel.w = out.source - std::floor(out.source);
+    return;
   }
+  // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
+  // position): the background's texture continues into the hole, from background texels only,
+  // folded back inside the background's run where the run is shorter than the hole.
+  const float m = std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
+  out.source = fillIdx + fillDir * foldIntoRun(r, int(fillIdx), int(fillDir), m);
   sel.w = out.source - std::floor(out.source);  // inside the background's run: a linear blend
+  // The pixel beside the silhouette is partly the foreground (share < 1/2, its centre in the
+  // hole): the segment's own pair, the foreground texel by its share, as a box filter draws it.
+  const float share = fillDir < 0.0f ? x + 1.0f - fgPos : fgPos + 1.0f - x;
+  if (share > 0.0f) {
+    out.source = float(fillSeg);
+    sel.w = fillDir < 0.0f ? share : 1.0f - share;
+  }
 }
 
 // Search: march a "ray" of candidate disparities from hi down to lo (POM-style) and stop at the
