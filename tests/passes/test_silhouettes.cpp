@@ -151,8 +151,9 @@ TEST_F(Silhouettes, ExactBlendsTheSilhouettePixelByCoverage) {
   // The bright square over the dark wall again. Against a box-filtered (anti-aliased) render the
   // pixel that holds a silhouette is partly each surface: exact mode, when the pixel's centre is on
   // the nearer surface, blends the wall's own edge texel in by the share of the pixel beyond the
-  // silhouette (the square's footprint ends half a texel past its last texel). Every other pixel
-  // keeps one surface (the test above: nothing > 1 px off the silhouette changes).
+  // silhouette (the square's footprint ends half a texel past its last texel); when the centre is
+  // in the disocclusion beside it, the hole fill blends the square's edge texel in by its share.
+  // Every other pixel keeps one surface (the test above: nothing > 1 px off the silhouette changes).
   const int p = 30, q = 59, top = 6, bottom = 25;
   const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
     const bool square = int(x) >= p && int(x) <= q && int(y) >= top && int(y) <= bottom;
@@ -172,7 +173,12 @@ TEST_F(Silhouettes, ExactBlendsTheSilhouettePixelByCoverage) {
           const float e = left ? s.lo : s.hi;
           const int x = int(std::floor(e + 0.5f));
           const float share = left ? float(x) + 0.5f - e : e - (float(x) - 0.5f);
-          if (share < 0.5f + 1e-3f || share > 1.0f - 1e-3f) continue;  // centre off the square, or a tie
+          // A pixel whose centre is off the square blends too where it lies in the disocclusion (the
+          // hole fill knows the square's texel: the left eye's left edge, the right eye's right one);
+          // on the occluded side it is the wall's cover and stays hard.
+          const bool holeSide = left == (g > 0);
+          if (share > 1.0f - 1e-3f || share < 1e-3f || std::fabs(share - 0.5f) < 1e-3f) continue;  // ties
+          if (share < 0.5f && !holeSide) continue;
           const float v = (*out)[size_t(y) * kW + size_t(x)][0];
           // 1e-4: the share comes from the disparity map (fp32 rounding of d, a few ulps of 100 px).
           EXPECT_NEAR(v, share * foreground + (1.0f - share) * background, 1e-4f)
@@ -285,6 +291,90 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
     }
     EXPECT_GT(filled, 500u) << "the holes must be wide enough for this test to mean something";
   }
+}
+
+TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
+  // Two bright squares (0.95) with a 4-texel gap of striped wall (<= 0.5) between them. In the left
+  // eye the gap's wall lies behind the left square and the hole between the squares is mirrored
+  // from the gap's end texel at about the disparity step (10 px) from it: farther than the gap is
+  // wide. The fill folds back inside the gap's run: only wall texels, never a square's colour.
+  const int p1 = 30, q1 = 45, p2 = 50, q2 = 70;
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const bool square = (int(x) >= p1 && int(x) <= q1) || (int(x) >= p2 && int(x) <= q2);
+    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f}
+                  : Texel{9.0f + 0.17f * float(y), stripe(int(x), p2), 0.0f};
+  });
+  const Outputs r = runBoth(f, layeredSettings(DibrMode::Exact));
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t filled = 0;
+  for (const auto* out : {&r.cpuImage(0), &r.gpu.outputs[0]}) {
+    for (uint32_t y = 0; y < kH; ++y) {
+      // The hole: the whole gap is behind the left square in this eye, so the eye sees between the
+      // squares' footprints what no centre pixel shows (1 px off each silhouette: the pixel beside
+      // the right square's blends it by coverage).
+      const float dFg = r.d(uint32_t(p2), y);
+      const float lo = float(q1) + dFg + 1.5f, hi = float(p2) + dFg - 1.5f;
+      for (uint32_t x = 0; x < kW; ++x) {
+        if (float(x) <= lo || float(x) >= hi) continue;
+        const float v = (*out)[size_t(y) * kW + x][0];
+        ASSERT_LE(v, 0.5f + 1e-5f) << "a square's colour in the hole at (" << x << ", " << y << ")";
+        ++filled;
+      }
+    }
+  }
+  EXPECT_GT(filled, 100u) << "the hole must be a few pixels wide in every row";
+}
+
+TEST_F(Silhouettes, ScreenEdgeHolesBehindAForegroundAtTheBorderGetTheBackground) {
+  // A bright block (0.95, 8 texels: a leg cut by the frame) at each side border, near (d about
+  // 18 px), over striped background (<= 0.5) at about zero parallax. The left eye sees past the left
+  // border, the right eye past the right one (the block moves inward): what lies behind the block,
+  // never rendered. Exact fills every hole of those rows with the background beyond the block,
+  // mirrored about the eye position q of its first texel bg (as an interior hole: at eye distance
+  // t from q, texel bg + max(t - 1, 0) inward), never with the block's colour; rows without the
+  // block have background at the border, which repeats its border texel.
+  const int wide = 8, top = 6, bottom = 25, first = wide, lastBg = int(kW) - 1 - wide;
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const bool block = (int(x) < wide || int(x) > lastBg) && int(y) >= top && int(y) <= bottom;
+    return block ? Texel{1.2f + 0.011f * float(y), 0.95f, 0.0f}
+                 : Texel{9.0f + 0.17f * float(y), stripe(int(x), first), 0.0f};
+  });
+  cpu::Settings s = layeredSettings(DibrMode::Exact);
+  s.stereo.zeroParallaxDistance = 9.0f;  // the background at d in [-1, 0]: the holes open at the borders
+  const Outputs r = runBoth(f, s);
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t behind = 0, repeated = 0;
+  for (int img = 0; img < 2; ++img) {
+    const int g = img == 0 ? +1 : -1;
+    const std::vector<float>& hole = g > 0 ? r.ref.holeLeft : r.ref.holeRight;
+    for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
+      for (uint32_t y = 0; y < kH; ++y) {
+        const bool hasBlock = int(y) >= top && int(y) <= bottom;
+        for (uint32_t x = 0; x < kW; ++x) {
+          const bool left = x < kW / 2;
+          const int border = left ? 0 : int(kW) - 1;
+          // Behind the block: more than one texel past the border texel's eye position (the scan's
+          // segment from the border texel to its clamped neighbour outside the image covers one).
+          const float p0 = float(border) + float(g) * r.d(uint32_t(border), y);
+          if (hole[size_t(y) * kW + x] == 0.0f || (hasBlock && std::fabs(float(x) - p0) <= 1.0f)) continue;
+          const float v = (*out)[size_t(y) * kW + x][0];
+          if (hasBlock) {
+            const int bg = left ? first : lastBg, inward = left ? 1 : -1;
+            const float q = float(bg) + float(g) * r.d(uint32_t(bg), y);
+            const float expected = stripeAt(float(bg) + float(inward) * std::max(std::fabs(float(x) - q) - 1.0f, 0.0f), first);
+            ASSERT_NEAR(v, expected, 1e-5f) << "eye " << g << " at (" << x << ", " << y << ")";
+            ++behind;
+          } else {
+            // A background border: its texel repeats (the wall goes on past the frame).
+            ASSERT_NEAR(v, stripe(border, first), 1e-5f) << "eye " << g << " at (" << x << ", " << y << ")";
+            ++repeated;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(behind, 1000u) << "the block's disparity must open holes of many pixels at both borders";
+  EXPECT_GT(repeated, 10u) << "the far rows of background must have border holes too";
 }
 
 }  // namespace
