@@ -205,5 +205,4 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   }
 }
 
-
 }  // namespace luster::cpu::detail

@@ -361,7 +361,8 @@ TEST_F(Silhouettes, ScreenEdgeHolesBehindAForegroundAtTheBorderGetTheBackground)
           if (hasBlock) {
             const int bg = left ? first : lastBg, inward = left ? 1 : -1;
             const float q = float(bg) + float(g) * r.d(uint32_t(bg), y);
-            const float expected = stripeAt(float(bg) + float(inward) * std::max(std::fabs(float(x) - q) - 1.0f, 0.0f), first);
+            const float expected =
+                stripeAt(float(bg) + float(inward) * std::max(std::fabs(float(x) - q) - 1.0f, 0.0f), first);
             ASSERT_NEAR(v, expected, 1e-5f) << "eye " << g << " at (" << x << ", " << y << ")";
             ++behind;
           } else {
