@@ -307,7 +307,7 @@ TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
   const Outputs r = runBoth(f, layeredSettings(DibrMode::Exact));
   ASSERT_EQ(r.gpu.outputs.size(), 4u);
   size_t filled = 0;
-  for (const auto* out : {&r.cpuImage(0), &r.gpu.outputs[0]}) {
+  for (const auto* out : {&r.cpuImage(0), &r.gpu.outputs.front()}) {
     for (uint32_t y = 0; y < kH; ++y) {
       // The hole: the whole gap is behind the left square in this eye, so the eye sees between the
       // squares' footprints what no centre pixel shows (1 px off each silhouette: the pixel beside
