@@ -1,7 +1,6 @@
 // CPU reference: exact mode's per eye sample source selection (luster_select_exact in
 // shaders/passes/core/dibr.glsl, line for line): the front-most-first scan of segments, the
-// coverage weight at silhouettes and the hole fill (mirror folded into the background's run,
-// screen-edge fill).
+// coverage weight at silhouettes and the hole fill (mirror folded into the background's run).
 #include "reference_row.h"
 
 #include "luster_shared.h"
@@ -52,34 +51,6 @@ float foldIntoRun(const Row& r, int start, int dir, float m) {
   u = u - period * std::floor(u / period);
   u = u > float(len) ? period - u : u;
   return std::min(std::max(u - 0.5f, 0.0f), float(len - 1));
-}
-
-// A screen-edge disocclusion (luster_screen_edge_fill): where the border's run is a narrow
-// foreground (it ends within twice the hole's width at a farther surface) the hole takes the
-// background beyond the run, mirrored about that background's first texel's eye position as an
-// interior hole is; elsewhere the border texel repeats.
-float screenEdgeFill(const Row& r, int g, float x) {
-  const int last = r.W - 1;
-  const bool left = x < 0.5f * float(last);
-  const int start = left ? 0 : last, dir = left ? 1 : -1;
-  const float dStart = r.d(start);
-  const int bound = 2 * int(std::ceil(std::fabs(dStart))) + 1;  // twice the hole: |d(border)| wide
-  int bg = -1;
-  float dPrev = dStart;
-  for (int k = 1; k <= bound && bg < 0; ++k) {
-    const int i = start + dir * k;
-    if (i < 0 || i > last) break;
-    const float dk = r.d(i);
-    const bool fpPrev = r.layered && shader::luster_is_first_person(dPrev);
-    const bool fpK = r.layered && shader::luster_is_first_person(dk);
-    const bool farther = fpPrev != fpK ? fpPrev : dk < dPrev;
-    if (r.cut(dPrev, dk)) bg = farther ? i : last + 1;  // the first discontinuity ends the run
-    dPrev = dk;
-  }
-  if (bg < 0 || bg > last) return std::min(std::max(x - float(g) * r.d(int(x)), 0.0f), float(last));
-  // Mirrored about the background's first texel's eye position, as an interior hole is.
-  const float m = std::max(std::fabs(x - (float(bg) + float(g) * r.d(bg))) - 1.0f, 0.0f);
-  return float(bg) + float(dir) * foldIntoRun(r, bg, dir, m);
 }
 
 }  // namespace
@@ -186,7 +157,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   if (!haveFallback) {
     out.outOfRange = !pastBorder;
     const float dEdge = r.d(int(x));
-    out.source = pastBorder ? screenEdgeFill(r, g, x) : std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
+    out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));  // the border texel repeats
     sel.w = out.source - std::floor(out.source);
     return;
   }

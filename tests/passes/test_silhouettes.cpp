@@ -325,58 +325,5 @@ TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
   EXPECT_GT(filled, 100u) << "the hole must be a few pixels wide in every row";
 }
 
-TEST_F(Silhouettes, ScreenEdgeHolesBehindAForegroundAtTheBorderGetTheBackground) {
-  // A bright block (0.95, 8 texels: a leg cut by the frame) at each side border, near (d about
-  // 18 px), over striped background (<= 0.5) at about zero parallax. The left eye sees past the left
-  // border, the right eye past the right one (the block moves inward): what lies behind the block,
-  // never rendered. Exact fills every hole of those rows with the background beyond the block,
-  // mirrored about the eye position q of its first texel bg (as an interior hole: at eye distance
-  // t from q, texel bg + max(t - 1, 0) inward), never with the block's colour; rows without the
-  // block have background at the border, which repeats its border texel.
-  const int wide = 8, top = 6, bottom = 25, first = wide, lastBg = int(kW) - 1 - wide;
-  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
-    const bool block = (int(x) < wide || int(x) > lastBg) && int(y) >= top && int(y) <= bottom;
-    return block ? Texel{1.2f + 0.011f * float(y), 0.95f, 0.0f}
-                 : Texel{9.0f + 0.17f * float(y), stripe(int(x), first), 0.0f};
-  });
-  cpu::Settings s = layeredSettings(DibrMode::Exact);
-  s.stereo.zeroParallaxDistance = 9.0f;  // the background at d in [-1, 0]: the holes open at the borders
-  const Outputs r = runBoth(f, s);
-  ASSERT_EQ(r.gpu.outputs.size(), 4u);
-  size_t behind = 0, repeated = 0;
-  for (int img = 0; img < 2; ++img) {
-    const int g = img == 0 ? +1 : -1;
-    const std::vector<float>& hole = g > 0 ? r.ref.holeLeft : r.ref.holeRight;
-    for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
-      for (uint32_t y = 0; y < kH; ++y) {
-        const bool hasBlock = int(y) >= top && int(y) <= bottom;
-        for (uint32_t x = 0; x < kW; ++x) {
-          const bool left = x < kW / 2;
-          const int border = left ? 0 : int(kW) - 1;
-          // Behind the block: more than one texel past the border texel's eye position (the scan's
-          // segment from the border texel to its clamped neighbour outside the image covers one).
-          const float p0 = float(border) + float(g) * r.d(uint32_t(border), y);
-          if (hole[size_t(y) * kW + x] == 0.0f || (hasBlock && std::fabs(float(x) - p0) <= 1.0f)) continue;
-          const float v = (*out)[size_t(y) * kW + x][0];
-          if (hasBlock) {
-            const int bg = left ? first : lastBg, inward = left ? 1 : -1;
-            const float q = float(bg) + float(g) * r.d(uint32_t(bg), y);
-            const float expected =
-                stripeAt(float(bg) + float(inward) * std::max(std::fabs(float(x) - q) - 1.0f, 0.0f), first);
-            ASSERT_NEAR(v, expected, 1e-5f) << "eye " << g << " at (" << x << ", " << y << ")";
-            ++behind;
-          } else {
-            // A background border: its texel repeats (the wall goes on past the frame).
-            ASSERT_NEAR(v, stripe(border, first), 1e-5f) << "eye " << g << " at (" << x << ", " << y << ")";
-            ++repeated;
-          }
-        }
-      }
-    }
-  }
-  EXPECT_GT(behind, 1000u) << "the block's disparity must open holes of many pixels at both borders";
-  EXPECT_GT(repeated, 10u) << "the far rows of background must have border holes too";
-}
-
 }  // namespace
 }  // namespace luster::test

@@ -88,37 +88,6 @@ float luster_fold_into_run(int start, int dir, float m) {
   return clamp(u - 0.5, 0.0, float(len - 1));
 }
 
-// A screen-edge disocclusion (the eye sees past the centre view's border): where the border's run
-// is a narrow foreground (it ends within twice the hole's width at a farther surface: a leg or a
-// rod cut by the border) the hole is what lies behind it, so it takes the background beyond the
-// run, mirrored about that background's first texel as an interior hole is (continuous with it where
-// it is visible beside the hole), never the foreground's colour. Elsewhere (the border
-// is background, or a wide surface that likely goes on past the border) the border texel repeats:
-// on smooth walls a repeat scores better than a mirror (docs/passes.md).
-float luster_screen_edge_fill(int g, float x) {
-  int last = P.inputWidth - 1;
-  bool left = x < 0.5 * float(last);
-  int start = left ? 0 : last, dir = left ? 1 : -1;
-  float dStart = luster_d(start);
-  int bound = 2 * int(ceil(abs(dStart))) + 1;  // twice the hole, which is |d(border)| wide
-  int bg = -1;
-  float dPrev = dStart;
-  for (int k = 1; k <= bound && bg < 0; ++k) {
-    int i = start + dir * k;
-    if (i < 0 || i > last) break;
-    float dk = luster_d(i);
-    bool farther = LUSTER_FIRST_PERSON != 0u && luster_is_first_person(dPrev) != luster_is_first_person(dk)
-                       ? luster_is_first_person(dPrev)
-                       : dk < dPrev;
-    if (luster_cut(dPrev, dk)) bg = farther ? i : last + 1;  // the first discontinuity ends the run
-    dPrev = dk;
-  }
-  if (bg < 0 || bg > last) return clamp(x - float(g) * luster_d(int(x)), 0.0, float(last));
-  // Mirrored about the background's first texel's eye position, as an interior hole is.
-  float m = max(abs(x - (float(bg) + float(g) * luster_d(bg))) - 1.0, 0.0);
-  return float(bg) + float(dir) * luster_fold_into_run(bg, dir, m);
-}
-
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
 // every lane runs the loop body until the slowest lane is done, so the body is kept to one load and
 // a few compares: no division, no nested loop.)
@@ -225,7 +194,8 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   r.hole = true;
   r.outOfRange = !haveFallback && !pastBorder;
   if (!haveFallback) {
-    r.sigma = pastBorder ? luster_screen_edge_fill(g, x) : clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
+    // A screen-edge disocclusion (pastBorder) or a scan out of range: the border texel repeats.
+    r.sigma = clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
     r.w = r.sigma - floor(r.sigma);
     return r;
   }
