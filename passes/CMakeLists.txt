@@ -19,7 +19,6 @@ luster_target_warnings(luster_passes)
 
 # luster::reference — the plain C++ CPU reference of every stage (tests, luster-convert --cpu).
 add_library(luster_reference STATIC
-  cpu/reference_exact.cpp
   cpu/reference_maps.cpp
   cpu/reference_reproject.cpp
 )

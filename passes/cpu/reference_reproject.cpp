@@ -1,6 +1,6 @@
-// CPU reference, stage 2: per eye sample source selection (fast / search; exact in
-// reference_exact.cpp), the diffuse and specular fetches, supersample filtering and the presentation transforms.
-#include "reference_row.h"
+// CPU reference, stage 2: per eye sample source selection (fast / search / exact), the diffuse
+// and specular fetches, supersample filtering and the presentation transforms.
+#include "luster/reference.h"
 
 #include "luster_shared.h"
 
@@ -11,11 +11,64 @@
 namespace luster::cpu {
 namespace {
 
-using detail::clampi;
-using detail::Row;
-using detail::sanitize;
-
 constexpr int kTile = 8;
+constexpr float kStretchLimit = 1.0f;  // LUSTER_STRETCH_LIMIT_PX
+
+int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
+
+// w-bar as the GPU stores it between the warp map and the reproject: 16-bit fixed point, round half
+// to even (the shader's roundEven; the scale is a power of two, so v * scale is exact on both sides).
+float quantiseWbar(float v) {
+  const float q = std::nearbyint(v * shader::LUSTER_WBAR_SCALE);
+  return std::min(std::max(q, -shader::LUSTER_WBAR_LIMIT), shader::LUSTER_WBAR_LIMIT) / shader::LUSTER_WBAR_SCALE;
+}
+
+Vec4 sanitize(Vec4 c) {
+  for (float& v : c) {
+    if (!std::isfinite(v)) return Vec4{0, 0, 0, 0};
+  }
+  return c;
+}
+
+struct Row {
+  const Frame& f;
+  const Maps& m;
+  int W;
+  int y;
+  float d(int x) const { return m.disparity[size_t(y) * W + clampi(x, 0, W - 1)]; }
+  float dNearest(float s) const { return d(int(std::floor(s + 0.5f))); }
+  int H = 1;
+  bool layered = false;  // the first-person layer: each disparity's lowest bit is its pixel's layer
+  // A depth discontinuity between neighbouring disparities (luster_cut): with the layer, also a layer change.
+  bool cut(float d0, float d1) const {
+    return std::fabs(d1 - d0) >= kStretchLimit ||
+           (layered && shader::luster_is_first_person(d0) != shader::luster_is_first_person(d1));
+  }
+  // Weight of texel floor(s) + 1 in a row fetch at s (luster_side_weight): linear on a surface;
+  // across a depth discontinuity the texel whose one-pixel footprint holds the sample, alone.
+  float sideWeight(float s) const {
+    const float i0 = std::floor(s), t = s - i0;
+    const float d0 = d(int(i0)), d1 = d(int(i0) + 1);
+    return cut(d0, d1) ? (t >= 0.5f ? 1.0f : 0.0f) : t;
+  }
+  // Blend of the row's two texels at s (clamp-to-edge) with weight t on the second, each sanitised
+  // before the blend, as the shader's fetch does: a non-finite texel affects only its own footprint.
+  Vec4 lerpRow(const std::vector<Vec4>& v, float s, float t) const {
+    const int i0 = int(std::floor(s));
+    const Vec4 a = sanitize(v[size_t(y) * W + clampi(i0, 0, W - 1)]);
+    const Vec4 b = sanitize(v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)]);
+    Vec4 r{};
+    for (size_t c = 0; c < r.size(); ++c) r[c] = a[c] + (b[c] - a[c]) * t;
+    return r;
+  }
+  // w-bar at s like luster_wbar_at: the two stored (16-bit) texels of the row, blended with weight t.
+  float lerpWbar(const std::vector<float>& v, float s, float t) const {
+    const int i0 = int(std::floor(s));
+    const float a = quantiseWbar(v[size_t(y) * W + clampi(i0, 0, W - 1)]);
+    const float b = quantiseWbar(v[size_t(y) * W + clampi(i0 + 1, 0, W - 1)]);
+    return a + (b - a) * t;
+  }
+};
 
 float farDepth(DepthConvention c) { return c == DepthConvention::ReversedZ ? 0.0f : 1.0f; }
 float nearerDepth(DepthConvention c, float a, float b) {
@@ -27,6 +80,143 @@ float sourceDepth(const Frame& f, DepthConvention c, float s, float w, int y) {
   const int x = clampi(int(std::floor(s)) + (w >= 0.5f ? 1 : 0), 0, int(f.width) - 1);
   const float v = f.depth[size_t(y) * f.width + size_t(x)];
   return std::isfinite(v) ? std::min(std::max(v, 0.0f), 1.0f) : farDepth(c);
+}
+
+// What exact mode's scan knows besides the source: the weight of texel floor(source) + 1 in the
+// fetch, i.e. which side of a discontinuity the sample is on (fast and search read it from d).
+struct Selection {
+  float w = 0.0f;
+};
+
+// A half footprint wins (pixel a's, ending at f0 + 1/2 with its surface left of it, or pixel a+1's,
+// beginning at f1 - 1/2 with its surface right of it): when that silhouette lies inside the output
+// pixel's footprint [x - 1/2, x + 1/2] and the surface across it is farther, the pixel is partly
+// that farther surface, as a box-filtered render sees it. The fetch then takes the texel across the
+// edge (the other texel of the pair (a, a+1): the background's own edge texel) by the share of the
+// pixel beyond the silhouette, and only in the pixel holding the silhouette (not the stretched
+// segment beside it: that blend is the ghost contour). A one-texel-wide surface (a rod: its other
+// side discontinuous too) is not spread, so it keeps its full contrast. w: the one-side weight.
+float silhouetteWeight(const Row& r, float x, bool isA, int a, float f0, float f1, float w) {
+  const int own = isA ? a : a + 1, side = isA ? -1 : 1;
+  const float dIn = r.d(own), dOwnSide = r.d(own + side), dAcross = r.d(own - side);
+  const float share = isA ? f0 + 0.5f - (x - 0.5f) : x + 0.5f - (f1 - 0.5f);  // the winner's share
+  bool blend = dAcross < dIn && std::fabs(dOwnSide - dIn) < kStretchLimit && share < 1.0f;
+  // With the first-person layer a world winner never takes colour from a first-person texel across.
+  if (r.layered) blend = blend && !(shader::luster_is_first_person(dAcross) && !shader::luster_is_first_person(dIn));
+  // Pixel a keeps texel a (w = 0), pixel a+1 texel a+1 (w = 1; at source = a+1 exactly the share
+  // is 1, so the pair (a+1, a+2) is never blended).
+  return blend ? (isA ? 1.0f - share : share) : w;
+}
+
+// Exact: walk segments [a, a+1] front-most first. A point reaching x has d = g * (x - sigma), so
+// for the left eye (g = +1) smaller sigma means nearer; the first covering segment wins.
+void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& out, Selection& sel) {
+  const float s0 = x - float(g) * hi, s1 = x - float(g) * lo;
+  // A segment [a, a+1] can cover x only for a <= floor(max) (beyond it both ends map past x); the
+  // -1 below the minimum reaches the stretched segment whose far end lies on the range's edge.
+  const int aLo = int(std::floor(std::min(s0, s1))) - 1, aHi = int(std::floor(std::max(s0, s1)));
+  const int aMin = clampi(aLo, -1, r.W - 1), aMax = clampi(aHi, -1, r.W - 1);
+  // Sources beyond the image border: an uncovered sample there is a screen-edge disocclusion.
+  const bool pastBorder = aLo < -1 || aHi > r.W - 1;
+  const int count = aMax - aMin + 1;
+  bool haveFallback = false;
+  // The first disocclusion met: its background end (index, eye position) and the
+  // direction away from the foreground, along which the fill mirrors the background.
+  float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f;
+  // The last discontinuity passed before it: the mirror stops there (never another object's texels).
+  float lastCut = g > 0 ? -1e30f : 1e30f;
+  // The first world cover, kept while the scan looks on for a first-person one (layered only):
+  // first person in front, whatever the disparities of the two layers say.
+  // Only where a first-person source can reach the tile (the range's lo bit, computeTileRanges);
+  // elsewhere the first cover wins as without the layer.
+  const bool prefer = r.layered && shader::luster_is_first_person(lo);
+  bool haveWorld = false;
+  EyeSample world;
+  Selection worldSel;
+  for (int k = 0; k < count; ++k) {
+    const int a = g > 0 ? aMin + k : aMax - k;
+    const float d0 = r.d(a), d1 = r.d(a + 1);
+    const float f0 = float(a) + float(g) * d0, f1 = float(a + 1) + float(g) * d1;
+    const bool fp0 = r.layered && shader::luster_is_first_person(d0);
+    const bool fp1 = r.layered && shader::luster_is_first_person(d1);
+    // A cover: take it if it is first person (or there is no layer), else keep the first world one.
+    auto cover = [&](float source, float w, bool firstPerson) {
+      if (!prefer || firstPerson) {
+        out.source = source;
+        out.hole = source < 0.0f || source > float(r.W - 1);
+        sel.w = w;
+        return true;
+      }
+      if (!haveWorld) {
+        haveWorld = true;
+        world = out;
+        world.source = source;
+        world.hole = source < 0.0f || source > float(r.W - 1);
+        worldSel.w = w;
+      }
+      return false;
+    };
+    if (!r.cut(d0, d1)) {
+      if (f0 <= x && x <= f1) {
+        const float src = float(a) + (x - f0) / (f1 - f0);
+        if (cover(src, src - std::floor(src), fp0)) return;  // one surface: a linear blend
+      }
+    } else {
+      // Across a depth discontinuity each end keeps the half pixel of its own footprint, at its own
+      // disparity: pixel a covers [f0, f0 + 1/2], pixel a+1 covers [f1 - 1/2, f1]. (Without this a
+      // one-pixel rod would vanish and every silhouette would lose half a pixel.) Front-most first:
+      // ascending sigma for g > 0 means pixel a's half first; with the layer a first-person half
+      // before a world one.
+      bool inHalf[2] = {false, false};
+      float src[2] = {0.0f, 0.0f};
+      for (int side = 0; side < 2; ++side) {
+        const bool isA = (side == 0) == (g > 0);
+        const float lo0 = isA ? f0 : f1 - 0.5f, hi0 = isA ? f0 + 0.5f : f1;
+        inHalf[side] = lo0 <= x && x <= hi0;
+        src[side] = isA ? float(a) + (x - f0) : float(a + 1) - (f1 - x);
+      }
+      int pick = -1;
+      for (int side = 0; side < 2 && pick < 0; ++side) {
+        const bool isA = (side == 0) == (g > 0);
+        if (inHalf[side] && (!prefer || (isA ? fp0 : fp1))) pick = side;
+      }
+      const bool fpPick = pick >= 0 && prefer;
+      if (pick < 0) pick = inHalf[0] ? 0 : (inHalf[1] ? 1 : -1);
+      if (pick >= 0) {
+        const bool isA = (pick == 0) == (g > 0);
+        // This end's own texel alone (no blend across the discontinuity): a, or a+1.
+        const float w = silhouetteWeight(r, x, isA, a, f0, f1, isA || src[pick] >= float(a + 1) ? 0.0f : 1.0f);
+        if (cover(src[pick], w, fpPick || !prefer)) return;
+      }
+      if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {
+        // A disocclusion: fill from the background (the farther end, smaller d; the world end
+        // where the segment joins the layers).
+        haveFallback = true;
+        const bool bgIsA = fp0 != fp1 ? !fp0 : d0 < d1;
+        fillIdx = float(bgIsA ? a : a + 1);
+        fillPos = bgIsA ? f0 : f1;
+        fillDir = bgIsA ? -1.0f : 1.0f;
+      }
+      if (!haveFallback) lastCut = float(a);
+    }
+  }
+  if (haveWorld) {
+    out = world;
+    sel = worldSel;
+    return;
+  }
+  out.hole = true;
+  if (haveFallback) {
+    // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
+    // position): the background's texture continues into the hole, from background texels only.
+    const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
+    out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
+  } else {
+    out.outOfRange = !pastBorder;
+    const float dEdge = r.d(int(x));
+    out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
+  }
+  sel.w = out.source - std::floor(out.source);  // inside the background's run: a linear blend
 }
 
 // Search: march a "ray" of candidate disparities from hi down to lo (POM-style) and stop at the
@@ -87,10 +277,10 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
   const float lo = g > 0 ? range[0] : range[2];
   const float hi = g > 0 ? range[1] : range[3];
   EyeSample out;
-  detail::Selection sel;
+  Selection sel;
   switch (s.mode) {
     case DibrMode::Exact:
-      detail::selectExact(r, g, float(x), lo, hi, out, sel);
+      selectExact(r, g, float(x), lo, hi, out, sel);
       break;
     case DibrMode::Search:
       selectSearch(r, g, float(x), lo, hi, s.searchSteps, out);

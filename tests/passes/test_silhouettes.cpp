@@ -151,9 +151,8 @@ TEST_F(Silhouettes, ExactBlendsTheSilhouettePixelByCoverage) {
   // The bright square over the dark wall again. Against a box-filtered (anti-aliased) render the
   // pixel that holds a silhouette is partly each surface: exact mode, when the pixel's centre is on
   // the nearer surface, blends the wall's own edge texel in by the share of the pixel beyond the
-  // silhouette (the square's footprint ends half a texel past its last texel); when the centre is
-  // in the disocclusion beside it, the hole fill blends the square's edge texel in by its share.
-  // Every other pixel keeps one surface (the test above: nothing > 1 px off the silhouette changes).
+  // silhouette (the square's footprint ends half a texel past its last texel). Every other pixel
+  // keeps one surface (the test above: nothing > 1 px off the silhouette changes).
   const int p = 30, q = 59, top = 6, bottom = 25;
   const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
     const bool square = int(x) >= p && int(x) <= q && int(y) >= top && int(y) <= bottom;
@@ -173,12 +172,7 @@ TEST_F(Silhouettes, ExactBlendsTheSilhouettePixelByCoverage) {
           const float e = left ? s.lo : s.hi;
           const int x = int(std::floor(e + 0.5f));
           const float share = left ? float(x) + 0.5f - e : e - (float(x) - 0.5f);
-          // A pixel whose centre is off the square blends too where it lies in the disocclusion (the
-          // hole fill knows the square's texel: the left eye's left edge, the right eye's right one);
-          // on the occluded side it is the wall's cover and stays hard.
-          const bool holeSide = left == (g > 0);
-          if (share > 1.0f - 1e-3f || share < 1e-3f || std::fabs(share - 0.5f) < 1e-3f) continue;  // ties
-          if (share < 0.5f && !holeSide) continue;
+          if (share < 0.5f + 1e-3f || share > 1.0f - 1e-3f) continue;  // centre off the square, or a tie
           const float v = (*out)[size_t(y) * kW + size_t(x)][0];
           // 1e-4: the share comes from the disparity map (fp32 rounding of d, a few ulps of 100 px).
           EXPECT_NEAR(v, share * foreground + (1.0f - share) * background, 1e-4f)
@@ -291,38 +285,6 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
     }
     EXPECT_GT(filled, 500u) << "the holes must be wide enough for this test to mean something";
   }
-}
-
-TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
-  // Two bright squares (0.95) with a 4-texel gap of striped wall (<= 0.5) between them. In the left
-  // eye the gap's wall lies behind the left square and the hole between the squares is mirrored
-  // from the gap's end texel at about the disparity step (10 px) from it: farther than the gap is
-  // wide. The fill folds back inside the gap's run: only wall texels, never a square's colour.
-  const int p1 = 30, q1 = 45, p2 = 50, q2 = 70;
-  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
-    const bool square = (int(x) >= p1 && int(x) <= q1) || (int(x) >= p2 && int(x) <= q2);
-    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f}
-                  : Texel{9.0f + 0.17f * float(y), stripe(int(x), p2), 0.0f};
-  });
-  const Outputs r = runBoth(f, layeredSettings(DibrMode::Exact));
-  ASSERT_EQ(r.gpu.outputs.size(), 4u);
-  size_t filled = 0;
-  for (const auto* out : {&r.cpuImage(0), &r.gpu.outputs.front()}) {
-    for (uint32_t y = 0; y < kH; ++y) {
-      // The hole: the whole gap is behind the left square in this eye, so the eye sees between the
-      // squares' footprints what no centre pixel shows (1 px off each silhouette: the pixel beside
-      // the right square's blends it by coverage).
-      const float dFg = r.d(uint32_t(p2), y);
-      const float lo = float(q1) + dFg + 1.5f, hi = float(p2) + dFg - 1.5f;
-      for (uint32_t x = 0; x < kW; ++x) {
-        if (float(x) <= lo || float(x) >= hi) continue;
-        const float v = (*out)[size_t(y) * kW + x][0];
-        ASSERT_LE(v, 0.5f + 1e-5f) << "a square's colour in the hole at (" << x << ", " << y << ")";
-        ++filled;
-      }
-    }
-  }
-  EXPECT_GT(filled, 100u) << "the hole must be a few pixels wide in every row";
 }
 
 }  // namespace

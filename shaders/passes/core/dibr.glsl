@@ -65,29 +65,6 @@ float luster_silhouette_weight(int g, float x, int kind, int a, float f0, float 
   return blend ? (kind == 1 ? 1.0 - share : share) : w;
 }
 
-// The hole fill's offset into the background's run: the run is the texels start, start + dir, ...
-// on one surface (no discontinuity between neighbours, inside the image). A mirror offset m (in
-// texels from start, reflected about the run's near footprint edge) that passes the run's far end
-// is reflected back from there (period 2L for a run of L texels), so the fill never reaches the
-// texels of the object beyond. Walks at most ceil(m) texels, one load each; only hole samples run it.
-float luster_fold_into_run(int start, int dir, float m) {
-  int need = int(ceil(m));
-  int len = 1;
-  float dPrev = luster_d(start);
-  for (int k = 1; k <= need; ++k) {
-    int i = start + dir * k;
-    float dk = luster_d(i);
-    if (i < 0 || i > P.inputWidth - 1 || luster_cut(dPrev, dk)) break;
-    len = k + 1;
-    dPrev = dk;
-  }
-  float period = 2.0 * float(len);
-  float u = m + 0.5;
-  u = u - period * floor(u / period);
-  u = u > float(len) ? period - u : u;
-  return clamp(u - 0.5, 0.0, float(len - 1));
-}
-
 // The scan only finds the winning segment; the source is computed once after it. (On a SIMD CPU
 // every lane runs the loop body until the slowest lane is done, so the body is kept to one load and
 // a few compares: no division, no nested loop.)
@@ -103,11 +80,12 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
   int count = aMax - aMin + 1;
   bool haveFallback = false;
-  // The disocclusion the scan meets first: its segment, its background end (index, eye position),
-  // the direction away from the foreground, along which the fill mirrors the background, and the
-  // foreground end's eye position (for the coverage of the pixel beside the silhouette).
-  int fillSeg = 0;
-  float fillIdx = 0.0, fillPos = 0.0, fillDir = 0.0, fgPos = 0.0;
+  // The disocclusion the scan meets first: its background end (index, eye position) and
+  // the direction away from the foreground, along which the fill mirrors the background.
+  float fillIdx = 0.0, fillPos = 0.0, fillDir = 0.0;
+  // The last discontinuity the scan passed before it: the mirror stops there, so it never reaches
+  // the texels of another object (one select per step, no load).
+  float lastCut = g > 0 ? -1e30 : 1e30;
   // The winning segment: kind 0 = a continuous segment, 1 = pixel a's half footprint, 2 = pixel
   // a+1's half footprint (across a depth discontinuity each end keeps the half pixel of its own
   // footprint at its own disparity, so thin objects keep their width).
@@ -172,12 +150,11 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       bool bgIsA = d0 < d1;
       if (LUSTER_FIRST_PERSON != 0u && luster_is_first_person(d0) != luster_is_first_person(d1))
         bgIsA = !luster_is_first_person(d0);
-      fillSeg = a;
       fillIdx = float(bgIsA ? a : a + 1);
       fillPos = bgIsA ? f0 : f1;
       fillDir = bgIsA ? -1.0 : 1.0;
-      fgPos = bgIsA ? f1 : f0;
     }
+    lastCut = (!cont && !haveFallback) ? float(a) : lastCut;
     a += g;
   }
   if (kind >= 0) {
@@ -193,27 +170,15 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   }
   r.hole = true;
   r.outOfRange = !haveFallback && !pastBorder;
-  if (!haveFallback) {
-    // A screen-edge disocclusion (pastBorder) or a scan out of range: the border texel repeats.
-    r.sigma = clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
-    r.w = r.sigma - floor(r.sigma);
-    return r;
-  }
   // The fill mirrors the background about the edge of its end pixel's footprint (half a pixel past
   // its eye position): the hole shows the background texture beside it, continuous at the seam,
-  // drawn from background texels only: folded back inside the background's run where the run is
-  // shorter than the hole (a gap between two objects), never past its end.
-  float m = max(abs(x - fillPos) - 1.0, 0.0);
-  r.sigma = fillIdx + fillDir * luster_fold_into_run(int(fillIdx), int(fillDir), m);
+  // drawn from background texels only (the mirror stops at the background's end and at the last
+  // discontinuity the scan passed).
+  float dEdge = luster_d(int(x));
+  float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
+  mirrored = g > 0 ? max(mirrored, lastCut + 1.0) : min(mirrored, lastCut);
+  r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
   r.w = r.sigma - floor(r.sigma);  // inside the background's run: a linear blend
-  // The pixel beside the silhouette is partly the foreground (its footprint ends half a pixel
-  // before its eye position): the segment's own pair, the foreground texel by its share, as a
-  // box-filtered render draws it. The share is below 1/2 (the pixel's centre is in the hole).
-  float share = fillDir < 0.0 ? x + 1.0 - fgPos : fgPos + 1.0 - x;
-  if (share > 0.0 && share < 0.5) {  // (>= 1/2 only where the segment folds: no disocclusion side)
-    r.sigma = float(fillSeg);
-    r.w = fillDir < 0.0 ? share : 1.0 - share;
-  }
   return r;
 }
 
