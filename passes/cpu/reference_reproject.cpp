@@ -206,16 +206,20 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     return;
   }
   out.hole = true;
-  if (haveFallback) {
-    // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
-    // position): the background's texture continues into the hole, from background texels only.
-    const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
-    out.source = g > 0 ? std::max(mirrored, lastCut + 1.0f) : std::min(mirrored, lastCut);
-  } else {
+  if (!haveFallback) {
     out.outOfRange = !pastBorder;
     const float dEdge = r.d(int(x));
-    out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));
+    out.source = std::min(std::max(x - float(g) * dEdge, 0.0f), float(r.W - 1));  // the border texel repeats
+    sel.w = out.source - std::floor(out.source);
+    return;
   }
+  // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
+  // position): the background's texture continues into the hole, from background texels only:
+  // the mirror stops at the last discontinuity passed and at the end of the scanned window (the
+  // texels beyond it may be another object's) and repeats that texel from there.
+  const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
+  out.source = g > 0 ? std::max(mirrored, std::max(lastCut + 1.0f, float(aMin)))
+                     : std::min(mirrored, std::min(lastCut, float(aMax + 1)));
   sel.w = out.source - std::floor(out.source);  // inside the background's run: a linear blend
 }
 

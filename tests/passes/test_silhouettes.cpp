@@ -248,7 +248,7 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
   for (DibrMode mode : {DibrMode::Fast, DibrMode::Search, DibrMode::Exact}) {
     const Outputs r = runBoth(f, layeredSettings(mode));
     ASSERT_EQ(r.gpu.outputs.size(), 4u);
-    size_t filled = 0;
+    size_t filled = 0, continued = 0;
     for (int img = 0; img < 2; ++img) {
       const int g = img == 0 ? +1 : -1;
       for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
@@ -272,10 +272,17 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
             vMax = std::max(vMax, v);
             // Background only, in every mode: never brighter than the brightest stripe.
             ASSERT_LE(v, 0.5f + 1e-5f) << modeName(mode) << " eye " << g << " at (" << x << ", " << y << ")";
-            if (mode == DibrMode::Exact) {
+            // The mirror's source, and whether it lies inside the stretch exact scans for this pixel
+            // (every source the foreground's mapping can reach, x - g*d_fg, and beyond it towards the
+            // background): past it the fill stops and repeats the last scanned texel.
+            const float t = std::fabs(fx - (float(edge) + float(g) * dBg));
+            const float mirrored = float(edge) - float(g) * std::max(t - 1.0f, 0.0f);
+            const bool scanned = g > 0 ? mirrored >= fx - dFg : mirrored <= fx + dFg;
+            if (mode == DibrMode::Exact && scanned) {
               // The hidden background's continuation: the source the background's mapping reaches.
               const float expected = stripeAt(fx - float(g) * dBg, p);
               ASSERT_NEAR(v, expected, 1e-5f) << "exact eye " << g << " at (" << x << ", " << y << ")";
+              ++continued;
             }
           }
           // Texture, not one smeared colour: the stripes' contrast survives across the hole.
@@ -284,7 +291,42 @@ TEST_F(Silhouettes, DisocclusionsAreFilledWithTheBackgroundsTexture) {
       }
     }
     EXPECT_GT(filled, 500u) << "the holes must be wide enough for this test to mean something";
+    if (mode == DibrMode::Exact) {
+      EXPECT_GT(continued, filled / 4) << "the hole's near half continues the background exactly";
+    }
   }
+}
+
+TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
+  // Two bright squares (0.95) with a 4-texel gap of striped wall (<= 0.5) between them. In the left
+  // eye the gap's wall lies behind the left square and the hole between the squares is mirrored
+  // from the gap's end texel at about the disparity step (10 px) from it: farther than the gap is
+  // wide. The fill stops at the gap's end (the discontinuity the scan passed, or the end of the
+  // window it scanned) and repeats that texel: only wall texels, never a square's colour.
+  const int p1 = 30, q1 = 45, p2 = 50, q2 = 70;
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const bool square = (int(x) >= p1 && int(x) <= q1) || (int(x) >= p2 && int(x) <= q2);
+    return square ? Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f}
+                  : Texel{9.0f + 0.17f * float(y), stripe(int(x), p2), 0.0f};
+  });
+  const Outputs r = runBoth(f, layeredSettings(DibrMode::Exact));
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t filled = 0;
+  for (const auto* out : {&r.cpuImage(0), &r.gpu.outputs.front()}) {
+    for (uint32_t y = 0; y < kH; ++y) {
+      // The hole: the whole gap is behind the left square in this eye, so the eye sees between the
+      // squares' footprints what no centre pixel shows (1 px off each silhouette).
+      const float dFg = r.d(uint32_t(p2), y);
+      const float lo = float(q1) + dFg + 1.5f, hi = float(p2) + dFg - 1.5f;
+      for (uint32_t x = 0; x < kW; ++x) {
+        if (float(x) <= lo || float(x) >= hi) continue;
+        const float v = (*out)[size_t(y) * kW + x][0];
+        ASSERT_LE(v, 0.5f + 1e-5f) << "a square's colour in the hole at (" << x << ", " << y << ")";
+        ++filled;
+      }
+    }
+  }
+  EXPECT_GT(filled, 100u) << "the hole must be a few pixels wide in every row";
 }
 
 }  // namespace

@@ -172,11 +172,14 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   r.outOfRange = !haveFallback && !pastBorder;
   // The fill mirrors the background about the edge of its end pixel's footprint (half a pixel past
   // its eye position): the hole shows the background texture beside it, continuous at the seam,
-  // drawn from background texels only (the mirror stops at the background's end and at the last
-  // discontinuity the scan passed).
+  // drawn from background texels only. The mirror stops at the last discontinuity the scan passed
+  // and at the end of the stretch it scanned (texels beyond it may be another object's: between
+  // closely spaced objects the background's run is shorter than the hole) and repeats that texel.
+  // (Folding back inside the run instead, or blending the hole-side silhouette pixel by the
+  // foreground's coverage, made llvmpipe's pass up to 1.8x slower: docs/passes.md, Holes.)
   float dEdge = luster_d(int(x));
   float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
-  mirrored = g > 0 ? max(mirrored, lastCut + 1.0) : min(mirrored, lastCut);
+  mirrored = g > 0 ? max(mirrored, max(lastCut + 1.0, float(aMin))) : min(mirrored, min(lastCut, float(aMax + 1)));
   r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
   r.w = r.sigma - floor(r.sigma);  // inside the background's run: a linear blend
   return r;
