@@ -176,7 +176,7 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // and at the end of the stretch it scanned (texels beyond it may be another object's: between
   // closely spaced objects the background's run is shorter than the hole) and repeats that texel.
   // (Folding back inside the run instead, or blending the hole-side silhouette pixel by the
-  // foreground's coverage, made llvmpipe's pass up to 1.8x slower: docs/passes.md, Holes.)
+  // foreground's coverage, made llvmpipe's pass up to 1.8x slower: docs/passes.md, Cost model.)
   float dEdge = luster_d(int(x));
   float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
   mirrored = g > 0 ? max(mirrored, max(lastCut + 1.0, float(aMin))) : min(mirrored, min(lastCut, float(aMax + 1)));
