@@ -18,23 +18,30 @@ float overlap(float x0, float x1, float y0, float y1, uint32_t px, uint32_t py) 
   return std::max(w, 0.0f) * std::max(h, 0.0f);
 }
 
+// The share of pixel (px, py) covered by the union of a horizontal ha x ht and a vertical ht x ha bar
+// (half sizes) through (cx, cy): a + b minus the centre square, the only place they overlap.
+float crossCover(float cx, float cy, float ha, float ht, uint32_t px, uint32_t py) {
+  const float a = overlap(cx - ha, cx + ha, cy - ht, cy + ht, px, py);
+  const float b = overlap(cx - ht, cx + ht, cy - ha, cy + ha, px, py);
+  const float centre = overlap(cx - ht, cx + ht, cy - ht, cy + ht, px, py);
+  return std::min(a + b - centre, 1.0f);
+}
+
 }  // namespace
 
-void drawCrosshair(engine::FloatImage& img, float cx, float cy, float arm, float thickness) {
-  // Two bars through (cx, cy): horizontal arm x thickness and vertical thickness x arm. Their
-  // union's coverage is a + b - (the centre square's share) per pixel: the bars overlap only there.
-  const float ha = 0.5f * arm, ht = 0.5f * thickness;
-  const int x0 = std::max(0, int(std::floor(cx - ha))), x1 = std::min(int(img.width) - 1, int(std::ceil(cx + ha)));
-  const int y0 = std::max(0, int(std::floor(cy - ha))), y1 = std::min(int(img.height) - 1, int(std::ceil(cy + ha)));
+void drawCrosshair(engine::FloatImage& img, float cx, float cy, float arm, float thickness, float outline) {
+  // The black halo (the bars grown by `outline`) first, then the white bars over it: black where the
+  // halo covers the pixel, white where the bars do, area-weighted at both edges.
+  const float ha = 0.5f * arm, ht = 0.5f * thickness, hr = ha + outline;
+  const int x0 = std::max(0, int(std::floor(cx - hr))), x1 = std::min(int(img.width) - 1, int(std::ceil(cx + hr)));
+  const int y0 = std::max(0, int(std::floor(cy - hr))), y1 = std::min(int(img.height) - 1, int(std::ceil(cy + hr)));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      const float a = overlap(cx - ha, cx + ha, cy - ht, cy + ht, uint32_t(x), uint32_t(y));
-      const float b = overlap(cx - ht, cx + ht, cy - ha, cy + ha, uint32_t(x), uint32_t(y));
-      const float centre = overlap(cx - ht, cx + ht, cy - ht, cy + ht, uint32_t(x), uint32_t(y));
-      const float cover = std::min(a + b - centre, 1.0f);
-      if (cover <= 0.0f) continue;
+      const float halo = crossCover(cx, cy, hr, ht + outline, uint32_t(x), uint32_t(y));
+      if (halo <= 0.0f) continue;
+      const float cover = crossCover(cx, cy, ha, ht, uint32_t(x), uint32_t(y));
       float* p = &img.pixels[(size_t(y) * img.width + size_t(x)) * img.channels];
-      for (uint32_t c = 0; c < std::min(img.channels, 3u); ++c) p[c] = p[c] * (1.0f - cover) + cover;
+      for (uint32_t c = 0; c < std::min(img.channels, 3u); ++c) p[c] = p[c] * (1.0f - halo) * (1.0f - cover) + cover;
     }
   }
 }

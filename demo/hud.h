@@ -37,9 +37,12 @@ inline float hudDepthOf(const HudSettings& hud, float zeroParallax) {
 float hudShiftPx(float projXX, uint32_t width, float interaxial, float zeroParallax, float hudDepth);
 
 /// Draws a crosshair centred on the continuous position (cx, cy) (output px, pixel centres at +0.5)
-/// into a linear RGBA image: two bars of `arm` x `thickness` px, white, blended by the exact area
-/// each pixel shares with them (so a sub-pixel shift moves the drawn mass by exactly that much).
-void drawCrosshair(engine::FloatImage& image, float cx, float cy, float arm = 12.0f, float thickness = 2.0f);
+/// into a linear RGBA image: two white bars of `arm` x `thickness` px over a black halo (the same
+/// bars grown by `outline` px on every side), each blended by the exact area each pixel shares with
+/// it (so a sub-pixel shift moves the drawn mass by exactly that much). present.frag draws the same.
+void drawCrosshair(engine::FloatImage& image, float cx, float cy, float arm = engine::shader::LUSTER_ENG_HUD_ARM_PX,
+                   float thickness = engine::shader::LUSTER_ENG_HUD_THICKNESS_PX,
+                   float outline = engine::shader::LUSTER_ENG_HUD_OUTLINE_PX);
 
 /// The crosshair in both eyes: at the image centre shifted by +-hudShiftPx.
 void drawHudCrosshair(engine::FloatImage& left, engine::FloatImage& right, float shiftPx);

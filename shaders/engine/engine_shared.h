@@ -306,6 +306,14 @@ LUSTER_ENG_CONST int LUSTER_ENG_PLANE_W = 3;
 LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_L = 4;
 LUSTER_ENG_CONST int LUSTER_ENG_PLANE_WBAR_R = 5;
 
+// The HUD crosshair's shape, output px, shared by demo/hud.cpp (headless, CPU) and present.frag (the
+// viewer): two white bars of ARM x THICKNESS through the centre over a black halo, the same bars
+// grown by OUTLINE on every side, so the cross reads on bright walls (black rim) and on dark ones
+// (white core) alike.
+LUSTER_ENG_CONST float LUSTER_ENG_HUD_ARM_PX = 12.0f;
+LUSTER_ENG_CONST float LUSTER_ENG_HUD_THICKNESS_PX = 2.0f;
+LUSTER_ENG_CONST float LUSTER_ENG_HUD_OUTLINE_PX = 1.0f;
+
 struct LusterEngPresentParams {
   int view;        // DisplayView: 0 anaglyph, 1 side-by-side, 2 top-bottom, 3 left, 4 right, 5 map
   int plane;       // luster::DebugPlane shown by the map view

@@ -26,22 +26,29 @@ vec3 tonemap3(vec3 c) {
 }
 vec3 srgb3(vec3 c) { return vec3(luster_srgb_encode(c.r), luster_srgb_encode(c.g), luster_srgb_encode(c.b)); }
 // The HUD crosshair over an eye's linear radiance, after the reprojection (never reprojected):
-// demo/hud.cpp's drawCrosshair (12 x 2 px bars, white, blended by the exact area each pixel
-// shares with them), centred on the eye image's centre shifted by `shift`.
+// demo/hud.cpp's drawCrosshair (white bars over a black halo, each blended by the exact area each
+// pixel shares with it), centred on the eye image's centre shifted by `shift`.
 float overlapArea(vec4 r, vec2 px) {  // r = (x0, x1, y0, y1)
   vec2 s = max(min(r.yw, px + 1.0) - max(r.xz, px), vec2(0.0));
   return s.x * s.y;
 }
-vec3 withHud(vec3 c, ivec2 p, float shift) {
-  if (P.hud == 0) return c;
-  vec2 ctr = vec2(0.5 * float(P.outW) + shift, 0.5 * float(P.outH));
-  const float ha = 6.0, ht = 1.0;
-  vec2 px = vec2(p);
+// The share of pixel `px` covered by the union of a horizontal ha x ht and a vertical ht x ha bar
+// (half sizes) through `ctr`: a + b minus the centre square, the only place they overlap.
+float crossCover(vec2 ctr, float ha, float ht, vec2 px) {
   float a = overlapArea(vec4(ctr.x - ha, ctr.x + ha, ctr.y - ht, ctr.y + ht), px);
   float b = overlapArea(vec4(ctr.x - ht, ctr.x + ht, ctr.y - ha, ctr.y + ha), px);
   float m = overlapArea(vec4(ctr.x - ht, ctr.x + ht, ctr.y - ht, ctr.y + ht), px);
-  float cover = min(a + b - m, 1.0);
-  return cover > 0.0 ? c * (1.0 - cover) + cover : c;
+  return min(a + b - m, 1.0);
+}
+vec3 withHud(vec3 c, ivec2 p, float shift) {
+  if (P.hud == 0) return c;
+  vec2 ctr = vec2(0.5 * float(P.outW) + shift, 0.5 * float(P.outH));
+  const float ha = 0.5 * LUSTER_ENG_HUD_ARM_PX, ht = 0.5 * LUSTER_ENG_HUD_THICKNESS_PX, o = LUSTER_ENG_HUD_OUTLINE_PX;
+  vec2 px = vec2(p);
+  float halo = crossCover(ctr, ha + o, ht + o, px);
+  if (halo <= 0.0) return c;
+  float cover = crossCover(ctr, ha, ht, px);
+  return c * (1.0 - halo) * (1.0 - cover) + cover;
 }
 vec3 leftEye(ivec2 p) {
   return withHud(texelFetch(diffuseL, p, 0).rgb + texelFetch(specularL, p, 0).rgb, p, P.hudShift);

@@ -186,7 +186,8 @@ TEST(DemoHeadless, TheCrosshairLandsAtTheHudDepthsOffsetInEachEye) {
             if (a.at(x, y, ch) != b.at(x, y, ch)) lo = std::min(lo, int(x)), hi = std::max(hi, int(x));
       ASSERT_GE(hi, lo) << c.name << ": no crosshair in " << name;
       const float expected = 74.0f + (eye == 0 ? shift : -shift);
-      // The touched columns run from floor(c - 6) to ceil(c + 6) - 1: their middle is c within half a pixel.
+      // The touched columns (the 12 px arm and its 1 px black rim) run from floor(c - 7) to
+      // ceil(c + 7) - 1: their middle is c within half a pixel.
       EXPECT_NEAR(0.5f * float(lo + hi + 1), expected, 0.51f) << c.name << " " << name;
     }
   }

@@ -1,10 +1,14 @@
 // demo/hud.h's cursor mapping (no GPU): a framebuffer position goes back through the display
 // pass's letterbox and layout to an eye, and (for the UI layer) through that eye's HUD shift, the
 // inverse of how present.frag places the layer: the left eye shows UI point u at canvas u + s, the
-// right eye at u - s (plus the eye's origin in the canvas), the anaglyph both fused at u.
+// right eye at u - s (plus the eye's origin in the canvas), the anaglyph both fused at u. And the
+// crosshair's look: a white core with a black rim, so it reads on bright and on dark backgrounds.
 #include "hud.h"
 
 #include <gtest/gtest.h>
+
+#include <cstdint>
+#include <utility>
 
 namespace {
 
@@ -86,6 +90,57 @@ TEST(HudCursor, OutsideTheCanvasIsReported) {
   EXPECT_FALSE(luster::demo::framebufferToEye(left, fbX(left, 10.0f), fbY(left, 101.0f), true, x, y));
   // Outside, the position is still given (ImGui keeps a drag going past the edge).
   EXPECT_NEAR(x, 10.0f - left.hudShift, kEps);
+}
+
+// A 40 x 40 linear image of one grey level (3 channels).
+luster::engine::FloatImage flat(float value) {
+  luster::engine::FloatImage img;
+  img.width = img.height = 40;
+  img.channels = 3;
+  img.pixels.assign(size_t(40) * 40 * 3, value);
+  return img;
+}
+
+// On a bright wall (linear 0.9, brighter than the tonemapped walkthrough's walls) the cross must
+// not vanish: centred on the pixel corner (20, 20), its 12 x 2 bars cover x 14..26 / y 19..21 and
+// the 1 px rim the ring around them. The rim is black (the halo covers those pixels fully), the
+// core white, and the rest of the image untouched.
+TEST(HudCrosshair, AnOutlineDarkerThanABrightBackgroundRimsTheWhiteCore) {
+  const float bright = 0.9f;
+  luster::engine::FloatImage img = flat(bright);
+  luster::demo::drawCrosshair(img, 20.0f, 20.0f);
+  for (uint32_t c = 0; c < 3; ++c) {
+    EXPECT_FLOAT_EQ(img.at(16, 19, c), 1.0f) << "the horizontal arm's core";
+    EXPECT_FLOAT_EQ(img.at(20, 15, c), 1.0f) << "the vertical arm's core";
+    // The rim next to the core: above and below the arm, past its ends, beside the vertical arm.
+    const std::pair<uint32_t, uint32_t> rim[] = {{16, 18}, {16, 21}, {13, 19}, {26, 20}, {18, 15}, {21, 24}};
+    for (const auto& [x, y] : rim) {
+      EXPECT_LT(img.at(x, y, c), 0.1f * bright) << "rim pixel (" << x << ", " << y << ") is not darker";
+    }
+    EXPECT_FLOAT_EQ(img.at(16, 17, c), bright) << "outside the rim";
+    EXPECT_FLOAT_EQ(img.at(12, 19, c), bright) << "past the rim at the arm's end";
+    EXPECT_FLOAT_EQ(img.at(17, 17, c), bright) << "the corner between the arms is not outlined";
+  }
+}
+
+// On a dark background the white core is what shows: brighter than the background by most of the range.
+TEST(HudCrosshair, TheWhiteCoreReadsOnADarkBackground) {
+  luster::engine::FloatImage img = flat(0.02f);
+  luster::demo::drawCrosshair(img, 20.0f, 20.0f);
+  EXPECT_FLOAT_EQ(img.at(16, 19, 0), 1.0f);
+  EXPECT_LE(img.at(16, 18, 0), 0.02f) << "the rim never brightens";
+}
+
+// Sub-pixel centres blend by area: shifted by 0.5 px, the cross's column sums are symmetric about
+// its centre (what the per-eye HUD shift relies on: a shift s moves the drawing by exactly s).
+TEST(HudCrosshair, ASubPixelCentreKeepsTheDrawingSymmetric) {
+  luster::engine::FloatImage img = flat(0.5f);
+  luster::demo::drawCrosshair(img, 20.5f, 20.0f);  // the centre is the middle of column 20
+  for (uint32_t d = 1; d < 10; ++d) {
+    float lhs = 0, rhs = 0;
+    for (uint32_t y = 0; y < 40; ++y) lhs += img.at(20 - d, y, 0), rhs += img.at(20 + d, y, 0);
+    EXPECT_NEAR(lhs, rhs, 1e-5f) << "columns 20 -+ " << d;  // float sums of ~40 values <= 1
+  }
 }
 
 }  // namespace
