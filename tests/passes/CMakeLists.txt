@@ -13,7 +13,7 @@ endif()
 
 # CPU reference behaviour (no GPU, no engine): the paper's section-3 properties on the executable spec.
 luster_add_test(passes_reference_tests
-  SOURCES test_reference_behaviour.cpp synthetic.cpp
+  SOURCES test_reference_weights.cpp test_reference_geometry.cpp synthetic.cpp
   LIBS luster::reference
   LABELS passes)
 
@@ -39,7 +39,7 @@ if(LUSTER_BUILD_ENGINE)
     LIBS luster_pass_test_support
     LABELS gpu passes)
   luster_add_test(passes_validation_tests
-    SOURCES test_validation.cpp
+    SOURCES test_validation_dispatch.cpp test_validation_context.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
   luster_add_test(passes_depth_output_tests

@@ -5,7 +5,7 @@
 //   * exact (==) where the arithmetic is exact on any IEEE implementation: b = 0 gives d = 0,
 //     source = x, and a linear filter exactly at a texel centre returns the texel (weight 1, 0).
 //   * 1e-4 px for shifts (fp32, values <= 8 px, the same bound test_gpu_vs_cpu uses).
-//   * 1e-5 px fold tolerance: rounding of fl(w + i) (see test_reference_behaviour.cpp).
+//   * 1e-5 px fold tolerance: rounding of fl(w + i) (see reference_behaviour_fixture.h).
 //   * output forms vs the GPU's own StereoPair: 1e-5 (same shader maths, another specialization);
 //     vs the CPU reference: >= 50 dB PSNR (test_gpu_vs_cpu's bound);
 //     sRGB vs the ACES fit + sRGB curve of the linear result, written out here in double
