@@ -67,6 +67,9 @@ LUSTER_CONST uint LUSTER_SPEC_FADE = 10;            // prepare: 1 applies the di
 LUSTER_CONST uint LUSTER_SPEC_DEPTH_OUTPUT = 11;    // reproject: 1 writes the per-eye depth outputs
 LUSTER_CONST uint LUSTER_SPEC_FIRST_PERSON = 12;    // prepare, reproject: 1 with the first-person layer
 LUSTER_CONST uint LUSTER_SPEC_STATS = 13;           // prepare, reproject: 1 counts ContextDesc::statistics
+// prepare: 1 reduces the per-tile disparity bounds (and first-person flags) the tile pass reads; 0 for
+// b = 0 (identity) frames, which run no tile pass.
+LUSTER_CONST uint LUSTER_SPEC_TILE_BOUNDS = 14;
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;

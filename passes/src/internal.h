@@ -40,10 +40,11 @@ struct Context {
                    tilesPipeLayout = VK_NULL_HANDLE, reprojectPipeLayout = VK_NULL_HANDLE;
   VkShaderModule prepareModule = VK_NULL_HANDLE, warpModule = VK_NULL_HANDLE, tilesModule = VK_NULL_HANDLE,
                  reprojectModule = VK_NULL_HANDLE;
-  // prepare[weights][debug][roughness][fade][firstPerson] (roughness pipelines only with
+  // prepare[tileBounds][weights][debug][roughness][fade][firstPerson] (roughness pipelines only with
   // ContextDesc::roughnessFormat, first-person ones only with firstPersonMaskFormat, roughness and fade
-  // only where weights are computed), warp[debug]
-  VkPipeline prepare[2][2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
+  // only where weights are computed; tileBounds 0, the b = 0 twin without the tile-bounds reduction,
+  // only with weights: a b = 0 frame runs prepare only for w), warp[debug]
+  VkPipeline prepare[2][2][2][2][2][2] = {}, warp[2] = {}, tiles = VK_NULL_HANDLE;
   VkPipeline tilesFirstPerson = VK_NULL_HANDLE;  // tiles with the layer's reach flags (only with the mask format)
   std::vector<std::pair<ReprojectKey, VkPipeline>> reproject;
 

@@ -165,23 +165,27 @@ Result createPipelines(Context& c) {
   for (uint32_t dbg = 0; dbg < 2; ++dbg) {
     for (uint32_t weights = 0; weights < 2; ++weights) {
       // w_g and w_z are spec constants: frames without a roughness input or without the fade run
-      // the pipeline without them (the same code as before the terms existed).
+      // the pipeline without them (the same code as before the terms existed). b = 0 frames, which
+      // run prepare only for w, take the twin without the tile bounds (LUSTER_SPEC_TILE_BOUNDS 0).
       const uint32_t roughVariants = weights != 0 && c.desc.roughnessFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
       const uint32_t fadeVariants = weights != 0 ? 2 : 1;
       const uint32_t fpVariants = c.desc.firstPersonMaskFormat != VK_FORMAT_UNDEFINED ? 2 : 1;
-      for (uint32_t rough = 0; rough < roughVariants; ++rough) {
-        for (uint32_t fade = 0; fade < fadeVariants; ++fade) {
-          for (uint32_t fp = 0; fp < fpVariants; ++fp) {
-            VkPipeline& pipe = c.prepare[weights][dbg][rough][fade][fp];
-            pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
-                                {{LUSTER_SPEC_NORMAL_ENCODING, enc},
-                                 {LUSTER_SPEC_DEBUG, dbg},
-                                 {LUSTER_SPEC_WEIGHTS, weights},
-                                 {LUSTER_SPEC_ROUGHNESS, rough},
-                                 {LUSTER_SPEC_FADE, fade},
-                                 {LUSTER_SPEC_FIRST_PERSON, fp},
-                                 {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u}});
-            if (!pipe) return Result::VulkanError;
+      for (uint32_t bounds = weights != 0 ? 0 : 1; bounds < 2; ++bounds) {
+        for (uint32_t rough = 0; rough < roughVariants; ++rough) {
+          for (uint32_t fade = 0; fade < fadeVariants; ++fade) {
+            for (uint32_t fp = 0; fp < fpVariants; ++fp) {
+              VkPipeline& pipe = c.prepare[bounds][weights][dbg][rough][fade][fp];
+              pipe = makePipeline(c, c.prepareModule, c.preparePipeLayout,
+                                  {{LUSTER_SPEC_NORMAL_ENCODING, enc},
+                                   {LUSTER_SPEC_DEBUG, dbg},
+                                   {LUSTER_SPEC_WEIGHTS, weights},
+                                   {LUSTER_SPEC_ROUGHNESS, rough},
+                                   {LUSTER_SPEC_FADE, fade},
+                                   {LUSTER_SPEC_FIRST_PERSON, fp},
+                                   {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u},
+                                   {LUSTER_SPEC_TILE_BOUNDS, bounds}});
+              if (!pipe) return Result::VulkanError;
+            }
           }
         }
       }
@@ -253,11 +257,12 @@ void destroyPipelines(Context& c) {
   const VkDevice dev = c.desc.device;
   const VkAllocationCallbacks* a = c.desc.allocator;
   for (auto& [key, pipe] : c.reproject) vkDestroyPipeline(dev, pipe, a);
-  for (auto& byWeights : c.prepare)
-    for (auto& byDebug : byWeights)
-      for (auto& byRough : byDebug)
-        for (auto& byFade : byRough)
-          for (VkPipeline p : byFade) vkDestroyPipeline(dev, p, a);  // null handles are ignored
+  for (auto& byBounds : c.prepare)
+    for (auto& byWeights : byBounds)
+      for (auto& byDebug : byWeights)
+        for (auto& byRough : byDebug)
+          for (auto& byFade : byRough)
+            for (VkPipeline p : byFade) vkDestroyPipeline(dev, p, a);  // null handles are ignored
   for (VkPipeline p : {c.warp[0], c.warp[1], c.tiles, c.tilesFirstPerson}) vkDestroyPipeline(dev, p, a);
   for (VkShaderModule m : {c.prepareModule, c.warpModule, c.tilesModule, c.reprojectModule})
     vkDestroyShaderModule(dev, m, a);

@@ -1,12 +1,13 @@
 // recordDispatch: the barriers and dispatches of one frame, recorded into the app's command buffer.
 //
 //   fill/update (tile ranges, stats, constraints)
-//   prepare   (input px)  disparity d, weight w (microdisparity only), tile min/max and flags
+//   prepare   (input px)  disparity d, weight w (microdisparity only), tile min/max and flags (not at b = 0)
 //   warpmap   (input px)  wbar_L, wbar_R                 [only with Microdisparity or debug maps]
 //   tiles     (tiles)     per-tile search ranges
 //   reproject (output px) both eyes, supersample filter, output form
 // What a frame does not need is not run: CopyFloor runs reproject alone; b = 0 (Identity) skips
-// the ranges and tiles, and prepare too unless microdisparity or debug maps need w.
+// the ranges and tiles, and prepare too unless microdisparity or debug maps need w (then its twin
+// without the tile bounds, LUSTER_SPEC_TILE_BOUNDS = 0, runs).
 #include "internal.h"
 
 #include <cmath>
@@ -132,7 +133,7 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
           VK_ACCESS_2_HOST_READ_BIT,
       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, c.statsBuffer, d.frameSlot * c.statsStride, c.statsStride, 0u);
-  if (f.runPrepare) {
+  if (f.runTiles) {  // the tile bounds and flags prepare reduces for the tile pass
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
@@ -214,8 +215,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
       p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.firstPersonMask.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     else
       p.sampled(LUSTER_BIND_PREPARE_FP_MASK, d.depth.view, d.depthLayout);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      c->prepare[f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0][fp ? 1 : 0]);
+    vkCmdBindPipeline(
+        cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+        c->prepare[f.runTiles ? 1 : 0][f.weights ? 1 : 0][f.debug][rough ? 1 : 0][fade ? 1 : 0][fp ? 1 : 0]);
     p.record(*c, cmd, c->preparePipeLayout);
     vkCmdPushConstants(cmd, c->preparePipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pp), &pp);
     vkCmdDispatch(cmd, f.tilesX, f.tilesY, 1);

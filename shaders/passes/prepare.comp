@@ -1,6 +1,6 @@
 #version 460
 // Pass 1 of 3: per centre pixel, disparity and (microdisparity frames only) the weight w; per tile,
-// the disparity range.
+// the disparity range (not for b = 0 frames: LUSTER_TILE_BOUNDS = 0, they run no tile pass).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -16,6 +16,7 @@ layout(constant_id = LUSTER_SPEC_ROUGHNESS) const uint LUSTER_ROUGHNESS = 0;
 layout(constant_id = LUSTER_SPEC_FADE) const uint LUSTER_FADE = 0;
 layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
+layout(constant_id = LUSTER_SPEC_TILE_BOUNDS) const uint LUSTER_TILE_BOUNDS = 1;
 
 layout(push_constant) uniform Push { LusterPrepareParams P; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEPTH) uniform sampler2D luster_depth;
@@ -56,19 +57,21 @@ void main() {
       luster_debug[LUSTER_DEBUG_WZ * plane + i] = r.wz;
     }
   }
-  // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup.
-  float lo = subgroupMin(inside ? d : 3.0e38);
-  float hi = subgroupMax(inside ? d : -3.0e38);
+  // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup. Without the tile
+  // pass (LUSTER_TILE_BOUNDS = 0: b = 0) the bounds, the first-person flags and their atomics are
+  // compiled out (lo > hi skips the stores).
+  float lo = LUSTER_TILE_BOUNDS != 0u ? subgroupMin(inside ? d : 3.0e38) : 1.0;
+  float hi = LUSTER_TILE_BOUNDS != 0u ? subgroupMax(inside ? d : -3.0e38) : 0.0;
   // Without statistics (LUSTER_STATS = 0) the counts and their atomics are compiled out.
   uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(clamped) : 0u;
   uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(nonFinite) : 0u;
-  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && subgroupAny(inside && luster_is_first_person(d));
+  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && LUSTER_TILE_BOUNDS != 0u && subgroupAny(inside && luster_is_first_person(d));
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);
     uint tile = gl_WorkGroupID.y * uint(P.tilesX) + gl_WorkGroupID.x;
     uint row = uint(P.tilesX) * tilesY + gl_WorkGroupID.y;
-    if (lo <= hi) {
+    if (LUSTER_TILE_BOUNDS != 0u && lo <= hi) {
       atomicMin(luster_tiles[tile], luster_order_float(lo));
       atomicMax(luster_tiles[n + tile], luster_order_float(hi));
       atomicMin(luster_tiles[row], luster_order_float(lo));

@@ -129,6 +129,33 @@ TEST_F(HardCases, NonFiniteDepthIsCountedAndTreatedAsFarPlane) {
   }
 }
 
+TEST_F(HardCases, AZeroInteraxialFrameCountsAndMapsLikeTheCpu) {
+  // b = 0 frames run prepare without the tile-bounds reduction (LUSTER_SPEC_TILE_BOUNDS 0: they run no
+  // tile pass); its weights, debug maps and statistics must still be the CPU reference's, with and
+  // without debug maps (without them, the frame luster-passes-bench times as exact-microdisparity-b0).
+  cpu::Frame f;
+  cpu::Settings s;
+  sceneFrame(96, 64, f, s);
+  s.stereo.interaxial = 0.0f;
+  std::vector<size_t> bad;
+  for (size_t i = 5; i < f.depth.size(); i += 89) bad.push_back(i);
+  for (size_t i : bad) f.depth[i] = kNaN;
+  for (DibrMode m : kModes) {
+    s.mode = m;
+    const Both b = runBoth(f, s);  // debug maps: the weight planes and the statistics GPU = CPU
+    EXPECT_EQ(b.gpu.statistics.nonFinite, bad.size());
+    engine::GpuFrameResult g;
+    std::string error;
+    ASSERT_EQ(runner().run(f, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, false, g, error), Result::Success)
+        << error;
+    EXPECT_EQ(g.statistics.nonFinite, b.maps.nonFinite);
+    EXPECT_EQ(g.statistics.clampedDisparity, b.maps.clamped);
+    const std::vector<cpu::Vec4>* ref[4] = {&b.ref.diffuseLeft, &b.ref.diffuseRight, &b.ref.specularLeft,
+                                            &b.ref.specularRight};
+    for (size_t i = 0; i < 4; ++i) EXPECT_GE(psnrSrgb(g.outputs[i], *ref[i]), 50.0) << "output " << i;  // as runBoth
+  }
+}
+
 TEST_F(HardCases, DepthOutsideUnitRangeIsClamped) {
   cpu::Frame f;
   cpu::Settings s;
