@@ -7,7 +7,6 @@
 #include "luster_shared.h"
 
 #include <cstdint>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -23,16 +22,6 @@ struct ReprojectKey {
            encoding == o.encoding && micro == o.micro && debug == o.debug && firstPerson == o.firstPerson;
   }
 };
-
-/// PROBE (throw-away): the row-window reproject (64x1 workgroups) for the modes that scan, s = 1.
-inline uint32_t probeEnv(const char* name, uint32_t fallback) {
-  const char* v = std::getenv(name);
-  return v ? uint32_t(std::atoi(v)) : fallback;
-}
-inline bool probeRowWindow(uint32_t mode, uint32_t ss) {
-  return probeEnv("LUSTER_PROBE_ROW", 1) != 0 && ss == 1 && (mode == shader::LUSTER_MODE_EXACT || mode == shader::LUSTER_MODE_FAST ||
-                     mode == shader::LUSTER_MODE_SEARCH);
-}
 
 /// Byte ranges of the intermediates inside the one device-local buffer.
 struct Range {

@@ -145,10 +145,7 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
                                // A context-wide choice: without a declared depth output no pipeline writes one.
                                {LUSTER_SPEC_DEPTH_OUTPUT, c.desc.depthOutputFormat != VK_FORMAT_UNDEFINED ? 1u : 0u},
                                {LUSTER_SPEC_FIRST_PERSON, k.firstPerson},
-                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u},
-                               {14u, probeRowWindow(k.mode, k.supersample) ? probeEnv("LUSTER_PROBE_BITS", 7) : 0u},
-                               {15u, probeRowWindow(k.mode, k.supersample) ? probeEnv("LUSTER_PROBE_WG", 64) : LUSTER_TILE},
-                               {16u, probeRowWindow(k.mode, k.supersample) ? 1u : LUSTER_TILE}});
+                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u}});
   if (!p) {
     c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
     return Result::VulkanError;

@@ -271,10 +271,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
-  if (probeRowWindow(f.mode, d.supersample))
-    vkCmdDispatch(cmd, groups(f.wo, probeEnv("LUSTER_PROBE_WG", 64)), f.ho, 1);
-  else
-    vkCmdDispatch(cmd, f.outTilesX, f.outTilesY, 1);
+  vkCmdDispatch(cmd, f.outTilesX, f.outTilesY, 1);
   stamp(3);
 
   bufferBarrier(cmd, {c->statsBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

@@ -9,9 +9,7 @@
 
 #include "luster_shared.h"
 
-// PROBE (throw-away): local size from spec constants 15/16; 64x1 row segments with the row window.
-layout(local_size_x_id = 15, local_size_y_id = 16) in;
-layout(constant_id = 14) const uint LUSTER_ROWWIN = 0;
+layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
 layout(constant_id = LUSTER_SPEC_MODE) const uint LUSTER_MODE = LUSTER_MODE_EXACT;
 layout(constant_id = LUSTER_SPEC_SEARCH_STEPS) const uint LUSTER_STEPS = 8;
 layout(constant_id = LUSTER_SPEC_SUPERSAMPLE) const uint LUSTER_SS = 1;
@@ -41,14 +39,6 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debu
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_L) uniform writeonly image2D luster_depth_out_l;
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_R) uniform writeonly image2D luster_depth_out_r;
 
-// PROBE: the source row window of this workgroup's row segment, loaded once per source pixel.
-const int LUSTER_WIN_CAP = 512;
-shared float luster_win_d[LUSTER_WIN_CAP];
-shared uint luster_win_wbar[LUSTER_WIN_CAP];
-shared vec3 luster_win_diff[LUSTER_WIN_CAP];
-shared vec3 luster_win_spec[LUSTER_WIN_CAP];
-int luster_win0;
-
 #include "core/dibr.glsl"
 #include "core/present.glsl"
 
@@ -63,16 +53,6 @@ vec4 luster_fetch_row(sampler2D t, float s, float f, int y) {
   return a + (b - a) * f;
 }
 
-// PROBE: the same from the window (layer 0 diffuse, 1 specular).
-vec3 luster_fetch_row_win(int layer, float s, float f) {
-  int i0 = int(floor(s));
-  int j0 = clamp(clamp(i0, 0, P.inputWidth - 1) - luster_win0, 0, LUSTER_WIN_CAP - 1);
-  int j1 = clamp(clamp(i0 + 1, 0, P.inputWidth - 1) - luster_win0, 0, LUSTER_WIN_CAP - 1);
-  vec3 a = layer == 0 ? luster_win_diff[j0] : luster_win_spec[j0];
-  vec3 b = layer == 0 ? luster_win_diff[j1] : luster_win_spec[j1];
-  return a + (b - a) * f;
-}
-
 // Eye g's w-bar at element i: the low (left) or high (right) signed 16-bit half, in input px.
 float luster_wbar_load(int g, int i) {
   uint u = luster_wbar[i];
@@ -80,17 +60,8 @@ float luster_wbar_load(int g, int i) {
 }
 
 // w-bar at s with the fetch weight t of the diffuse fetch at s (the same two texels, the same side).
-float luster_wbar_win(int g, int x) {
-  uint u = luster_win_wbar[clamp(clamp(x, 0, P.inputWidth - 1) - luster_win0, 0, LUSTER_WIN_CAP - 1)];
-  return float(g > 0 ? int(u << 16u) >> 16 : int(u) >> 16) / LUSTER_WBAR_SCALE;
-}
-
 float luster_wbar_at(int g, float s, float t) {
   int i0 = int(floor(s));
-  if ((LUSTER_ROWWIN & 4u) != 0u) {
-    float a = luster_wbar_win(g, i0), b = luster_wbar_win(g, i0 + 1);
-    return a + (b - a) * t;
-  }
   float a = luster_wbar_load(g, luster_row + clamp(i0, 0, P.inputWidth - 1));
   float b = luster_wbar_load(g, luster_row + clamp(i0 + 1, 0, P.inputWidth - 1));
   return a + (b - a) * t;
@@ -114,8 +85,7 @@ void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 s
                        inout uint outOfRange, inout float depthAcc) {
   LusterSource src = luster_select(g, p.x, range.x, range.y);
   if (LUSTER_DEPTH_OUT != 0u) depthAcc = luster_depth_nearer(depthAcc, luster_source_depth(src.sigma, src.w, p.y));
-  if ((LUSTER_ROWWIN & 4u) != 0u) dAcc.rgb += luster_fetch_row_win(0, src.sigma, src.w);
-  else dAcc += luster_fetch_row(luster_diffuse, src.sigma, src.w, p.y);
+  dAcc += luster_fetch_row(luster_diffuse, src.sigma, src.w, p.y);
   float u = src.sigma, wu = src.w;
   if (LUSTER_MICRO != 0u) {
     u = clamp(u + luster_wbar_at(g, src.sigma, src.w), 0.0, float(P.inputWidth - 1));
@@ -124,8 +94,7 @@ void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 s
     // (x + w-bar(x) never passes a w = 0 texel) and blends linearly.
     wu = u == src.sigma ? src.w : u - floor(u);
   }
-  if ((LUSTER_ROWWIN & 4u) != 0u) sAcc.rgb += luster_fetch_row_win(1, u, wu);
-  else sAcc += luster_fetch_row(luster_specular, u, wu, p.y);
+  sAcc += luster_fetch_row(luster_specular, u, wu, p.y);
   holeAcc += src.hole ? 1.0 : 0.0;
   outOfRange += src.outOfRange ? 1u : 0u;
   if (LUSTER_DEBUG != 0u) {
@@ -136,43 +105,7 @@ void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 s
   }
 }
 
-// PROBE: the window [x0 - reach, x0 + N + reach] of the segment's tiles, both eyes, +8 margin.
-void luster_load_window() {
-  int W = P.inputWidth;
-  int x0 = int(gl_WorkGroupID.x * gl_WorkGroupSize.x), x1 = min(x0 + int(gl_WorkGroupSize.x) - 1, W - 1);
-  int yc = min(int(gl_GlobalInvocationID.y), P.inputHeight - 1);
-  int ty = yc / int(LUSTER_TILE);
-  float loL = 1e30, hiL = -1e30, loR = 1e30, hiR = -1e30;
-  int tEnd = (LUSTER_ROWWIN & 192u) != 0u ? x0 / int(LUSTER_TILE) : x1 / int(LUSTER_TILE);
-  for (int t = x0 / int(LUSTER_TILE); t <= tEnd; ++t) {
-    vec4 r = luster_range[ty * P.tilesX + t];
-    loL = min(loL, r.x); hiL = max(hiL, r.y); loR = min(loR, r.z); hiR = max(hiR, r.w);
-  }
-  float lo = min(float(x0), min(float(x0) - hiL, float(x0) + loR)) - 8.0;
-  float hi = max(float(x1), max(float(x1) - loL, float(x1) + hiR)) + 8.0;
-  if ((LUSTER_ROWWIN & 128u) != 0u) {  // a fixed apron of 32 px, no range loads
-    lo = float(x0 - 32);
-    hi = float(x1 + 32);
-  }
-  int a = int(clamp(lo, 0.0, float(W - 1))), b = int(clamp(hi, 0.0, float(W - 1)));
-  int n = min(b - a + 1, (LUSTER_ROWWIN & 8u) != 0u ? int(gl_WorkGroupSize.x) : LUSTER_WIN_CAP);
-  luster_win0 = a;
-  int row = yc * W;
-  if ((LUSTER_ROWWIN & 512u) != 0u) n = 0;  // the barrier alone
-  for (int i = int(gl_LocalInvocationID.x); i < n; i += int(gl_WorkGroupSize.x)) {
-    int sx = a + i;
-    luster_win_d[i] = luster_disp[row + sx];
-    if (LUSTER_MICRO != 0u) luster_win_wbar[i] = luster_wbar[row + sx];
-    if ((LUSTER_ROWWIN & 32u) == 0u) {
-      luster_win_diff[i] = luster_sanitize(texelFetch(luster_diffuse, ivec2(sx, yc), 0)).rgb;
-      luster_win_spec[i] = luster_sanitize(texelFetch(luster_specular, ivec2(sx, yc), 0)).rgb;
-    }
-  }
-  if ((LUSTER_ROWWIN & 16u) == 0u) barrier();
-}
-
 void main() {
-  if ((LUSTER_ROWWIN & 1u) != 0u) luster_load_window();
   ivec2 o = ivec2(gl_GlobalInvocationID.xy);
   bool inside = o.x < P.outputWidth && o.y < P.outputHeight;
   vec4 dEye[2] = vec4[2](vec4(0.0), vec4(0.0));

@@ -23,11 +23,7 @@ struct LusterSource {
 
 int luster_row;  // index of the current row's first element in luster_disp
 
-float luster_d(int x) {
-  int xc = clamp(x, 0, P.inputWidth - 1);
-  if ((LUSTER_ROWWIN & 2u) != 0u) return luster_win_d[clamp(xc - luster_win0, 0, LUSTER_WIN_CAP - 1)];  // PROBE
-  return luster_disp[luster_row + xc];
-}
+float luster_d(int x) { return luster_disp[luster_row + clamp(x, 0, P.inputWidth - 1)]; }
 float luster_d_nearest(float s) { return luster_d(int(floor(s + 0.5))); }
 // A depth discontinuity between two neighbouring disparities (with the layer: also a layer change).
 bool luster_cut(float d0, float d1) {
