@@ -229,6 +229,12 @@ struct LusterReprojectParams {
   float exposure;     // linear scale before tonemapping (sRGB encoding only)
   float floorKeep;    // copy floor: 0 at run time, keeps the reads alive
   int depthReversed;  // depth outputs: 1 ReversedZ (nearest = largest, far = 0), 0 Standard
+  // Guard band (DispatchDesc::guardBand): output pixel o reads input column s * o.x + i + inputOffsetX,
+  // inputOffsetX = s * G input px (0 without a guard band).
+  int inputOffsetX;
+  int _pad0;  // 12 scalars: a 16-byte multiple
+  int _pad1;
+  int _pad2;
 };
 
 // The first-person layer travels with the disparity: the lowest mantissa bit of every stored

@@ -98,7 +98,10 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
   }
 
   const uint32_t ss = s.supersample ? s.supersample : 1;
-  const uint32_t wo = wi / ss, ho = hi / ss;
+  // The eyes' width: the input less the guard band (a band too wide for the input is the library's
+  // to refuse, with its message; the images then get a placeholder width of 1).
+  const uint32_t band = 2 * s.guardBand;
+  const uint32_t wo = wi / ss > band ? wi / ss - band : 1u, ho = hi / ss;
   const uint32_t count = outputCount(form);
   uint32_t ow = 0, oh = 0;
   outputExtent(form, wo, ho, ow, oh);
@@ -120,6 +123,7 @@ Result FrameRunner::run(const cpu::Frame& f, const cpu::Settings& s, OutputForm 
 
   DispatchDesc d;
   d.supersample = ss;
+  d.guardBand = s.guardBand;
   d.depth = {depth.view, VK_FORMAT_R32_SFLOAT, wi, hi};
   d.normal = {normal.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};
   d.diffuse = {diffuse.view, VK_FORMAT_R32G32B32A32_SFLOAT, wi, hi};

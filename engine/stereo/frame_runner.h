@@ -38,7 +38,8 @@ struct GpuFrameResult {
 ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint32_t maxHeight);
 
 /// Copies what a dispatch takes from the CPU reference's settings (projection, depth convention,
-/// stereo parameters, mode, search steps, specular mode) into `d`, so that the GPU runs exactly the
+/// stereo parameters, mode, search steps, specular mode; not the guard band, which sizes the
+/// outputs: FrameRunner::run sets it) into `d`, so that the GPU runs exactly the
 /// settings the reference does. `d` points at `s.constraints`: `s` must outlive the dispatch.
 void applyReferenceSettings(const cpu::Settings& s, DispatchDesc& d);
 

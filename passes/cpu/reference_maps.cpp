@@ -151,7 +151,8 @@ void computeMaps(const Frame& f, const Settings& s, const FrameConstants& k, Map
       float sum = 0.0f;
       const float px = (float(x) + 0.5f) * ssInv, py = (float(y) + 0.5f) * ssInv;
       for (const Constraint& c : s.constraints) {
-        const float dx = px - c.x, dy = py - c.y;
+        // The constraint in the input's output-px frame (x + G), as the GPU path uploads it.
+        const float dx = px - (c.x + float(s.guardBand)), dy = py - c.y;
         sum += std::exp(-c.falloff * (dx * dx + dy * dy)) * c.strength;
       }
       sum = std::min(std::max(sum, -kMaxConstraintStrength), kMaxConstraintStrength);

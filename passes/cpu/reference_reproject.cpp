@@ -319,13 +319,19 @@ EyeSample reprojectSample(const Frame& f, const Maps& m, const TileRanges& t, co
 bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const char** error) {
   FrameConstants k;
   if (!deriveConstants(s, f.width, k, error)) return false;
+  const uint32_t ss = s.supersample, guard = s.guardBand;
+  if (guard > kMaxGuardBandPx || f.width % ss != 0 || f.width / ss <= 2 * guard) {
+    *error =
+        "Settings::guardBand: the frame must be supersample * (W + 2 * guardBand) wide with W >= 1 and "
+        "guardBand <= kMaxGuardBandPx";
+    return false;
+  }
   computeMaps(f, s, k, maps);
   TileRanges tiles;
   computeTileRanges(maps, tiles, !f.firstPersonMask.empty());
 
-  const uint32_t ss = s.supersample;
   const int Wi = int(f.width), Hi = int(f.height);
-  res.width = f.width / ss;
+  res.width = f.width / ss - 2 * guard;
   res.height = f.height / ss;
   const size_t no = size_t(res.width) * res.height, ni = size_t(Wi) * Hi;
   for (auto* v : {&res.diffuseLeft, &res.diffuseRight, &res.specularLeft, &res.specularRight}) {
@@ -349,7 +355,7 @@ bool run(const Frame& f, const Settings& s, Maps& maps, StereoResult& res, const
         float depth = farDepth(s.depthConvention);  // nearest of the s x s samples
         for (uint32_t j = 0; j < ss; ++j) {
           for (uint32_t i = 0; i < ss; ++i) {
-            const int x = int(X * ss + i), y = int(Y * ss + j);
+            const int x = int((X + guard) * ss + i), y = int(Y * ss + j);  // the guard band's offset
             const EyeSample e = reprojectSample(f, maps, tiles, s, g, x, y);
             for (int c = 0; c < 4; ++c) {
               dsum[size_t(c)] += e.diffuse[size_t(c)];

@@ -103,7 +103,7 @@ FramePlan planFrame(const DispatchDesc& d) {
   FramePlan f;
   f.wi = d.depth.width;
   f.hi = d.depth.height;
-  f.wo = f.wi / d.supersample;
+  f.wo = f.wi / d.supersample - 2 * d.guardBand;  // validated: the eyes' width W
   f.ho = f.hi / d.supersample;
   f.tilesX = groups(f.wi, LUSTER_TILE);
   f.tilesY = groups(f.hi, LUSTER_TILE);
@@ -143,7 +143,8 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
     float packed[kMaxConstraints * 4];
     for (uint32_t i = 0; i < d.stereo.microdisparity.constraintCount; ++i) {
       const Constraint& k = d.stereo.microdisparity.constraints[i];
-      packed[i * 4 + 0] = k.x;
+      // Output px of the eye image -> of the input's columns: the shader measures from the input's edge.
+      packed[i * 4 + 0] = k.x + float(d.guardBand);
       packed[i * 4 + 1] = k.y;
       packed[i * 4 + 2] = k.strength;
       packed[i * 4 + 3] = k.falloff;
@@ -269,7 +270,9 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_L, depthOut ? d.depthOutputs[0].view : d.outputs[0].view);
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_R, depthOut ? d.depthOutputs[1].view : d.outputs[0].view);
   const int reversed = d.depthConvention == DepthConvention::ReversedZ ? 1 : 0;
-  const LusterReprojectParams rp{int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, reversed};
+  const int inputOffsetX = int(d.guardBand * d.supersample);
+  const LusterReprojectParams rp{
+      int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, reversed, inputOffsetX, 0, 0, 0};
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
   p.record(*c, cmd, c->reprojectPipeLayout);
   vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);

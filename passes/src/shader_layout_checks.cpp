@@ -19,7 +19,8 @@ static_assert(offsetof(LusterPrepareParams, glossFloor) == 84, "LusterPreparePar
 static_assert(offsetof(LusterPrepareParams, fpDispScale) == 92, "LusterPrepareParams layout");
 static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
 static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
-static_assert(sizeof(LusterReprojectParams) == 32, "LusterReprojectParams layout");
+static_assert(sizeof(LusterReprojectParams) == 48, "LusterReprojectParams layout: 12 scalars");
+static_assert(offsetof(LusterReprojectParams, inputOffsetX) == 32, "LusterReprojectParams layout");
 static_assert(offsetof(LusterReprojectParams, exposure) == 20, "LusterReprojectParams layout");
 static_assert(sizeof(LusterPrepareParams) <= 128 && sizeof(LusterReprojectParams) <= 128,
               "push constants must fit the guaranteed 128 bytes");

@@ -188,9 +188,15 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
 
   const uint32_t wi = d.depth.width, hi = d.depth.height;
   if (!c.require(wi >= 1 && hi >= 1, "DispatchDesc.depth has a zero size")) return c.result;
+  const uint32_t guard = d.guardBand;
+  if (!c.require(guard <= kMaxGuardBandPx, "DispatchDesc.guardBand is " + std::to_string(guard) +
+                                               ", more than kMaxGuardBandPx (" + std::to_string(kMaxGuardBandPx) +
+                                               ") output pixels"))
+    return c.result;
   c.require(wi <= cd.maxInputWidth && hi <= cd.maxInputHeight,
             "DispatchDesc.depth is " + std::to_string(wi) + "x" + std::to_string(hi) +
-                ", larger than the context's maxInputWidth x maxInputHeight");
+                ", larger than the context's maxInputWidth x maxInputHeight (the input width includes the guard "
+                "band: s * (W + 2 * guardBand))");
   c.require(wi % d.supersample == 0 && hi % d.supersample == 0,
             "the input size must be a multiple of DispatchDesc.supersample");
   checkImage(c, d.depth, "DispatchDesc.depth", cd.depthFormat, wi, hi);
@@ -214,10 +220,22 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
             "DispatchDesc.depthLayout must be a read-only layout");
   if (c.result != Result::Success) return c.result;
 
-  const uint32_t w = wi / d.supersample, h = hi / d.supersample;
   if (uint32_t(d.form) > uint32_t(OutputForm::Anaglyph)) {
     return c.fail(Result::InvalidArgument, "DispatchDesc.form is not an OutputForm value"), c.result;
   }
+  if (guard > 0) {
+    // The eyes' width W comes from outputs[0]; the input must be s * (W + 2 G) wide.
+    if (!c.require(d.outputs[0].view != VK_NULL_HANDLE, "DispatchDesc.outputs[0].view is null")) return c.result;
+    const uint32_t eyeWidth = d.form == OutputForm::SideBySide ? d.outputs[0].width / 2 : d.outputs[0].width;
+    const uint32_t expected = d.supersample * (eyeWidth + 2 * guard);
+    if (!c.require(wi == expected && eyeWidth >= 1,
+                   "DispatchDesc.depth is " + std::to_string(wi) +
+                       " wide, but DispatchDesc.guardBand = " + std::to_string(guard) + " with supersample " +
+                       std::to_string(d.supersample) + " and " + std::to_string(eyeWidth) +
+                       "-wide eyes (outputs[0]) needs W_in = s * (W + 2 * guardBand) = " + std::to_string(expected)))
+      return c.result;
+  }
+  const uint32_t w = wi / d.supersample - 2 * guard, h = hi / d.supersample;
   const uint32_t outCount = outputCount(d.form);
   uint32_t ow = 0, oh = 0;
   outputExtent(d.form, w, h, ow, oh);

@@ -116,7 +116,8 @@ void main() {
   if (inside) {
     for (uint j = 0u; j < LUSTER_SS; ++j) {
       for (uint i = 0u; i < LUSTER_SS; ++i) {
-        ivec2 p = o * int(LUSTER_SS) + ivec2(i, j);
+        // The guard band: the output's first column reads input column inputOffsetX (s * G).
+        ivec2 p = o * int(LUSTER_SS) + ivec2(int(i) + P.inputOffsetX, j);
         luster_row = p.y * P.inputWidth;
         if (LUSTER_MODE == LUSTER_MODE_COPY_FLOOR) {
           // The least any pass must do: read each input once, write each output once.

@@ -42,6 +42,10 @@ if(LUSTER_BUILD_ENGINE)
     SOURCES test_validation_dispatch.cpp test_validation_context.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
+  luster_add_test(passes_guard_band_tests
+    SOURCES test_guard_band.cpp
+    LIBS luster_pass_test_support
+    LABELS gpu passes)
   luster_add_test(passes_depth_output_tests
     SOURCES test_depth_output.cpp
     LIBS luster_pass_test_support

@@ -33,6 +33,16 @@ TEST_F(Validation, EveryInvalidDispatchArgumentIsRejectedAndNamed) {
       {"depth format mismatch", [](DispatchDesc& d, auto&) { d.depth.format = VK_FORMAT_D32_SFLOAT; }, "depth.format"},
       {"null diffuse view", [](DispatchDesc& d, auto&) { d.diffuse.view = VK_NULL_HANDLE; }, "diffuse.view"},
       {"null output view", [](DispatchDesc& d, auto&) { d.outputs[0].view = VK_NULL_HANDLE; }, "outputs[0]"},
+      // A guard band needs inputs s * (W + 2 G) wide: these 32-wide inputs match 32-wide outputs only at G = 0.
+      {"guard band with an input of the output's width", [](DispatchDesc& d, auto&) { d.guardBand = 4; }, "guardBand"},
+      {"guard band above kMaxGuardBandPx", [](DispatchDesc& d, auto&) { d.guardBand = kMaxGuardBandPx + 1; },
+       "kMaxGuardBandPx"},
+      {"guard band input wider than the context",
+       [](DispatchDesc& d, auto&) {
+         d.guardBand = 20;  // 32 + 2 * 20 = 72 > the context's 64
+         for (ImageRef* r : {&d.depth, &d.normal, &d.diffuse, &d.specular}) r->width = 72;
+       },
+       "maxInputWidth"},
       {"supersample 3", [](DispatchDesc& d, auto&) { d.supersample = 3; }, "supersample"},
       {"supersample 0", [](DispatchDesc& d, auto&) { d.supersample = 0; }, "supersample"},
       {"odd input with ss 2",

@@ -40,6 +40,9 @@ struct Frame {
 /// The subset of DispatchDesc the algorithm depends on (no Vulkan handles).
 struct Settings {
   uint32_t supersample = 1;
+  /// DispatchDesc::guardBand: G output px on each side; the frame is s * (W + 2 G) wide and the
+  /// outputs W wide (output pixel o at input columns s * (o.x + G) + i). 0: no guard band.
+  uint32_t guardBand = 0;
   float projection[16] = {};
   DepthConvention depthConvention = DepthConvention::ReversedZ;
   float maxDisparityPx = 128.0f;  ///< output px (the context's value)
@@ -117,8 +120,8 @@ struct EyeSample {
 EyeSample reprojectSample(const Frame& frame, const Maps& maps, const TileRanges& tiles, const Settings& settings,
                           int g, int x, int y);
 
-/// Output images at W x H (input / supersample): per eye, diffuse and specular (linear, alpha =
-/// 1 - hole fraction), plus the per-sample source and hole maps at input resolution.
+/// Output images at W x H (input / supersample, less the guard band 2 G): per eye, diffuse and specular (linear, alpha
+/// = 1 - hole fraction), plus the per-sample source and hole maps at input resolution.
 struct StereoResult {
   uint32_t width = 0, height = 0;
   std::vector<Vec4> diffuseLeft, diffuseRight, specularLeft, specularRight;
@@ -129,8 +132,9 @@ struct StereoResult {
   uint32_t holesLeft = 0, holesRight = 0, outOfRange = 0;
 };
 
-/// The whole pipeline: maps, tile ranges, reprojection, supersample box filter.
-/// false when deriveConstants fails (`error` set).
+/// The whole pipeline: maps, tile ranges, reprojection, supersample box filter. The source and
+/// hole maps of the guard band's columns stay 0. false when deriveConstants fails or the frame is
+/// not s * (W + 2 G) wide with W >= 1 and G <= kMaxGuardBandPx (`error` set).
 bool run(const Frame& frame, const Settings& settings, Maps& maps, StereoResult& result, const char** error);
 
 /// Composite and present like the GPU's output forms: L = D_L + S_L (alpha from diffuse).

@@ -13,10 +13,18 @@
 // the application's command buffer and touches nothing else of the application's.
 //
 // ============================ INPUT CONTRACT ===================================
-// Sizes. The inputs are W_in x H_in; the outputs are W x H with W_in = s * W, H_in = s * H,
-//   s = DispatchDesc::supersample in {1, 2, 4}. With s > 1 the pass reprojects and warps at input
-//   resolution and box-filters s x s samples into each output pixel (s = 2: the paper's 2x2
-//   supersampling; s = 4: what anti-aliased references use, e.g. luster-bench's two-view-*-aa).
+// Sizes. The inputs are W_in x H_in; the outputs are W x H with W_in = s * (W + 2 G), H_in = s * H,
+//   s = DispatchDesc::supersample in {1, 2, 4}, G = DispatchDesc::guardBand (0 by default). With
+//   s > 1 the pass reprojects and warps at input resolution and box-filters s x s samples into each
+//   output pixel (s = 2: the paper's 2x2 supersampling; s = 4: what anti-aliased references use,
+//   e.g. luster-bench's two-view-*-aa).
+// Guard band (DispatchDesc::guardBand = G output px, 0..kMaxGuardBandPx). The centre view is
+//   rendered G output pixels wider on each side than the eyes show (a wider horizontal field of
+//   view, same focal length in pixels, same vertical field of view) and the eyes are cropped to its
+//   middle: output pixel o (its s x s samples) sits at input columns s * (o.x + G) + i, i < s. What
+//   an eye sees beyond the centre view's screen edge then comes from real content instead of the
+//   repeated border texel. G = 0 is exactly the behaviour without a guard band. The projection is
+//   the INPUTS' (it covers the guard band): f_px = m[0][0] * (W + 2 G) / 2 output px.
 // Depth (DispatchDesc::depth). Sampled image, any depth or R32 format listed in ContextDesc,
 //   holding post-projection depth in [0,1] of the centre camera whose projection matrix is
 //   DispatchDesc::projection. ReversedZ: 1 at the near plane, 0 at the far plane (or infinity);
@@ -51,8 +59,8 @@
 // Stereo rig. Parallel off-axis eyes at -b/2 (left) and +b/2 (right) along view-space x, with
 //   zero parallax at distance z_c. A point at distance z moves by
 //     +(f_px * b / 2) * (1/z - 1/z_c) output pixels in the left eye and by the negative in the right,
-//   f_px = m[0][0] * W / 2. b (interaxial) and z_c are in VIEW-SPACE UNITS (the same units as the
-//   projection's near plane: metres if the scene is in metres).
+//   f_px = m[0][0] * (W + 2 G) / 2 (m[0][0] * W / 2 without a guard band). b (interaxial) and z_c are in VIEW-SPACE
+//   UNITS (the same units as the projection's near plane: metres if the scene is in metres).
 // Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
 //   background). The `fast` and `search` modes do not detect holes (alpha 1).
 // Depth outputs (optional, ContextDesc::depthOutputFormat, DispatchDesc::depthOutputs). One W x H
@@ -86,7 +94,12 @@
 //   Absent (view VK_NULL_HANDLE): exactly today's result. The Exact and Fast modes apply the
 //   ordering rule; Search keeps its nearest-disparity march (docs/passes.md).
 // Microdisparity units. w_b and the documented clamp are in OUTPUT pixels; constraint positions in
-//   output pixels (pixel centres at +0.5); eps in 1 / output px^2.
+//   output pixels of the eye image (pixel centres at +0.5; with a guard band input column x_in is at
+//   output x = (x_in + 0.5) / s - G, so a constraint may lie in the band at x < 0 or x >= W);
+//   eps in 1 / output px^2.
+// With a guard band the debug maps keep the input's W_in x H_in planes: the centre-view maps cover
+//   the band, the eye-sample planes (hole, source) are written only at input columns
+//   [s G, s (G + W)); Statistics::clampedDisparity and ::nonFinite count the whole input.
 // ===============================================================================
 #pragma once
 
@@ -240,6 +253,9 @@ struct Constraint {
 
 /// Maximum number of constraints per dispatch.
 constexpr uint32_t kMaxConstraints = 256;
+/// Largest guard band (DispatchDesc::guardBand), output pixels on each side: the largest disparity
+/// clamp (ContextDesc::maxDisparityPx <= 512), beyond which no eye sample's source can lie.
+constexpr uint32_t kMaxGuardBandPx = 512;
 /// Largest |h_i| of a constraint (and of the sum s, so w_a stays within 2^-16 .. 2^16).
 constexpr float kMaxConstraintStrength = 16.0f;
 /// Clamp on the per-view microdisparity shift w, in output pixels (twice the paper's 2 px, so
@@ -286,8 +302,12 @@ struct ImageRef {
 /// Per frame.
 struct DispatchDesc {
   VkCommandBuffer commandBuffer = VK_NULL_HANDLE;  ///< recording, outside a render pass
-  uint32_t supersample = 1;  ///< s in {1, 2, 4}: inputs are s*W x s*H, outputs W x H (see OutputForm)
-  ImageRef depth;            ///< its size is the input size W_in x H_in (<= the context's maxima)
+  uint32_t supersample = 1;  ///< s in {1, 2, 4}: inputs are s*(W+2G) x s*H, outputs W x H (see OutputForm)
+  /// Guard band G, OUTPUT pixels on each side, 0..kMaxGuardBandPx (see the contract): the inputs are
+  /// W_in = s * (W + 2 G) wide (the context's maxInputWidth must cover it), output pixel o reads input
+  /// columns s * (o.x + G) + i, and `projection` is the inputs' (covering the band). 0: no band.
+  uint32_t guardBand = 0;
+  ImageRef depth;  ///< its size is the input size W_in x H_in (<= the context's maxima)
   VkImageLayout depthLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   ImageRef normal, diffuse, specular;  ///< same size as depth
   /// Optional perceptual roughness (see the contract), same size as depth, format
