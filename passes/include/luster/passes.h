@@ -110,9 +110,9 @@
 
 /// Library version (semantic versioning: the major changes when this header breaks source compatibility;
 /// the minor when it gains API, e.g. 0.3: per-eye depth outputs, the first-person layer, optional
-/// statistics). CMakeLists.txt reads these three lines as the package version.
+/// statistics; 0.4: the guard band). CMakeLists.txt reads these three lines as the package version.
 #define LUSTER_VERSION_MAJOR 0
-#define LUSTER_VERSION_MINOR 3
+#define LUSTER_VERSION_MINOR 4
 #define LUSTER_VERSION_PATCH 0
 
 namespace luster {
