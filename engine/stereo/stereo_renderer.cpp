@@ -15,7 +15,12 @@ using stereo_detail::kQueries;
 using stereo_detail::layerBarrier;
 
 std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Scene& scene, uint32_t width,
-                                                       uint32_t height, std::string& error) {
+                                                       uint32_t height, std::string& error, uint32_t maxGuardBandPx) {
+  if (maxGuardBandPx > kMaxGuardBandPx) {
+    error = "StereoRenderer::create: maxGuardBandPx " + std::to_string(maxGuardBandPx) + " exceeds kMaxGuardBandPx (" +
+            std::to_string(kMaxGuardBandPx) + ")";
+    return nullptr;
+  }
   std::unique_ptr<StereoRenderer> r(new StereoRenderer());
   r->impl_ = std::make_unique<Impl>();
   Impl& m = *r->impl_;
@@ -23,6 +28,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   m.width = width;
   m.height = height;
   m.znear = scene.nearPlane();
+  m.maxGuardBand = maxGuardBandPx;
   m.gbuffer = GBufferPass::create(device, scene, error);
   if (!m.gbuffer) return nullptr;
   for (int e = 0; e < 2; ++e) m.eyes[e] = m.gbuffer->createTargets(width, height);
@@ -44,7 +50,7 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   m.peers = PeerReprojectPass::create(device, error);
   if (!m.peers) return nullptr;
 
-  const ContextDesc cd = m.contextDesc(2);
+  const ContextDesc cd = m.contextDesc(2, maxGuardBandPx);
   const Result res = createContext(cd, &m.passes);
   if (res != Result::Success) {
     error = std::string("luster::createContext: ") + toString(res) + ": " + m.message;
@@ -79,6 +85,9 @@ StereoRenderer::~StereoRenderer() {
     for (GBufferTargets& t : m.cyclopean) {
       if (t.width) m.gbuffer->destroyTargets(t);
     }
+    for (GBufferTargets& t : m.guarded) {
+      if (t.width) m.gbuffer->destroyTargets(t);
+    }
     for (GBufferTargets& t : m.eyes) m.gbuffer->destroyTargets(t);
     for (GBufferTargets& t : m.eyesAA) {
       if (t.width) m.gbuffer->destroyTargets(t);
@@ -98,6 +107,11 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   if (!ssValid) {
     error = "StereoSettings.supersample " + std::to_string(s.supersample) +
             (reference ? " for a two-view reference (must be 1 or 4)" : " for the performance path (must be 1 or 2)");
+    return false;
+  }
+  if (s.guardBandPx > m.maxGuardBand) {
+    error = "StereoSettings.guardBandPx " + std::to_string(s.guardBandPx) + " exceeds the renderer's maxGuardBandPx " +
+            std::to_string(m.maxGuardBand) + " (StereoRenderer::create)";
     return false;
   }
   luster::Context* ctx = m.passes;
@@ -131,8 +145,11 @@ bool StereoRenderer::record(VkCommandBuffer cmd, Method method, const glm::mat4&
   m.lastStampSets = 0;
 
   if (method == Method::OneViewGBuffer) {
-    m.gbuffer->record(cmd, m.centreTargets(1), {view, proj, centreEye}, s.roughness || s.roughnessTarget);
-    m.lastDepth = &m.centreTargets(1).depth;
+    // The raster the performance path would run, its guard band included.
+    GBufferTargets& t = m.centreTargets(1, s.guardBandPx);
+    m.gbuffer->record(cmd, t, {view, guardedProjection(yfov, s.guardBandPx), centreEye},
+                      s.roughness || s.roughnessTarget);
+    m.lastDepth = &t.depth;
     m.lastFirstPersonMask = nullptr;
     return true;  // the layers keep what they held: only the raster is measured
   }
@@ -194,7 +211,12 @@ bool StereoRenderer::passTimes(PassTimes& out) const {
 }
 
 const Image& StereoRenderer::layer(int i) const { return impl_->layers[i]; }
-GBufferTargets& StereoRenderer::cyclopean(uint32_t supersample) { return impl_->centreTargets(supersample); }
+GBufferTargets& StereoRenderer::cyclopean(uint32_t supersample, uint32_t guardBandPx) {
+  return impl_->centreTargets(supersample, guardBandPx);
+}
+glm::mat4 StereoRenderer::guardedProjection(float yfov, uint32_t guardBandPx) const {
+  return stereo_detail::widenedProjection(projection(yfov), impl_->width, guardBandPx);
+}
 GBufferTargets& StereoRenderer::eyeTargets(int eye, uint32_t supersample) {
   return impl_->eyeTargets(eye, supersample);
 }

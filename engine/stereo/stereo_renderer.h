@@ -86,6 +86,13 @@ struct StereoSettings {
   /// luster-bench uses): those instances are not drawn at all, the frame is exactly as without them.
   bool firstPerson = false;
   StereoParams firstPersonRig = DispatchDesc{}.firstPerson;
+  /// Guard band G, output px on each side (DispatchDesc::guardBand; docs/passes.md "Guard band"):
+  /// Method::Performance (copy floor included) and Method::OneViewGBuffer render the cyclopean
+  /// G-buffer at s(W + 2G) x sH with the projection widened to match (same focal length in pixels,
+  /// same vertical field of view; background and first-person mask cover it) and the passes crop
+  /// the eyes to its middle. At most the maxGuardBandPx given to create(). The peers, the identity
+  /// and the two-view methods ignore it (G = 0). 0 (the default): exactly the frame without a band.
+  uint32_t guardBandPx = 0;
 };
 
 /// Per-pass GPU times of the last performance-path or microdisparity-reference frame, ms.
@@ -95,9 +102,10 @@ struct PassTimes {
 
 class StereoRenderer {
  public:
-  /// Output size W x H; the cyclopean G-buffer is made for up to 2W x 2H.
+  /// Output size W x H; the cyclopean G-buffer is made for up to 2(W + 2 maxGuardBandPx) x 2H
+  /// (StereoSettings::guardBandPx <= maxGuardBandPx <= kMaxGuardBandPx).
   static std::unique_ptr<StereoRenderer> create(Device& device, const Scene& scene, uint32_t width, uint32_t height,
-                                                std::string& error);
+                                                std::string& error, uint32_t maxGuardBandPx = 0);
   ~StereoRenderer();
 
   /// Records one frame of `method` for the centre camera `cameraWorld` (camera-to-world) with
@@ -109,8 +117,12 @@ class StereoRenderer {
   /// The four layer images: 0 diffuse L, 1 diffuse R, 2 specular L, 3 specular R (Layers form),
   /// or 0 = L, 1 = R composites (StereoPair form).
   const Image& layer(int i) const;
-  /// The cyclopean G-buffer of the last performance-path frame (for dumps).
-  GBufferTargets& cyclopean(uint32_t supersample);
+  /// The cyclopean G-buffer of the last performance-path frame (for dumps) with `supersample` and
+  /// guard band `guardBandPx` (s(W + 2G) x sH; G = 0: the band-less one the peers also use).
+  GBufferTargets& cyclopean(uint32_t supersample, uint32_t guardBandPx = 0);
+  /// The centre projection widened by a guard band of G output px on each side: m[0][0] and
+  /// m[2][0] scaled by W / (W + 2G), the same focal length in pixels over the wider target.
+  glm::mat4 guardedProjection(float yfov, uint32_t guardBandPx) const;
   /// The G-buffer of eye 0 (left) or 1 (right) of the last two-view reference frame rendered with
   /// `supersample` (1 or 4): s*W x s*H, depth = near / distance (reversed Z, see projection()).
   GBufferTargets& eyeTargets(int eye, uint32_t supersample);

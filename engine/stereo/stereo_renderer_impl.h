@@ -25,6 +25,17 @@ inline void layerBarrier(VkCommandBuffer cmd, const Image& img, VkImageLayout fr
 
 inline ImageRef ref(const Image& img) { return {img.view, img.format, img.width, img.height}; }
 
+/// `proj` widened by a guard band of `guard` output px on each side of a `width`-px image: m[0][0]
+/// and m[2][0] scaled by W / (W + 2G), x_ndc = (m00 x + m20 z) / -z, so the same pixels per unit
+/// over the wider target (and the same vertical field of view). guard = 0: `proj` unchanged.
+inline glm::mat4 widenedProjection(glm::mat4 proj, uint32_t width, uint32_t guard) {
+  if (guard == 0) return proj;
+  const float k = float(width) / float(width + 2 * guard);
+  proj[0][0] *= k;
+  proj[2][0] *= k;
+  return proj;
+}
+
 }  // namespace stereo_detail
 
 struct StereoRenderer::Impl {
@@ -35,6 +46,9 @@ struct StereoRenderer::Impl {
   const Image* lastFirstPersonMask = nullptr;  ///< set with lastDepth when the frame used the layer
   std::unique_ptr<GBufferPass> gbuffer;
   GBufferTargets cyclopean[2];  // [0] W x H, [1] 2W x 2H (created on first use)
+  // With a guard band G: [0] (W + 2G) x H, [1] 2(W + 2G) x 2H, remade when G changes.
+  GBufferTargets guarded[2];
+  uint32_t maxGuardBand = 0;  // StereoRenderer::create's maxGuardBandPx: the context covers it
   GBufferTargets eyes[2];
   GBufferTargets eyesAA[2];  // 4W x 4H, for the anti-aliased references (created on first use)
   Image layers[4];
@@ -56,7 +70,19 @@ struct StereoRenderer::Impl {
 
   static void onMessage(Result, const char* text, void* user) { static_cast<Impl*>(user)->message = text; }
 
-  GBufferTargets& centreTargets(uint32_t ss) {
+  GBufferTargets& centreTargets(uint32_t ss, uint32_t guard = 0) {
+    if (guard > 0) {
+      GBufferTargets& g = guarded[ss == 2 ? 1 : 0];
+      const uint32_t w = (width + 2 * guard) * ss;
+      if (g.width != w) {
+        if (g.width) {  // another band: the old targets may still be read by a frame in flight
+          vkDeviceWaitIdle(device->device());
+          gbuffer->destroyTargets(g);
+        }
+        g = gbuffer->createTargets(w, height * ss);
+      }
+      return g;
+    }
     GBufferTargets& t = cyclopean[ss == 2 ? 1 : 0];
     if (!t.width) t = gbuffer->createTargets(width * ss, height * ss);
     return t;
@@ -69,11 +95,12 @@ struct StereoRenderer::Impl {
     return t;
   }
 
-  ContextDesc contextDesc(uint32_t maxSupersample) {
+  /// `guard`: the widest guard band its dispatches use (the performance path's context).
+  ContextDesc contextDesc(uint32_t maxSupersample, uint32_t guard = 0) {
     ContextDesc cd;
     cd.physicalDevice = device->physicalDevice();
     cd.device = device->device();
-    cd.maxInputWidth = maxSupersample * width;
+    cd.maxInputWidth = maxSupersample * (width + 2 * guard);
     cd.maxInputHeight = maxSupersample * height;
     cd.depthFormat = GBufferPass::kDepthFormat;
     cd.normalFormat = GBufferPass::kNormalFormat;

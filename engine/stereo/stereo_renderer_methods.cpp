@@ -38,20 +38,24 @@ bool StereoRenderer::Impl::recordPerformance(VkCommandBuffer cmd, bool identity,
                                              const StereoSettings& s, std::string& error) {
   const glm::vec3 centreEye = glm::vec3(cameraWorld[3]);
   const uint32_t ss = s.supersample == 2 && !identity ? 2 : 1;
-  GBufferTargets& t = centreTargets(ss);
+  // The guard band: a wider centre view (same focal length in pixels), the eyes cropped to its middle.
+  const uint32_t guard = identity ? 0u : s.guardBandPx;
+  GBufferTargets& t = centreTargets(ss, guard);
+  const glm::mat4 centreProj = stereo_detail::widenedProjection(proj, width, guard);
   // The first-person layer: the held instances drawn into the G-buffer and its mask, their own rig.
   const bool fp = s.firstPerson && !identity;
-  gbuffer->record(cmd, t, {view, proj, centreEye, fp}, s.roughness || s.roughnessTarget);
+  gbuffer->record(cmd, t, {view, centreProj, centreEye, fp}, s.roughness || s.roughnessTarget);
   lastDepth = &t.depth;
   lastFirstPersonMask = fp ? &t.firstPersonMask : nullptr;
   DispatchDesc d = baseDesc(cmd, t, s.form, s.roughness);
   d.supersample = ss;
+  d.guardBand = guard;
   if (fp) {
     d.firstPersonMask = ref(t.firstPersonMask);
     d.firstPerson = s.firstPersonRig;
   }
   for (int i = 0; i < 4; ++i) d.outputs[i] = ref(layers[i]);
-  std::memcpy(d.projection, &proj[0][0], sizeof(d.projection));
+  std::memcpy(d.projection, &centreProj[0][0], sizeof(d.projection));  // the inputs' projection
   d.stereo = s.rig;
   d.mode = s.mode;
   d.searchSteps = s.searchSteps;

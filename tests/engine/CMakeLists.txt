@@ -5,7 +5,8 @@
 luster_add_test(engine_tests
   SOURCES test_device.cpp test_gbuffer.cpp test_gbuffer_instances.cpp gbuffer_test_scene.cpp test_image_io.cpp
           test_scenes.cpp test_stereo_rig.cpp
-          test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_gbuffer_materials.cpp
+          test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_guard_band_renderer.cpp
+          test_gbuffer_materials.cpp
           test_auto_rig.cpp test_transparency.cpp test_environment.cpp test_environment_files.cpp
   LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support ${LUSTER_STB_LIB}
   LABELS engine)

@@ -133,19 +133,21 @@ INSTANTIATE_TEST_SUITE_P(Modes, GuardBandGpuVsCpu,
                                            Case{DibrMode::Search, SpecularMode::Microdisparity, 1}),
                          [](const ::testing::TestParamInfo<Case>& i) {
                            const DibrMode m = i.param.mode;
-                           return std::string(m == DibrMode::Fast ? "fast" : m == DibrMode::Search ? "search" : "exact") +
+                           return std::string(m == DibrMode::Fast     ? "fast"
+                                              : m == DibrMode::Search ? "search"
+                                                                      : "exact") +
                                   (i.param.specular == SpecularMode::Microdisparity ? "_micro" : "_onsurface") + "_ss" +
                                   std::to_string(i.param.supersample);
                          });
 
 // ---- The screen edge -------------------------------------------------------------------------
 
-constexpr float kFgZ = 0.8f, kBgZ = 9.0f;           // view distances of the object and the wall
-constexpr uint32_t kEdgeW = 96, kEdgeH = 16;        // the eyes
-constexpr uint32_t kEdgeGuard = 24, kObjectW = 20;  // the band; the object covers output x in [0, 20)
-constexpr cpu::Vec4 kRed{0.9f, 0.1f, 0.1f, 1.0f};   // the object
-constexpr cpu::Vec4 kGreen{0.1f, 0.8f, 0.1f, 1.0f}; // the wall in the guard band
-constexpr cpu::Vec4 kBlue{0.1f, 0.1f, 0.8f, 1.0f};  // the wall in the eyes' part
+constexpr float kFgZ = 0.8f, kBgZ = 9.0f;            // view distances of the object and the wall
+constexpr uint32_t kEdgeW = 96, kEdgeH = 16;         // the eyes
+constexpr uint32_t kEdgeGuard = 24, kObjectW = 20;   // the band; the object covers output x in [0, 20)
+constexpr cpu::Vec4 kRed{0.9f, 0.1f, 0.1f, 1.0f};    // the object
+constexpr cpu::Vec4 kGreen{0.1f, 0.8f, 0.1f, 1.0f};  // the wall in the guard band
+constexpr cpu::Vec4 kBlue{0.1f, 0.1f, 0.8f, 1.0f};   // the wall in the eyes' part
 
 // The wide frame: input column x is output x - G. Without a band the same frame cropped to the eyes.
 cpu::Frame edgeFrame(uint32_t guard) {
@@ -193,8 +195,8 @@ TEST_F(GuardBandScreenEdge, LeftEyeBorderShowsTheBandsBackground) {
   // The object's left-eye disparity, output px: f_px * b / 2 * (1/z - 1/z_c), f_px = m[0][0] (W + 2G) / 2.
   const float fpx = s.projection[0] * float(kEdgeW + 2 * kEdgeGuard) * 0.5f;
   const float d = fpx * s.stereo.interaxial * 0.5f * (1.0f / kFgZ - 1.0f / s.stereo.zeroParallaxDistance);
-  ASSERT_GT(d, 6.0f);                 // a disocclusion several pixels wide at the border
-  ASSERT_LT(d + 4.0f, kEdgeGuard);    // which the band covers
+  ASSERT_GT(d, 6.0f);               // a disocclusion several pixels wide at the border
+  ASSERT_LT(d + 4.0f, kEdgeGuard);  // which the band covers
   engine::GpuFrameResult gpu;
   std::string error;
   ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, false, gpu, error),
@@ -211,7 +213,8 @@ TEST_F(GuardBandScreenEdge, LeftEyeBorderShowsTheBandsBackground) {
     for (uint32_t y = 0; y < kEdgeH; ++y) {
       // Beyond 1 px of the silhouette (at x = d): the band's wall, never the object.
       for (uint32_t x = 0; float(x) + 1.0f < d - 1.0f; ++x) {
-        EXPECT_TRUE(near(left[y * kEdgeW + x], kGreen)) << who << " x=" << x << " y=" << y << " r=" << left[y * kEdgeW + x][0];
+        EXPECT_TRUE(near(left[y * kEdgeW + x], kGreen))
+            << who << " x=" << x << " y=" << y << " r=" << left[y * kEdgeW + x][0];
       }
       // The object where the rig puts it: [d, d + 20) (it would sit G px further right without the offset).
       for (uint32_t x = uint32_t(std::ceil(d)) + 1; float(x) + 1.0f < d + float(kObjectW) - 1.0f; ++x) {

@@ -23,6 +23,9 @@ struct Options {
   int imageFrame = -1;            ///< frame whose stereo images are written (-1: the middle error frame)
   engine::StereoRig rig;          ///< the manual rig (its microdisparity settings are used in both modes)
   engine::RigOptions rigOptions;  ///< --rig (default auto), --comfort-crossed, --comfort-uncrossed
+  /// --guard-band PX: StereoSettings::guardBandPx of the performance path and one-view-gbuffer
+  /// (0: none). The rig is planned on the band-less centre view, so it is the same with and without.
+  uint32_t guardBandPx = 0;
 };
 
 /// One method of the benchmark: a reference or a performance-path setting.
@@ -89,6 +92,7 @@ struct MethodResult {
 struct Report {
   std::string device, scene;
   uint32_t width = 0, height = 0;
+  uint32_t guardBandPx = 0;  ///< Options::guardBandPx (bench.json "guard_band_px")
   int frames = 0;
   std::vector<MethodResult> methods;
   /// perfOverTwoView = perfOverTwoViewRender: dibr-exact-microdisparity over two-view-render

@@ -96,7 +96,7 @@ void addLayerErrors(std::map<std::string, std::vector<double>>& smp, const std::
 bool addShiftStats(engine::Device& dev, engine::StereoRenderer& renderer, const MethodResult& m,
                    const engine::Buffer& debug, std::map<std::string, std::vector<double>>& smp, std::string& error) {
   // Shift each eye actually gets over the highlight pixels of the cyclopean specular layer.
-  engine::GBufferTargets& g = renderer.cyclopean(m.spec.settings.supersample);
+  engine::GBufferTargets& g = renderer.cyclopean(m.spec.settings.supersample, m.spec.settings.guardBandPx);
   std::vector<uint8_t> bytes;
   engine::FloatImage spec;
   if (!readbackImage(dev, g.specular, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes) ||

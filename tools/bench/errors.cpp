@@ -131,7 +131,9 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
 
   const std::vector<int> errorFrames = spreadFrames(o.frames, o.errorFrames);
   const int imageFrame = o.imageFrame >= 0 ? o.imageFrame : errorFrames[errorFrames.size() / 2];
-  engine::Buffer debug = createBuffer(dev, debugMapsSize(2 * W, 2 * H), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  // The performance path's inputs: up to 2(W + 2G) x 2H with a guard band G.
+  engine::Buffer debug =
+      createBuffer(dev, debugMapsSize(2 * (W + 2 * o.guardBandPx), 2 * H), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   Samples samples;
   const fs::path dir = fs::path(o.out) / "images";
   fs::create_directories(dir);
@@ -142,10 +144,13 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
     std::map<std::string, Layers> refs, refsPrev;
     EyeRegions regions[2];
     bool haveRegions = false;
-    // The centre view's depth for the disocclusion test (the cyclopean 1x G-buffer).
+    // The centre view's depth for the disocclusion test (the cyclopean 1x G-buffer, band-less: the
+    // regions are the same with and without a guard band, which the band's eyes then fill).
     std::vector<float> centreQ;
-    for (MethodResult& m : report.methods) {
-      if (m.spec.method != engine::Method::OneViewGBuffer) continue;
+    for (const MethodResult& one : report.methods) {
+      if (one.spec.method != engine::Method::OneViewGBuffer) continue;
+      MethodResult m = one;
+      m.spec.settings.guardBandPx = 0;
       if (render(m, f, VK_NULL_HANDLE, false) < 0.0 ||
           !readDepthQ(dev, renderer.cyclopean(1).depth, znear, centreQ, error))
         return false;

@@ -25,6 +25,9 @@ const char* kHelp =
     "  --comfort-uncrossed PCT  auto rig: largest uncrossed parallax, % of the width (default 1, in (0, 10])\n"
     "  --interaxial B      manual rig: eye separation in scene units (default 0.065); implies --rig manual\n"
     "  --zero-parallax Z   manual rig: zero-parallax distance (default 3); implies --rig manual\n"
+    "  --guard-band PX     render the centre view PX output pixels wider on each side (same focal length) and\n"
+    "                      crop the eyes to its middle: the screen-edge disocclusions get real content\n"
+    "                      (performance path and one-view-gbuffer; default 0, at most 512)\n"
     "  --quick             fewer methods (fast, search8, exact; ss2 only for exact)\n";
 
 bool toInt(const char* s, int lo, int hi, int& out) {
@@ -87,6 +90,10 @@ int main(int argc, char** argv) {
         return fail(a + " must be a finite number (>= 0; zero-parallax > 0)");
       (a == "--interaxial" ? o.rig.interaxial : o.rig.zeroParallaxDistance) = f;
       o.rigOptions.manualGiven = true;
+    } else if (a == "--guard-band") {
+      int g = 0;
+      if (!toInt(v, 0, int(luster::kMaxGuardBandPx), g)) return fail("--guard-band must be an integer in 0..512");
+      o.guardBandPx = uint32_t(g);
     } else if (a == "--rig") {
       if (!luster::engine::parseRigMode(v, o.rigOptions.mode))
         return fail("--rig must be auto or manual, not '" + std::string(v) + "'");

@@ -46,8 +46,9 @@ std::string statsJson(const std::vector<double>& v) {
 std::string json(const Report& r) {
   std::ostringstream o;
   o << "{\n  \"device\": " << quoted(r.device) << ",\n  \"width\": " << r.width << ",\n  \"height\": " << r.height
-    << ",\n  \"frames\": " << r.frames << ",\n  \"scene\": " << quoted(r.scene)
-    << ",\n  \"near_plane\": " << r.nearPlane << ",\n  \"rig_measure_ms\": " << num(r.rigMeasureMs)
+    << ",\n  \"guard_band_px\": " << r.guardBandPx << ",\n  \"frames\": " << r.frames
+    << ",\n  \"scene\": " << quoted(r.scene) << ",\n  \"near_plane\": " << r.nearPlane
+    << ",\n  \"rig_measure_ms\": " << num(r.rigMeasureMs)
     << ",\n  \"rig\": " << engine::rigJson(r.rig, r.rigFrames, "  ") << ",\n  \"methods\": [\n";
   for (size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];

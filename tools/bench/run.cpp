@@ -55,6 +55,7 @@ std::vector<MethodSpec> methodList(const Options& o) {
     s.name = name;
     s.method = m;
     s.settings.rig = o.rig;
+    s.settings.guardBandPx = o.guardBandPx;  // read by the performance path and one-view-gbuffer only
     s.role = role;
     s.isReference = s.role == "reference";
     s.reference = reference;
@@ -169,13 +170,14 @@ bool run(const Options& o, Report& report, std::string& error) {
   dopt.preference = o.device;
   auto dev = engine::Device::create(dopt, error);
   if (!dev) return false;
-  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error);
+  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error, o.guardBandPx);
   if (!renderer) return false;
 
   report.device = dev->name();
   report.scene = o.scene.empty() ? scene.name : o.scene;
   report.width = o.width;
   report.height = o.height;
+  report.guardBandPx = o.guardBandPx;
   report.frames = o.frames;
   report.methods.clear();
   for (const MethodSpec& s : methodList(o)) report.methods.push_back({s, {}, {}, {}, {}, {}, {}});
