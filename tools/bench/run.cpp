@@ -98,6 +98,7 @@ std::vector<MethodSpec> methodList(const Options& o) {
         s.name = std::string("dibr-") + modeName(m.mode, m.steps, buf) +
                  (sp == SpecularMode::OnSurface ? "-on-surface" : "-microdisparity") + (ss == 2 ? "-ss2" : "");
         s.settings.rig = o.rig;
+        s.settings.guardBandPx = o.guardBandPx;
         s.settings.mode = m.mode;
         s.settings.searchSteps = m.steps;
         s.settings.specular = sp;
