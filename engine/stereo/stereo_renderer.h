@@ -92,6 +92,8 @@ struct StereoSettings {
   /// same vertical field of view; background and first-person mask cover it) and the passes crop
   /// the eyes to its middle. At most the maxGuardBandPx given to create(). The peers, the identity
   /// and the two-view methods ignore it (G = 0). 0 (the default): exactly the frame without a band.
+  /// lastDepth() is then the wide target: a RigController fed from it measures the band too
+  /// (luster-bench plans its rig on the band-less view, so only what the eyes show is measured).
   uint32_t guardBandPx = 0;
 };
 
