@@ -206,7 +206,8 @@ TEST_F(GuardBandScreenEdge, LeftEyeBorderShowsTheBandsBackground) {
   cpu::StereoResult ref;
   const char* why = nullptr;
   ASSERT_TRUE(cpu::run(frame, s, maps, ref, &why)) << why;
-  const std::vector<cpu::Vec4>* lefts[2] = {&gpu.outputs[0], &ref.diffuseLeft};
+  const std::vector<cpu::Vec4>& gpuLeft = gpu.outputs.front();  // Layers: diffuse L first
+  const std::vector<cpu::Vec4>* lefts[2] = {&gpuLeft, &ref.diffuseLeft};
   for (int k = 0; k < 2; ++k) {
     const std::vector<cpu::Vec4>& left = *lefts[k];
     const char* who = k == 0 ? "GPU" : "CPU";
