@@ -17,7 +17,9 @@ layout(location = 3) in vec2 inUv;
 layout(location = 4) in vec2 inUv1;
 
 layout(set = 0, binding = LUSTER_ENG_BIND_VIEW, std140) uniform ViewBlock { LusterEngView view; };
-layout(set = 0, binding = LUSTER_ENG_BIND_MATERIALS, std430) readonly buffer MaterialBlock { LusterEngMaterial materials[]; };
+layout(set = 0, binding = LUSTER_ENG_BIND_MATERIALS, std430) readonly buffer MaterialBlock {
+  LusterEngMaterial materials[];
+};
 layout(set = 0, binding = LUSTER_ENG_BIND_BASECOLOR) uniform sampler2D baseColorTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_METALROUGH) uniform sampler2D metalRoughTex;
 layout(set = 0, binding = LUSTER_ENG_BIND_NORMALMAP) uniform sampler2D normalTex;
@@ -39,7 +41,8 @@ layout(constant_id = LUSTER_ENG_SPEC_ROUGHNESS) const bool LUSTER_ENG_ROUGHNESS 
 layout(location = 0) out vec4 outColor0;
 layout(location = 1) out vec4 outDiffuse;   // B10G11R11 (alpha dropped) or RGBA16F
 layout(location = 2) out vec4 outSpecular;
-layout(location = 3) out vec4 outRoughness;  // R8_UNORM: perceptual roughness (the passes' w_g input; LUSTER_ENG_ROUGHNESS)
+// R8_UNORM: perceptual roughness (the passes' w_g input; LUSTER_ENG_ROUGHNESS)
+layout(location = 3) out vec4 outRoughness;
 layout(location = 4) out vec4 outFirstPerson;  // R8_UNORM: 1 on first-person draws (the passes' layer mask)
 
 const float PI = 3.14159265358979;
@@ -156,12 +159,14 @@ void main() {
     // direction into the specular layer.
     diffuse += diffuseColor * (1.0 / PI) * luster_eng_sh_irradiance(view.sh, N);
     vec3 R = 2.0 * dot(N, V) * N - V;
-    vec3 pre = textureLod(environmentTex, luster_eng_equirect_uv(R), luster_eng_env_lod(roughness, view.environment.y)).rgb;
+    vec3 pre =
+        textureLod(environmentTex, luster_eng_equirect_uv(R), luster_eng_env_lod(roughness, view.environment.y)).rgb;
     vec2 ab = texture(brdfLut, vec2(NV, roughness)).rg;
     specular += luster_eng_env_specular(pre, F0, ab);
     if (coat > 0.0) {
       vec3 Rc = 2.0 * dot(Ncoat, V) * Ncoat - V;
-      vec3 preC = textureLod(environmentTex, luster_eng_equirect_uv(Rc), luster_eng_env_lod(coatRoughness, view.environment.y)).rgb;
+      vec3 preC = textureLod(environmentTex, luster_eng_equirect_uv(Rc),
+                             luster_eng_env_lod(coatRoughness, view.environment.y)).rgb;
       vec2 abC = texture(brdfLut, vec2(NVc, coatRoughness)).rg;
       coatSpecular += luster_eng_env_specular(preC, vec3(LUSTER_ENG_CLEARCOAT_F0), abC);
     }

@@ -28,7 +28,9 @@ layout(set = 0, binding = LUSTER_BIND_PREPARE_WEIGHT, std430) writeonly buffer W
 // [0, n): ordered min per tile then per tile row; [n, 2n): ordered max. n = tiles + tile rows.
 layout(set = 0, binding = LUSTER_BIND_PREPARE_TILES, std430) buffer Tiles { uint luster_tiles[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_STATS, std430) buffer Stats { uint luster_stats[]; };
-layout(set = 0, binding = LUSTER_BIND_PREPARE_CONSTRAINTS, std430) readonly buffer Constraints { vec4 luster_constraints[]; };
+layout(set = 0, binding = LUSTER_BIND_PREPARE_CONSTRAINTS, std430) readonly buffer Constraints {
+  vec4 luster_constraints[];
+};
 layout(set = 0, binding = LUSTER_BIND_PREPARE_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
 layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_TILES, std430) buffer FpTiles { uint luster_fp_tiles[]; };
 
@@ -65,7 +67,8 @@ void main() {
   // Without statistics (LUSTER_STATS = 0) the counts and their atomics are compiled out.
   uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(clamped) : 0u;
   uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(nonFinite) : 0u;
-  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && LUSTER_TILE_BOUNDS != 0u && subgroupAny(inside && luster_is_first_person(d));
+  bool anyFirstPerson =
+      LUSTER_FIRST_PERSON != 0u && LUSTER_TILE_BOUNDS != 0u && subgroupAny(inside && luster_is_first_person(d));
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);

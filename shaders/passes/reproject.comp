@@ -170,7 +170,8 @@ void main() {
     }
   }
   uint hl = 0u, hr = 0u, oor = 0u;
-  const bool counts = LUSTER_STATS != 0u && LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && LUSTER_MODE != LUSTER_MODE_IDENTITY;
+  const bool counts =
+      LUSTER_STATS != 0u && LUSTER_MODE != LUSTER_MODE_COPY_FLOOR && LUSTER_MODE != LUSTER_MODE_IDENTITY;
   if (counts) { hl = subgroupAdd(uint(holes[0])); hr = subgroupAdd(uint(holes[1])); oor = subgroupAdd(outOfRange); }
   if (counts && subgroupElect()) {
     if (hl != 0u) atomicAdd(luster_stats[LUSTER_STAT_HOLES_LEFT], hl);
