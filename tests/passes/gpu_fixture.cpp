@@ -1,5 +1,6 @@
 #include "gpu_fixture.h"
 
+#include "synthetic.h"
 #include "validated_device.h"
 
 namespace luster::test {
@@ -33,5 +34,15 @@ void GpuTest::TearDown() {
 }
 
 engine::FrameRunner& GpuTest::runner() { return *runner_; }
+
+void expectLayersMatchCpu(const engine::GpuFrameResult& gpu, const cpu::StereoResult& ref) {
+  ASSERT_GE(gpu.outputs.size(), 4u);
+  const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
+                                                &ref.specularRight};
+  for (int i = 0; i < 4; ++i) {
+    const double db = psnrSrgb(gpu.outputs[size_t(i)], *cpuImages[i]);
+    EXPECT_GE(db, 50.0) << "output " << i << " PSNR " << db << " dB";
+  }
+}
 
 }  // namespace luster::test

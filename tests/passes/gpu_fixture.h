@@ -27,4 +27,8 @@ class GpuTest : public ::testing::Test {
   uint32_t errorsBefore_ = 0;
 };
 
+/// A GPU run's four Layers outputs (diffuse L, diffuse R, specular L, specular R) against the CPU
+/// reference's: each at least 50 dB (psnrSrgb: the GPU = CPU bar of the pass tests).
+void expectLayersMatchCpu(const engine::GpuFrameResult& gpu, const cpu::StereoResult& ref);
+
 }  // namespace luster::test

@@ -77,12 +77,7 @@ TEST_P(GpuVsCpu, MapsSourcesAndImagesMatch) {
     EXPECT_GE(double(same) / double(n), 0.999)
         << (e == 0 ? "left" : "right") << " source choice agrees on " << same << " of " << n;
   }
-  const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
-                                                &ref.specularRight};
-  for (int i = 0; i < 4; ++i) {
-    const double db = psnrSrgb(gpu.outputs[size_t(i)], *cpuImages[i]);
-    EXPECT_GE(db, 50.0) << "output " << i << " PSNR " << db << " dB";
-  }
+  expectLayersMatchCpu(gpu, ref);
   EXPECT_EQ(gpu.statistics.clampedDisparity, maps.clamped);
   EXPECT_EQ(gpu.statistics.nonFinite, maps.nonFinite);
   EXPECT_NEAR(double(gpu.statistics.holesLeft), double(ref.holesLeft), 1e-3 * double(n) + 1.0);

@@ -81,12 +81,7 @@ TEST_P(GuardBandGpuVsCpu, MapsSourcesAndImagesMatch) {
     }
     EXPECT_GE(double(same) / double(total), 0.999) << "eye " << e << ": " << same << " of " << total;
   }
-  const std::vector<cpu::Vec4>* cpuImages[4] = {&ref.diffuseLeft, &ref.diffuseRight, &ref.specularLeft,
-                                                &ref.specularRight};
-  for (int i = 0; i < 4; ++i) {
-    const double db = psnrSrgb(gpu.outputs[size_t(i)], *cpuImages[i]);
-    EXPECT_GE(db, 50.0) << "output " << i << " PSNR " << db << " dB";
-  }
+  expectLayersMatchCpu(gpu, ref);
   EXPECT_EQ(gpu.statistics.clampedDisparity, maps.clamped);
   EXPECT_EQ(gpu.statistics.nonFinite, maps.nonFinite);
   const double eyeSamples = double(x1 - x0) * hi;
