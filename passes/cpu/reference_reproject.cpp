@@ -123,7 +123,8 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   // The first disocclusion met: its background end (index, eye position) and the
   // direction away from the foreground, along which the fill mirrors the background.
   float fillIdx = 0.0f, fillPos = 0.0f, fillDir = 0.0f;
-  // The last discontinuity passed before it: the mirror stops there (never another object's texels).
+  // The last discontinuity to a nearer surface passed before it: the mirror stops there (never
+  // another object's texels).
   float lastCut = g > 0 ? -1e30f : 1e30f;
   // The first world cover, kept while the scan looks on for a first-person one (layered only):
   // first person in front, whatever the disparities of the two layers say.
@@ -197,7 +198,10 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
         fillPos = bgIsA ? f0 : f1;
         fillDir = bgIsA ? -1.0f : 1.0f;
       }
-      if (!haveFallback) lastCut = float(a);
+      // Only a cut whose far side (away from the hole) is nearer stops the mirror (another object);
+      // across a step down it goes on into the deeper surface. With the layer every cut stops it.
+      const bool nearerBeyond = r.layered || (g > 0 ? d0 > d1 : d1 > d0);
+      if (!haveFallback && nearerBeyond) lastCut = float(a);
     }
   }
   if (haveWorld) {
@@ -215,8 +219,8 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
   }
   // Mirror the background about the edge of its end pixel's footprint (half a pixel past its eye
   // position): the background's texture continues into the hole, from background texels only:
-  // the mirror stops at the last discontinuity passed and at the end of the scanned window (the
-  // texels beyond it may be another object's) and repeats that texel from there.
+  // the mirror stops at the last discontinuity to a nearer surface passed and at the end of the
+  // scanned window (the texels beyond it may be another object's) and repeats that texel there.
   const float mirrored = fillIdx + fillDir * std::max(std::fabs(x - fillPos) - 1.0f, 0.0f);
   out.source = g > 0 ? std::max(mirrored, std::max(lastCut + 1.0f, float(aMin)))
                      : std::min(mirrored, std::min(lastCut, float(aMax + 1)));

@@ -329,5 +329,53 @@ TEST_F(Silhouettes, AHoleWiderThanTheGapBehindItNeverShowsTheObjectBeyond) {
   EXPECT_GT(filled, 100u) << "the hole must be a few pixels wide in every row";
 }
 
+TEST_F(Silhouettes, AThinObjectBesideAHoleIsMirroredThenTheWallBehindIt) {
+  // A bright square (0.95) with a dark rod (0.05, two texels, a middle depth) against each side and
+  // a wall (0.5) behind both. In each eye the hole beside the square is mirrored from the rod's
+  // end texel: the rod's two texels, then, across the step down to the wall, the wall; the rod's
+  // texel is never repeated over the rest of the hole (a dark streak the width of the hole beside
+  // every silhouette a thin object touches). Checked where the mirror stays inside the scanned
+  // stretch and has passed the rod and the one blended texel after it.
+  const int p = 40, q = 55;
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const int i = int(x);
+    if (i >= p && i <= q) return Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f};
+    if (i == p - 2 || i == p - 1 || i == q + 1 || i == q + 2) return Texel{4.5f + 0.05f * float(y), 0.05f, 0.0f};
+    return Texel{9.0f + 0.17f * float(y), 0.5f, 0.0f};
+  });
+  // Twice the interaxial of the other tests: the square-to-rod step (about 10-14 px) is then wide
+  // enough that the mirror passes the rod inside the scanned stretch in every row.
+  cpu::Settings settings = layeredSettings(DibrMode::Exact);
+  settings.stereo.interaxial *= 2.0f;
+  const Outputs r = runBoth(f, settings);
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t checked = 0;
+  for (int img = 0; img < 2; ++img) {
+    const int g = img == 0 ? +1 : -1;
+    const int rodEnd = g > 0 ? p - 1 : q + 1;  // the rod's texel against the square
+    for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
+      for (uint32_t y = 0; y < kH; ++y) {
+        const float dSq = r.d(uint32_t(p), y), dRod = r.d(uint32_t(rodEnd), y);
+        ASSERT_GE(dSq - dRod, 1.0f) << "the rod must be a discontinuity from the square";
+        ASSERT_GE(dRod - r.d(0, y), 1.0f) << "the wall must be a discontinuity from the rod";
+        const float fillPos = float(rodEnd) + float(g) * dRod;  // the rod end's eye position
+        const float squareEdge = float(g > 0 ? p : q) + float(g) * dSq - 0.5f * float(g);
+        for (uint32_t x = 0; x < kW; ++x) {
+          const float fx = float(x), dist = float(g) * (fx - fillPos);
+          const float mirrored = float(rodEnd) - float(g) * (dist - 1.0f);
+          const bool pastRod = dist >= 3.0f + 1e-3f;                // beyond the rod and its blend
+          const bool inHole = float(g) * (squareEdge - fx) > 1.0f;  // not the silhouette pixel
+          const bool scanned = g > 0 ? mirrored >= fx - dSq : mirrored <= fx + dSq;
+          if (!pastRod || !inHole || !scanned) continue;
+          const float v = (*out)[size_t(y) * kW + x][0];
+          ASSERT_NEAR(v, 0.5f, 1e-5f) << "eye " << g << " at (" << x << ", " << y << "): the wall, not the rod";
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 4u * kH) << "the holes must reach past the rod in every row for this test to mean something";
+}
+
 }  // namespace
 }  // namespace luster::test

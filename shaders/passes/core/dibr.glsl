@@ -83,8 +83,8 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // The disocclusion the scan meets first: its background end (index, eye position) and
   // the direction away from the foreground, along which the fill mirrors the background.
   float fillIdx = 0.0, fillPos = 0.0, fillDir = 0.0;
-  // The last discontinuity the scan passed before it: the mirror stops there, so it never reaches
-  // the texels of another object (one select per step, no load).
+  // The last discontinuity to a nearer surface the scan passed before it: the mirror stops there,
+  // so it never reaches the texels of another object (a compare and a select per step, no load).
   float lastCut = g > 0 ? -1e30 : 1e30;
   // The winning segment: kind 0 = a continuous segment, 1 = pixel a's half footprint, 2 = pixel
   // a+1's half footprint (across a depth discontinuity each end keeps the half pixel of its own
@@ -154,7 +154,13 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       fillPos = bgIsA ? f0 : f1;
       fillDir = bgIsA ? -1.0 : 1.0;
     }
-    lastCut = (!cont && !haveFallback) ? float(a) : lastCut;
+    // Only a cut whose far side (away from the hole, where the mirror goes) is nearer stops the
+    // mirror: that is another object. Across a step down the mirror goes on into the deeper surface
+    // (a thin object in front of a wall beside the hole is mirrored, then the wall, not the thin
+    // object's texel repeated over the whole hole). With the first-person layer every cut stops it
+    // (the layer test per step pushed that variant over llvmpipe's code-size step: +45 %).
+    bool nearerBeyond = LUSTER_FIRST_PERSON != 0u || (g > 0 ? d0 > d1 : d1 > d0);
+    lastCut = (!cont && !haveFallback && nearerBeyond) ? float(a) : lastCut;
     a += g;
   }
   if (kind >= 0) {
@@ -172,9 +178,10 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   r.outOfRange = !haveFallback && !pastBorder;
   // The fill mirrors the background about the edge of its end pixel's footprint (half a pixel past
   // its eye position): the hole shows the background texture beside it, continuous at the seam,
-  // drawn from background texels only. The mirror stops at the last discontinuity the scan passed
-  // and at the end of the stretch it scanned (texels beyond it may be another object's: between
-  // closely spaced objects the background's run is shorter than the hole) and repeats that texel.
+  // drawn from background texels only. The mirror stops at the last discontinuity to a nearer
+  // surface the scan passed (across a step down it goes on into the deeper surface) and at the end
+  // of the stretch it scanned (texels beyond it may be another object's: between closely spaced
+  // objects the background's run is shorter than the hole) and repeats that texel.
   // (Folding back inside the run instead, or blending the hole-side silhouette pixel by the
   // foreground's coverage, made llvmpipe's pass up to 1.8x slower: docs/passes.md, Cost model.)
   float dEdge = luster_d(int(x));
