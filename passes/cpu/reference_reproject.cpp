@@ -96,10 +96,9 @@ struct Selection {
 // pixel beyond the silhouette, and only in the pixel holding the silhouette (not the stretched
 // segment beside it: that blend is the ghost contour). A one-texel-wide surface (a rod: its other
 // side discontinuous too) is not spread, so it keeps its full contrast. w: the one-side weight.
-// d0, d1: the pair's disparities (the scan's); the one load is the winner's other neighbour,
-// d(a - 1) or d(a + 2), as in the shader.
-float silhouetteWeight(const Row& r, float x, bool isA, int a, float f0, float f1, float d0, float d1, float w) {
-  const float dIn = isA ? d0 : d1, dAcross = isA ? d1 : d0, dOwnSide = r.d(isA ? a - 1 : a + 2);
+float silhouetteWeight(const Row& r, float x, bool isA, int a, float f0, float f1, float w) {
+  const int own = isA ? a : a + 1, side = isA ? -1 : 1;
+  const float dIn = r.d(own), dOwnSide = r.d(own + side), dAcross = r.d(own - side);
   const float share = isA ? f0 + 0.5f - (x - 0.5f) : x + 0.5f - (f1 - 0.5f);  // the winner's share
   bool blend = dAcross < dIn && std::fabs(dOwnSide - dIn) < kStretchLimit && share < 1.0f;
   // With the first-person layer a world winner never takes colour from a first-person texel across.
@@ -186,7 +185,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       if (pick >= 0) {
         const bool isA = (pick == 0) == (g > 0);
         // This end's own texel alone (no blend across the discontinuity): a, or a+1.
-        const float w = silhouetteWeight(r, x, isA, a, f0, f1, d0, d1, isA || src[pick] >= float(a + 1) ? 0.0f : 1.0f);
+        const float w = silhouetteWeight(r, x, isA, a, f0, f1, isA || src[pick] >= float(a + 1) ? 0.0f : 1.0f);
         if (cover(src[pick], w, fpPick || !prefer)) return;
       }
       if (!haveFallback && std::min(f0, f1) <= x && x <= std::max(f0, f1)) {

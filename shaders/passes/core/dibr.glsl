@@ -52,10 +52,9 @@ float luster_side_weight(float s) {
 // share of the pixel beyond the silhouette, and only there: the pixel holding the silhouette, not
 // the stretched segment beside it (the ghost contour). A one-texel-wide surface (a rod: its other
 // side discontinuous too) is not spread, so it keeps its full contrast. w: the one-side weight.
-// d0, d1: the pair's disparities (the scan loaded them); dOwnSide: the winner's other neighbour,
-// d(a - 1) for kind 1, d(a + 2) for kind 2 (the one load this needs; luster_select_exact).
-float luster_silhouette_weight(float x, int kind, float f0, float f1, float d0, float d1, float dOwnSide, float w) {
-  float dIn = kind == 1 ? d0 : d1, dAcross = kind == 1 ? d1 : d0;
+float luster_silhouette_weight(int g, float x, int kind, int a, float f0, float f1, float w) {
+  int own = kind == 1 ? a : a + 1, side = kind == 1 ? -1 : 1;
+  float dIn = luster_d(own), dOwnSide = luster_d(own + side), dAcross = luster_d(own - side);
   float share = kind == 1 ? f0 + 0.5 - (x - 0.5) : x + 0.5 - (f1 - 0.5);  // the winner's share
   bool blend = dAcross < dIn && abs(dOwnSide - dIn) < LUSTER_STRETCH_LIMIT_PX && share < 1.0;
   // With the first-person layer the texel across must be farther by layer too: a world winner never
@@ -92,12 +91,10 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // footprint at its own disparity, so thin objects keep their width).
   int kind = -1;
   float f0 = 0.0, f1 = 0.0;
-  // The winning segment's start and disparities (with the first-person layer the scan can go on
-  // past a world cover, looking for a first-person one); its eye positions follow from them after
-  // the scan, exactly (g = +-1: a + g*d is one rounding either way). Carrying d0, d1 instead of f0, f1
-  // saves the silhouette weight two loads at the same loop cost.
+  // The winning segment's start and eye positions (with the first-person layer the scan can go on
+  // past a world cover, looking for a first-person one).
   int ka = 0;
-  float kd0 = 0.0, kd1 = 0.0;
+  float kf0 = 0.0, kf1 = 0.0;
   // Whether a first-person source can reach this tile at all (the range's lo bit, tiles.comp).
   bool fpReach = LUSTER_FIRST_PERSON != 0u && luster_is_first_person(lo);
   // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
@@ -126,8 +123,8 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       if (!fpReach) {
         kind = k;
         ka = a;
-        kd0 = d0;
-        kd1 = d1;
+        kf0 = f0;
+        kf1 = f1;
         break;
       }
       // First person in front: a first-person cover ends the scan (the first one is the nearest of
@@ -137,15 +134,15 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
       if (inC ? fpA : (coverA || coverB)) {
         kind = inC ? 0 : (coverA && coverB ? k : (coverA ? 1 : 2));
         ka = a;
-        kd0 = d0;
-        kd1 = d1;
+        kf0 = f0;
+        kf1 = f1;
         break;
       }
       if (kind < 0) {
         kind = k;
         ka = a;
-        kd0 = d0;
-        kd1 = d1;
+        kf0 = f0;
+        kf1 = f1;
       }
     }
     if (!haveFallback && !cont && min(f0, f1) <= x && x <= max(f0, f1)) {
@@ -160,19 +157,13 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     lastCut = (!cont && !haveFallback) ? float(a) : lastCut;
     a += g;
   }
-  float kf0 = float(ka) + fg * kd0, kf1 = float(ka + 1) + fg * kd1;
-  // The one load after the scan, its address a select: a winner's silhouette weight needs the
-  // winner's other neighbour (kind 1: d(a - 1), kind 2: d(a + 2)); an uncovered sample with no
-  // disocclusion takes d at x itself. (Both paths run on every lane of a SIMD CPU: two loads
-  // would cost two.)
-  float dAfter = luster_d(kind >= 0 ? (kind == 1 ? ka - 1 : ka + 2) : int(x));
   if (kind >= 0) {
     r.sigma = kind == 0 ? float(ka) + (x - kf0) / (kf1 - kf0)
                         : (kind == 1 ? float(ka) + (x - kf0) : float(ka + 1) - (kf1 - x));
     // The segment kind tells the side with no load: a continuous segment blends its two texels; a
     // half footprint across a discontinuity fetches its own texel alone (a for 1, a+1 for 2).
     r.w = kind == 0 ? r.sigma - floor(r.sigma) : (kind == 1 || r.sigma >= float(ka + 1) ? 0.0 : 1.0);
-    r.w = kind == 0 ? r.w : luster_silhouette_weight(x, kind, kf0, kf1, kd0, kd1, dAfter, r.w);
+    r.w = kind == 0 ? r.w : luster_silhouette_weight(g, x, kind, ka, kf0, kf1, r.w);
     r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
     r.outOfRange = false;
     return r;
@@ -186,7 +177,7 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // closely spaced objects the background's run is shorter than the hole) and repeats that texel.
   // (Folding back inside the run instead, or blending the hole-side silhouette pixel by the
   // foreground's coverage, made llvmpipe's pass up to 1.8x slower: docs/passes.md, Cost model.)
-  float dEdge = dAfter;  // d(x)
+  float dEdge = luster_d(int(x));
   float mirrored = fillIdx + fillDir * max(abs(x - fillPos) - 1.0, 0.0);
   mirrored = g > 0 ? max(mirrored, max(lastCut + 1.0, float(aMin))) : min(mirrored, min(lastCut, float(aMax + 1)));
   r.sigma = haveFallback ? mirrored : clamp(x - fg * dEdge, 0.0, float(P.inputWidth - 1));
