@@ -262,16 +262,16 @@ double psnrOverMask(const std::vector<float>& errorMap, const Mask& mask) {
   return mse == 0.0 ? std::numeric_limits<double>::infinity() : -10.0 * std::log10(mse);
 }
 
-size_t ghostCount(ImageView displayImage, ImageView displayReference, const std::vector<int32_t>& sources,
-                  float minError) {
-  detail::requireSameSize(displayImage, displayReference, "ghostCount");
-  requireSize(sources.size(), displayImage.size(), "ghostCount", "sources");
+Mask ghostMask(ImageView displayImage, ImageView displayReference, const std::vector<int32_t>& sources,
+               float minError) {
+  detail::requireSameSize(displayImage, displayReference, "ghostMask");
+  requireSize(sources.size(), displayImage.size(), "ghostMask", "sources");
   auto dist2 = [](const Rgba& a, const Rgba& b) {
     float s = 0;
     for (size_t c = 0; c < 3; ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
     return s;
   };
-  size_t count = 0;
+  Mask ghost(sources.size(), 0);
   for (size_t i = 0; i < sources.size(); ++i) {
     if (sources[i] < 0) continue;
     const Rgba& p = displayImage.pixels[i];
@@ -279,9 +279,14 @@ size_t ghostCount(ImageView displayImage, ImageView displayReference, const std:
     float err = 0;
     for (size_t c = 0; c < 3; ++c) err = std::max(err, std::fabs(p[c] - bg[c]));
     if (err <= minError) continue;
-    if (dist2(p, displayReference.pixels[size_t(sources[i])]) < dist2(p, bg)) ++count;
+    if (dist2(p, displayReference.pixels[size_t(sources[i])]) < dist2(p, bg)) ghost[i] = 1;
   }
-  return count;
+  return ghost;
+}
+
+size_t ghostCount(ImageView displayImage, ImageView displayReference, const std::vector<int32_t>& sources,
+                  float minError) {
+  return maskCount(ghostMask(displayImage, displayReference, sources, minError));
 }
 
 TemporalError temporalError(ImageView display0, ImageView display1, ImageView reference0, ImageView reference1,

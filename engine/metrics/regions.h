@@ -110,6 +110,9 @@ double psnrOverMask(const std::vector<float>& errorMap, const Mask& mask);
 /// to the reference colour of the pixel itself.
 size_t ghostCount(ImageView displayImage, ImageView displayReference, const std::vector<int32_t>& sources,
                   float minError = kGhostMinError);
+/// The ghost pixels themselves (1 = counted by ghostCount with the same arguments), for images.
+Mask ghostMask(ImageView displayImage, ImageView displayReference, const std::vector<int32_t>& sources,
+               float minError = kGhostMinError);
 
 /// Temporal stability of one eye over two consecutive frames (0 then 1) against the reference's
 /// frames: the frame-to-frame change of each (display-space images), compared per pixel and channel.

@@ -22,8 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+fs::path smokeOut(const std::string& name) { return fs::temp_directory_path() / ("luster-bench-smoke-" + name); }
+
 nlohmann::json runBench(const std::string& name, const std::string& extra) {
-  const fs::path out = fs::temp_directory_path() / ("luster-bench-smoke-" + name);
+  const fs::path out = smokeOut(name);
   fs::remove_all(out);
   const std::string cmd = std::string(LUSTER_BENCH_EXE) +
                           " --size 96x54 --frames 2 --error-frames 1 --quick --device cpu --out " + out.string() + " " +
@@ -63,6 +65,7 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   std::set<std::string> names;
   std::map<std::string, double> median, passes, psnr;
   std::map<std::string, std::string> reference;
+  int ghostCrops = 0;
   for (const auto& m : j["methods"]) {
     const std::string name = m["name"];
     names.insert(name);
@@ -126,6 +129,17 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
     }
     ASSERT_TRUE(e["ghosts_per_1000_edge_px"].is_number()) << name;
     EXPECT_GE(double(e["ghosts_per_1000_edge_px"]), 0.0) << name;
+    // Each eye's ghost crop is written exactly where that eye has ghosts (one error frame: it is the
+    // image frame), for every method but the references.
+    for (const char* eye : {"left", "right"}) {
+      const auto& g = e["per_eye"][eye]["ghosts_per_1000_edge_px"];
+      ASSERT_TRUE(g.is_number()) << name << " " << eye;
+      const fs::path crop =
+          smokeOut("default") / "images" / (name + "_ghosts_crop_" + (std::string(eye) == "left" ? "L" : "R") + ".png");
+      const bool expected = role != "reference" && double(g) > 0.0;
+      EXPECT_EQ(fs::exists(crop), expected) << crop;
+      ghostCrops += expected ? 1 : 0;
+    }
     ASSERT_TRUE(e["temporal_psnr_db"].is_number()) << name;
     ASSERT_TRUE(e["temporal_unstable_fraction"].is_number()) << name;
     EXPECT_TRUE(double(e["temporal_unstable_fraction"]) >= 0.0 && double(e["temporal_unstable_fraction"]) <= 1.0);
@@ -151,6 +165,7 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
       EXPECT_GT(double(e["psnr_db"]), 15.0) << name;
     }
   }
+  EXPECT_GT(ghostCrops, 0) << "identity and the peers have ghosts at any b > 0: some crop must be written";
   for (const char* required :
        {"two-view-physical", "two-view-on-surface", "two-view-microdisparity", "two-view-physical-aa",
         "two-view-on-surface-aa", "two-view-microdisparity-aa", "two-view-render", "one-view-gbuffer", "copy-floor",

@@ -133,6 +133,9 @@ TEST(Regions, GhostCounterCountsAPlantedGhostAndIgnoresARealBackground) {
   img[size_t(2) * w + 12] = {0.1f, 0.1f, 0.45f, 1};
   img[size_t(3) * w + 5] = {0.85f, 0.85f, 0.85f, 1};
   EXPECT_EQ(ghostCount(viewOf(img, w, h), refView, src), 1u);
+  // The mask marks that pixel alone (the bench's ghost crops are drawn from it).
+  const Mask ghosts = ghostMask(viewOf(img, w, h), refView, src);
+  for (size_t i = 0; i < ghosts.size(); ++i) EXPECT_EQ(ghosts[i] != 0, i == size_t(1) * w + 10) << "pixel " << i;
   // An error below 0.1 does not count, however foreground-like.
   img = ref;
   img[size_t(1) * w + 10] = {0.19f, 0.19f, 0.19f, 1};

@@ -135,6 +135,41 @@ void writeImages(const std::filesystem::path& dir, const std::string& name, cons
                          ignored);
 }
 
+void writeGhostCrop(const std::filesystem::path& dir, const std::string& name, int eye, metrics::ImageView image,
+                    metrics::ImageView reference, const std::vector<int32_t>& sources) {
+  const metrics::Mask ghosts = metrics::ghostMask(image, reference, sources);
+  std::vector<float> weight(ghosts.size());
+  std::vector<metrics::Rgba> marked(image.pixels, image.pixels + image.size());
+  for (size_t i = 0; i < ghosts.size(); ++i) {
+    weight[i] = ghosts[i] ? 1.0f : 0.0f;
+    if (ghosts[i]) marked[i] = {1.0f, 0.0f, 1.0f, 1.0f};
+  }
+  const uint32_t size = std::min<uint32_t>(64, std::min(image.width, image.height));
+  metrics::Window win = metrics::worstWindow(weight, ghosts, image.width, image.height, size);
+  // Every window holding the densest cluster ties, and the first found has it at its edge: centre
+  // the window on the cluster's centroid instead (inside the image).
+  double sx = 0, sy = 0, n = 0;
+  for (uint32_t y = win.y; y < win.y + win.height; ++y) {
+    for (uint32_t x = win.x; x < win.x + win.width; ++x) {
+      if (!ghosts[size_t(y) * image.width + x]) continue;
+      sx += x;
+      sy += y;
+      ++n;
+    }
+  }
+  if (n > 0) {
+    auto centred = [](double c, uint32_t extent, uint32_t limit) {
+      const double start = std::round(c - 0.5 * double(extent));
+      return uint32_t(std::clamp(start, 0.0, double(limit - extent)));
+    };
+    win.x = centred(sx / n, win.width, image.width);
+    win.y = centred(sy / n, win.height, image.height);
+  }
+  std::string ignored;  // an illustration: a failed write does not fail the benchmark
+  engine::writePngDirect((dir / (name + "_ghosts_crop_" + (eye == 0 ? "L" : "R") + ".png")).string(),
+                         metrics::cropStrip({marked.data(), image.width, image.height}, reference, win, 4), ignored);
+}
+
 void summarize(Samples& samples, const std::map<std::string, std::pair<std::string, std::string>>& refOf,
                Report& report) {
   for (MethodResult& m : report.methods) {
