@@ -136,8 +136,7 @@ void writeImages(const std::filesystem::path& dir, const std::string& name, cons
 }
 
 void writeGhostCrop(const std::filesystem::path& dir, const std::string& name, int eye, metrics::ImageView image,
-                    metrics::ImageView reference, const std::vector<int32_t>& sources) {
-  const metrics::Mask ghosts = metrics::ghostMask(image, reference, sources);
+                    metrics::ImageView reference, const metrics::Mask& ghosts) {
   std::vector<float> weight(ghosts.size());
   std::vector<metrics::Rgba> marked(image.pixels, image.pixels + image.size());
   for (size_t i = 0; i < ghosts.size(); ++i) {

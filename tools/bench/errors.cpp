@@ -228,9 +228,10 @@ bool measureErrors(const Options& o, engine::Device& dev, engine::StereoRenderer
             smp[std::string("percent.") + name].push_back(100.0 * double(metrics::maskCount(*mask)) / double(n));
             smp[eye + name + "_psnr_db"].push_back(smp[std::string("region.") + name].back());
           }
-          const size_t ghosts = metrics::ghostCount(l->disp(e), ref.disp(e), r.ghostSources);
+          const metrics::Mask ghostPixels = metrics::ghostMask(l->disp(e), ref.disp(e), r.ghostSources);
+          const size_t ghosts = metrics::maskCount(ghostPixels);
           if (ghosts > 0 && f == imageFrame && !m.spec.isReference)
-            writeGhostCrop(dir, m.spec.name, e, l->disp(e), ref.disp(e), r.ghostSources);
+            writeGhostCrop(dir, m.spec.name, e, l->disp(e), ref.disp(e), ghostPixels);
           smp["ghosts"].push_back(r.bandCount ? 1000.0 * double(ghosts) / double(r.bandCount) : 0.0);
           smp[eye + "ghosts_per_1000_edge_px"].push_back(smp["ghosts"].back());
           if (e == 0 && f == imageFrame && !m.spec.isReference) {

@@ -42,11 +42,11 @@ bool addShiftStats(engine::Device& dev, engine::StereoRenderer& renderer, const 
                    const engine::Buffer& debug, std::map<std::string, std::vector<double>>& smp, std::string& error);
 /// The side-by-side stereo image and the left-eye error heat map of one method.
 void writeImages(const std::filesystem::path& dir, const std::string& name, const Layers& l, const Layers& ref);
-/// The crop around the densest ghost pixels of one eye (metrics::ghostMask): reference | method with
+/// The crop around the densest of one eye's ghost pixels (`ghosts`, from metrics::ghostMask): reference | method with
 /// its ghosts in magenta | error, as `<name>_ghosts_crop_L.png` / `_R.png`. Written only where the
 /// method has ghosts on the image frame.
 void writeGhostCrop(const std::filesystem::path& dir, const std::string& name, int eye, metrics::ImageView image,
-                    metrics::ImageView reference, const std::vector<int32_t>& sources);
+                    metrics::ImageView reference, const metrics::Mask& ghosts);
 /// Fills every MethodResult::error from the samples; refOf: name -> (default, aliased reference).
 void summarize(Samples& samples, const std::map<std::string, std::pair<std::string, std::string>>& refOf,
                Report& report);
