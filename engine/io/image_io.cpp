@@ -3,6 +3,7 @@
 
 #include <luster/display.h>
 #include "engine/engine_shared.h"
+#include "io/png_check.h"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -16,6 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <vector>
 
 namespace luster::engine {
 
@@ -275,11 +280,29 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
 }
 
 bool readPng(const std::string& path, FloatImage& image, std::string& error) {
+  std::vector<uint8_t> bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      error = "Could not read the PNG " + path + ": it cannot be opened.";
+      return false;
+    }
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
+    error = "Could not read the PNG " + path + ": it is over 2 GiB, more than stb_image can read.";
+    return false;
+  }
+  std::string why;
+  if (!checkPngChunks(bytes.data(), bytes.size(), why)) {
+    error = "Could not read the PNG " + path + ": " + why + ".";
+    return false;
+  }
   int w = 0, h = 0, comp = 0;
-  stbi_uc* data = stbi_load(path.c_str(), &w, &h, &comp, 0);
+  stbi_uc* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &comp, 0);
   if (!data) {
-    const char* why = stbi_failure_reason();
-    error = "Could not read the PNG " + path + ": " + (why ? why : "unknown error") + ".";
+    const char* reason = stbi_failure_reason();
+    error = "Could not read the PNG " + path + ": " + (reason ? reason : "unknown error") + ".";
     return false;
   }
   image.width = uint32_t(w);

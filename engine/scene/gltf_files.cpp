@@ -1,6 +1,7 @@
 // Luster engine: byte-level checks around tinygltf (see gltf_files.h).
 #include "scene/gltf_files.h"
 
+#include <io/png_check.h>
 #include <stb/stb_image.h>
 #include <nlohmann/json.hpp>
 
@@ -326,6 +327,13 @@ bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::strin
     if (err)
       *err += "image " + std::to_string(imageIndex) + " is " + std::to_string(w) + "x" + std::to_string(h) +
               ", over the " + std::to_string(kMaxTextureSize) + "x" + std::to_string(kMaxTextureSize) + " limit";
+    return false;
+  }
+  // A PNG's chunk lengths against the bytes present: stb sizes its buffers from them.
+  static const unsigned char pngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::string why;
+  if (bytes && size >= 8 && std::memcmp(bytes, pngSignature, 8) == 0 && !checkPngChunks(bytes, size_t(size), why)) {
+    if (err) *err += "image " + std::to_string(imageIndex) + " is a truncated or corrupt PNG (" + why + ")";
     return false;
   }
   // nullptr options: tinygltf's loader then asks stb for 4 channels (RGBA).

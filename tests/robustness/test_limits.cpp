@@ -57,6 +57,18 @@ std::vector<uint8_t> pngHeader(uint32_t w, uint32_t h, uint8_t bitDepth = 8, uin
   return b;
 }
 
+/// pngHeader's IHDR followed by one IDAT chunk that declares `declared` bytes but holds `present`
+/// (zeros, no CRC), then IEND when the chunk is complete. The IDAT chunk starts at byte 33.
+std::vector<uint8_t> pngWithIdat(uint32_t w, uint32_t h, uint32_t declared, uint32_t present) {
+  std::vector<uint8_t> b = pngHeader(w, h);
+  b.resize(b.size() - 12);  // drop IEND
+  for (int s = 24; s >= 0; s -= 8) b.push_back(uint8_t(declared >> s));
+  b.insert(b.end(), {'I', 'D', 'A', 'T'});
+  b.insert(b.end(), present, 0);
+  if (present == declared) b.insert(b.end(), {0, 0, 0, 0, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82});
+  return b;
+}
+
 std::string nested(size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
 /// A GLB holding `text` as its only (JSON) chunk, padded with spaces to 4 bytes.
@@ -249,6 +261,43 @@ TEST(RobustnessLimits, ConvertExrSizeFromTheHeader) {
                 e.find("could not be decoded") != std::string::npos)
         << maxX << ": " << e;
   }
+}
+
+TEST(RobustnessLimits, PngChunkLengthsAreCheckedAgainstTheFileBeforeDecoding) {
+  // stb_image grows its compressed-data buffer to a chunk's declared length before reading it:
+  // 100 bytes declaring a 2^30 + 1 byte IDAT made it allocate 2 GiB (fuzz_images). Every PNG
+  // reader (luster-convert, the engine's readPng, glTF textures) now refuses such a file by name.
+  const fs::path dir = freshDir();
+  const std::vector<uint8_t> bomb = pngWithIdat(16, 16, (1u << 30) + 1, 60);
+  writeBytes(dir / "long.png", bomb.data(), bomb.size());
+  const char* expect = "chunk IDAT at byte 33 declares 1073741825 bytes of data, but only 60 bytes follow its header";
+  const std::string convertErr = imageError(dir / "long.png");
+  EXPECT_NE(convertErr.find(expect), std::string::npos) << convertErr;
+  luster::engine::FloatImage im;
+  std::string engineErr;
+  EXPECT_FALSE(luster::engine::readPng((dir / "long.png").string(), im, engineErr));
+  EXPECT_NE(engineErr.find(expect), std::string::npos) << engineErr;
+  json g = tinyGltf();
+  g["images"] = {{{"uri", "long.png"}}};
+  g["textures"] = {{{"source", 0}}};
+  g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  writeText(dir / "tex.gltf", g.dump());
+  const std::string gltfErr = gltfError(dir / "tex.gltf");
+  EXPECT_NE(gltfErr.find(expect), std::string::npos) << gltfErr;
+
+  // Complete chunks whose data cannot inflate to the declared image: 4096x4096 RGBA8 needs
+  // 64 MiB, which 16 bytes of deflate (at most 1032:1) cannot make.
+  const std::vector<uint8_t> shortData = pngWithIdat(4096, 4096, 16, 16);
+  writeBytes(dir / "short.png", shortData.data(), shortData.size());
+  const std::string shortErr = imageError(dir / "short.png");
+  EXPECT_NE(shortErr.find("16 bytes of IDAT data cannot inflate to the 67108864 bytes"), std::string::npos) << shortErr;
+  // A chunk header cut off, and a file that ends inside a chunk's data.
+  std::vector<uint8_t> cut = pngHeader(16, 16);
+  cut.resize(cut.size() - 6);
+  writeBytes(dir / "cut.png", cut.data(), cut.size());
+  const std::string cutErr = imageError(dir / "cut.png");
+  EXPECT_NE(cutErr.find("ends inside the chunk header at byte 33"), std::string::npos) << cutErr;
 }
 
 }  // namespace

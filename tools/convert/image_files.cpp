@@ -1,7 +1,8 @@
 // luster-convert: reading one PNG or EXR input file with every check (size limits from the header,
-// truncation, channel layout, non-finite samples).
+// chunk lengths against the file, truncation, channel layout, non-finite samples).
 #include "inputs.h"
 
+#include <io/png_check.h>
 #include <stb/stb_image.h>
 #include <tinyexr.h>
 
@@ -10,6 +11,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <vector>
 
 namespace luster::convert {
 
@@ -31,35 +35,48 @@ bool checkSize(const std::string& what, uint64_t w, uint64_t h, std::string& err
 }
 
 bool readPngFile(const std::string& what, const std::string& path, LoadedImage& out, std::string& error) {
-  // The size from the IHDR chunk first, so zero-size and huge images get a clear message
-  // before any decoding (and before stb's own, terser limits).
+  // The whole file once; stb then decodes from memory, so the bytes checked are the bytes decoded.
+  std::vector<uint8_t> bytes;
   {
     std::ifstream in(path, std::ios::binary);
-    unsigned char head[24] = {};
-    in.read(reinterpret_cast<char*>(head), 24);
-    if (in.gcount() < 24 || std::memcmp(head + 12, "IHDR", 4) != 0) {
-      error = what + " is not a readable PNG (no IHDR header: truncated or corrupt).";
-      return false;
-    }
-    auto be32 = [&](int o) {
-      return (uint64_t(head[o]) << 24) | (uint64_t(head[o + 1]) << 16) | (uint64_t(head[o + 2]) << 8) | head[o + 3];
-    };
-    if (!checkSize(what, be32(16), be32(20), error)) return false;
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  // The size from the IHDR chunk first, so zero-size and huge images get a clear message
+  // before any decoding (and before stb's own, terser limits).
+  if (bytes.size() < 24 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0) {
+    error = what + " is not a readable PNG (no IHDR header: truncated or corrupt).";
+    return false;
+  }
+  auto be32 = [&](size_t o) {
+    return (uint64_t(bytes[o]) << 24) | (uint64_t(bytes[o + 1]) << 16) | (uint64_t(bytes[o + 2]) << 8) | bytes[o + 3];
+  };
+  if (!checkSize(what, be32(16), be32(20), error)) return false;
+  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
+    error = what + " is over 2 GiB, more than stb_image can read.";
+    return false;
+  }
+  // Every chunk's length against the bytes present, before stb sizes a buffer from it.
+  std::string why;
+  if (!engine::checkPngChunks(bytes.data(), bytes.size(), why)) {
+    error = what + " could not be decoded: truncated or corrupt PNG (" + why + ").";
+    return false;
+  }
+  const auto* data0 = bytes.data();
+  const int size = int(bytes.size());
   int w = 0, h = 0, comp = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &comp)) {
-    const char* why = stbi_failure_reason();
-    error = what + " is not a readable PNG (" + (why ? why : "unknown error") + ").";
+  if (!stbi_info_from_memory(data0, size, &w, &h, &comp)) {
+    const char* reason = stbi_failure_reason();
+    error = what + " is not a readable PNG (" + (reason ? reason : "unknown error") + ").";
     return false;
   }
   if (!checkSize(what, uint64_t(std::max(w, 0)), uint64_t(std::max(h, 0)), error)) return false;
-  const bool is16 = stbi_is_16_bit(path.c_str()) != 0;
+  const bool is16 = stbi_is_16_bit_from_memory(data0, size) != 0;
   const size_t n = size_t(w) * size_t(h) * size_t(comp);
   // The float pixels are sized only after stb decoded the file, so that a tiny truncated PNG
   // claiming a huge size does not allocate for it first.
   int w2 = 0, h2 = 0, c2 = 0;
   if (is16) {
-    stbi_us* data = stbi_load_16(path.c_str(), &w2, &h2, &c2, 0);
+    stbi_us* data = stbi_load_16_from_memory(data0, size, &w2, &h2, &c2, 0);
     if (data && w2 == w && h2 == h && c2 == comp) {
       out.image.pixels.resize(n);
       for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 65535.0f;
@@ -67,7 +84,7 @@ bool readPngFile(const std::string& what, const std::string& path, LoadedImage& 
     stbi_image_free(data);
     if (!data) w2 = 0;
   } else {
-    stbi_uc* data = stbi_load(path.c_str(), &w2, &h2, &c2, 0);
+    stbi_uc* data = stbi_load_from_memory(data0, size, &w2, &h2, &c2, 0);
     if (data && w2 == w && h2 == h && c2 == comp) {
       out.image.pixels.resize(n);
       for (size_t i = 0; i < n; ++i) out.image.pixels[i] = float(data[i]) / 255.0f;
@@ -76,8 +93,8 @@ bool readPngFile(const std::string& what, const std::string& path, LoadedImage& 
     if (!data) w2 = 0;
   }
   if (w2 != w || h2 != h || c2 != comp) {
-    const char* why = stbi_failure_reason();
-    error = what + " could not be decoded: truncated or corrupt PNG (" + (why ? why : "unknown error") + ").";
+    const char* reason = stbi_failure_reason();
+    error = what + " could not be decoded: truncated or corrupt PNG (" + (reason ? reason : "unknown error") + ").";
     return false;
   }
   out.png = true;
