@@ -227,6 +227,12 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
     FreeEXRHeader(&header);  // a failed parse may leave custom attributes allocated (found by fuzz_images)
     return false;
   }
+  // 1 to 4 channels, refused before tinyexr allocates a full plane for each declared channel.
+  if (header.num_channels < 1 || header.num_channels > 4) {
+    error = "Could not read " + path + ": " + std::to_string(header.num_channels) + " channels (1 to 4 supported).";
+    FreeEXRHeader(&header);
+    return false;
+  }
   // Only half and float channels are read (as float). tinyexr asserts instead of failing when a
   // UINT channel is asked for as float, so refuse those first (found by fuzz_images).
   for (int c = 0; c < header.num_channels; ++c) {

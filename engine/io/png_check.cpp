@@ -20,12 +20,18 @@ std::string chunkName(const uint8_t* p) {
 /// Samples per pixel of a PNG colour type (0 when the type is invalid).
 uint64_t samplesPerPixel(uint8_t colorType) {
   switch (colorType) {
-    case 0: return 1;  // grey
-    case 2: return 3;  // RGB
-    case 3: return 1;  // palette index
-    case 4: return 2;  // grey + alpha
-    case 6: return 4;  // RGBA
-    default: return 0;
+    case 0:
+      return 1;  // grey
+    case 2:
+      return 3;  // RGB
+    case 3:
+      return 1;  // palette index
+    case 4:
+      return 2;  // grey + alpha
+    case 6:
+      return 4;  // RGBA
+    default:
+      return 0;
   }
 }
 

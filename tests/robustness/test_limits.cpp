@@ -3,6 +3,7 @@
 // names the limit. Deeply nested JSON (100 000 levels) must be refused or loaded, never overflow
 // the stack. CPU only.
 #include "inputs.h"
+#include "layers.h"
 #include "options.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_description.h"
@@ -261,6 +262,22 @@ TEST(RobustnessLimits, ConvertExrSizeFromTheHeader) {
                 e.find("could not be decoded") != std::string::npos)
         << maxX << ": " << e;
   }
+}
+
+TEST(RobustnessLimits, ConvertExrChannelCountBeforeThePixels) {
+  // An EXR of five channels is refused from its header, before tinyexr allocates a plane for each.
+  const fs::path dir = freshDir();
+  std::vector<luster::convert::NamedChannel> channels;
+  for (const char* name : {"A", "B", "G", "R", "Z"}) channels.push_back({name, std::vector<float>(4, 0.5f)});
+  std::string err;
+  ASSERT_TRUE(luster::convert::writeLayersExr((dir / "five.exr").string(), 2, 2, channels, nullptr, err)) << err;
+  const std::string e = imageError(dir / "five.exr");
+  EXPECT_NE(e.find("5 channels (1 to 4 supported)"), std::string::npos) << e;
+  // The same file cut short inside its pixel data: the header alone decides, so the message is the
+  // same (reading the pixels first would report the truncation instead).
+  fs::resize_file(dir / "five.exr", fs::file_size(dir / "five.exr") - 16);
+  const std::string cut = imageError(dir / "five.exr");
+  EXPECT_NE(cut.find("5 channels (1 to 4 supported)"), std::string::npos) << cut;
 }
 
 TEST(RobustnessLimits, PngChunkLengthsAreCheckedAgainstTheFileBeforeDecoding) {
