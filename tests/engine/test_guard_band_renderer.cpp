@@ -5,6 +5,7 @@
 //     border disocclusions can use), while the borders differ;
 //   * the peers ignore the band (bit for bit), and a band above create()'s maximum is refused.
 #include "engine_test_util.h"
+#include "stereo_test_util.h"
 
 #include "scene/default_scene.h"
 #include "stereo/stereo_renderer.h"
@@ -21,18 +22,9 @@ namespace {
 constexpr uint32_t kW = 192, kH = 108, kGuard = 16;
 
 bool render(Device& dev, StereoRenderer& r, Method m, uint32_t guard, std::vector<float> out[4]) {
-  const CameraPath path = defaultWalkthrough();
   StereoSettings s;
   s.guardBandPx = guard;
-  std::string err;
-  bool ok = false;
-  if (dev.submitAndWait(
-          [&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(0.14f).world(), path.yfov, s, err); }) < 0.0 ||
-      !ok) {
-    ADD_FAILURE() << err;
-    return false;
-  }
-  return r.readLayers(out);
+  return renderWalkthroughLayers(dev, r, m, s, out);
 }
 
 std::vector<float> readDepth(Device& dev, const Image& depth) {

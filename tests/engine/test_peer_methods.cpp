@@ -6,6 +6,7 @@
 //   * with the default rig the StereoPair form is the Layers form's D + S (RGBA16F rounding), and
 //     the images are not the centre view (the peers do reproject).
 #include "engine_test_util.h"
+#include "stereo_test_util.h"
 
 #include "scene/default_scene.h"
 #include "stereo/stereo_renderer.h"
@@ -22,20 +23,11 @@ constexpr uint32_t kW = 192, kH = 108;
 
 bool render(Device& dev, StereoRenderer& r, Method m, SpecularMode sp, float interaxial, OutputForm form,
             std::vector<float> out[4]) {
-  const CameraPath path = defaultWalkthrough();
   StereoSettings s;
   s.specular = sp;
   s.form = form;
   s.rig.interaxial = interaxial;
-  std::string err;
-  bool ok = false;
-  if (dev.submitAndWait(
-          [&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(0.14f).world(), path.yfov, s, err); }) < 0.0 ||
-      !ok) {
-    ADD_FAILURE() << err;
-    return false;
-  }
-  return r.readLayers(out);
+  return renderWalkthroughLayers(dev, r, m, s, out);
 }
 
 size_t differing(const std::vector<float>& a, const std::vector<float>& b) {

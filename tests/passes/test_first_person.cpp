@@ -217,22 +217,14 @@ TEST_F(FirstPersonGpu, MapsAndSourcesMatchTheReference) {
       s.stereo.microdisparity.distanceFade = true;
       cpu::Maps maps;
       cpu::StereoResult ref;
-      const char* why = nullptr;
-      ASSERT_TRUE(cpu::run(frame, s, maps, ref, &why)) << why;
       engine::GpuFrameResult gpu;
-      std::string error;
-      ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error),
-                Result::Success)
-          << error;
+      runCpuAndGpu(frame, s, maps, ref, gpu);
+      if (HasFatalFailure()) return;
       const size_t n = size_t(W) * H;
-      const std::pair<DebugPlane, const std::vector<float>*> planes[] = {
-          {DebugPlane::W, &maps.w}, {DebugPlane::WbarLeft, &maps.wbarLeft}, {DebugPlane::WbarRight, &maps.wbarRight}};
-      for (const auto& [plane, cpuPlane] : planes) {
-        const float* g = gpu.debug.data() + debugPlaneOffset(plane, W, H);
-        float worst = 0.0f;
-        for (size_t i = 0; i < n; ++i) worst = std::max(worst, std::fabs(g[i] - (*cpuPlane)[i]));
-        EXPECT_LE(worst, 1e-4f) << "plane " << uint32_t(plane);  // the same fp32 formulas
-      }
+      expectDebugPlanesMatch(
+          gpu,
+          {{DebugPlane::W, &maps.w}, {DebugPlane::WbarLeft, &maps.wbarLeft}, {DebugPlane::WbarRight, &maps.wbarRight}},
+          W, H, 1e-4f);
       // Source choice: the same source (to 1e-3 px) on >= 99.9 % of eye samples, as the other
       // GPU = CPU tests require (a tie between two segments can fall either way in float).
       size_t agree = 0;

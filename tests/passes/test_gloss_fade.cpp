@@ -261,26 +261,18 @@ TEST_F(GlossFadeGpu, GlossAndFadeMapsMatchTheReference) {
     s.stereo.microdisparity.fadeDistance = 4.0f;  // the fade runs over the spheres (z 3..5) and the floor
     cpu::Maps maps;
     cpu::StereoResult ref;
-    const char* why = nullptr;
-    ASSERT_TRUE(cpu::run(frame, s, maps, ref, &why)) << why;
     engine::GpuFrameResult gpu;
-    std::string error;
-    ASSERT_EQ(runner().run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, gpu, error),
-              Result::Success)
-        << error;
+    runCpuAndGpu(frame, s, maps, ref, gpu);
+    if (HasFatalFailure()) return;
     const size_t n = size_t(W) * H;
-    const std::pair<DebugPlane, const std::vector<float>*> planes[] = {{DebugPlane::Wg, &maps.wg},
-                                                                       {DebugPlane::Wz, &maps.wz},
-                                                                       {DebugPlane::W, &maps.w},
-                                                                       {DebugPlane::WbarLeft, &maps.wbarLeft},
-                                                                       {DebugPlane::WbarRight, &maps.wbarRight}};
+    expectDebugPlanesMatch(gpu,
+                           {{DebugPlane::Wg, &maps.wg},
+                            {DebugPlane::Wz, &maps.wz},
+                            {DebugPlane::W, &maps.w},
+                            {DebugPlane::WbarLeft, &maps.wbarLeft},
+                            {DebugPlane::WbarRight, &maps.wbarRight}},
+                           W, H, 1e-4f);
     size_t faded = 0, reduced = 0;
-    for (const auto& [plane, cpuPlane] : planes) {
-      const float* g = gpu.debug.data() + debugPlaneOffset(plane, W, H);
-      float worst = 0.0f;
-      for (size_t i = 0; i < n; ++i) worst = std::max(worst, std::fabs(g[i] - (*cpuPlane)[i]));
-      EXPECT_LE(worst, 1e-4f) << "plane " << uint32_t(plane);  // same fp32 formulas; sqrt within an ulp
-    }
     for (size_t i = 0; i < n; ++i) {
       faded += maps.wz[i] > 0.0f && maps.wz[i] < 1.0f ? 1 : 0;
       reduced += maps.wg[i] < 0.99f ? 1 : 0;

@@ -41,6 +41,16 @@ json tinyGltf() {
                    {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
 }
 
+/// tinyGltf with one material whose base colour texture is the image file `uri`.
+json texturedGltf(const std::string& uri) {
+  json g = tinyGltf();
+  g["images"] = {{{"uri", uri}}};
+  g["textures"] = {{{"source", 0}}};
+  g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  g["meshes"][0]["primitives"][0]["material"] = 0;
+  return g;
+}
+
 std::string gltfError(const fs::path& path) {
   luster::engine::Scene scene;
   std::string err;
@@ -115,12 +125,7 @@ TEST(RobustnessLimits, GltfTextureSize) {
   const fs::path dir = freshDir();
   const std::vector<uint8_t> png = pngHeader(luster::engine::GltfLimits::kMaxTextureSize + 1, 1);
   writeBytes(dir / "big.png", png.data(), png.size());
-  json g = tinyGltf();
-  g["images"] = {{{"uri", "big.png"}}};
-  g["textures"] = {{{"source", 0}}};
-  g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  g["meshes"][0]["primitives"][0]["material"] = 0;
-  writeText(dir / "tex.gltf", g.dump());
+  writeText(dir / "tex.gltf", texturedGltf("big.png").dump());
   const std::string err = gltfError(dir / "tex.gltf");
   EXPECT_NE(err.find("8193x1, over the 8192x8192 limit"), std::string::npos) << err;
 }
@@ -294,12 +299,7 @@ TEST(RobustnessLimits, PngChunkLengthsAreCheckedAgainstTheFileBeforeDecoding) {
   std::string engineErr;
   EXPECT_FALSE(luster::engine::readPng((dir / "long.png").string(), im, engineErr));
   EXPECT_NE(engineErr.find(expect), std::string::npos) << engineErr;
-  json g = tinyGltf();
-  g["images"] = {{{"uri", "long.png"}}};
-  g["textures"] = {{{"source", 0}}};
-  g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-  g["meshes"][0]["primitives"][0]["material"] = 0;
-  writeText(dir / "tex.gltf", g.dump());
+  writeText(dir / "tex.gltf", texturedGltf("long.png").dump());
   const std::string gltfErr = gltfError(dir / "tex.gltf");
   EXPECT_NE(gltfErr.find(expect), std::string::npos) << gltfErr;
 
