@@ -1,6 +1,7 @@
 // Luster engine: the PNG chunk walk of png_check.h.
 #include "io/png_check.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace luster::engine {
@@ -44,7 +45,8 @@ bool checkPngChunks(const uint8_t* bytes, size_t size, std::string& why) {
     return false;
   }
   size_t at = 8;
-  uint64_t idataBytes = 0, leastRawBytes = 0;
+  uint64_t idataBytes = 0;
+  long double leastRawBytes = 0;
   bool sawHeader = false;
   while (at < size) {
     if (size - at < 12) {
@@ -66,10 +68,10 @@ bool checkPngChunks(const uint8_t* bytes, size_t size, std::string& why) {
         return false;
       }
       sawHeader = true;
-      const uint64_t w = be32(data), h = be32(data + 4), depth = data[8];
       // The unfiltered pixel bytes alone; filter bytes and interlacing only add to it, so a
-      // stream that cannot reach this much is certainly short.
-      leastRawBytes = (w * h * samplesPerPixel(data[9]) * depth) / 8;
+      // stream that cannot reach this much is certainly short. In long double: a corrupt IHDR's
+      // 2^32 x 2^32 x 4 x 16 bits would wrap a 64-bit product to a small number.
+      leastRawBytes = (static_cast<long double>(be32(data)) * be32(data + 4) * samplesPerPixel(data[9]) * data[8]) / 8;
     } else if (name == "IDAT") {
       idataBytes += length;
     } else if (name == "IEND") {
@@ -81,10 +83,10 @@ bool checkPngChunks(const uint8_t* bytes, size_t size, std::string& why) {
     why = "no IHDR chunk";
     return false;
   }
-  if (idataBytes * kDeflateMaxRatio < leastRawBytes) {
+  if (static_cast<long double>(idataBytes) * kDeflateMaxRatio < leastRawBytes) {
     why = "its " + std::to_string(idataBytes) + " bytes of IDAT data cannot inflate to the " +
-          std::to_string(leastRawBytes) + " bytes its size needs (deflate's limit is " +
-          std::to_string(kDeflateMaxRatio) + ":1; truncated)";
+          std::to_string(static_cast<unsigned long long>(std::min<long double>(leastRawBytes, 1.8e19L))) +
+          " bytes its size needs (deflate's limit is " + std::to_string(kDeflateMaxRatio) + ":1; truncated)";
     return false;
   }
   return true;

@@ -309,6 +309,14 @@ TEST(RobustnessLimits, PngChunkLengthsAreCheckedAgainstTheFileBeforeDecoding) {
   writeBytes(dir / "short.png", shortData.data(), shortData.size());
   const std::string shortErr = imageError(dir / "short.png");
   EXPECT_NE(shortErr.find("16 bytes of IDAT data cannot inflate to the 67108864 bytes"), std::string::npos) << shortErr;
+  // A size whose pixel bits overflow 64 bits (2^31 square, RGBA, 16-bit: 2^68) must not wrap to a
+  // small number that the data could reach (the engine's reader has no size limit of its own).
+  std::vector<uint8_t> huge = pngWithIdat(0x80000000u, 0x80000000u, 16, 16);
+  huge[24] = 16;  // bit depth
+  writeBytes(dir / "huge.png", huge.data(), huge.size());
+  std::string hugeErr;
+  EXPECT_FALSE(luster::engine::readPng((dir / "huge.png").string(), im, hugeErr));
+  EXPECT_NE(hugeErr.find("16 bytes of IDAT data cannot inflate"), std::string::npos) << hugeErr;
   // A chunk header cut off, and a file that ends inside a chunk's data.
   std::vector<uint8_t> cut = pngHeader(16, 16);
   cut.resize(cut.size() - 6);
