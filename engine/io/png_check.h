@@ -1,7 +1,7 @@
 // Luster engine: a PNG's chunk structure checked against the bytes actually present, before
 // stb_image sees the file. stb trusts each chunk's declared length when it grows its buffer
-// for the compressed data: a 100-byte file whose IDAT claims 2^30 bytes made it allocate 2 GiB
-// before finding the data missing (found by fuzz_images). After this check every allocation
+// for the compressed data: a 75-byte file whose second IDAT claims 2^30 + 1 bytes made it allocate
+// 2 GiB before finding the data missing (found by fuzz_images). After this check every allocation
 // stb makes for the compressed stream is bounded by twice the file's size, and the image's
 // own buffers by what the compressed data can inflate to.
 #pragma once
