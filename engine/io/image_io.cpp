@@ -17,9 +17,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
-#include <limits>
 #include <vector>
 
 namespace luster::engine {
@@ -287,19 +284,11 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
 
 bool readPng(const std::string& path, FloatImage& image, std::string& error) {
   std::vector<uint8_t> bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      error = "Could not read the PNG " + path + ": it cannot be opened.";
-      return false;
-    }
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
-    error = "Could not read the PNG " + path + ": it is over 2 GiB, more than stb_image can read.";
+  std::string why;
+  if (!readPngBytes(path, bytes, why)) {
+    error = "Could not read the PNG " + path + ": it " + why + ".";
     return false;
   }
-  std::string why;
   if (!checkPngChunks(bytes.data(), bytes.size(), why)) {
     error = "Could not read the PNG " + path + ": " + why + ".";
     return false;

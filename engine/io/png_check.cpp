@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
 
 namespace luster::engine {
 
@@ -38,9 +41,34 @@ uint64_t samplesPerPixel(uint8_t colorType) {
 
 }  // namespace
 
-bool checkPngChunks(const uint8_t* bytes, size_t size, std::string& why) {
+bool hasPngSignature(const uint8_t* bytes, size_t size) {
   static const uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (size < 8 || std::memcmp(bytes, signature, 8) != 0) {
+  return bytes && size >= 8 && std::memcmp(bytes, signature, 8) == 0;
+}
+
+bool pngHeaderSize(const uint8_t* bytes, size_t size, uint32_t& width, uint32_t& height) {
+  if (!bytes || size < 24 || std::memcmp(bytes + 12, "IHDR", 4) != 0) return false;
+  width = be32(bytes + 16);
+  height = be32(bytes + 20);
+  return true;
+}
+
+bool readPngBytes(const std::string& path, std::vector<uint8_t>& bytes, std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = "cannot be opened";
+    return false;
+  }
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
+    why = "is over 2 GiB, more than stb_image can read";
+    return false;
+  }
+  return true;
+}
+
+bool checkPngChunks(const uint8_t* bytes, size_t size, std::string& why) {
+  if (!hasPngSignature(bytes, size)) {
     why = "no PNG signature";
     return false;
   }

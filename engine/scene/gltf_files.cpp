@@ -330,9 +330,8 @@ bool limitedImageLoader(tinygltf::Image* image, const int imageIndex, std::strin
     return false;
   }
   // A PNG's chunk lengths against the bytes present: stb sizes its buffers from them.
-  static const unsigned char pngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   std::string why;
-  if (bytes && size >= 8 && std::memcmp(bytes, pngSignature, 8) == 0 && !checkPngChunks(bytes, size_t(size), why)) {
+  if (size > 0 && hasPngSignature(bytes, size_t(size)) && !checkPngChunks(bytes, size_t(size), why)) {
     if (err) *err += "image " + std::to_string(imageIndex) + " is a truncated or corrupt PNG (" + why + ")";
     return false;
   }

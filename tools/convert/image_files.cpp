@@ -11,8 +11,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <limits>
 #include <vector>
 
 namespace luster::convert {
@@ -37,26 +35,20 @@ bool checkSize(const std::string& what, uint64_t w, uint64_t h, std::string& err
 bool readPngFile(const std::string& what, const std::string& path, LoadedImage& out, std::string& error) {
   // The whole file once; stb then decodes from memory, so the bytes checked are the bytes decoded.
   std::vector<uint8_t> bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::string why;
+  if (!engine::readPngBytes(path, bytes, why)) {
+    error = what + " " + why + ".";  // checkInputPath already refused what cannot be opened
+    return false;
   }
   // The size from the IHDR chunk first, so zero-size and huge images get a clear message
   // before any decoding (and before stb's own, terser limits).
-  if (bytes.size() < 24 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0) {
+  uint32_t headerW = 0, headerH = 0;
+  if (!engine::pngHeaderSize(bytes.data(), bytes.size(), headerW, headerH)) {
     error = what + " is not a readable PNG (no IHDR header: truncated or corrupt).";
     return false;
   }
-  auto be32 = [&](size_t o) {
-    return (uint64_t(bytes[o]) << 24) | (uint64_t(bytes[o + 1]) << 16) | (uint64_t(bytes[o + 2]) << 8) | bytes[o + 3];
-  };
-  if (!checkSize(what, be32(16), be32(20), error)) return false;
-  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
-    error = what + " is over 2 GiB, more than stb_image can read.";
-    return false;
-  }
+  if (!checkSize(what, headerW, headerH, error)) return false;
   // Every chunk's length against the bytes present, before stb sizes a buffer from it.
-  std::string why;
   if (!engine::checkPngChunks(bytes.data(), bytes.size(), why)) {
     error = what + " could not be decoded: truncated or corrupt PNG (" + why + ").";
     return false;
@@ -204,10 +196,9 @@ bool readImageFile(const std::string& role, const std::string& path, LoadedImage
   in.read(reinterpret_cast<char*>(magic), 8);
   const std::streamsize got = in.gcount();
   in.close();
-  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
   bool ok = false;
-  if (got == 8 && std::memcmp(magic, png, 8) == 0) {
+  if (engine::hasPngSignature(magic, size_t(got))) {
     ok = readPngFile(what, path, out, error);
   } else if (got >= 4 && std::memcmp(magic, exr, 4) == 0) {
     ok = readExrFile(what, path, out, error);
