@@ -128,6 +128,13 @@ bool checkGlbContainer(const std::vector<unsigned char>& b, size_t& jsonOffset, 
     return false;
   }
   const size_t total = le32(b, 8);
+  // The length must hold the header and the JSON chunk's header: every bound below subtracts 20
+  // from it (a length of 0 wrapped that to 2^64 - 20 and let the JSON scan read past the file;
+  // found by fuzz_gltf).
+  if (total < 20) {
+    err = "GLB header says " + std::to_string(total) + " bytes, less than a header and a chunk header";
+    return false;
+  }
   if (total > b.size()) {
     err = "GLB is truncated: header says " + std::to_string(total) + " bytes, file has " + std::to_string(b.size());
     return false;

@@ -4,6 +4,7 @@
 #include "scene_test_util.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 using namespace luster::engine;
@@ -169,6 +170,18 @@ TEST(SceneGltfMalformed, TruncatedGlbAtManyLengths) {
   }
   luster::test::writeBytes(dir / "cutlast.glb", glb.data(), glb.size() - 1);
   expectRefused(dir / "cutlast.glb", {"truncated"});
+  // A whole file whose header states a length below 20 bytes (0: found by fuzz_gltf, which then
+  // read past the file, since the JSON chunk's bound is the length minus 20).
+  const std::pair<uint32_t, const char*> stated[] = {
+      {0u, "GLB header says 0 bytes, less than a header and a chunk header"},
+      {19u, "GLB header says 19 bytes, less than a header and a chunk header"}};
+  for (const auto& [length, message] : stated) {
+    auto b = glb;
+    std::memcpy(b.data() + 8, &length, 4);
+    const fs::path f = dir / ("short" + std::to_string(length) + ".glb");
+    luster::test::writeBytes(f, b.data(), b.size());
+    expectRefused(f, {message});
+  }
 }
 
 TEST(SceneGltfMalformed, RandomByteCorruptionNeverCrashes) {
