@@ -2,7 +2,9 @@
 #include "gbuffer/environment.h"
 
 #include "engine/engine_shared.h"
+#include "io/file_bytes.h"
 #include "io/image_io.h"
+#include "io/radiance_check.h"
 
 #include <stb/stb_image.h>
 
@@ -108,6 +110,19 @@ EnvironmentImage halveEnvironment(const EnvironmentImage& env) {
   return h;
 }
 
+namespace {
+
+bool equirectangularShape(const std::string& path, uint64_t width, uint64_t height, std::string& error) {
+  if (width < 8 || width != 2 * height) {
+    error = path + ": an equirectangular environment must be 2:1 and at least 8x4 pixels, this one is " +
+            std::to_string(width) + "x" + std::to_string(height);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool loadEnvironmentFile(const std::string& path, EnvironmentImage& out, std::string& error) {
   const std::string ext = lowerExtension(path);
   if (ext != ".hdr" && ext != ".exr") {
@@ -120,8 +135,19 @@ bool loadEnvironmentFile(const std::string& path, EnvironmentImage& out, std::st
   }
   EnvironmentImage env;
   if (ext == ".hdr") {
+    // The whole file, checked before stb decodes it: stb allocates from the header alone and its
+    // run-length decoder loops forever on a file cut off inside a scanline (radiance_check.h).
+    std::vector<uint8_t> bytes;
+    std::string why;
+    RadianceHeader header;
+    if (!readImageBytes(path, bytes, why) || !checkRadianceFile(bytes.data(), bytes.size(), header, why)) {
+      error = path + ": not a readable Radiance .hdr image (the file " + why + ")";
+      return false;
+    }
+    if (!equirectangularShape(path, header.width, header.height, error)) return false;  // before any pixel
     int w = 0, h = 0, n = 0;
-    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf(path.c_str(), &w, &h, &n, 3), stbi_image_free);
+    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 3),
+                                                 stbi_image_free);
     if (!data) {
       error = path + ": not a readable Radiance .hdr image (" + std::string(stbi_failure_reason()) + ")";
       return false;
@@ -148,11 +174,7 @@ bool loadEnvironmentFile(const std::string& path, EnvironmentImage& out, std::st
         env.texels[size_t(y) * img.width + x] = c;
       }
   }
-  if (env.width < 8 || env.width != 2 * env.height) {
-    error = path + ": an equirectangular environment must be 2:1 and at least 8x4 pixels, this one is " +
-            std::to_string(env.width) + "x" + std::to_string(env.height);
-    return false;
-  }
+  if (!equirectangularShape(path, env.width, env.height, error)) return false;
   for (size_t i = 0; i < env.texels.size(); ++i) {
     glm::vec3& c = env.texels[i];
     for (int k = 0; k < 3; ++k) {

@@ -2,10 +2,11 @@
 find_package(tinyexr CONFIG REQUIRED)  # Debian ships tinyexr::tinyexr
 find_path(LUSTER_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 find_library(LUSTER_STB_LIB stb REQUIRED)  # Debian's libstb holds the implementations
-# The PNG chunk check alone (no dependencies), for every reader that hands PNG bytes to stb.
-add_library(luster_png_check STATIC png_check.cpp)
-target_include_directories(luster_png_check PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-luster_target_warnings(luster_png_check)
+# The PNG chunk and Radiance scanline checks alone (no dependencies), for every reader that hands
+# PNG or .hdr bytes to stb.
+add_library(luster_image_checks STATIC file_bytes.cpp png_check.cpp radiance_check.cpp)
+target_include_directories(luster_image_checks PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+luster_target_warnings(luster_image_checks)
 
 add_library(luster_image_io STATIC
   image_io.cpp
@@ -13,5 +14,5 @@ add_library(luster_image_io STATIC
 target_include_directories(luster_image_io PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/shaders
                            ${PROJECT_SOURCE_DIR}/passes/include)
 target_include_directories(luster_image_io SYSTEM PRIVATE ${LUSTER_STB_INCLUDE})
-target_link_libraries(luster_image_io PUBLIC Vulkan::Vulkan glm::glm PRIVATE tinyexr::tinyexr ${LUSTER_STB_LIB} luster_png_check)
+target_link_libraries(luster_image_io PUBLIC Vulkan::Vulkan glm::glm PRIVATE tinyexr::tinyexr ${LUSTER_STB_LIB} luster_image_checks)
 luster_target_warnings(luster_image_io)

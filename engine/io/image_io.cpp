@@ -3,6 +3,7 @@
 
 #include <luster/display.h>
 #include "engine/engine_shared.h"
+#include "io/file_bytes.h"
 #include "io/png_check.h"
 
 #include <stb/stb_image.h>
@@ -285,7 +286,7 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
 bool readPng(const std::string& path, FloatImage& image, std::string& error) {
   std::vector<uint8_t> bytes;
   std::string why;
-  if (!readPngBytes(path, bytes, why)) {
+  if (!readImageBytes(path, bytes, why)) {
     error = "Could not read the PNG " + path + ": it " + why + ".";
     return false;
   }

@@ -3,9 +3,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <iterator>
-#include <limits>
 
 namespace luster::engine {
 
@@ -50,20 +47,6 @@ bool pngHeaderSize(const uint8_t* bytes, size_t size, uint32_t& width, uint32_t&
   if (!bytes || size < 24 || std::memcmp(bytes + 12, "IHDR", 4) != 0) return false;
   width = be32(bytes + 16);
   height = be32(bytes + 20);
-  return true;
-}
-
-bool readPngBytes(const std::string& path, std::vector<uint8_t>& bytes, std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = "cannot be opened";
-    return false;
-  }
-  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (bytes.size() > size_t(std::numeric_limits<int>::max())) {
-    why = "is over 2 GiB, more than stb_image can read";
-    return false;
-  }
   return true;
 }
 

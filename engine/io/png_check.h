@@ -9,7 +9,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 namespace luster::engine {
 
@@ -23,10 +22,6 @@ bool hasPngSignature(const uint8_t* bytes, size_t size);
 /// The width and height of the IHDR chunk at its fixed place after the signature (bytes 16 to 23);
 /// false when the file is too short or that chunk is not IHDR. Nothing else is checked.
 bool pngHeaderSize(const uint8_t* bytes, size_t size, uint32_t& width, uint32_t& height);
-
-/// The whole file at `path`, for stb's from-memory decoders (which take an int size). On failure
-/// `why` is a predicate for the file: "cannot be opened" or "is over 2 GiB, more than stb_image can read".
-bool readPngBytes(const std::string& path, std::vector<uint8_t>& bytes, std::string& why);
 
 /// Walks the chunks of the PNG in `bytes` (signature included): every chunk's declared length
 /// must fit in the bytes left (and in 2^31 - 1, the PNG limit), IHDR must come first, and the

@@ -32,7 +32,7 @@ target_link_options(luster_draco PRIVATE "LINKER:--exclude-libs,ALL")
 luster_target_warnings(luster_draco)
 target_link_libraries(luster_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${LUSTER_STB_LIBRARY} luster_draco luster_png_check)
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${LUSTER_STB_LIBRARY} luster_draco luster_image_checks)
 # Where ${LUSTER_ASSETS_DIR} points when the environment variable of that name is unset.
 target_compile_definitions(luster_scene PRIVATE "LUSTER_DEFAULT_ASSETS_DIR=\"${LUSTER_ASSETS_DIR}\"")
 luster_target_warnings(luster_scene)

@@ -8,5 +8,7 @@ luster_add_test(engine_tests
           test_two_view_render.cpp test_peers.cpp test_peer_methods.cpp test_guard_band_renderer.cpp
           test_gbuffer_materials.cpp
           test_auto_rig.cpp test_transparency.cpp test_environment.cpp test_environment_files.cpp
-  LIBS luster_engine luster_gbuffer luster_image_io luster_stereo luster_metrics luster_test_support ${LUSTER_STB_LIB}
+          test_environment_hdr.cpp
+  LIBS luster_engine luster_gbuffer luster_image_io luster_image_checks luster_stereo luster_metrics luster_test_support
+       ${LUSTER_STB_LIB}
   LABELS engine)

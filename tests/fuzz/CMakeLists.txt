@@ -47,6 +47,7 @@ luster_fuzz_target(constraints LABEL fuzz LIBS luster_convert_lib)
 luster_fuzz_target(images LABEL fuzz LIBS luster_convert_lib)
 luster_fuzz_target(layers LABEL fuzz LIBS luster_convert_lib)
 luster_fuzz_target(camera_json LABEL fuzz LIBS luster_convert_lib)
+luster_fuzz_target(environment LABEL fuzz LIBS luster_gbuffer)
 # Needs a Vulkan device (lavapipe) for its two contexts, hence the gpu label.
 luster_fuzz_target(dispatch LABEL gpu-fuzz LIBS luster_engine luster::passes)
 target_include_directories(fuzz_replay_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/shaders)

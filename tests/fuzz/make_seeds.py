@@ -193,3 +193,31 @@ def dispatch(flags, ss, form, w, h, conv, constraints, mode, spec, enc, dbg=0):
 put("dispatch", "small_ctx_stereo_pair", dispatch(0, 0, 1, 32, 32, 0, [(10.5, 5.5, 2, 1e-3), (3, 3, -1, 0.1)], 2, 1, 0))
 put("dispatch", "large_ctx_supersampled_sbs", dispatch(1, 1, 2, 256, 128, 1, [], 1, 0, 1, dbg=1))
 put("dispatch", "small_ctx_layers_fast", dispatch(0, 0, 0, 64, 48, 0, [], 0, 1, 0))
+
+# ---- environment: Radiance .hdr (RGBE), run-length encoded (runs and dumps) and flat
+def hdr_header(w, h):
+    return b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (h, w)
+
+
+def hdr_rle(w, h):
+    out = hdr_header(w, h)
+    for y in range(h):
+        out += bytes([2, 2, w >> 8, w & 255])
+        for c in range(4):
+            vals = [128 + (x * 7 + y * 3 + c) % 100 if c < 3 else 129 for x in range(w)]
+            x = 0
+            while x < w:  # a run where 3+ values repeat (the exponent channel), else a dump
+                n = 1
+                while x + n < w and n < 127 and vals[x + n] == vals[x]:
+                    n += 1
+                if n >= 3:
+                    out += bytes([128 + n, vals[x]])
+                else:
+                    n = min(128, w - x)
+                    out += bytes([n]) + bytes(vals[x:x + n])
+                x += n
+    return out
+
+
+put("environment", "rle_16x8.hdr", hdr_rle(16, 8))
+put("environment", "flat_16x8.hdr", hdr_header(16, 8) + bytes([200, 100, 50, 130]) * (16 * 8))

@@ -16,7 +16,7 @@ ROOT=$PWD
 SECS=${1:-30}
 B=${LUSTER_FUZZ_BUILD_DIR:-$ROOT/build/fuzz}
 [[ $B = /* ]] || B=$ROOT/$B
-TARGETS=(${LUSTER_FUZZ_TARGETS:-gltf scene_description constraints images layers camera_json dispatch})
+TARGETS=(${LUSTER_FUZZ_TARGETS:-gltf scene_description constraints images layers camera_json environment dispatch})
 ASSETS=${LUSTER_ASSETS_DIR:-$ROOT/../shared/assets}
 say() { printf '[fuzz] %s\n' "$*"; }
 

@@ -27,7 +27,7 @@ add_library(luster_convert_lib STATIC
 target_include_directories(luster_convert_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(luster_convert_lib SYSTEM PRIVATE ${LUSTER_CONVERT_STB_INCLUDE})
 target_link_libraries(luster_convert_lib
-  PUBLIC luster_stereo luster_image_io luster::reference luster_png_check
+  PUBLIC luster_stereo luster_image_io luster::reference luster_image_checks
   PRIVATE tinyexr::tinyexr nlohmann_json::nlohmann_json JPEG::JPEG ${LUSTER_CONVERT_STB_LIB})
 luster_target_warnings(luster_convert_lib)
 

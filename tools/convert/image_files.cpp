@@ -2,6 +2,7 @@
 // chunk lengths against the file, truncation, channel layout, non-finite samples).
 #include "inputs.h"
 
+#include <io/file_bytes.h>
 #include <io/png_check.h>
 #include <stb/stb_image.h>
 #include <tinyexr.h>
@@ -36,7 +37,7 @@ bool readPngFile(const std::string& what, const std::string& path, LoadedImage& 
   // The whole file once; stb then decodes from memory, so the bytes checked are the bytes decoded.
   std::vector<uint8_t> bytes;
   std::string why;
-  if (!engine::readPngBytes(path, bytes, why)) {
+  if (!engine::readImageBytes(path, bytes, why)) {
     error = what + " " + why + ".";  // checkInputPath already refused what cannot be opened
     return false;
   }
