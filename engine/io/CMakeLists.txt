@@ -2,9 +2,9 @@
 find_package(tinyexr CONFIG REQUIRED)  # Debian ships tinyexr::tinyexr
 find_path(LUSTER_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 find_library(LUSTER_STB_LIB stb REQUIRED)  # Debian's libstb holds the implementations
-# The PNG chunk and Radiance scanline checks alone (no dependencies), for every reader that hands
-# PNG or .hdr bytes to stb.
-add_library(luster_image_checks STATIC file_bytes.cpp png_check.cpp radiance_check.cpp)
+# The file-structure checks alone (no dependencies): PNG chunks and Radiance scanlines before stb
+# sees the bytes, an EXR header's pixels against its file's size before tinyexr allocates them.
+add_library(luster_image_checks STATIC exr_check.cpp file_bytes.cpp png_check.cpp radiance_check.cpp)
 target_include_directories(luster_image_checks PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 luster_target_warnings(luster_image_checks)
 

@@ -3,6 +3,7 @@
 
 #include <luster/display.h>
 #include "engine/engine_shared.h"
+#include "io/exr_check.h"
 #include "io/file_bytes.h"
 #include "io/png_check.h"
 
@@ -241,6 +242,15 @@ bool readExr(const std::string& path, FloatImage& image, std::string& error) {
       return false;
     }
     header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
+  }
+  // The declared pixels against the file's size, before tinyexr allocates them (exr_check.h).
+  std::string why;
+  const EXRBox2i& window = header.data_window;
+  if (!exrPixelsFitTheFile(path, window.min_x, window.min_y, window.max_x, window.max_y, header.pixel_types,
+                           header.num_channels, why)) {
+    error = "Could not read " + path + ": the file " + why + ".";
+    FreeEXRHeader(&header);
+    return false;
   }
   EXRImage exr;
   InitEXRImage(&exr);

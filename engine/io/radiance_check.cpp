@@ -43,7 +43,9 @@ std::string at(size_t offset) { return " at byte " + std::to_string(offset); }
 }  // namespace
 
 bool hasRadianceSignature(const uint8_t* bytes, size_t size) {
-  auto starts = [&](const char* s) { return bytes && size >= std::strlen(s) && std::memcmp(bytes, s, std::strlen(s)) == 0; };
+  auto starts = [&](const char* s) {
+    return bytes && size >= std::strlen(s) && std::memcmp(bytes, s, std::strlen(s)) == 0;
+  };
   return starts("#?RADIANCE\n") || starts("#?RGBE\n");
 }
 
@@ -111,9 +113,8 @@ bool checkRadianceFile(const uint8_t* bytes, size_t size, RadianceHeader& header
   auto flat = [&]() {
     // Flat RGBE: 4 bytes a pixel, compared without multiplying into a wrap (w, h <= 2^24).
     if (uint64_t(data) / 4 / w < h) {
-      why = "holds " + std::to_string(data) + " bytes of flat RGBE pixels after its header, but " +
-            std::to_string(w) + "x" + std::to_string(h) + " pixels need " + std::to_string(4 * w * h) +
-            ": the file is cut off";
+      why = "holds " + std::to_string(data) + " bytes of flat RGBE pixels after its header, but " + std::to_string(w) +
+            "x" + std::to_string(h) + " pixels need " + std::to_string(4 * w * h) + ": the file is cut off";
       return false;
     }
     return true;

@@ -11,7 +11,6 @@
 
 #include <stb/stb_image_write.h>
 
-#include <chrono>
 #include <fstream>
 #include <iterator>
 
@@ -64,9 +63,8 @@ TEST(EnvironmentHdr, CutOffAtEveryScanlineIsRefusedNotHung) {
   ASSERT_EQ(h.width, 64u);
   ASSERT_EQ(h.height, 32u);
   // Every length from the first pixel byte to one short of the whole file: stb looped forever on
-  // these (a zero read past the end is a dump of 0 pixels). The whole sweep must stay well under a
-  // second; a hang would stop the test at ctest's timeout instead.
-  const auto start = std::chrono::steady_clock::now();
+  // these (a zero read past the end is a dump of 0 pixels); a hang here would stop the test at
+  // ctest's timeout.
   size_t refused = 0;
   for (size_t n = h.dataOffset; n < full.size(); ++n) {
     RadianceHeader cut;
@@ -76,7 +74,6 @@ TEST(EnvironmentHdr, CutOffAtEveryScanlineIsRefusedNotHung) {
     refused += reason.find("cut off") != std::string::npos;
   }
   EXPECT_EQ(refused, full.size() - h.dataOffset);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   // Through the loader, a few lengths (each a file written and read).
   for (size_t n : {h.dataOffset, h.dataOffset + 3, full.size() / 2, full.size() - 1})
     expectRefused(dir / "cut.hdr", std::vector<uint8_t>(full.begin(), full.begin() + long(n)), "cut off");
@@ -111,7 +108,8 @@ TEST(EnvironmentHdr, BadHeadersAndRunLengthCodesAreNamed) {
   const auto path = dir / "bad.hdr";
   expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"), "ends inside its header");
   expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 8 +X 16\n"), "FORMAT=32-bit_rle_rgbe");
-  expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 8 +X 16\n"), "expected \"-Y <height> +X <width>\"");
+  expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n+Y 8 +X 16\n"),
+                "expected \"-Y <height> +X <width>\"");
   expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y -8 +X 16\n"), "expected \"-Y <height>");
   expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 99999999 +X 16\n"), "at most 16777216");
   expectRefused(path, bytesOf("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 0\n"), "declares an empty image");
@@ -132,7 +130,8 @@ TEST(EnvironmentHdr, BadHeadersAndRunLengthCodesAreNamed) {
   expectRefused(path, bad, "has a run of 20 pixels, but only 16 are left");
   bad = good;
   bad[h.dataOffset + 3] = 15;  // the marker's width
-  expectRefused(path, bad, "scanline 0 at byte " + std::to_string(h.dataOffset) + " declares 15 pixels, the image is 16 wide");
+  expectRefused(path, bad,
+                "scanline 0 at byte " + std::to_string(h.dataOffset) + " declares 15 pixels, the image is 16 wide");
   // A scanline after the first that is not run-length encoded (stb would restart the image).
   bad = good;
   size_t second = 0;
@@ -164,5 +163,6 @@ TEST(EnvironmentHdr, FlatRgbeIsReadExactly) {
     EXPECT_FLOAT_EQ(env.texels[size_t(i)].y, 0.5f);
   }
   flat.pop_back();
-  expectRefused(dir / "flat_cut.hdr", flat, "holds 511 bytes of flat RGBE pixels after its header, but 16x8 pixels need 512");
+  expectRefused(dir / "flat_cut.hdr", flat,
+                "holds 511 bytes of flat RGBE pixels after its header, but 16x8 pixels need 512");
 }

@@ -56,4 +56,4 @@ if(LUSTER_FUZZ)
 endif()
 # tinyexr's own leak on a failed LoadEXRImageFromMemory is suppressed by name in
 # tests/sanitizers/lsan.supp, which needs full (slow) unwinding to see that frame.
-set_tests_properties(fuzz_replay.images fuzz_replay.layers PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+set_tests_properties(fuzz_replay.images fuzz_replay.layers fuzz_replay.environment PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")

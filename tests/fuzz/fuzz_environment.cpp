@@ -1,6 +1,7 @@
 // Fuzz target: the environment loader (luster::engine::loadEnvironmentFile) on bytes written to a
-// .hdr file in a private temporary folder: the Radiance check (engine/io/radiance_check.h), then
-// stb_image's decoder. An accepted environment must be 2:1, at least 8x4, at most the loader's
+// file in a private temporary folder: sky.exr when they start with OpenEXR's magic number (the
+// engine's readExr, tinyexr), otherwise sky.hdr (the Radiance check of engine/io/radiance_check.h,
+// then stb_image's decoder). An accepted environment must be 2:1, at least 8x4, at most the loader's
 // source width, and hold finite radiance in [0, kMaxRadiance]; a refusal must say why. libFuzzer's
 // -timeout catches a decoder that no longer ends, -rss_limit_mb one that allocates from a header.
 #include "fuzz_common.h"
@@ -18,7 +19,8 @@ luster::fuzz::TempDir& dir() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace luster::engine;
-  const std::string path = dir().file("sky.hdr");
+  const bool exr = size >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 && data[3] == 0x01;
+  const std::string path = dir().file(exr ? "sky.exr" : "sky.hdr");
   luster::fuzz::writeFile(path, data, size);
   EnvironmentImage env;
   std::string error;

@@ -221,3 +221,5 @@ def hdr_rle(w, h):
 
 put("environment", "rle_16x8.hdr", hdr_rle(16, 8))
 put("environment", "flat_16x8.hdr", hdr_header(16, 8) + bytes([200, 100, 50, 130]) * (16 * 8))
+put("environment", "rgb_16x8.exr", exr(16, 8, ["B", "G", "R"]))
+put("environment", "rgb_half_zip_16x8.exr", exr(16, 8, ["B", "G", "R"], zip_=True, half=True))

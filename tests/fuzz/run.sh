@@ -51,8 +51,8 @@ for t in "${TARGETS[@]}"; do
   say "$t: ${SECS}s, seeds: ${dirs[*]:1}"
   log=$B/fuzz-$t.log
   set +e
-  # images, layers: full unwinding so lsan.supp can match tinyexr's LoadEXRImageFromMemory leak by name.
-  unwind=""; [[ $t == images || $t == layers ]] && unwind=fast_unwind_on_malloc=0
+  # images, layers, environment (EXR): full unwinding so lsan.supp can match tinyexr's LoadEXRImageFromMemory leak by name.
+  unwind=""; [[ $t == images || $t == layers || $t == environment ]] && unwind=fast_unwind_on_malloc=0
   ASAN_OPTIONS=$unwind LD_PRELOAD=$B/keep_modules.so timeout $((SECS + 120)) "$B/tests/fuzz/fuzz_$t" -max_total_time="$SECS" \
     -timeout=10 -rss_limit_mb=2048 -max_len=$maxlen -print_final_stats=1 -artifact_prefix="$art" \
     "${dirs[@]}" >"$log" 2>&1

@@ -14,9 +14,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -326,3 +328,54 @@ TEST(RobustnessLimits, PngChunkLengthsAreCheckedAgainstTheFileBeforeDecoding) {
 }
 
 }  // namespace
+
+TEST(RobustnessLimits, ExrPixelsAreCheckedAgainstTheFileBeforeDecoding) {
+  // tinyexr allocates the planes the dataWindow declares before reading a pixel: a 417-byte file
+  // declaring 8388607 x 16 pixels made engine::readExr allocate 3 GB and succeed. Every EXR reader
+  // (engine::readExr: the environment loader, luster-convert's inputs; luster-convert --layers)
+  // now refuses a window more than 1376:1 (the densest compression) beyond its file.
+  const fs::path dir = freshDir();
+  std::vector<luster::convert::NamedChannel> channels;
+  for (const char* name : {"B", "G", "R"}) channels.push_back({name, std::vector<float>(16 * 8, 0.5f)});
+  std::string err;
+  const std::string good = (dir / "sky.exr").string();
+  ASSERT_TRUE(luster::convert::writeLayersExr(good, 16, 8, channels, nullptr, err)) << err;
+  std::ifstream in(good, std::ios::binary);
+  std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string key("dataWindow\0box2i\0", 17);
+  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+  ASSERT_NE(at, bytes.end());
+  const size_t window = size_t(at - bytes.begin()) + key.size() + 4;  // after the attribute's size
+  auto declare = [&](int32_t maxX, int32_t maxY, const fs::path& path) {
+    std::vector<uint8_t> b = bytes;
+    std::memcpy(&b[window + 8], &maxX, 4);
+    std::memcpy(&b[window + 12], &maxY, 4);
+    writeBytes(path, b.data(), b.size());
+  };
+  // Within luster-convert's 16384-per-side limit, but far beyond what the file can hold.
+  declare(16383, 4095, dir / "wide.exr");
+  const std::string size = std::to_string(bytes.size());
+  const std::string expect = "declares 16384x4096 pixels of 12 bytes (805306368 bytes), more than its " + size +
+                             " bytes can hold at 1376:1, the densest EXR compression";
+  luster::engine::FloatImage im;
+  std::string engineErr;
+  EXPECT_FALSE(luster::engine::readExr((dir / "wide.exr").string(), im, engineErr));
+  EXPECT_NE(engineErr.find(expect), std::string::npos) << engineErr;
+  const std::string convertErr = imageError(dir / "wide.exr");
+  EXPECT_NE(convertErr.find(expect), std::string::npos) << convertErr;
+  luster::convert::LayerInputs layers;
+  std::string layersErr;
+  EXPECT_FALSE(luster::convert::readLayersExr((dir / "wide.exr").string(), layers, layersErr));
+  EXPECT_NE(layersErr.find(expect), std::string::npos) << layersErr;
+  // The engine reader has no size limit of its own: 2^31 - 1 per side must not wrap the product.
+  declare(0x7ffffffe, 0x7ffffffe, dir / "huge.exr");
+  EXPECT_FALSE(luster::engine::readExr((dir / "huge.exr").string(), im, engineErr));
+  EXPECT_NE(engineErr.find("declares 2147483647x2147483647 pixels"), std::string::npos) << engineErr;
+  // An inverted window.
+  declare(-5, 7, dir / "inverted.exr");
+  EXPECT_FALSE(luster::engine::readExr((dir / "inverted.exr").string(), im, engineErr));
+  EXPECT_NE(engineErr.find("empty or inverted data window"), std::string::npos) << engineErr;
+  // The unpatched file still reads.
+  ASSERT_TRUE(luster::engine::readExr(good, im, engineErr)) << engineErr;
+  EXPECT_EQ(im.width, 16u);
+}

@@ -1,5 +1,6 @@
 #include "layers.h"
 
+#include "io/exr_check.h"
 #include "io/image_io.h"
 
 #include "options.h"
@@ -152,6 +153,13 @@ bool readLayersExr(const std::string& path, LayerInputs& out, std::string& error
   if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide || uint64_t(w * h) > kMaxImagePixels) {
     error = what + " is " + std::to_string(w) + "x" + std::to_string(h) + ", outside 1.." +
             std::to_string(kMaxImageSide) + " px per side and 64 Mpx.";
+    return false;
+  }
+  std::string why;  // the declared pixels against the file's size, before tinyexr allocates them
+  const EXRBox2i& window = header.data_window;
+  if (!engine::exrPixelsFitTheFile(path, window.min_x, window.min_y, window.max_x, window.max_y, header.pixel_types,
+                                   header.num_channels, why)) {
+    error = what + " could not be decoded: the file " + why + ".";
     return false;
   }
   // Group the channels: "<layer>.<pass>.<component>", the layer possibly empty or dotted.
