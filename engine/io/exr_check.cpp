@@ -22,8 +22,8 @@ bool exrPixelsFitTheFile(const std::string& path, int minX, int minY, int maxX, 
     return false;
   }
   // In long double: a corrupt header's 2^32 x 2^32 x 4 bytes per channel must not wrap a 64-bit product.
-  const long double stored = static_cast<long double>(width) * static_cast<long double>(height) *
-                             static_cast<long double>(bytesPerPixel);
+  const long double stored =
+      static_cast<long double>(width) * static_cast<long double>(height) * static_cast<long double>(bytesPerPixel);
   if (stored > static_cast<long double>(fileSize) * static_cast<long double>(kExrMaxRatio)) {
     why = "declares " + std::to_string(width) + "x" + std::to_string(height) + " pixels of " +
           std::to_string(bytesPerPixel) + " bytes (" + std::to_string(static_cast<unsigned long long>(stored)) +

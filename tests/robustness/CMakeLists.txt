@@ -7,5 +7,5 @@ luster_add_test(robustness_vulkan_tests
   LABELS gpu robustness)
 luster_add_test(robustness_limit_tests
   SOURCES test_limits.cpp
-  LIBS luster_scene luster_convert_lib nlohmann_json::nlohmann_json luster_test_support
+  LIBS luster_scene luster_convert_lib nlohmann_json::nlohmann_json luster_test_support ${LUSTER_STB_LIB}
   LABELS robustness)

@@ -12,6 +12,7 @@
 #include <io/image_io.h>
 
 #include <gtest/gtest.h>
+#include <stb/stb_image_write.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -378,4 +379,25 @@ TEST(RobustnessLimits, ExrPixelsAreCheckedAgainstTheFileBeforeDecoding) {
   // The unpatched file still reads.
   ASSERT_TRUE(luster::engine::readExr(good, im, engineErr)) << engineErr;
   EXPECT_EQ(im.width, 16u);
+}
+
+TEST(RobustnessLimits, GltfImageThatIsACutOffHdrIsRefused) {
+  // glTF 2.0 images are PNG or JPEG, but tinygltf hands any bytes to its image decoder. stb_image's
+  // Radiance decoder loops forever on a .hdr cut off inside a run-length scanline (the environment
+  // loader checks those first: radiance_check.h); Debian's tinygltf refuses the format instead.
+  // This pins that down: a cut-off .hdr texture is refused naming the image (a hang would stop
+  // the test at ctest's timeout), and so is a bare BMP header.
+  const fs::path dir = freshDir();
+  std::vector<float> rgb(64 * 32 * 3, 0.5f);
+  ASSERT_NE(stbi_write_hdr((dir / "sky.hdr").string().c_str(), 64, 32, 3, rgb.data()), 0);
+  fs::resize_file(dir / "sky.hdr", fs::file_size(dir / "sky.hdr") / 2);
+  writeText(dir / "hdr.gltf", texturedGltf("sky.hdr").dump());
+  const std::string hdrErr = gltfError(dir / "hdr.gltf");
+  EXPECT_NE(hdrErr.find("image[0]"), std::string::npos) << hdrErr;
+  std::vector<uint8_t> bmp = {'B', 'M'};
+  bmp.resize(64, 0);
+  writeBytes(dir / "t.bmp", bmp.data(), bmp.size());
+  writeText(dir / "bmp.gltf", texturedGltf("t.bmp").dump());
+  const std::string bmpErr = gltfError(dir / "bmp.gltf");
+  EXPECT_NE(bmpErr.find("image[0]"), std::string::npos) << bmpErr;
 }
