@@ -1,10 +1,22 @@
 // Luster engine: exrPixelsFitTheFile (exr_check.h).
 #include "io/exr_check.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
 namespace luster::engine {
+
+namespace {
+
+/// A byte count that may exceed 2^64 (a corrupt header's product), as a whole decimal number.
+std::string bytes(long double n) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.0Lf", n);
+  return text;
+}
+
+}  // namespace
 
 bool exrPixelsFitTheFile(const std::string& path, int minX, int minY, int maxX, int maxY, const int* pixelTypes,
                          int channels, std::string& why) {
@@ -26,8 +38,8 @@ bool exrPixelsFitTheFile(const std::string& path, int minX, int minY, int maxX, 
       static_cast<long double>(width) * static_cast<long double>(height) * static_cast<long double>(bytesPerPixel);
   if (stored > static_cast<long double>(fileSize) * static_cast<long double>(kExrMaxRatio)) {
     why = "declares " + std::to_string(width) + "x" + std::to_string(height) + " pixels of " +
-          std::to_string(bytesPerPixel) + " bytes (" + std::to_string(static_cast<unsigned long long>(stored)) +
-          " bytes), more than its " + std::to_string(fileSize) + " bytes can hold at " + std::to_string(kExrMaxRatio) +
+          std::to_string(bytesPerPixel) + " bytes (" + bytes(stored) + " bytes), more than its " +
+          std::to_string(fileSize) + " bytes can hold at " + std::to_string(kExrMaxRatio) +
           ":1, the densest EXR compression";
     return false;
   }
