@@ -79,6 +79,30 @@ def rich(g):
 
 put("gltf", "rich_external.gltf", json.dumps(gltf("b.bin", rich)))
 
+# An 8x8 baseline JPEG (stbi_write_jpg, quality 50) embedded in a GLB's binary chunk as the base
+# colour texture, so the fuzzer reaches stb's JPEG decoder without the asset folder (CI has none).
+JPEG = base64.b64decode("/9j/4AAQSkZJRgABAQAAAQABAAD/2wCEABALDA4MChAODQ4SERATGCgaGBYWGDEjJR0oOjM9PDkzODdASFxOQERXRTc4UG1RV19iZ2hnPk1xeXBkeFxlZ2MBERISGBUYLxoaL2NCOEJjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY2NjY//AABEIAAgACAMBIgACEQEDEQH/xAGiAAABBQEBAQEBAQAAAAAAAAAAAQIDBAUGBwgJCgsQAAIBAwMCBAMFBQQEAAABfQECAwAEEQUSITFBBhNRYQcicRQygZGhCCNCscEVUtHwJDNicoIJChYXGBkaJSYnKCkqNDU2Nzg5OkNERUZHSElKU1RVVldYWVpjZGVmZ2hpanN0dXZ3eHl6g4SFhoeIiYqSk5SVlpeYmZqio6Slpqeoqaqys7S1tre4ubrCw8TFxsfIycrS09TV1tfY2drh4uPk5ebn6Onq8fLz9PX29/j5+gEAAwEBAQEBAQEBAQAAAAAAAAECAwQFBgcICQoLEQACAQIEBAMEBwUEBAABAncAAQIDEQQFITEGEkFRB2FxEyIygQgUQpGhscEJIzNS8BVictEKFiQ04SXxFxgZGiYnKCkqNTY3ODk6Q0RFRkdISUpTVFVWV1hZWmNkZWZnaGlqc3R1dnd4eXqCg4SFhoeIiYqSk5SVlpeYmZqio6Slpqeoqaqys7S1tre4ubrCw8TFxsfIycrS09TV1tfY2dri4+Tl5ufo6ery8/T19vf4+fr/2gAMAwEAAhEDEQA/AGvHDAFLxxxKspRfMhaBe/HmR8OePTB5IqT7Ra/89LH/AMDJ6d4r/wCRetf+vtf/AEB65OqSJP/Z")
+
+
+def glb_with_jpeg():
+    g = gltf()
+    b = BIN + b"\0" * (-len(BIN) % 4)
+    g["buffers"][0]["byteLength"] = len(b) + len(JPEG)
+    g["bufferViews"].append({"buffer": 0, "byteOffset": len(b), "byteLength": len(JPEG)})
+    g["images"] = [{"bufferView": 2, "mimeType": "image/jpeg"}]
+    g["textures"] = [{"source": 0}]
+    g["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    g["meshes"][0]["primitives"][0]["material"] = 0
+    text = json.dumps(g, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    data = b + JPEG + b"\0" * (-len(JPEG) % 4)
+    total = 12 + 8 + len(text) + 8 + len(data)
+    return (struct.pack("<III", 0x46546C67, 2, total) + struct.pack("<II", len(text), 0x4E4F534A) + text +
+            struct.pack("<II", len(data), 0x004E4942) + data)
+
+
+put("gltf", "jpeg_texture.glb", glb_with_jpeg())
+
 # ---- scene descriptions (the harness folder holds a.gltf)
 put("scene_description", "default.json", json.dumps({"items": [{"builtin": "default"}]}))
 put("scene_description", "composed.json", json.dumps({
