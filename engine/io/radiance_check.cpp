@@ -123,20 +123,21 @@ bool checkRadianceFile(const uint8_t* bytes, size_t size, RadianceHeader& header
   if (w < 8 || w >= 32768) return flat();
   for (uint64_t row = 0; row < h; ++row) {
     const size_t rowAt = pos;
-    const std::string scanline = "scanline " + std::to_string(row);
+    // Messages are built only on failure: this loop runs once per code of the file.
+    auto scanline = [row]() { return "scanline " + std::to_string(row); };
     if (size - pos < 4) {
-      why = scanline + at(rowAt) + " is cut off: " + std::to_string(h) + " scanlines declared";
+      why = scanline() + at(rowAt) + " is cut off: " + std::to_string(h) + " scanlines declared";
       return false;
     }
     const uint8_t* p = bytes + pos;
     if (p[0] != 2 || p[1] != 2 || (p[2] & 0x80) != 0) {
       if (row == 0) return flat();  // a flat file: its first pixel is not a scanline marker
-      why = scanline + at(rowAt) + " is not run-length encoded while the scanlines before it are";
+      why = scanline() + at(rowAt) + " is not run-length encoded while the scanlines before it are";
       return false;
     }
     const uint64_t length = (uint64_t(p[2]) << 8) | p[3];
     if (length != w) {
-      why = scanline + at(rowAt) + " declares " + std::to_string(length) + " pixels, the image is " +
+      why = scanline() + at(rowAt) + " declares " + std::to_string(length) + " pixels, the image is " +
             std::to_string(w) + " wide";
       return false;
     }
@@ -145,9 +146,9 @@ bool checkRadianceFile(const uint8_t* bytes, size_t size, RadianceHeader& header
       uint64_t filled = 0;
       while (filled < w) {
         const size_t codeAt = pos;
-        const std::string where = scanline + " channel " + std::to_string(channel) + at(codeAt);
+        auto where = [&]() { return scanline() + " channel " + std::to_string(channel) + at(codeAt); };
         if (pos >= size) {
-          why = scanline + " ends after " + std::to_string(filled) + " of " + std::to_string(w) +
+          why = scanline() + " ends after " + std::to_string(filled) + " of " + std::to_string(w) +
                 " pixels of channel " + std::to_string(channel) + at(codeAt) + ": the file is cut off";
           return false;
         }
@@ -157,16 +158,16 @@ bool checkRadianceFile(const uint8_t* bytes, size_t size, RadianceHeader& header
         const uint64_t count = run ? code - 128 : code;
         const uint64_t payload = run ? 1 : count;
         if (count == 0) {
-          why = where + " has a run-length code of 0 (no pixel: a decoder would not advance)";
+          why = where() + " has a run-length code of 0 (no pixel: a decoder would not advance)";
           return false;
         }
         if (count > w - filled) {
-          why = where + " has a " + (run ? "run" : "dump") + " of " + std::to_string(count) + " pixels, but only " +
+          why = where() + " has a " + (run ? "run" : "dump") + " of " + std::to_string(count) + " pixels, but only " +
                 std::to_string(w - filled) + " are left in the scanline";
           return false;
         }
         if (size - pos < payload) {
-          why = scanline + " ends inside a " + (run ? "run" : "dump") + " of channel " + std::to_string(channel) +
+          why = scanline() + " ends inside a " + (run ? "run" : "dump") + " of channel " + std::to_string(channel) +
                 at(codeAt) + ": the file is cut off";
           return false;
         }

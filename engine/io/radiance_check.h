@@ -1,6 +1,6 @@
 // Luster engine: a Radiance .hdr (RGBE) file's header and scanlines checked against the bytes
 // actually present, before stb_image decodes it. stb allocates width * height * 3 floats from the
-// header alone (a 60-byte file could ask for 2 GiB), and its run-length decoder (Debian's
+// header alone (a 56-byte file declaring 16384 x 8192 pixels asks for 1.5 GiB), and its run-length decoder (Debian's
 // 2022-09-08 stb) never advances on a zero count: a file cut off inside a run-length scanline,
 // where stb reads zeros past the end, made it loop forever. After this check the decoder sees
 // only files whose every scanline decodes to exactly the declared width.
