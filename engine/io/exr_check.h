@@ -10,11 +10,13 @@
 
 namespace luster::engine {
 
-/// The most bytes of stored pixel data one byte of file can decode to, over the compressions
-/// tinyexr reads: PXR24 (zlib at deflate's 1032:1 over floats stored as 24 bits: x 4/3) is the
+/// The most bytes of stored pixel data one byte of file can decode to, over EXR's lossless
+/// compressions: PXR24 (zlib at deflate's 1032:1 over floats stored as 24 bits: x 4/3) is the
 /// densest; ZIP and ZIPS 1032, PIZ about 454 (Huffman: up to 255 repeats of a 16-bit value from
 /// a code of 1 bit or more and an 8-bit count), RLE 64 (a count byte and a value byte give 128
-/// bytes), none 1. Lossy B44 and DWA are not read by tinyexr.
+/// bytes), none 1. tinyexr reads none, RLE, ZIPS, ZIP and PIZ (not PXR24, nor the lossy B44 and
+/// DWA), so for it the bound has a 4/3 margin: its densest file, a constant float image in ZIP,
+/// measures 953:1 (tests/engine/test_exr_check.cpp).
 constexpr uint64_t kExrMaxRatio = 1376;
 
 /// Whether the pixels an EXR header declares can come from the file at `path`: its data window
