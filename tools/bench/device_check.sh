@@ -23,7 +23,7 @@ if [[ ! -x $BUNDLE/bin/luster-passes-bench ]]; then
 fi
 
 # A machine without a Vulkan loader gets the bundle's (the device README's recipe).
-if ! ldconfig -p | grep -q libvulkan.so.1; then
+if ! ldconfig -p | grep libvulkan.so.1 >/dev/null; then
   for f in "$BUNDLE"/debs/*.deb; do dpkg -x "$f" /; done
   ldconfig
 fi
