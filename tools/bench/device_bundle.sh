@@ -6,7 +6,7 @@
 #   lib/     the shared libraries they need beyond the C and C++ runtimes (ldd, from this machine)
 #   layers/  the Khronos validation layer and its manifest (every GPU test runs with it on)
 #   debs/    the Vulkan loader and GL dispatch packages, for a machine that has none installed
-# Usage: tools/bench/device_bundle.sh        (then see docs/benchmark.md, "On a GPU")
+# Usage: tools/bench/device_bundle.sh        (then docs/passes.md, "Timing it on a GPU, prepared")
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ./luster build >/dev/null
@@ -19,14 +19,14 @@ bins=("$BUILD/tools/bench/luster-passes-bench")
 for t in "$BUILD"/tests/passes/passes_*_tests; do bins+=("$t"); done
 for b in "${bins[@]}"; do strip -o "$BUNDLE/bin/$(basename "$b")" "$b"; done
 
-# The libraries ldd resolves outside glibc, the C++ runtime and the Vulkan loader (the loader comes
-# from debs/, the runtimes are the device's own: a copied libstdc++ older than the GPU driver's
-# would break it).
+# The libraries ldd resolves outside glibc, the C++ runtime, zlib and the Vulkan loader (the loader
+# comes from debs/; the others are the device's own: an older copy first on LD_LIBRARY_PATH could
+# break the GPU driver, which loads them too).
 for b in "${bins[@]}"; do
   ldd "$b" | awk '$3 ~ /^\// {print $1, $3}'
 done | sort -u | while read -r name path; do
   case $name in
-    libc.so.* | libm.so.* | libdl.so.* | libpthread.so.* | librt.so.* | libstdc++.so.* | libgcc_s.so.* | libvulkan.so.*) ;;
+    libc.so.* | libm.so.* | libdl.so.* | libpthread.so.* | librt.so.* | libstdc++.so.* | libgcc_s.so.* | libz.so.* | libvulkan.so.*) ;;
     *) cp -L "$path" "$BUNDLE/lib/$name" ;;
   esac
 done

@@ -6,8 +6,8 @@
 #   2. luster-passes-bench on the GPU at 1920x1080 (issue 11's mark: both eyes under 0.1 ms on an
 #      H100) and at 1280x720, the pass timestamps of every variant.
 # Writes into $OUT (at most 8 files come back): device.txt, tests.log, summary.txt,
-# passes_bench_1080p.txt, passes_bench_720p.txt. Each step has its own timeout, so that the
-# whole check stays inside one device call with time left to rerun it.
+# passes_bench_1080p.txt, passes_bench_720p.txt. Each step has its own timeout, so a step that
+# hangs cannot take the whole call (on lavapipe the full check takes about a minute).
 # LUSTER_CHECK_DEVICE=cpu runs the same steps on lavapipe (to try the bundle on a machine without a
 # GPU; LUSTER_CHECK_REPEATS=N fewer repeats there); the default is gpu.
 set -uo pipefail
