@@ -55,7 +55,7 @@ FloatImage sideBySide(const FloatImage& l, const FloatImage& r) {
 bool dumpLastFrame(engine::Device& dev, engine::StereoRenderer& r, const Options& o, const engine::Buffer& debug,
                    std::string& error) {
   const fs::path dir = o.dump;
-  engine::GBufferTargets& t = r.cyclopean(o.stereo.supersample);
+  engine::GBufferTargets& t = r.cyclopean(o.stereo.supersample, o.stereo.guardBandPx);
   const uint32_t w = t.width, h = t.height;
   const char* targetNames[4] = {"depth", "normal", "diffuse", "specular"};
   const engine::Image* images[4] = {&t.depth, &t.normal, &t.diffuse, &t.specular};
@@ -149,7 +149,7 @@ int runHeadless(const Options& o) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
   }
-  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error);
+  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error, o.stereo.guardBandPx);
   if (!renderer) {
     std::fprintf(stderr, "luster-demo: %s\n", error.c_str());
     return 1;
@@ -169,8 +169,9 @@ int runHeadless(const Options& o) {
   const bool perf = o.method == engine::Method::Performance;
   if (!o.dump.empty() && perf) {
     const uint32_t ss = o.stereo.supersample;
-    debug = engine::createBuffer(*dev, debugMapsSize(o.width * ss, o.height * ss), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                 true);
+    // With a guard band the maps keep the input's planes: s (W + 2G) x s H.
+    debug = engine::createBuffer(*dev, debugMapsSize((o.width + 2 * o.stereo.guardBandPx) * ss, o.height * ss),
+                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   }
   // The rig: each frame's depth (copied in its command buffer) sets the next frame's rig; frame 0's
   // comes from a G-buffer of its own view rendered first (auto only).
@@ -181,6 +182,8 @@ int runHeadless(const Options& o) {
     return 1;
   }
   const float hfov = engine::horizontalFov(path.yfov, o.width, o.height);
+  // The rig measures what the eyes show: with a guard band, the middle of the wider centre view.
+  const uint32_t eyeColumns = o.width * o.stereo.supersample;
   std::vector<engine::RigFrameRecord> rigFrames;
   std::vector<double> frameMs, passMs, rigMs;
   int status = 0;
@@ -189,7 +192,7 @@ int runHeadless(const Options& o) {
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded =
           renderer->record(cmd, engine::Method::OneViewGBuffer, path.at(0.0f).world(), path.yfov, o.stereo, error);
-      rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
+      rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask(), eyeColumns);
     });
     if (!recorded || wall < 0.0) {
       std::fprintf(stderr, "luster-demo: %s\n", error.empty() ? "the rig's first measurement failed." : error.c_str());
@@ -208,7 +211,7 @@ int runHeadless(const Options& o) {
     bool recorded = true;
     const double wall = dev->submitAndWait([&](VkCommandBuffer cmd) {
       recorded = renderer->record(cmd, o.method, world, path.yfov, s, error);
-      if (recorded) rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask());
+      if (recorded) rig->record(cmd, renderer->lastDepth(), renderer->lastFirstPersonMask(), eyeColumns);
     });
     if (!recorded || wall < 0.0) {
       if (error.empty()) error = "the frame's submit failed.";
@@ -267,6 +270,7 @@ int runHeadless(const Options& o) {
                   engine::rigSummary(o.rig, rigFrames).c_str(), percentile(rigMs, 0.5));
     std::string json = "{\n  \"device\": \"" + dev->name() + "\",\n  \"scene\": \"" + scene.name + "\",\n";
     json += "  \"width\": " + std::to_string(o.width) + ",\n  \"height\": " + std::to_string(o.height) + ",\n";
+    json += "  \"guard_band_px\": " + std::to_string(o.stereo.guardBandPx) + ",\n";
     json += "  \"frames\": " + std::to_string(frameMs.size()) +
             ",\n  \"frame_ms\": {\"median\": " + std::to_string(percentile(frameMs, 0.5)) +
             ", \"p10\": " + std::to_string(percentile(frameMs, 0.1)) +

@@ -27,6 +27,9 @@ const char* kHelp =
     "  --steps N               search steps (default 8)\n"
     "  --specular on-surface|microdisparity  (default microdisparity)\n"
     "  --supersample 1|2       render the cyclopean view at 2x2 and filter in the pass (default 1)\n"
+    "  --guard-band PX         render the cyclopean view PX output pixels wider on each side (same focal\n"
+    "                          length) and crop the eyes to its middle: the screen-edge disocclusions get\n"
+    "                          real content (performance path; 0..512, default 0; the rig measures the middle)\n"
     "  --rig auto|manual       stereo rig: auto (default) sets the zero-parallax distance and interaxial from\n"
     "                          each frame's depth range within the comfort budget; manual uses the two below\n"
     "  --comfort-crossed PCT   auto rig: largest crossed (in front of the screen) parallax, % of the image\n"
@@ -120,6 +123,16 @@ bool parseOptions(int argc, char** argv, Options& o, std::string& error) {
       if (a == "--steps") o.stereo.searchSteps = uint32_t(n);
       if (a == "--supersample") o.stereo.supersample = uint32_t(n);
       if (a == "--png-every") o.pngEvery = n;
+    } else if (a == "--guard-band") {
+      if (!value()) return false;
+      char* end = nullptr;
+      const long g = std::strtol(v, &end, 10);
+      if (end == v || *end != '\0' || g < 0 || g > long(luster::kMaxGuardBandPx)) {
+        error = "--guard-band must be an integer in 0.." + std::to_string(luster::kMaxGuardBandPx) +
+                " (output pixels on each side), not '" + std::string(v) + "'.";
+        return false;
+      }
+      o.stereo.guardBandPx = uint32_t(g);
     } else if (a == "--out" || a == "--scene" || a == "--dump" || a == "--environment") {
       if (!value()) return false;
       (a == "--out" ? o.out : a == "--scene" ? o.scene : a == "--dump" ? o.dump : o.environment) = v;

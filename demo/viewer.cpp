@@ -50,7 +50,7 @@ bool Viewer::start(std::string& error) {
   dopt.swapchain = true;
   dev_ = engine::Device::create(dopt, error);
   if (!dev_) return false;
-  renderer_ = engine::StereoRenderer::create(*dev_, scene_, o_.width, o_.height, error);
+  renderer_ = engine::StereoRenderer::create(*dev_, scene_, o_.width, o_.height, error, o_.stereo.guardBandPx);
   if (!renderer_) return false;
   if (!startRig(error)) return false;
   uint32_t cw = 0, ch = 0;
@@ -98,15 +98,16 @@ bool Viewer::recordAndPresent(FramePlan& plan, bool& presentedOne, bool& lastFra
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   if (!renderer_->record(cmd, s_.method(), plan.cameraWorld, path_.yfov, plan.st, error_)) status_ = 1;
-  rig_->record(cmd, renderer_->lastDepth(),
-               renderer_->lastFirstPersonMask());  // this frame's depth sets the next frame's rig
+  // This frame's depth sets the next frame's rig (the eyes' middle columns of a guard-banded view).
+  rig_->record(cmd, renderer_->lastDepth(), renderer_->lastFirstPersonMask(), o_.width * plan.ss);
   if (maps.buffer)
     engine::bufferBarrier(cmd, maps.buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   // Depth probes at the anchors' pixels (performance path: the cyclopean depth of this frame).
   if (plan.perf && !plan.probes.empty())
-    recordDepthProbes(cmd, renderer_->cyclopean(plan.ss).depth, plan.probes, plan.ss, res_.probes);
+    recordDepthProbes(cmd, renderer_->cyclopean(plan.ss, plan.st.guardBandPx).depth, plan.probes, plan.ss,
+                      plan.st.guardBandPx, res_.probes);
   // The panel into the UI layer (eye px), then the display pass composites it into each eye.
   ui_->record(cmd, s_.ui);
   window_->beginRenderPass(cmd, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});

@@ -95,7 +95,7 @@ void constraintsOnScreen(const ConstraintSet& set, const Visibility& visibility,
 void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::vector<luster::Constraint>& active);
 /// Copies the cyclopean depth at each probe's pixel into `buffer` (one float each), host-visible
 /// once the frame's fence has signalled.
-void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss,
+void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss, uint32_t guardBand,
                        const engine::Buffer& buffer);
 /// Ctrl+S / Ctrl+L: write or read the constraints file.
 void saveOrLoadConstraintsOnKey(ViewerState& s, std::string& error);

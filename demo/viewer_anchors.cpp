@@ -50,7 +50,7 @@ void drawAnchorMarkers(const ViewerState& s, const Probes& probes, const std::ve
   }
 }
 
-void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss,
+void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& probes, uint32_t ss, uint32_t guardBand,
                        const engine::Buffer& buffer) {
   engine::imageBarrier(cmd, depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -60,7 +60,9 @@ void recordDepthProbes(VkCommandBuffer cmd, engine::Image& depth, const Probes& 
     VkBufferImageCopy r{};
     r.bufferOffset = k * sizeof(float);
     r.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-    r.imageOffset = {int32_t(probes[k].second.x * float(ss)), int32_t(probes[k].second.y * float(ss)), 0};
+    // Output pixel x is the centre view's column s (x + G) (the guard band's columns come first).
+    r.imageOffset = {int32_t((probes[k].second.x + float(guardBand)) * float(ss)),
+                     int32_t(probes[k].second.y * float(ss)), 0};
     r.imageExtent = {1, 1, 1};
     regions.push_back(r);
   }

@@ -61,7 +61,8 @@ bool Viewer::startRig(std::string& error) {
     bool ok = true;
     dev_->submitAndWait([&](VkCommandBuffer cmd) {
       ok = renderer_->record(cmd, engine::Method::OneViewGBuffer, world, path_.yfov, s_.stereo, error);
-      if (ok) rig_->record(cmd, renderer_->lastDepth(), renderer_->lastFirstPersonMask());
+      if (ok)
+        rig_->record(cmd, renderer_->lastDepth(), renderer_->lastFirstPersonMask(), o_.width * s_.stereo.supersample);
     });
     if (!ok) return false;
     rig_->prime(renderer_->nearPlane(), hfov_);
@@ -107,8 +108,9 @@ void Viewer::planFrame(GLFWwindow* gw, const ImGuiIO& io, float dt, double scrol
   if (plan.wantMaps && res_.mapsSs != plan.ss) {  // the planes are at the supersampled input size
     vkDeviceWaitIdle(dev_->device());
     if (res_.maps.buffer) engine::destroyBuffer(*dev_, res_.maps);
-    res_.maps = engine::createBuffer(*dev_, debugMapsSize(o_.width * plan.ss, o_.height * plan.ss),
-                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+    res_.maps =
+        engine::createBuffer(*dev_, debugMapsSize((o_.width + 2 * plan.st.guardBandPx) * plan.ss, o_.height * plan.ss),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
     res_.mapsSs = plan.ss;
   }
   const engine::Image* layers[4] = {&renderer_->layer(0), &renderer_->layer(1), &renderer_->layer(2),
@@ -130,6 +132,7 @@ void Viewer::setDisplayParams(const FramePlan& plan) {
   pp_.plane = int(kMapPlanes[s_.mapPlane % kMapCount]);
   pp_.outW = int(o_.width), pp_.outH = int(o_.height);
   pp_.inW = int(o_.width * ss), pp_.inH = int(o_.height * ss);
+  pp_.mapStride = int((o_.width + 2 * plan.st.guardBandPx) * ss);  // the maps' planes cover the guard band
   pp_.hasMaps = plan.wantMaps ? 1 : 0;
   pp_.exposure = s_.exposure;
   pp_.shiftScale = kMaxShiftPx * float(ss);
@@ -175,14 +178,16 @@ void Viewer::selectOrPlaceAnchor(const FramePlan& plan) {
       renderer_->record(c, engine::Method::Performance, plan.cameraWorld, path_.yfov, ps, error_);
     });
   }
-  engine::Image& depth = renderer_->cyclopean(ss).depth;
+  // With a guard band output pixel x is the centre view's column s (x + G).
+  const uint32_t band = plan.st.guardBandPx * ss;
+  engine::Image& depth = renderer_->cyclopean(ss, plan.st.guardBandPx).depth;
   std::vector<uint8_t> bytes;
-  const uint32_t px = std::min(uint32_t(plan.pickX * float(ss)), depth.width - 1);
+  const uint32_t px = std::min(uint32_t(plan.pickX * float(ss)) + band, depth.width - 1);
   const uint32_t py = std::min(uint32_t(plan.pickY * float(ss)), depth.height - 1);
   if (!engine::readbackImage(*dev_, depth, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, bytes)) return;
   float z = 0;
   std::memcpy(&z, &bytes[(size_t(py) * depth.width + px) * 4], 4);
-  const float ox = (float(px) + 0.5f) / float(ss), oy = (float(py) + 0.5f) / float(ss);
+  const float ox = (float(px - band) + 0.5f) / float(ss), oy = (float(py) + 0.5f) / float(ss);
   if (!(z > 0.0f)) {
     s_.say("no surface under the cursor (sky)");
   } else if (!s_.constraints.add(

@@ -35,10 +35,14 @@ RigController::~RigController() {
   if (device_ && maskBuffer_.buffer) destroyBuffer(*device_, maskBuffer_);
 }
 
-void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask) {
+void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask,
+                           uint32_t middleColumns) {
   recorded_ = false;
   maskRecorded_ = false;
-  if (!depth || depth->width > maxWidth_ || depth->height == 0) return;
+  if (!depth || depth->height == 0) return;
+  const uint32_t width = middleColumns == 0 ? depth->width : std::min(middleColumns, depth->width);
+  const uint32_t firstColumn = (depth->width - width) / 2;
+  if (width > maxWidth_) return;
   const uint32_t rows = std::min(kProbeRows, depth->height);
   constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
                                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
@@ -48,10 +52,10 @@ void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image*
   std::vector<VkBufferImageCopy> regions(rows);
   for (uint32_t k = 0; k < rows; ++k) {  // row centres of `rows` equal bands
     VkBufferImageCopy& r = regions[k];
-    r.bufferOffset = VkDeviceSize(k) * depth->width * sizeof(float);
+    r.bufferOffset = VkDeviceSize(k) * width * sizeof(float);
     r.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-    r.imageOffset = {0, int32_t((2 * uint64_t(k) + 1) * depth->height / (2 * uint64_t(rows))), 0};
-    r.imageExtent = {depth->width, 1, 1};
+    r.imageOffset = {int32_t(firstColumn), int32_t((2 * uint64_t(k) + 1) * depth->height / (2 * uint64_t(rows))), 0};
+    r.imageExtent = {width, 1, 1};
   }
   vkCmdCopyImageToBuffer(cmd, depth->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer_.buffer, rows, regions.data());
   imageBarrier(cmd, *depth, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -62,7 +66,7 @@ void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image*
   if (firstPersonMask && firstPersonMask->width == depth->width && firstPersonMask->height == depth->height) {
     // The same rows of the mask (one byte a pixel), so the measurement can leave the layer out.
     for (uint32_t k = 0; k < rows; ++k) {
-      regions[k].bufferOffset = VkDeviceSize(k) * depth->width;
+      regions[k].bufferOffset = VkDeviceSize(k) * width;
       regions[k].imageSubresource.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
     }
     imageBarrier(cmd, *firstPersonMask, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -76,7 +80,7 @@ void RigController::record(VkCommandBuffer cmd, const Image* depth, const Image*
                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     maskRecorded_ = true;
   }
-  pending_.width = depth->width;
+  pending_.width = width;
   pending_.rows = rows;
   recorded_ = true;
 }

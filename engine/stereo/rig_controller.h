@@ -43,8 +43,12 @@ class RigController {
   /// Records the depth copy (depth in SHADER_READ_ONLY_OPTIMAL, left so; its writes visible to
   /// transfer reads, as GBufferPass leaves them). No-op in Manual mode or for a null depth.
   /// `firstPersonMask` (optional, R8, the depth's size, same layout rules): its marked pixels are
-  /// left out of the measurement, since the first-person layer has its own rig.
-  void record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask = nullptr);
+  /// left out of the measurement, since the first-person layer has its own rig. `middleColumns`
+  /// (0: all): only the middle ones are measured. With a guard band the depth is the wider centre
+  /// view's (s (W + 2G) columns) and the rig is for what the eyes show, its middle s W; a depth no
+  /// wider than that is measured whole. maxDepthWidth bounds the columns measured.
+  void record(VkCommandBuffer cmd, const Image* depth, const Image* firstPersonMask = nullptr,
+              uint32_t middleColumns = 0);
   /// After the fence of the frame record() went into: measures that frame (znear: its near
   /// plane; hfov: the horizontal field of view, radians) and steps the smoother. Returns false
   /// when nothing new was measured (Manual, nothing recorded, or no geometry seen): the rig stays.

@@ -16,8 +16,7 @@ enum class DisplayView : int { Anaglyph = 0, SideBySide = 1, TopBottom = 2, Left
 
 /// The display pass's push constants (engine_shared.h, shared with present.frag) with defaults.
 struct PresentParams : shader::LusterEngPresentParams {
-  PresentParams()
-      : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f, 0, 0.0f, 0, 0.0f} {}
+  PresentParams() : shader::LusterEngPresentParams{0, 0, 0, 0, 0, 0, 0, 1.0f, 0.0f, 0.0f, 1.0f, 4.0f, 0, 0.0f, 0, 0} {}
 };
 static_assert(sizeof(PresentParams) == 64, "16 scalars, no padding, as std430 lays them out");
 

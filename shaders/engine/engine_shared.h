@@ -331,7 +331,9 @@ struct LusterEngPresentParams {
   // The UI layer (binding 5: the demo's ImGui panel, premultiplied display colour, eye output px)
   // composited over each eye at the same +-hudShift; ui 0: none.
   int ui;
-  float _pad0;
+  // The debug maps' plane width (0: inW). With a guard band the planes are the wider centre view's,
+  // s (W + 2G) columns, and the map view shows their middle inW = s W, the eyes' columns.
+  int mapStride;
 };
 
 // ---------------------------------------------------------------------------

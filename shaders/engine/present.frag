@@ -90,7 +90,8 @@ vec3 signedMap(float t) {
 
 vec3 mapColour(ivec2 p) {
   if (P.hasMaps == 0) return vec3(0.25, 0.0, 0.25);  // the map needs the performance path
-  float v = maps[P.plane * P.inW * P.inH + p.y * P.inW + p.x];
+  int stride = P.mapStride > 0 ? P.mapStride : P.inW;
+  float v = maps[P.plane * stride * P.inH + p.y * stride + p.x + (stride - P.inW) / 2];
   if (isnan(v) || isinf(v)) return vec3(1.0, 0.0, 1.0);
   if (P.plane == LUSTER_ENG_PLANE_WA) return signedMap(log2(max(v, 1e-6)) / 4.0);  // w_a = 2^s: show s
   if (P.plane == LUSTER_ENG_PLANE_W) return vec3(clamp(v / P.shiftScale, 0.0, 1.0));

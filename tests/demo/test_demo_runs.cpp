@@ -148,6 +148,61 @@ TEST(DemoHeadless, RigFlagsAutoManualAndRefusals) {
   }
 }
 
+// --guard-band G: the centre view is rendered G output px wider on each side and the eyes are
+// cropped to its middle (the library's guard band). The eyes keep their size, the maps the input's
+// (W + 2G) columns; the automatic rig measures the eyes' middle columns only, so it is the band-less
+// run's, frame for frame; the left eye's screen-edge disocclusions (holes whose source lies beyond
+// the left border) get real content; G = 0 is the band-less run byte for byte.
+TEST(DemoHeadless, GuardBandKeepsTheRigAndFillsTheScreenEdges) {
+  std::string log;
+  const fs::path a = outDir("guard_none"), b = outDir("guard_16"), z = outDir("guard_0");
+  ASSERT_EQ(run(a, "--headless" + kCommon + " --out . --dump dump", log), 0) << log;
+  ASSERT_EQ(run(b, "--headless" + kCommon + " --out . --dump dump --guard-band 16", log), 0) << log;
+  ASSERT_EQ(run(z, "--headless" + kCommon + " --out . --guard-band 0", log), 0) << log;
+  const std::string jsonA = luster::test::readText(a / "frametimes.json"),
+                    jsonB = luster::test::readText(b / "frametimes.json");
+  EXPECT_NE(jsonA.find("\"guard_band_px\": 0,"), std::string::npos) << jsonA;
+  EXPECT_NE(jsonB.find("\"guard_band_px\": 16,"), std::string::npos) << jsonB;
+  EXPECT_EQ(jsonA.substr(jsonA.find("\"rig\"")), jsonB.substr(jsonB.find("\"rig\""))) << "the rig measured the band";
+  for (const char* name : {"left.exr", "right.exr", "frame_0001_anaglyph.png"})
+    EXPECT_EQ(luster::test::readText(a / name), luster::test::readText(z / name)) << name << ": G = 0 changed it";
+
+  luster::engine::FloatImage la, lb, ha, hb;
+  std::string error;
+  ASSERT_TRUE(luster::engine::readExr((a / "left.exr").string(), la, error)) << error;
+  ASSERT_TRUE(luster::engine::readExr((b / "left.exr").string(), lb, error)) << error;
+  EXPECT_EQ(lb.width, 148u);
+  EXPECT_EQ(lb.height, 92u);
+  ASSERT_TRUE(luster::engine::readExr((a / "dump" / "hole_L.exr").string(), ha, error)) << error;
+  ASSERT_TRUE(luster::engine::readExr((b / "dump" / "hole_L.exr").string(), hb, error)) << error;
+  EXPECT_EQ(ha.width, 148u);
+  ASSERT_EQ(hb.width, 148u + 2 * 16u);  // the input's planes
+  // Left-eye holes in the first columns: the band-less view has screen-edge disocclusions there
+  // (their sources lie left of its border); the band holds those sources.
+  auto edgeHoles = [](const luster::engine::FloatImage& h, uint32_t first) {
+    int n = 0;
+    for (uint32_t y = 0; y < h.height; ++y)
+      for (uint32_t x = first; x < first + 4; ++x) n += h.pixels[(size_t(y) * h.width + x) * h.channels] > 0.5f;
+    return n;
+  };
+  const int holesA = edgeHoles(ha, 0), holesB = edgeHoles(hb, 16);
+  EXPECT_GT(holesA, 0) << "the walkthrough's last frame should show a screen-edge disocclusion in the left eye";
+  EXPECT_EQ(holesB, 0) << "with a 16 px band, " << holesB
+                       << " of the left eye's first 4 columns' pixels are still holes";
+  std::printf("left eye, first 4 columns: %d hole pixels without the band, %d with it\n", holesA, holesB);
+
+  const std::pair<const char*, const char*> refused[] = {{"--guard-band 513", "--guard-band must be an integer"},
+                                                         {"--guard-band -1", "--guard-band must be an integer"},
+                                                         {"--guard-band 2.5", "--guard-band must be an integer"},
+                                                         {"--guard-band wide", "--guard-band must be an integer"}};
+  for (const auto& [args, message] : refused) {
+    const fs::path d = outDir("guard_refused");
+    EXPECT_EQ(run(d, "--headless" + kCommon + " --out out " + args, log), 2) << args;
+    EXPECT_NE(log.find(message), std::string::npos) << args << ": " << log;
+    EXPECT_FALSE(fs::exists(d / "out")) << args << ": wrote output";
+  }
+}
+
 TEST(DemoHeadless, TheCrosshairLandsAtTheHudDepthsOffsetInEachEye) {
   // With the manual rig (b 0.065) each eye shifts the crosshair by +-(f_px b / 2)(1/Z - 1/z_c) px:
   // --hud-depth 1 at z_c 3, and the automatic depth (Z = 0.75 z_c) at z_c 0.5 (a near screen plane,
@@ -339,6 +394,69 @@ TEST(DemoViewer, EveryViewModeAndAResizeWithoutValidationErrors) {
     ASSERT_EQ(run(d, std::string("--method ") + method + " --view-cycle 2 --quit-after 12" + kCommon, log, true), 0)
         << log;
   }
+}
+
+// The viewer with a guard band: its rig and frames are the headless run's (the left eye's
+// screenshot equals the headless left.png, the rig measuring the eyes' middle columns in both),
+// a map shows the eyes' columns of the wider planes, every view and map presents without
+// validation errors, and a click places its anchor on the surface under the clicked output pixel
+// (the depth read at the band-shifted column).
+TEST(DemoViewer, AGuardBandMatchesHeadlessAndPlacesAnchorsWhereClicked) {
+  REQUIRE_XVFB();
+  const std::string band = " --guard-band 8";
+  std::string log;
+  const fs::path h = outDir("viewer_guard_headless"), d = outDir("viewer_guard_left");
+  ASSERT_EQ(run(h, "--headless" + kCommon + band + " --out .", log), 0) << log;
+  ASSERT_EQ(run(d, "--view left" + kCommon + band + " --quit-after 3 --no-ui --screenshot shot.png", log, true), 0)
+      << log;
+  int maxDiff = 0;
+  double over1 = 0;
+  std::string error;
+  ASSERT_TRUE(compare(d / "shot.png", h / "left.png", maxDiff, over1, error)) << error;
+  EXPECT_LE(maxDiff, 2);  // the display transform's rounding only, as ScreenshotsMatchTheHeadlessFrame
+  EXPECT_LE(over1, 0.001);
+  // A map of the banded view shows the eyes' columns of its wider planes: the band-less map.
+  const fs::path m0 = outDir("viewer_guard_map_none"), m8 = outDir("viewer_guard_map");
+  for (const auto& [dir, flags] : {std::pair{m0, std::string()}, std::pair{m8, band}})
+    ASSERT_EQ(run(dir, "--view w_e" + kCommon + flags + " --quit-after 3 --no-ui --screenshot shot.png", log, true), 0)
+        << log;
+  ASSERT_TRUE(compare(m8 / "shot.png", m0 / "shot.png", maxDiff, over1, error)) << error;
+  EXPECT_LE(maxDiff, 2) << "the w_e map with the band is not the band-less one";
+  EXPECT_LE(over1, 0.001);
+
+  const fs::path c = outDir("viewer_guard_cycle");
+  const int rc = run(c,
+                     "--view-cycle 2 --quit-after 28" + kCommon + band +
+                         " --click-at 1 103,69 --constraints placed.json --save-at-exit",
+                     log, true);
+  ASSERT_EQ(rc, 0) << (rc == 3 ? "validation errors:\n" : "") << log;
+  std::vector<luster::demo::Anchor> anchors;
+  ASSERT_TRUE(luster::demo::loadConstraints((c / "placed.json").string(), anchors, error)) << error << log;
+  ASSERT_EQ(anchors.size(), 1u) << log;
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
+  const glm::mat4 proj = luster::engine::perspectiveReversedZ(path.yfov, 148.0f / 92.0f, 0.05f);
+  const auto p = luster::demo::projectAnchor(anchors[0].position, path.at(0.5f).world(), proj, 148, 92);
+  ASSERT_TRUE(p.onScreen);
+  EXPECT_NEAR(p.x, 103.5f, 0.05f);
+  EXPECT_NEAR(p.y, 69.5f, 0.05f);
+  // The same click without the band lands on the same surface point: the depth was read at the
+  // clicked pixel's own column of the wider view (projecting back alone cannot tell, any depth on
+  // the pixel's ray projects to it). Pixel (103, 69) of frame 1 is a far surface whose neighbour
+  // 8 px to the left (the band's shift) is a near one, so a depth read from the unshifted column
+  // lands elsewhere.
+  const fs::path n = outDir("viewer_guard_none");
+  ASSERT_EQ(
+      run(n, "--quit-after 3" + kCommon + " --click-at 1 103,69 --constraints placed.json --save-at-exit", log, true),
+      0)
+      << log;
+  std::vector<luster::demo::Anchor> plain;
+  ASSERT_TRUE(luster::demo::loadConstraints((n / "placed.json").string(), plain, error)) << error << log;
+  ASSERT_EQ(plain.size(), 1u) << log;
+  EXPECT_LT(glm::length(anchors[0].position - plain[0].position), 1e-3f * glm::length(plain[0].position))
+      << "band (" << anchors[0].position.x << ", " << anchors[0].position.y << ", " << anchors[0].position.z
+      << ") against none (" << plain[0].position.x << ", " << plain[0].position.y << ", " << plain[0].position.z << ")";
 }
 
 TEST(DemoViewer, ConstraintFilesLoadOrAreRefused) {
