@@ -92,6 +92,26 @@ double spread(const fs::path& p) {
   return std::sqrt(std::max(0.0, s2 / double(n) - (s / double(n)) * (s / double(n))));
 }
 
+/// The one anchor a scripted click (--click-at, --save-at-exit) saved to dir/placed.json.
+bool savedAnchor(const fs::path& dir, luster::demo::Anchor& anchor, std::string& error) {
+  std::vector<luster::demo::Anchor> anchors;
+  if (!luster::demo::loadConstraints((dir / "placed.json").string(), anchors, error)) return false;
+  if (anchors.size() != 1) return error = std::to_string(anchors.size()) + " anchors saved, not 1", false;
+  anchor = anchors[0];
+  return true;
+}
+
+/// Where a world point lands in frame 1 of kCommon's 3-frame walkthrough (t = 0.5, 148 x 92), through
+/// the demo's camera: the frame a --click-at 1 reads.
+bool projectInFrame1(const glm::vec3& world, luster::demo::ProjectedAnchor& p, std::string& error) {
+  luster::engine::Scene scene;
+  luster::engine::CameraPath path;
+  if (!luster::engine::loadAnyScene("", scene, path, error)) return false;
+  const glm::mat4 proj = luster::engine::perspectiveReversedZ(path.yfov, 148.0f / 92.0f, 0.05f);
+  p = luster::demo::projectAnchor(world, path.at(0.5f).world(), proj, 148, 92);
+  return true;
+}
+
 TEST(DemoHeadless, SameWalkthroughSameImagesRunToRun) {
   const fs::path a = outDir("headless_a"), b = outDir("headless_b");
   std::string log;
@@ -430,14 +450,10 @@ TEST(DemoViewer, AGuardBandMatchesHeadlessAndPlacesAnchorsWhereClicked) {
                          " --click-at 1 103,69 --constraints placed.json --save-at-exit",
                      log, true);
   ASSERT_EQ(rc, 0) << (rc == 3 ? "validation errors:\n" : "") << log;
-  std::vector<luster::demo::Anchor> anchors;
-  ASSERT_TRUE(luster::demo::loadConstraints((c / "placed.json").string(), anchors, error)) << error << log;
-  ASSERT_EQ(anchors.size(), 1u) << log;
-  luster::engine::Scene scene;
-  luster::engine::CameraPath path;
-  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
-  const glm::mat4 proj = luster::engine::perspectiveReversedZ(path.yfov, 148.0f / 92.0f, 0.05f);
-  const auto p = luster::demo::projectAnchor(anchors[0].position, path.at(0.5f).world(), proj, 148, 92);
+  luster::demo::Anchor banded;
+  ASSERT_TRUE(savedAnchor(c, banded, error)) << error << log;
+  luster::demo::ProjectedAnchor p;
+  ASSERT_TRUE(projectInFrame1(banded.position, p, error)) << error;
   ASSERT_TRUE(p.onScreen);
   EXPECT_NEAR(p.x, 103.5f, 0.05f);
   EXPECT_NEAR(p.y, 69.5f, 0.05f);
@@ -451,12 +467,11 @@ TEST(DemoViewer, AGuardBandMatchesHeadlessAndPlacesAnchorsWhereClicked) {
       run(n, "--quit-after 3" + kCommon + " --click-at 1 103,69 --constraints placed.json --save-at-exit", log, true),
       0)
       << log;
-  std::vector<luster::demo::Anchor> plain;
-  ASSERT_TRUE(luster::demo::loadConstraints((n / "placed.json").string(), plain, error)) << error << log;
-  ASSERT_EQ(plain.size(), 1u) << log;
-  EXPECT_LT(glm::length(anchors[0].position - plain[0].position), 1e-3f * glm::length(plain[0].position))
-      << "band (" << anchors[0].position.x << ", " << anchors[0].position.y << ", " << anchors[0].position.z
-      << ") against none (" << plain[0].position.x << ", " << plain[0].position.y << ", " << plain[0].position.z << ")";
+  luster::demo::Anchor plain;
+  ASSERT_TRUE(savedAnchor(n, plain, error)) << error << log;
+  EXPECT_LT(glm::length(banded.position - plain.position), 1e-3f * glm::length(plain.position))
+      << "band (" << banded.position.x << ", " << banded.position.y << ", " << banded.position.z << ") against none ("
+      << plain.position.x << ", " << plain.position.y << ", " << plain.position.z << ")";
 }
 
 TEST(DemoViewer, ConstraintFilesLoadOrAreRefused) {
@@ -482,15 +497,11 @@ TEST(DemoViewer, AClickPlacesAnAnchorOnTheSurfaceUnderIt) {
   ASSERT_EQ(run(d, "--click-at 1 70,50 --constraints placed.json --save-at-exit --quit-after 3" + kCommon, log, true),
             0)
       << log;
-  std::vector<luster::demo::Anchor> anchors;
+  luster::demo::Anchor anchor;
   std::string error;
-  ASSERT_TRUE(luster::demo::loadConstraints((d / "placed.json").string(), anchors, error)) << error << log;
-  ASSERT_EQ(anchors.size(), 1u) << log;
-  luster::engine::Scene scene;
-  luster::engine::CameraPath path;
-  ASSERT_TRUE(luster::engine::loadAnyScene("", scene, path, error)) << error;
-  const glm::mat4 proj = luster::engine::perspectiveReversedZ(path.yfov, 148.0f / 92.0f, 0.05f);
-  const auto p = luster::demo::projectAnchor(anchors[0].position, path.at(0.5f).world(), proj, 148, 92);
+  ASSERT_TRUE(savedAnchor(d, anchor, error)) << error << log;
+  luster::demo::ProjectedAnchor p;
+  ASSERT_TRUE(projectInFrame1(anchor.position, p, error)) << error;
   ASSERT_TRUE(p.onScreen);
   EXPECT_NEAR(p.x, 70.5f, 0.05f);  // the clicked pixel's centre, back through the same camera
   EXPECT_NEAR(p.y, 50.5f, 0.05f);
