@@ -91,11 +91,25 @@ bool GBufferPass::Impl::buildPipeline(std::string& error) {
          buildBackground(false, error);
 }
 
-std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error) {
+std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& scene, std::string& error,
+                                                 VkFormat forwardFormat) {
+  if (forwardFormat != kForwardFormat && forwardFormat != VK_FORMAT_B10G11R11_UFLOAT_PACK32) {
+    error = "GBufferPass::create: forwardFormat must be R16G16B16A16_SFLOAT or B10G11R11_UFLOAT_PACK32";
+    return nullptr;
+  }
+  // The forward targets are blended over (the transparent draws) and also written by compute.
+  if (!formatSupports(device, forwardFormat,
+                      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT |
+                          VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
+    error = "GBufferPass::create: the device cannot blend into, store to and copy from the forward format " +
+            std::string(forwardFormat == kForwardFormat ? "R16G16B16A16_SFLOAT" : "B10G11R11_UFLOAT_PACK32");
+    return nullptr;
+  }
   std::unique_ptr<GBufferPass> pass(new GBufferPass());
   pass->impl_ = std::make_unique<Impl>();
   Impl& p = *pass->impl_;
   p.device = &device;
+  p.forwardColor = forwardFormat;
   // B10G11R11 is 4 bytes per pixel instead of 8; it must render, be sampled and be filtered.
   const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
                                     VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
@@ -120,6 +134,7 @@ std::unique_ptr<GBufferPass> GBufferPass::create(Device& device, const Scene& sc
 GBufferPass::~GBufferPass() = default;
 
 VkFormat GBufferPass::radianceFormat() const { return impl_->radiance; }
+VkFormat GBufferPass::forwardFormat() const { return impl_->forwardColor; }
 
 const EnvironmentGpu* GBufferPass::environment() const { return impl_->hasEnvironment ? &impl_->environment : nullptr; }
 
@@ -344,9 +359,9 @@ void GBufferPass::record(VkCommandBuffer cmd, GBufferTargets& t, const ViewParam
 bool GBufferPass::recordForward(VkCommandBuffer cmd, GBufferTargets& t, const Image& color, const ViewParams& params,
                                 std::string& error) {
   Impl& p = *impl_;
-  if (color.format != kForwardFormat || color.width != t.width || color.height != t.height) {
+  if (color.format != p.forwardColor || color.width != t.width || color.height != t.height) {
     error = "recordForward: the colour target must be " + std::to_string(t.width) + "x" + std::to_string(t.height) +
-            " R16G16B16A16_SFLOAT, like the depth it is drawn with";
+            " in the pass's forward format (GBufferPass::create), like the depth it is drawn with";
     return false;
   }
   if (!p.buildPipelines(true, false, p.forwardPipeline, error) || !p.buildBackground(true, error)) return false;

@@ -58,7 +58,10 @@ class GBufferPass {
   /// (with mipmaps) and builds the pipeline; with Scene::environment enabled, also loads and
   /// prefilters the environment (environment_gpu.h) for image-based lighting and the background.
   /// Returns nullptr with `error` filled on failure (e.g. a bad environment file).
-  static std::unique_ptr<GBufferPass> create(Device& device, const Scene& scene, std::string& error);
+  /// `forwardFormat`: the colour format of recordForward's and recordTransparent's targets (the
+  /// stereo layers): kForwardFormat, or B10G11R11_UFLOAT_PACK32 (no alpha, 4 bytes per pixel).
+  static std::unique_ptr<GBufferPass> create(Device& device, const Scene& scene, std::string& error,
+                                             VkFormat forwardFormat = kForwardFormat);
   ~GBufferPass();
   GBufferPass(const GBufferPass&) = delete;
   GBufferPass& operator=(const GBufferPass&) = delete;
@@ -74,7 +77,7 @@ class GBufferPass {
   void record(VkCommandBuffer cmd, GBufferTargets& targets, const ViewParams& params, bool writeRoughness = true);
 
   /// The forward variant: depth into `targets.depth` (its view buffer too; normal, diffuse and
-  /// specular are untouched), colour into `color` (kForwardFormat, the targets' size, usage
+  /// specular are untouched), colour into `color` (forwardFormat(), the targets' size, usage
   /// COLOR_ATTACHMENT, in GENERAL before and after). Orders itself after earlier accesses of both
   /// and makes the colour visible to sampled, storage and transfer reads. The forward pipeline is
   /// created on the first call; false with `error` if that fails or `color` does not fit.
@@ -90,7 +93,7 @@ class GBufferPass {
   /// to front by object, premultiplied over `target.color`; `target.fade` (optional) is only
   /// multiplied by 1 - alpha (the specular layer of the Layers form, so that diffuse + specular is
   /// the composite's over). Fragments behind `target.depth` (the eye's opaque depth, reversed-Z,
-  /// same size, read with texelFetch) are discarded. Colour images: kForwardFormat, GENERAL before
+  /// same size, read with texelFetch) are discarded. Colour images: forwardFormat(), GENERAL before
   /// and after, usage COLOR_ATTACHMENT. `viewBuffer`: a view uniform buffer (e.g. a GBufferTargets'
   /// viewParams) this call may overwrite. Orders itself after earlier writes of every image and
   /// makes the colours visible to sampled, storage and transfer reads. Nothing to draw: no-op.
@@ -107,6 +110,7 @@ class GBufferPass {
   const EnvironmentGpu* environment() const;
 
   VkFormat radianceFormat() const;  ///< B10G11R11_UFLOAT_PACK32, or R16G16B16A16_SFLOAT where unsupported
+  VkFormat forwardFormat() const;   ///< create's forwardFormat
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
   static constexpr VkFormat kForwardFormat = VK_FORMAT_R16G16B16A16_SFLOAT;

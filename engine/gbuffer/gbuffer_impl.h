@@ -43,6 +43,7 @@ struct GBufferPass::Impl {
   using DrawItem = gbuffer_detail::DrawItem;
   Device* device = nullptr;
   VkFormat radiance = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+  VkFormat forwardColor = GBufferPass::kForwardFormat;  // recordForward's and recordTransparent's targets
   Buffer vertices, indices, materials;
   std::vector<Image> textures;
   Image white, flatNormal;
@@ -92,8 +93,8 @@ struct GBufferPass::Impl {
   bool buildPipeline(std::string& error);
   GBufferPipelineDesc pipelineDesc(bool forward, bool alphaTest, bool transparent = false, bool backgroundDraw = false,
                                    bool roughness = true) const {
-    return {device->device(),       layout,         forward,        alphaTest,    transparent,
-            kNormalFormat,          radiance,       kForwardFormat, kDepthFormat, kRoughnessFormat,
+    return {device->device(),       layout,         forward,      alphaTest,    transparent,
+            kNormalFormat,          radiance,       forwardColor, kDepthFormat, kRoughnessFormat,
             kFirstPersonMaskFormat, backgroundDraw, roughness};
   }
   bool buildBackground(bool forward, std::string& error) {

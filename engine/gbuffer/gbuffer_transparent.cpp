@@ -29,9 +29,11 @@ bool GBufferPass::recordTransparent(VkCommandBuffer cmd, const TransparentTarget
   Impl& p = *impl_;
   if (p.transparentDraws.empty()) return true;
   const uint32_t w = t.color ? t.color->width : 0, h = t.color ? t.color->height : 0;
-  if (!fits(t.color, w, h) || t.color->format != kForwardFormat || (t.fade && !fits(t.fade, w, h)) ||
-      (t.fade && t.fade->format != kForwardFormat) || !fits(t.depth, w, h)) {
-    error = "recordTransparent: the colour (and fade) targets must be R16G16B16A16_SFLOAT and the depth the same size";
+  if (!fits(t.color, w, h) || t.color->format != p.forwardColor || (t.fade && !fits(t.fade, w, h)) ||
+      (t.fade && t.fade->format != p.forwardColor) || !fits(t.depth, w, h)) {
+    error =
+        "recordTransparent: the colour (and fade) targets must be in the pass's forward format "
+        "(GBufferPass::create) and the depth the same size";
     return false;
   }
   if (!p.transparentPipeline) {

@@ -10,12 +10,12 @@
 namespace luster::engine {
 
 using stereo_detail::kEyeDepthFormat;
-using stereo_detail::kLayerFormat;
 using stereo_detail::kQueries;
 using stereo_detail::layerBarrier;
 
 std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Scene& scene, uint32_t width,
-                                                       uint32_t height, std::string& error, uint32_t maxGuardBandPx) {
+                                                       uint32_t height, std::string& error, uint32_t maxGuardBandPx,
+                                                       VkFormat layerFormat) {
   if (maxGuardBandPx > kMaxGuardBandPx) {
     error = "StereoRenderer::create: maxGuardBandPx " + std::to_string(maxGuardBandPx) + " exceeds kMaxGuardBandPx (" +
             std::to_string(kMaxGuardBandPx) + ")";
@@ -29,7 +29,8 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   m.height = height;
   m.znear = scene.nearPlane();
   m.maxGuardBand = maxGuardBandPx;
-  m.gbuffer = GBufferPass::create(device, scene, error);
+  m.layerFormat = layerFormat;  // GBufferPass::create refuses what the layers cannot be
+  m.gbuffer = GBufferPass::create(device, scene, error, layerFormat);
   if (!m.gbuffer) return nullptr;
   for (int e = 0; e < 2; ++e) m.eyes[e] = m.gbuffer->createTargets(width, height);
   const VkImageUsageFlags usage =
@@ -37,11 +38,10 @@ std::unique_ptr<StereoRenderer> StereoRenderer::create(Device& device, const Sce
   // The composites L and R (layers 0 and 1 in StereoPair form) are also render targets of the
   // two-view-render baseline, which draws each eye straight into them, and every layer is one of
   // the transparent draws (which blend over 0/1 and fade 2/3 in the Layers form).
-  static_assert(kLayerFormat == GBufferPass::kForwardFormat, "the baseline renders into the layer images");
   for (int i = 0; i < 4; ++i)
-    m.layers[i] = createImage(device, width, height, kLayerFormat, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
-  for (Image& s : m.scratch) s = createImage(device, width, height, kLayerFormat, usage);
-  for (Image& s : m.warpedSpecular) s = createImage(device, width, height, kLayerFormat, usage);
+    m.layers[i] = createImage(device, width, height, layerFormat, usage | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+  for (Image& s : m.scratch) s = createImage(device, width, height, layerFormat, usage);
+  for (Image& s : m.warpedSpecular) s = createImage(device, width, height, layerFormat, usage);
   m.transparent = m.gbuffer->hasTransparent();
   for (int e = 0; e < 2 && m.transparent; ++e) {
     m.eyeDepth[e] = createImage(device, width, height, kEyeDepthFormat, usage);
@@ -183,6 +183,14 @@ bool StereoRenderer::readLayers(std::vector<float> out[4]) {
     if (!readbackImage(*m.device, m.layers[i], VK_IMAGE_LAYOUT_GENERAL, bytes)) return false;
     const size_t n = size_t(m.width) * m.height * 4;
     out[i].resize(n);
+    if (m.layerFormat == VK_FORMAT_B10G11R11_UFLOAT_PACK32) {
+      const uint32_t* p = reinterpret_cast<const uint32_t*>(bytes.data());
+      for (size_t k = 0; k < n / 4; ++k) {
+        unpackB10G11R11(p[k], &out[i][4 * k]);
+        out[i][4 * k + 3] = 1.0f;
+      }
+      continue;
+    }
     const uint16_t* h = reinterpret_cast<const uint16_t*>(bytes.data());
     for (size_t k = 0; k < n; ++k) out[i][k] = halfToFloat(h[k]);
   }

@@ -105,9 +105,16 @@ struct PassTimes {
 class StereoRenderer {
  public:
   /// Output size W x H; the cyclopean G-buffer is made for up to 2(W + 2 maxGuardBandPx) x 2H
-  /// (StereoSettings::guardBandPx <= maxGuardBandPx <= kMaxGuardBandPx).
+  /// (StereoSettings::guardBandPx <= maxGuardBandPx <= kMaxGuardBandPx). `layerFormat`: the format
+  /// of the layer images, what every method writes (the library's ContextDesc::outputFormat, the
+  /// two-view-render baseline's colour target): R16G16B16A16_SFLOAT (alpha = 1 - hole, as the
+  /// library writes it), or B10G11R11_UFLOAT_PACK32, an engine's usual 4-byte HDR colour target
+  /// (no alpha: readLayers returns 1; 6-bit mantissas for red and green, 5 for blue). The
+  /// intermediates are in the same format, so a peer with microdisparity rounds its warped
+  /// specular twice (once before its reprojection, once in the output).
   static std::unique_ptr<StereoRenderer> create(Device& device, const Scene& scene, uint32_t width, uint32_t height,
-                                                std::string& error, uint32_t maxGuardBandPx = 0);
+                                                std::string& error, uint32_t maxGuardBandPx = 0,
+                                                VkFormat layerFormat = VK_FORMAT_R16G16B16A16_SFLOAT);
   ~StereoRenderer();
 
   /// Records one frame of `method` for the centre camera `cameraWorld` (camera-to-world) with
@@ -140,7 +147,8 @@ class StereoRenderer {
   /// The first-person mask of the last frame when it used the layer (else null), for the
   /// automatic rig to leave those pixels out. Same size and layout rules as lastDepth().
   const Image* lastFirstPersonMask() const;
-  /// Reads back the four layers as RGBA float (after the command buffer completed).
+  /// Reads back the four layers as RGBA float (after the command buffer completed; alpha 1 for
+  /// a layer format without alpha).
   bool readLayers(std::vector<float> out[4]);
   /// Reads the per-pass timestamps of the last frame that dispatched the library.
   bool passTimes(PassTimes& out) const;

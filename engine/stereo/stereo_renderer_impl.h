@@ -13,7 +13,6 @@
 namespace luster::engine {
 namespace stereo_detail {
 
-constexpr VkFormat kLayerFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kEyeDepthFormat = VK_FORMAT_R32_SFLOAT;  // the library's per-eye depth output
 constexpr uint32_t kQueries = 2 * kTimestampCount;
 constexpr float kMaxDisparityPx = 128.0f;  // the library context's clamp, which the peers share
@@ -51,6 +50,7 @@ struct StereoRenderer::Impl {
   uint32_t maxGuardBand = 0;  // StereoRenderer::create's maxGuardBandPx: the context covers it
   GBufferTargets eyes[2];
   GBufferTargets eyesAA[2];  // 4W x 4H, for the anti-aliased references (created on first use)
+  VkFormat layerFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // create's: layers, scratch and warpedSpecular
   Image layers[4];
   Image scratch[2];         // outputs a reference dispatch must have but does not keep
   Image warpedSpecular[2];  // peers with microdisparity: each eye's centre-space warped specular
@@ -106,7 +106,7 @@ struct StereoRenderer::Impl {
     cd.normalFormat = GBufferPass::kNormalFormat;
     cd.normalEncoding = NormalEncoding::Octahedral;
     cd.colorFormat = gbuffer->radianceFormat();
-    cd.outputFormat = stereo_detail::kLayerFormat;
+    cd.outputFormat = layerFormat;
     cd.roughnessFormat = GBufferPass::kRoughnessFormat;
     if (transparent) cd.depthOutputFormat = stereo_detail::kEyeDepthFormat;
     cd.firstPersonMaskFormat = GBufferPass::kFirstPersonMaskFormat;  // the first-person layer's mask

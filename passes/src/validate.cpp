@@ -135,8 +135,8 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
              {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32, VK_FORMAT_R32G32B32A32_SFLOAT})) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat is not one of the supported colour formats");
   }
-  if (!oneOf(d.outputFormat,
-             {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM})) {
+  if (!oneOf(d.outputFormat, {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM,
+                              VK_FORMAT_B10G11R11_UFLOAT_PACK32})) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat is not one of the supported output formats");
   }
   if (!oneOf(d.roughnessFormat, {VK_FORMAT_UNDEFINED, VK_FORMAT_R8_UNORM, VK_FORMAT_R16_SFLOAT})) {
@@ -167,6 +167,15 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
     c.fail(Result::UnsupportedFormat, "ContextDesc.colorFormat cannot be sampled with linear filtering on this device");
   if (!(features(d.outputFormat) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.outputFormat cannot be a storage image on this device");
+  // The shaders declare their outputs without a format (one pipeline for every output format):
+  // the format must allow that write (Vulkan 1.3 format features 2).
+  VkFormatProperties3 props3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+  VkFormatProperties2 props2{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &props3};
+  vkGetPhysicalDeviceFormatProperties2(d.physicalDevice, d.outputFormat, &props2);
+  if (!(props3.optimalTilingFeatures & VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT))
+    c.fail(Result::UnsupportedFormat,
+           "ContextDesc.outputFormat cannot be written without a format qualifier on this device "
+           "(VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT)");
   if (d.roughnessFormat != VK_FORMAT_UNDEFINED && !(features(d.roughnessFormat) & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT))
     c.fail(Result::UnsupportedFormat, "ContextDesc.roughnessFormat cannot be sampled on this device");
   if (d.depthOutputFormat != VK_FORMAT_UNDEFINED &&

@@ -14,5 +14,10 @@ add_test(NAME passes_bench.gbuffer
          COMMAND luster-passes-bench --device cpu --size 64x32 --frames 1 --repeats 1 --gbuffer)
 set_tests_properties(passes_bench.gbuffer PROPERTIES LABELS "gpu;bench" ENVIRONMENT "LUSTER_VALIDATION=1"
   PASS_REGULAR_EXPRESSION "gbuffer-lean +[0-9.]+.*\ngbuffer-roughness +[0-9.]+.*\nroughness / lean, paired")
+# --formats: whole frames with RGBA16F and B10G11R11 layers, both renderers on one validated device.
+add_test(NAME passes_bench.formats
+         COMMAND luster-passes-bench --device cpu --size 64x32 --frames 1 --repeats 1 --formats)
+set_tests_properties(passes_bench.formats PROPERTIES LABELS "gpu;bench" ENVIRONMENT "LUSTER_VALIDATION=1"
+  PASS_REGULAR_EXPRESSION "dibr-exact-microdisparity +b10g11r11 +[0-9.]+.*\n.*two-view-render, b10g11r11 +[0-9.]+")
 add_test(NAME passes_bench.bad_option COMMAND luster-passes-bench --frames 0)
 set_tests_properties(passes_bench.bad_option PROPERTIES LABELS "bench" WILL_FAIL TRUE)

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -51,6 +53,7 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   }
   EXPECT_EQ(j["width"], 96);
   EXPECT_EQ(j["height"], 54);
+  EXPECT_EQ(j["output_format"], "rgba16f");  // the default layer format
   // The automatic rig is the default: one rig per walkthrough frame, recorded with its budget.
   ASSERT_TRUE(j.contains("rig"));
   EXPECT_EQ(j["rig"]["mode"], "auto");
@@ -220,4 +223,25 @@ TEST(BenchSmoke, ZeroInteraxialGivesZeroErrorForEveryMode) {
     ++checked;
   }
   EXPECT_GE(checked, 10);
+}
+
+TEST(BenchSmoke, B10G11R11OutputsAreRecordedAndExactAtZeroInteraxial) {
+  // --output-format b10g11r11: every method writes the smaller format (the references too), so at
+  // b = 0 each single-sampled mode still equals its 1-spp reference bit for bit; no alpha, so no
+  // holes are seen.
+  const nlohmann::json j = runBench("b10g11r11", "--interaxial 0 --output-format b10g11r11");
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j["output_format"], "b10g11r11");
+  int checked = 0;
+  for (const auto& m : j["methods"]) {
+    const std::string name = m["name"];
+    if (name.rfind("dibr-", 0) != 0 || name.find("-ss2") != std::string::npos) continue;
+    EXPECT_EQ(double(m["error"]["aliased"]["psnr_db"]), 999.0) << name;
+    EXPECT_EQ(double(m["error"]["hole_percent"]), 0.0) << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
+  const std::string cmd = std::string(LUSTER_BENCH_EXE) + " --output-format rgba8 > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << "an unknown output format must be refused (exit 2)";
 }

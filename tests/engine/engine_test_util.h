@@ -14,6 +14,14 @@
 
 namespace luster::test {
 
+/// Rounding steps of the engine's float formats, relative to the value, one ulp (not half: covers a
+/// conversion that truncates instead of rounding): B10G11R11 per channel (6 mantissa bits for R and
+/// G, 5 for B) and RGBA16F (10 bits); kSmallFloatFloor, the absolute floor below which denormals
+/// round (B10G11R11's denormal ulp 2^-20 ~ 1e-6, half's 2^-24).
+constexpr double kB10G11R11Ulp[3] = {1.0 / 64, 1.0 / 64, 1.0 / 32};
+constexpr double kRgba16fUlp = 1.0 / 2048;
+constexpr double kSmallFloatFloor = 2e-6;
+
 struct GBufferImages {
   engine::FloatImage depth, normal, diffuse, specular;  // RGBA floats; depth in .r, normal decoded xyz
 };

@@ -15,6 +15,7 @@
 //     by the pane's alpha, the pane's radiance goes with the diffuse).
 //   * The two-view-render baseline draws the pane the same way: it equals the reference within the
 //     storage rounding of its opaque part.
+//   * B10G11R11 layers blend the pane as the RGBA16F ones do, within the smaller format's rounding.
 #include "engine_test_util.h"
 
 #include "scene/mesh_utils.h"
@@ -101,9 +102,10 @@ struct Frame {
   std::vector<float> layers[4];
 };
 
-bool render(Device& dev, const Scene& scene, Method method, OutputForm form, Frame& out) {
+bool render(Device& dev, const Scene& scene, Method method, OutputForm form, Frame& out,
+            VkFormat layerFormat = VK_FORMAT_R16G16B16A16_SFLOAT) {
   std::string err;
-  auto r = StereoRenderer::create(dev, scene, kW, kH, err);
+  auto r = StereoRenderer::create(dev, scene, kW, kH, err, 0, layerFormat);
   if (!r) {
     ADD_FAILURE() << err;
     return false;
@@ -249,6 +251,38 @@ TEST_P(Transparency, PerformancePathEdgesMatchTheTwoViewReferenceAndThePostHides
     }
   }
   EXPECT_EQ(outside, 0u);
+  expectNoValidationErrors(*dev);
+}
+
+// B10G11R11 layers (StereoRenderer's layerFormat): the pane is blended over the smaller format's
+// opaque image the same way. The opaque image is rounded once (1 ulp: 2^-6 of red and green, 2^-5
+// of blue), faded by 1 - alpha, and the blend rounded once more: 2 ulp of the result, plus the
+// RGBA16F rounding of the image compared with (2^-11).
+TEST_P(Transparency, B10G11R11LayersBlendThePaneAsRgba16fOnesDo) {
+  auto dev = makeValidatedDevice();
+  ASSERT_TRUE(dev);
+  for (Method method : {Method::Performance, Method::TwoViewRender}) {
+    SCOPED_TRACE(method == Method::Performance ? "performance path" : "two-view-render");
+    Frame wide, small, bare;
+    ASSERT_TRUE(render(*dev, paneScene(GetParam()), method, OutputForm::StereoPair, wide));
+    ASSERT_TRUE(
+        render(*dev, paneScene(GetParam()), method, OutputForm::StereoPair, small, VK_FORMAT_B10G11R11_UFLOAT_PACK32));
+    ASSERT_TRUE(render(*dev, paneScene(Pane::None), method, OutputForm::StereoPair, bare));
+    size_t outside = 0, pane = 0;
+    for (int e = 0; e < 2; ++e) {
+      for (size_t p = 0; p < size_t(kW) * kH; ++p) {
+        pane += diff(wide.layers[e], bare.layers[e], p) > kPaneThreshold ? 1 : 0;
+        for (size_t k = 0; k < 3; ++k) {
+          const double q = small.layers[e][p * 4 + k], h = wide.layers[e][p * 4 + k];
+          outside += std::fabs(q - h) > (2.0 * kB10G11R11Ulp[k] + kRgba16fUlp) * std::max(q, h) + 2.0 * kSmallFloatFloor
+                         ? 1
+                         : 0;
+        }
+      }
+    }
+    EXPECT_GT(pane, 2000u) << "the pane should be drawn (80 px tall, in both eyes)";
+    EXPECT_EQ(outside, 0u);
+  }
   expectNoValidationErrors(*dev);
 }
 

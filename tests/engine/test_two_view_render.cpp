@@ -23,9 +23,6 @@ using namespace luster::test;
 namespace {
 
 constexpr uint32_t kW = 256, kH = 144;
-constexpr double kLayerUlp[3] = {1.0 / 64, 1.0 / 64, 1.0 / 32};  // B10G11R11, relative, per channel
-constexpr double kHalfUlp = 1.0 / 2048;                          // RGBA16F rounding, relative
-constexpr double kFloor = 2e-6;  // B10G11R11 denormal ulp 2^-20 ~ 1e-6, and half's 2^-24
 
 struct Frame {
   std::vector<float> layers[4];  // Layers form: D_L, D_R, S_L, S_R; StereoPair: L, R in [0], [1]
@@ -55,7 +52,7 @@ size_t outsideBound(const Frame& composite, const Frame& layers, int eyeOfCompos
       bool ok = true;
       for (size_t k = 0; k < 3; ++k) {
         const double sum = double(d[p * 4 + k]) + double(s[p * 4 + k]);
-        ok = ok && std::abs(double(c[p * 4 + k]) - sum) <= (kLayerUlp[k] + kHalfUlp) * sum + kFloor;
+        ok = ok && std::abs(double(c[p * 4 + k]) - sum) <= (kB10G11R11Ulp[k] + kRgba16fUlp) * sum + kSmallFloatFloor;
       }
       bad += ok ? 0 : 1;
     }

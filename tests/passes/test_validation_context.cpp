@@ -75,7 +75,8 @@ TEST_F(Validation, DocumentedFormatsCreateAndDispatchCleanly) {
   // Every documented output format must work with the shaders' storage-image declarations (a
   // declared format that differs from the image's is a validation error).
   int exercised = 0;
-  for (VkFormat of : {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM}) {
+  for (VkFormat of : {VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM,
+                      VK_FORMAT_B10G11R11_UFLOAT_PACK32}) {
     ContextDesc cd = baseContext();
     cd.outputFormat = of;
     Context* c = nullptr;

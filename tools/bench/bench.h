@@ -26,6 +26,10 @@ struct Options {
   /// --guard-band PX: StereoSettings::guardBandPx of the performance path and one-view-gbuffer
   /// (0: none). The rig is planned on the band-less centre view, so it is the same with and without.
   uint32_t guardBandPx = 0;
+  /// --output-format: the format of every method's output (StereoRenderer's layerFormat: the
+  /// library's outputs, the two-view-render baseline's colour target). B10G11R11 has no alpha, so
+  /// the holes column reads 0 with it.
+  VkFormat outputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 };
 
 /// One method of the benchmark: a reference or a performance-path setting.
@@ -92,7 +96,8 @@ struct MethodResult {
 struct Report {
   std::string device, scene;
   uint32_t width = 0, height = 0;
-  uint32_t guardBandPx = 0;  ///< Options::guardBandPx (bench.json "guard_band_px")
+  uint32_t guardBandPx = 0;                               ///< Options::guardBandPx (bench.json "guard_band_px")
+  VkFormat outputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  ///< Options::outputFormat ("output_format")
   int frames = 0;
   std::vector<MethodResult> methods;
   /// perfOverTwoView = perfOverTwoViewRender: dibr-exact-microdisparity over two-view-render

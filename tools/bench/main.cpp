@@ -28,6 +28,9 @@ const char* kHelp =
     "  --guard-band PX     render the centre view PX output pixels wider on each side (same focal length) and\n"
     "                      crop the eyes to its middle: the screen-edge disocclusions get real content\n"
     "                      (performance path and one-view-gbuffer; default 0, at most 512)\n"
+    "  --output-format rgba16f|b10g11r11  format of every method's output images, the library's and the\n"
+    "                      two-view-render baseline's (default rgba16f; b10g11r11: 4 bytes per pixel, no alpha,\n"
+    "                      so the holes column reads 0)\n"
     "  --quick             fewer methods (fast, search8, exact; ss2 only for exact)\n";
 
 bool toInt(const char* s, int lo, int hi, int& out) {
@@ -94,6 +97,13 @@ int main(int argc, char** argv) {
       int g = 0;
       if (!toInt(v, 0, int(luster::kMaxGuardBandPx), g)) return fail("--guard-band must be an integer in 0..512");
       o.guardBandPx = uint32_t(g);
+    } else if (a == "--output-format") {
+      if (!std::strcmp(v, "rgba16f"))
+        o.outputFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+      else if (!std::strcmp(v, "b10g11r11"))
+        o.outputFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+      else
+        return fail("--output-format must be rgba16f or b10g11r11, not '" + std::string(v) + "'");
     } else if (a == "--rig") {
       if (!luster::engine::parseRigMode(v, o.rigOptions.mode))
         return fail("--rig must be auto or manual, not '" + std::string(v) + "'");

@@ -39,6 +39,7 @@ struct Variant {
   std::vector<double> total, pass[3], cpu;
   bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
   bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
+  bool r11 = false;        // writes B10G11R11 outputs (a context that declares them): the stores' cost
 };
 
 // A context for the renderer's G-buffer and layer formats (read off its targets), inputs up to
@@ -63,12 +64,14 @@ int main(int argc, char** argv) {
   std::string scenePath, filter, environmentPath;
   uint32_t width = 1280, height = 720;
   int frames = 3, repeats = 3;
-  bool gbufferOnly = false;
+  bool gbufferOnly = false, formats = false;
   DevicePreference pref = DevicePreference::Auto;
   const char* usage =
       "usage: luster-passes-bench [--scene F] [--environment F.hdr|F.exr] [--size WxH] [--frames N] [--repeats N] "
-      "[--only SUBSTR] [--device cpu|gpu] [--gbuffer]\n"
-      "  --gbuffer  time the cyclopean G-buffer instead, with and without its roughness target, in rotation\n";
+      "[--only SUBSTR] [--device cpu|gpu] [--gbuffer] [--formats]\n"
+      "  --gbuffer  time the cyclopean G-buffer instead, with and without its roughness target, in rotation\n"
+      "  --formats  time whole stereo frames instead (two-view-render, one-view-gbuffer, copy-floor, exact\n"
+      "             on-surface, exact + microdisparity), RGBA16F and B10G11R11 layers, all in rotation\n";
   auto fail = [&](const std::string& why) {
     std::fprintf(stderr, "luster-passes-bench: %s\n%s", why.c_str(), usage);
     return 2;
@@ -86,8 +89,8 @@ int main(int argc, char** argv) {
       std::fputs(usage, stdout);
       return 0;
     }
-    if (a == "--gbuffer") {
-      gbufferOnly = true;
+    if (a == "--gbuffer" || a == "--formats") {
+      (a == "--gbuffer" ? gbufferOnly : formats) = true;
       continue;
     }
     if (i + 1 >= argc) return fail(a + " needs a value");
@@ -133,6 +136,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
     return 1;
   }
+  if (formats) return benchFormats(*dev, scene, path, width, height, frames, repeats) ? 0 : 1;
   auto renderer = StereoRenderer::create(*dev, scene, width, height, error);
   if (!renderer) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
@@ -162,6 +166,14 @@ int main(int argc, char** argv) {
       {"exact-microdisparity-depth", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, false, {}, {}},
   };
   vs.back().depth = true;
+  for (const char* name : {"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}) {
+    for (const Variant& v : std::vector<Variant>(vs)) {
+      if (v.name != name) continue;
+      vs.push_back(v);
+      vs.back().name += "-b10g11r11";
+      vs.back().r11 = true;
+    }
+  }
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
@@ -193,6 +205,23 @@ int main(int argc, char** argv) {
     for (Image& im : depthOut) im = createImage(*dev, width, height, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
     dev->submitAndWait([&](VkCommandBuffer cmd) {
       for (Image& im : depthOut)
+        imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
+                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    });
+  }
+  Context* r11Ctx = nullptr;
+  Image r11Out[2];
+  {
+    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
+    cd.outputFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+    if (createContext(cd, &r11Ctx) != Result::Success) {
+      std::fprintf(stderr, "luster-passes-bench: creating the B10G11R11-output context failed\n");
+      return 1;
+    }
+    for (Image& im : r11Out)
+      im = createImage(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, VK_IMAGE_USAGE_STORAGE_BIT);
+    dev->submitAndWait([&](VkCommandBuffer cmd) {
+      for (Image& im : r11Out)
         imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
                      VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     });
@@ -253,7 +282,7 @@ int main(int argc, char** argv) {
         d.specular = {g.specular.view, g.specular.format, g.width, g.height};
         d.supersample = v.ss;
         for (int i = 0; i < 2; ++i) {
-          const Image& l = renderer->layer(i);
+          const Image& l = v.r11 ? r11Out[i] : renderer->layer(i);
           d.outputs[i] = {l.view, l.format, l.width, l.height};
         }
         d.form = OutputForm::StereoPair;
@@ -265,12 +294,12 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
-        Context* ctx = v.depth ? depthCtx : (v.statistics ? renderer->passes() : noStats);
+        Context* ctx = v.r11 ? r11Ctx : v.depth ? depthCtx : (v.statistics ? renderer->passes() : noStats);
         // The depth variant writes its own images; a scene with transparent draws makes the
         // renderer's context declare depth outputs too (then every variant writes them, except the
         // statistics-off one, whose context declares none).
         for (int e = 0; e < 2; ++e) {
-          const Image* z = v.depth ? &depthOut[e] : (v.statistics ? renderer->eyeDepth(e) : nullptr);
+          const Image* z = v.depth ? &depthOut[e] : (v.statistics && !v.r11 ? renderer->eyeDepth(e) : nullptr);
           if (z) d.depthOutputs[e] = {z->view, z->format, z->width, z->height};
         }
         const VariantDesc variant = variantOf(d);
@@ -308,6 +337,8 @@ int main(int argc, char** argv) {
   destroyContext(noStats);
   vkDeviceWaitIdle(dev->device());
   for (Image& im : depthOut) destroyImage(*dev, im);
+  for (Image& im : r11Out) destroyImage(*dev, im);
+  destroyContext(r11Ctx);
   destroyContext(depthCtx);
   destroyImage(*dev, fpMask);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on

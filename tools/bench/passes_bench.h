@@ -23,6 +23,14 @@ double pct(std::vector<double> v, double p);
 bool benchGBuffer(engine::Device& dev, engine::StereoRenderer& renderer, const engine::CameraPath& path, int frames,
                   int repeats);
 
+/// Times whole StereoPair frames (StereoRenderer::record, as luster-bench does: two-view-render,
+/// one-view-gbuffer, copy-floor, exact on-surface and exact + microdisparity) on two renderers of
+/// `scene`, RGBA16F and B10G11R11 layers, all ten in rotation, and prints wall and process CPU
+/// medians and the paired ratios (per round: exact-microdisparity over two-view-render of each
+/// format; each method's B10G11R11 over its RGBA16F). False (message printed) when a frame fails.
+bool benchFormats(engine::Device& dev, const engine::Scene& scene, const engine::CameraPath& path, uint32_t width,
+                  uint32_t height, int frames, int repeats);
+
 /// Fractions of 8x8 tiles of the cyclopean specular layer whose specular is flat to within
 /// `threshold` (linear radiance; per channel max - min): the tile alone, and with its left and
 /// right neighbours. False when the layer cannot be read back.

@@ -46,9 +46,10 @@ std::string statsJson(const std::vector<double>& v) {
 std::string json(const Report& r) {
   std::ostringstream o;
   o << "{\n  \"device\": " << quoted(r.device) << ",\n  \"width\": " << r.width << ",\n  \"height\": " << r.height
-    << ",\n  \"guard_band_px\": " << r.guardBandPx << ",\n  \"frames\": " << r.frames
-    << ",\n  \"scene\": " << quoted(r.scene) << ",\n  \"near_plane\": " << r.nearPlane
-    << ",\n  \"rig_measure_ms\": " << num(r.rigMeasureMs)
+    << ",\n  \"guard_band_px\": " << r.guardBandPx << ",\n  \"output_format\": "
+    << quoted(r.outputFormat == VK_FORMAT_B10G11R11_UFLOAT_PACK32 ? "b10g11r11" : "rgba16f")
+    << ",\n  \"frames\": " << r.frames << ",\n  \"scene\": " << quoted(r.scene)
+    << ",\n  \"near_plane\": " << r.nearPlane << ",\n  \"rig_measure_ms\": " << num(r.rigMeasureMs)
     << ",\n  \"rig\": " << engine::rigJson(r.rig, r.rigFrames, "  ") << ",\n  \"methods\": [\n";
   for (size_t i = 0; i < r.methods.size(); ++i) {
     const MethodResult& m = r.methods[i];

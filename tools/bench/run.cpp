@@ -171,7 +171,7 @@ bool run(const Options& o, Report& report, std::string& error) {
   dopt.preference = o.device;
   auto dev = engine::Device::create(dopt, error);
   if (!dev) return false;
-  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error, o.guardBandPx);
+  auto renderer = engine::StereoRenderer::create(*dev, scene, o.width, o.height, error, o.guardBandPx, o.outputFormat);
   if (!renderer) return false;
 
   report.device = dev->name();
@@ -179,6 +179,7 @@ bool run(const Options& o, Report& report, std::string& error) {
   report.width = o.width;
   report.height = o.height;
   report.guardBandPx = o.guardBandPx;
+  report.outputFormat = o.outputFormat;
   report.frames = o.frames;
   report.methods.clear();
   for (const MethodSpec& s : methodList(o)) report.methods.push_back({s, {}, {}, {}, {}, {}, {}});

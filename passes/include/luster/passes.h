@@ -62,7 +62,10 @@
 //   f_px = m[0][0] * (W + 2 G) / 2 (m[0][0] * W / 2 without a guard band). b (interaxial) and z_c are in VIEW-SPACE
 //   UNITS (the same units as the projection's near plane: metres if the scene is in metres).
 // Outputs. Alpha of every output is 1 - hole fraction (1: covered, 0: disocclusion filled from the
-//   background). The `fast` and `search` modes do not detect holes (alpha 1).
+//   background). The `fast` and `search` modes do not detect holes (alpha 1). B10G11R11_UFLOAT_PACK32
+//   outputs have no alpha (the hole fraction is dropped) and no sign (negative values store as 0);
+//   they round each channel to 6 (red, green) or 5 (blue) mantissa bits, relative steps of 1/64 and
+//   1/32, and take half the stores of RGBA16F (the cheaper choice where the hole mask is not needed).
 // Depth outputs (optional, ContextDesc::depthOutputFormat, DispatchDesc::depthOutputs). One W x H
 //   R32_SFLOAT storage image per eye, whatever the OutputForm (depth formats cannot be storage
 //   images: copy it into a depth attachment or sample it). Each eye sample writes the INPUT depth
@@ -203,7 +206,8 @@ struct VariantDesc {
 ///            XyzSigned: R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R16G16B16A16_SNORM, R8G8B8A8_SNORM;
 ///            XyzUnorm: A2B10G10R10_UNORM_PACK32, R8G8B8A8_UNORM, R16G16B16A16_UNORM
 ///   colour:  R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32, R32G32B32A32_SFLOAT
-///   output:  R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R8G8B8A8_UNORM (storage-image capable)
+///   output:  R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT, R8G8B8A8_UNORM, B10G11R11_UFLOAT_PACK32 (no alpha)
+///            (storage-image capable)
 ///   depth output (optional): R32_SFLOAT (storage-image capable)
 struct ContextDesc {
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
