@@ -4,18 +4,8 @@
 #include "fuzz_common.h"
 #include "layers.h"
 
-namespace {
-
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("camera_json");
-  return d;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = dir().file("camera.json");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("camera_json", "camera.json", data, size);
   luster::convert::LayerCamera cam;
   std::string error;
   const bool ok = luster::convert::loadCameraJson(path, cam, error);

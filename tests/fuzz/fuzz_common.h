@@ -77,6 +77,20 @@ inline void writeFile(const std::string& path, const void* data, size_t size) {
   }
 }
 
+/// This process's temporary folder (each fuzz target is its own binary), made on the first call
+/// as <tmp>/luster-fuzz-<target>-XXXXXX; later calls return it whatever `target` they give.
+inline TempDir& processDir(const char* target) {
+  static TempDir d(target);
+  return d;
+}
+
+/// Writes the fuzz input to the file `name` of processDir(target) and returns its path.
+inline std::string writeInput(const char* target, const char* name, const uint8_t* data, size_t size) {
+  const std::string path = processDir(target).file(name);
+  writeFile(path, data, size);
+  return path;
+}
+
 /// Reads fixed-size values from the fuzz input; past the end it yields zeros.
 class ByteReader {
  public:

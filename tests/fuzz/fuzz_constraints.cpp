@@ -7,18 +7,8 @@
 
 #include <vector>
 
-namespace {
-
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("constraints");
-  return d;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = dir().file("c.json");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("constraints", "c.json", data, size);
   std::vector<luster::Constraint> out;
   std::string error;
   const bool ok = luster::convert::loadConstraints(path, out, error);

@@ -8,20 +8,10 @@
 
 #include "gbuffer/environment.h"
 
-namespace {
-
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("environment");
-  return d;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace luster::engine;
   const bool exr = size >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 && data[3] == 0x01;
-  const std::string path = dir().file(exr ? "sky.exr" : "sky.hdr");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("environment", exr ? "sky.exr" : "sky.hdr", data, size);
   EnvironmentImage env;
   std::string error;
   const bool ok = loadEnvironmentFile(path, env, error);

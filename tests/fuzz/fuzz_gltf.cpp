@@ -11,10 +11,7 @@
 
 namespace {
 
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("gltf");
-  return d;
-}
+luster::fuzz::TempDir& dir() { return luster::fuzz::processDir("gltf"); }
 
 }  // namespace
 
@@ -38,8 +35,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool glb = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
-  const std::string path = dir().file(glb ? "x.glb" : "x.gltf");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("gltf", glb ? "x.glb" : "x.gltf", data, size);
   luster::engine::Scene scene;
   std::string error;
   std::vector<std::string> warnings;

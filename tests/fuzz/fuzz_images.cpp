@@ -5,18 +5,8 @@
 #include "fuzz_common.h"
 #include "inputs.h"
 
-namespace {
-
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("images");
-  return d;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = dir().file("image");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("images", "image", data, size);
   luster::convert::LoadedImage im;
   std::string error;
   const bool ok = luster::convert::readImageFile("fuzz", path, im, error);

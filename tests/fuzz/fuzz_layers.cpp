@@ -8,11 +8,6 @@
 
 namespace {
 
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("layers");
-  return d;
-}
-
 void checkSameSize(const luster::convert::LoadedImage& a, const luster::convert::LoadedImage& b, uint32_t channels) {
   LUSTER_FUZZ_CHECK(b.image.width == a.image.width && b.image.height == a.image.height);
   LUSTER_FUZZ_CHECK(b.image.channels == channels);
@@ -22,8 +17,7 @@ void checkSameSize(const luster::convert::LoadedImage& a, const luster::convert:
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = dir().file("layers.exr");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("layers", "layers.exr", data, size);
   luster::convert::LayerInputs in;
   std::string error;
   const bool ok = luster::convert::readLayersExr(path, in, error);

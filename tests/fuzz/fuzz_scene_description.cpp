@@ -10,10 +10,7 @@
 
 namespace {
 
-luster::fuzz::TempDir& dir() {
-  static luster::fuzz::TempDir d("scene");
-  return d;
-}
+luster::fuzz::TempDir& dir() { return luster::fuzz::processDir("scene"); }
 
 }  // namespace
 
@@ -33,8 +30,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = dir().file("x.json");
-  luster::fuzz::writeFile(path, data, size);
+  const std::string path = luster::fuzz::writeInput("scene", "x.json", data, size);
   luster::engine::Scene scene;
   luster::engine::CameraPath walk;
   std::string error;
