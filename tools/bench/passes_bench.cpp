@@ -136,7 +136,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
     return 1;
   }
-  if (formats) return benchFormats(*dev, scene, path, width, height, frames, repeats) ? 0 : 1;
+  if (formats) {
+    std::printf("luster-passes-bench --formats: %s, device %s, %zu loader warnings\n",
+                scenePath.empty() ? "default" : scenePath.c_str(), dev->name().c_str(), warningCount);
+    return benchFormats(*dev, scene, path, width, height, frames, repeats) ? 0 : 1;
+  }
   auto renderer = StereoRenderer::create(*dev, scene, width, height, error);
   if (!renderer) {
     std::fprintf(stderr, "luster-passes-bench: %s\n", error.c_str());
