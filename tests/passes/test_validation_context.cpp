@@ -81,6 +81,18 @@ TEST_F(Validation, DocumentedFormatsCreateAndDispatchCleanly) {
     cd.outputFormat = of;
     Context* c = nullptr;
     if (!engine::formatSupports(*device_, of, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT)) continue;
+    // The shaders write their outputs without a format qualifier: a format that does not allow it
+    // must be refused by name, not dispatched.
+    VkFormatProperties3 props3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+    VkFormatProperties2 props2{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &props3};
+    vkGetPhysicalDeviceFormatProperties2(device_->physicalDevice(), of, &props2);
+    if (!(props3.optimalTilingFeatures & VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT)) {
+      msgs_.all.clear();
+      EXPECT_EQ(createContext(cd, &c), Result::UnsupportedFormat);
+      ASSERT_FALSE(msgs_.all.empty());
+      EXPECT_NE(msgs_.all.back().find("STORAGE_WRITE_WITHOUT_FORMAT"), std::string::npos) << msgs_.all.back();
+      continue;
+    }
     ++exercised;
     ASSERT_EQ(createContext(cd, &c), Result::Success);
     engine::Image o[2];
