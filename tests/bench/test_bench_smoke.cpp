@@ -190,6 +190,13 @@ TEST(BenchSmoke, ReportIsCompleteAndErrorsAreFinite) {
   EXPECT_TRUE(near(r["perf_over_two_view_microdisparity"], median[exact] / median["two-view-microdisparity"])) << r;
   EXPECT_TRUE(near(r["reproject_over_floor"], passes[exact] / passes["copy-floor"])) << r;
   EXPECT_TRUE(near(r["passes_over_gbuffer"], passes[exact] / median["one-view-gbuffer"])) << r;
+  // Frame by frame: median and spread of exact / two-view-render; one timed frame here, so all three
+  // are that frame's ratio, the quotient of the medians.
+  const auto& paired = r["perf_over_two_view_paired"];
+  ASSERT_TRUE(paired.is_object()) << r;
+  EXPECT_TRUE(near(paired["median"], r["perf_over_two_view"])) << r;
+  EXPECT_LE(double(paired["p10"]), double(paired["median"])) << r;
+  EXPECT_GE(double(paired["p90"]), double(paired["median"])) << r;
   // Luster's exact mode over CryENGINE's post stereo, both against the anti-aliased on-surface
   // reference, over the whole image and over the edge band.
   const auto& gain = r["exact_gain_over_cryengine_db"];

@@ -104,6 +104,10 @@ struct Report {
   /// (frame medians). perfOverTwoViewMicrodisparity: the same over the microdisparity reference,
   /// which runs library dispatches no two-view renderer does (kept only to compare with old runs).
   double perfOverTwoView = 0, perfOverTwoViewRender = 0, perfOverTwoViewMicrodisparity = 0;
+  /// The same ratio frame by frame (both methods render each timed frame in the one rotation):
+  /// median and spread of exact / two-view-render per frame, less moved by the machine's drift over
+  /// the run than the quotient of the two medians (bench.json "perf_over_two_view_paired").
+  Stats perfOverTwoViewPaired;
   double reprojectOverFloor = 0;
   /// Library pass time (timestamps total) of dibr-exact-microdisparity over the frame time of one
   /// cyclopean G-buffer raster (one-view-gbuffer), medians.

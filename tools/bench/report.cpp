@@ -96,6 +96,8 @@ std::string json(const Report& r) {
   o << "  ],\n  \"ratios\": {\"perf_over_two_view\": " << num(r.perfOverTwoView)
     << ", \"perf_over_two_view_render\": " << num(r.perfOverTwoViewRender)
     << ", \"perf_over_two_view_microdisparity\": " << num(r.perfOverTwoViewMicrodisparity)
+    << ", \"perf_over_two_view_paired\": {\"median\": " << num(r.perfOverTwoViewPaired.median)
+    << ", \"p10\": " << num(r.perfOverTwoViewPaired.p10) << ", \"p90\": " << num(r.perfOverTwoViewPaired.p90) << "}"
     << ", \"reproject_over_floor\": " << num(r.reprojectOverFloor)
     << ", \"passes_over_gbuffer\": " << num(r.passesOverGBuffer)
     << ", \"exact_gain_over_cryengine_db\": {\"whole\": " << num(r.exactGainOverCryengineDb)
@@ -231,8 +233,10 @@ std::string markdown(const Report& r) {
   };
   o << "Device: " << r.device << ". Scene: `" << r.scene << "`, " << r.width << "x" << r.height << " per eye, "
     << r.frames << " frames (frame 0 warm-up). perf_over_two_view = " << f(r.perfOverTwoView, 3)
-    << " (dibr-exact-microdisparity over the two-view-render baseline; over two-view-microdisparity: "
-    << f(r.perfOverTwoViewMicrodisparity, 3) << "), reproject_over_floor = " << f(r.reprojectOverFloor, 2)
+    << " (dibr-exact-microdisparity over the two-view-render baseline; frame by frame: median "
+    << f(r.perfOverTwoViewPaired.median, 3) << ", p10-p90 " << f(r.perfOverTwoViewPaired.p10, 3) << "-"
+    << f(r.perfOverTwoViewPaired.p90, 3) << "; over two-view-microdisparity: " << f(r.perfOverTwoViewMicrodisparity, 3)
+    << "), reproject_over_floor = " << f(r.reprojectOverFloor, 2)
     << ", passes_over_gbuffer = " << f(r.passesOverGBuffer, 2)
     << ", exact_gain_over_cryengine_db = " << f(r.exactGainOverCryengineDb, 2) << " dB (edge band "
     << f(r.exactGainOverCryengineEdgeDb, 2) << " dB).\n\n";

@@ -243,6 +243,10 @@ bool run(const Options& o, Report& report, std::string& error) {
   if (exact && twoViewRender) {
     report.perfOverTwoViewRender = stats(exact->frameMs).median / stats(twoViewRender->frameMs).median;
     report.perfOverTwoView = report.perfOverTwoViewRender;
+    std::vector<double> perFrame;
+    for (size_t i = 0; i < exact->frameMs.size() && i < twoViewRender->frameMs.size(); ++i)
+      perFrame.push_back(exact->frameMs[i] / twoViewRender->frameMs[i]);
+    report.perfOverTwoViewPaired = stats(perFrame);
   }
   if (exact && twoViewMicro)
     report.perfOverTwoViewMicrodisparity = stats(exact->frameMs).median / stats(twoViewMicro->frameMs).median;
