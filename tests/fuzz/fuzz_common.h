@@ -86,7 +86,7 @@ inline TempDir& processDir(const char* target) {
 
 /// Writes the fuzz input to the file `name` of processDir(target) and returns its path.
 inline std::string writeInput(const char* target, const char* name, const uint8_t* data, size_t size) {
-  const std::string path = processDir(target).file(name);
+  std::string path = processDir(target).file(name);
   writeFile(path, data, size);
   return path;
 }
