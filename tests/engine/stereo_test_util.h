@@ -1,5 +1,5 @@
 // Shared helper for the engine's StereoRenderer tests: one frame of the default walkthrough
-// (t = 0.14) recorded with the given method and settings, submitted, and its four layers read back.
+// (t = 0.14 unless given) recorded with the given method and settings, submitted, and its four layers read back.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,16 +13,16 @@
 
 namespace luster::test {
 
-/// Records `m` with `s` at walkthrough time 0.14 into `r`'s targets, waits, and reads the four
+/// Records `m` with `s` at walkthrough time `t` into `r`'s targets, waits, and reads the four
 /// images back as StereoRenderer::readLayers does (in the Layers form: diffuse L, diffuse R,
 /// specular L, specular R). A recording error is a test failure.
 inline bool renderWalkthroughLayers(engine::Device& dev, engine::StereoRenderer& r, engine::Method m,
-                                    const engine::StereoSettings& s, std::vector<float> out[4]) {
+                                    const engine::StereoSettings& s, std::vector<float> out[4], float t = 0.14f) {
   const engine::CameraPath path = engine::defaultWalkthrough();
   std::string err;
   bool ok = false;
-  if (dev.submitAndWait(
-          [&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(0.14f).world(), path.yfov, s, err); }) < 0.0 ||
+  if (dev.submitAndWait([&](VkCommandBuffer cmd) { ok = r.record(cmd, m, path.at(t).world(), path.yfov, s, err); }) <
+          0.0 ||
       !ok) {
     ADD_FAILURE() << err;
     return false;

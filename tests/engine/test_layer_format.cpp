@@ -9,9 +9,7 @@
 // implementation). The bound is tight enough to see another frame: the same check against the
 // frame a walkthrough step later fails on most pixels.
 #include "engine_test_util.h"
-
-#include "scene/default_scene.h"
-#include "stereo/stereo_renderer.h"
+#include "stereo_test_util.h"
 
 #include <cmath>
 
@@ -29,22 +27,13 @@ struct Frame {
 
 bool render(Device& dev, StereoRenderer& r, Method method, OutputForm form, SpecularMode specular, float t,
             Frame& out) {
-  const CameraPath path = defaultWalkthrough();
   StereoSettings s;
   s.form = form;
   s.specular = specular;
-  std::string err;
-  bool ok = false;
-  if (dev.submitAndWait(
-          [&](VkCommandBuffer cmd) { ok = r.record(cmd, method, path.at(t).world(), path.yfov, s, err); }) < 0.0 ||
-      !ok) {
-    ADD_FAILURE() << err;
-    return false;
-  }
-  return r.readLayers(out.layers);
+  return renderWalkthroughLayers(dev, r, method, s, out.layers, t);
 }
 
-/// Pixels of layers [0, count) where `small` leaves the rounding bound around `wide`; alphaOne
+/// Pixels of layers [0, count) where `small` leaves the rounding bound around `wide`; alphaNotOne
 /// counts those whose alpha is not 1.
 size_t outsideBound(const Frame& small, const Frame& wide, int count, size_t& alphaNotOne) {
   size_t bad = 0;
