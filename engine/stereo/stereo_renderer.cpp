@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <cstring>
+#include <utility>
 
 namespace luster::engine {
 
@@ -180,19 +181,13 @@ bool StereoRenderer::readLayers(std::vector<float> out[4]) {
   Impl& m = *impl_;
   for (int i = 0; i < 4; ++i) {
     std::vector<uint8_t> bytes;
-    if (!readbackImage(*m.device, m.layers[i], VK_IMAGE_LAYOUT_GENERAL, bytes)) return false;
-    const size_t n = size_t(m.width) * m.height * 4;
-    out[i].resize(n);
-    if (m.layerFormat == VK_FORMAT_B10G11R11_UFLOAT_PACK32) {
-      const uint32_t* p = reinterpret_cast<const uint32_t*>(bytes.data());
-      for (size_t k = 0; k < n / 4; ++k) {
-        unpackB10G11R11(p[k], &out[i][4 * k]);
-        out[i][4 * k + 3] = 1.0f;
-      }
-      continue;
-    }
-    const uint16_t* h = reinterpret_cast<const uint16_t*>(bytes.data());
-    for (size_t k = 0; k < n; ++k) out[i][k] = halfToFloat(h[k]);
+    FloatImage image;
+    std::string error;
+    // decodeToRgba knows both layer formats (B10G11R11's alpha reads 1).
+    if (!readbackImage(*m.device, m.layers[i], VK_IMAGE_LAYOUT_GENERAL, bytes) ||
+        !decodeToRgba(m.layers[i].format, m.width, m.height, bytes, image, error))
+      return false;
+    out[i] = std::move(image.pixels);
   }
   return true;
 }

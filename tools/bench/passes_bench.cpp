@@ -58,6 +58,16 @@ ContextDesc rendererContextDesc(const Device& dev, StereoRenderer& renderer, uin
   return cd;
 }
 
+// A pair of W x H storage images of `format` (one per eye), moved to GENERAL for compute writes.
+void makeStorageImages(Device& dev, uint32_t width, uint32_t height, VkFormat format, Image (&out)[2]) {
+  for (Image& im : out) im = createImage(dev, width, height, format, VK_IMAGE_USAGE_STORAGE_BIT);
+  dev.submitAndWait([&](VkCommandBuffer cmd) {
+    for (Image& im : out)
+      imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
+                   VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,13 +216,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "luster-passes-bench: creating the depth-output context failed\n");
       return 1;
     }
-    for (Image& im : depthOut) im = createImage(*dev, width, height, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT);
-    dev->submitAndWait([&](VkCommandBuffer cmd) {
-      for (Image& im : depthOut)
-        imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
-                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    });
+    makeStorageImages(*dev, width, height, VK_FORMAT_R32_SFLOAT, depthOut);
   }
+  // The B10G11R11-output context: the renderer's formats, 4-byte outputs (the `-b10g11r11` variants).
   Context* r11Ctx = nullptr;
   Image r11Out[2];
   {
@@ -222,13 +228,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "luster-passes-bench: creating the B10G11R11-output context failed\n");
       return 1;
     }
-    for (Image& im : r11Out)
-      im = createImage(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, VK_IMAGE_USAGE_STORAGE_BIT);
-    dev->submitAndWait([&](VkCommandBuffer cmd) {
-      for (Image& im : r11Out)
-        imageBarrier(cmd, im, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE,
-                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    });
+    makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, r11Out);
   }
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
