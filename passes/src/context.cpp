@@ -153,6 +153,10 @@ Result createContext(const ContextDesc& desc, Context** out) {
   if (!c) return Result::OutOfDeviceMemory;
   c->desc = desc;
   c->properties = props;
+  // 0: 8 rows per invocation where a CPU implementation runs 8-lane subgroups, the 8 x 8 tile elsewhere.
+  c->prepareRows = desc.prepareRowsPerInvocation != 0                ? desc.prepareRowsPerInvocation
+                   : props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 8u
+                                                                     : 1u;
   r = createObjects(*c);
   if (r != Result::Success) {
     destroyContext(c);

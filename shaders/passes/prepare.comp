@@ -8,7 +8,7 @@
 
 #include "luster_shared.h"
 
-layout(local_size_x = LUSTER_TILE, local_size_y = LUSTER_TILE) in;
+layout(local_size_x = LUSTER_TILE, local_size_y_id = LUSTER_SPEC_PREPARE_WG_Y) in;
 layout(constant_id = LUSTER_SPEC_NORMAL_ENCODING) const uint LUSTER_NORMAL_ENC = 0;
 layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_WEIGHTS) const uint LUSTER_WEIGHTS = 1;
@@ -36,39 +36,54 @@ layout(set = 0, binding = LUSTER_BIND_PREPARE_FP_TILES, std430) buffer FpTiles {
 
 #include "core/weights.glsl"
 
-void main() {
-  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-  bool inside = p.x < P.inputWidth && p.y < P.inputHeight;
-  float d = 0.0;
-  uint clamped = 0u, nonFinite = 0u;
-  if (inside) {
-    LusterWeights r = LUSTER_WEIGHTS != 0u ? luster_weights(p) : luster_disparity_only(p);
-    uint i = uint(p.y * P.inputWidth + p.x);
-    luster_disp[i] = r.disparity;
-    if (LUSTER_WEIGHTS != 0u) luster_weight[i] = r.w;
-    d = r.disparity;
-    clamped = r.clamped ? 1u : 0u;
-    nonFinite = r.nonFinite ? 1u : 0u;
-    if (LUSTER_DEBUG != 0u) {
-      uint plane = uint(P.inputWidth * P.inputHeight);
-      luster_debug[LUSTER_DEBUG_WC * plane + i] = r.wc;
-      luster_debug[LUSTER_DEBUG_WE * plane + i] = r.we;
-      luster_debug[LUSTER_DEBUG_WA * plane + i] = r.wa;
-      luster_debug[LUSTER_DEBUG_W * plane + i] = r.w;
-      luster_debug[LUSTER_DEBUG_WG * plane + i] = r.wg;
-      luster_debug[LUSTER_DEBUG_WZ * plane + i] = r.wz;
-    }
+// One centre pixel: its disparity (and w) stored, folded into the invocation's tile-bound and
+// statistics accumulators.
+struct LusterTileAcc {
+  float lo, hi;
+  uint clamped, nonFinite;
+  bool firstPerson;
+};
+
+void luster_prepare_pixel(ivec2 p, inout LusterTileAcc acc) {
+  if (p.x >= P.inputWidth || p.y >= P.inputHeight) return;
+  LusterWeights r = LUSTER_WEIGHTS != 0u ? luster_weights(p) : luster_disparity_only(p);
+  uint i = uint(p.y * P.inputWidth + p.x);
+  luster_disp[i] = r.disparity;
+  if (LUSTER_WEIGHTS != 0u) luster_weight[i] = r.w;
+  acc.lo = min(acc.lo, r.disparity);
+  acc.hi = max(acc.hi, r.disparity);
+  acc.clamped += r.clamped ? 1u : 0u;
+  acc.nonFinite += r.nonFinite ? 1u : 0u;
+  acc.firstPerson = acc.firstPerson || luster_is_first_person(r.disparity);
+  if (LUSTER_DEBUG != 0u) {
+    uint plane = uint(P.inputWidth * P.inputHeight);
+    luster_debug[LUSTER_DEBUG_WC * plane + i] = r.wc;
+    luster_debug[LUSTER_DEBUG_WE * plane + i] = r.we;
+    luster_debug[LUSTER_DEBUG_WA * plane + i] = r.wa;
+    luster_debug[LUSTER_DEBUG_W * plane + i] = r.w;
+    luster_debug[LUSTER_DEBUG_WG * plane + i] = r.wg;
+    luster_debug[LUSTER_DEBUG_WZ * plane + i] = r.wz;
   }
-  // One workgroup is one tile: reduce in the subgroup, then one atomic per subgroup. Without the tile
-  // pass (LUSTER_TILE_BOUNDS = 0: b = 0) the bounds, the first-person flags and their atomics are
-  // compiled out (lo > hi skips the stores).
-  float lo = LUSTER_TILE_BOUNDS != 0u ? subgroupMin(inside ? d : 3.0e38) : 1.0;
-  float hi = LUSTER_TILE_BOUNDS != 0u ? subgroupMax(inside ? d : -3.0e38) : 0.0;
+}
+
+void main() {
+  // One workgroup is one 8 x 8 tile, 8 x (8 / rows) invocations, each computing `rows` consecutive
+  // rows of its column (LUSTER_SPEC_PREPARE_WG_Y = 8 / rows, ContextDesc::prepareRowsPerInvocation).
+  // On an 8-lane subgroup with rows = 8 the workgroup is one subgroup: the tile's bounds then take one
+  // reduction and one set of atomics instead of eight.
+  const uint rows = LUSTER_TILE / gl_WorkGroupSize.y;
+  LusterTileAcc acc = LusterTileAcc(3.0e38, -3.0e38, 0u, 0u, false);
+  ivec2 first = ivec2(gl_GlobalInvocationID.x, gl_WorkGroupID.y * LUSTER_TILE + gl_LocalInvocationID.y * rows);
+  for (uint row = 0u; row < rows; ++row) luster_prepare_pixel(first + ivec2(0, row), acc);
+  // Reduce in the subgroup, then one atomic per subgroup. Without the tile pass (LUSTER_TILE_BOUNDS
+  // = 0: b = 0) the bounds, the first-person flags and their atomics are compiled out (lo > hi skips
+  // the stores).
+  float lo = LUSTER_TILE_BOUNDS != 0u ? subgroupMin(acc.lo) : 1.0;
+  float hi = LUSTER_TILE_BOUNDS != 0u ? subgroupMax(acc.hi) : 0.0;
   // Without statistics (LUSTER_STATS = 0) the counts and their atomics are compiled out.
-  uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(clamped) : 0u;
-  uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(nonFinite) : 0u;
-  bool anyFirstPerson =
-      LUSTER_FIRST_PERSON != 0u && LUSTER_TILE_BOUNDS != 0u && subgroupAny(inside && luster_is_first_person(d));
+  uint nClamped = LUSTER_STATS != 0u ? subgroupAdd(acc.clamped) : 0u;
+  uint nNonFinite = LUSTER_STATS != 0u ? subgroupAdd(acc.nonFinite) : 0u;
+  bool anyFirstPerson = LUSTER_FIRST_PERSON != 0u && LUSTER_TILE_BOUNDS != 0u && subgroupAny(acc.firstPerson);
   if (subgroupElect()) {
     uint tilesY = uint(P.inputHeight + int(LUSTER_TILE) - 1) / LUSTER_TILE;
     uint n = luster_minmax_half(uint(P.tilesX), tilesY);

@@ -6,7 +6,7 @@ if(LUSTER_BUILD_ENGINE)
   luster_target_warnings(luster_pass_test_support)
 
   luster_add_test(passes_gpu_tests
-    SOURCES test_gpu_vs_cpu.cpp
+    SOURCES test_gpu_vs_cpu.cpp test_prepare_layout.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
 endif()

@@ -6,6 +6,8 @@
 // inside the timed interval, so the per-pass split is reliable on lavapipe.
 // The *-depth variants run the same dispatch on a second context that declares the per-eye depth
 // outputs (ContextDesc::depthOutputFormat): their ratio to the plain variant is the output's cost.
+// The *-b10g11r11 variants write B10G11R11 outputs, the *-rows1 variants run `prepare` one row per
+// invocation (ContextDesc::prepareRowsPerInvocation = 1, what GPUs get), each on a context of its own.
 #include "passes_bench.h"
 
 #include "scene/scene_description.h"
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,7 @@ struct Variant {
   bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
   bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
   bool r11 = false;        // writes B10G11R11 outputs (a context that declares them): the stores' cost
+  bool rows1 = false;      // prepare one row per invocation (ContextDesc::prepareRowsPerInvocation = 1)
 };
 
 // A context for the renderer's G-buffer and layer formats (read off its targets), inputs up to
@@ -180,14 +184,21 @@ int main(int argc, char** argv) {
       {"exact-microdisparity-depth", DibrMode::Exact, 1, SpecularMode::Microdisparity, 1, -1, false, {}, {}},
   };
   vs.back().depth = true;
-  for (const char* name : {"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}) {
-    for (const Variant& v : std::vector<Variant>(vs)) {
-      if (v.name != name) continue;
-      vs.push_back(v);
-      vs.back().name += "-b10g11r11";
-      vs.back().r11 = true;
+  // Copies of some variants, renamed with a suffix and run on another context (`flag`).
+  auto addCopies = [&vs](std::initializer_list<const char*> names, const char* suffix, bool Variant::*flag) {
+    for (const char* name : names) {
+      for (const Variant& v : std::vector<Variant>(vs)) {
+        if (v.name != name) continue;
+        vs.push_back(v);
+        vs.back().name += suffix;
+        vs.back().*flag = true;
+      }
     }
-  }
+  };
+  addCopies({"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-b10g11r11", &Variant::r11);
+  // The GPUs' prepare layout (8 x 8 invocations of one row each): against the default rows, the
+  // layout's cost on this device.
+  addCopies({"fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-rows1", &Variant::rows1);
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
@@ -229,6 +240,17 @@ int main(int argc, char** argv) {
       return 1;
     }
     makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, r11Out);
+  }
+  // The one-row prepare layout's context: the renderer's formats and depth outputs.
+  Context* rows1Ctx = nullptr;
+  {
+    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
+    cd.prepareRowsPerInvocation = 1;
+    if (renderer->eyeDepth(0)) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+    if (createContext(cd, &rows1Ctx) != Result::Success) {
+      std::fprintf(stderr, "luster-passes-bench: creating the one-row prepare context failed\n");
+      return 1;
+    }
   }
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -298,7 +320,10 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
-        Context* ctx = v.r11 ? r11Ctx : v.depth ? depthCtx : (v.statistics ? renderer->passes() : noStats);
+        Context* ctx = v.r11     ? r11Ctx
+                       : v.rows1 ? rows1Ctx
+                       : v.depth ? depthCtx
+                                 : (v.statistics ? renderer->passes() : noStats);
         // The depth variant writes its own images; a scene with transparent draws makes the
         // renderer's context declare depth outputs too (then every variant writes them, except the
         // statistics-off one, whose context declares none).
@@ -343,6 +368,7 @@ int main(int argc, char** argv) {
   for (Image& im : depthOut) destroyImage(*dev, im);
   for (Image& im : r11Out) destroyImage(*dev, im);
   destroyContext(r11Ctx);
+  destroyContext(rows1Ctx);
   destroyContext(depthCtx);
   destroyImage(*dev, fpMask);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on

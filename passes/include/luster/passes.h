@@ -113,9 +113,10 @@
 
 /// Library version (semantic versioning: the major changes when this header breaks source compatibility;
 /// the minor when it gains API, e.g. 0.3: per-eye depth outputs, the first-person layer, optional
-/// statistics; 0.4: the guard band). CMakeLists.txt reads these three lines as the package version.
+/// statistics; 0.4: the guard band; 0.5: ContextDesc::prepareRowsPerInvocation). CMakeLists.txt
+/// reads these three lines as the package version.
 #define LUSTER_VERSION_MAJOR 0
-#define LUSTER_VERSION_MINOR 4
+#define LUSTER_VERSION_MINOR 5
 #define LUSTER_VERSION_PATCH 0
 
 namespace luster {
@@ -243,6 +244,13 @@ struct ContextDesc {
   /// false: the pipelines are made without them, and readStatistics returns InvalidArgument (with a
   /// message) and zeroed counters: none are available.
   bool statistics = true;
+  /// Rows of its 8 x 8 tile that one `prepare` invocation computes: 1, 2, 4 or 8 (workgroups of
+  /// 8 x 8/rows invocations), or 0 (the default): the library chooses, 8 on CPU implementations
+  /// (VK_PHYSICAL_DEVICE_TYPE_CPU, e.g. lavapipe) and 1 elsewhere. With 8 rows on an 8-lane subgroup
+  /// the workgroup is one subgroup, so a tile's disparity bounds and counts take one subgroup
+  /// reduction and one set of atomics instead of eight (measured on lavapipe: docs/passes.md); GPUs
+  /// keep 8 x 8 workgroups. Every choice gives the same outputs, maps and statistics.
+  uint32_t prepareRowsPerInvocation = 0;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
   const VkAllocationCallbacks* allocator = nullptr;
