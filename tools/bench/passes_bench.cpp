@@ -42,7 +42,7 @@ struct Variant {
   std::vector<double> total, pass[3], cpu;
   bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
   bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
-  bool r11 = false;        // writes B10G11R11 outputs (a context that declares them): the stores' cost
+  bool b10g11r11 = false;  // writes B10G11R11 outputs (a context that declares them): the stores' cost
   bool rows1 = false;      // prepare one row per invocation (ContextDesc::prepareRowsPerInvocation = 1)
 };
 
@@ -195,7 +195,8 @@ int main(int argc, char** argv) {
       }
     }
   };
-  addCopies({"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-b10g11r11", &Variant::r11);
+  addCopies({"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-b10g11r11",
+            &Variant::b10g11r11);
   // The GPUs' prepare layout (8 x 8 invocations of one row each): against the default rows, the
   // layout's cost on this device.
   addCopies({"fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-rows1", &Variant::rows1);
@@ -230,16 +231,16 @@ int main(int argc, char** argv) {
     makeStorageImages(*dev, width, height, VK_FORMAT_R32_SFLOAT, depthOut);
   }
   // The B10G11R11-output context: the renderer's formats, 4-byte outputs (the `-b10g11r11` variants).
-  Context* r11Ctx = nullptr;
-  Image r11Out[2];
+  Context* b10g11r11Ctx = nullptr;
+  Image b10g11r11Out[2];
   {
     ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
     cd.outputFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
-    if (createContext(cd, &r11Ctx) != Result::Success) {
+    if (createContext(cd, &b10g11r11Ctx) != Result::Success) {
       std::fprintf(stderr, "luster-passes-bench: creating the B10G11R11-output context failed\n");
       return 1;
     }
-    makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, r11Out);
+    makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, b10g11r11Out);
   }
   // The one-row prepare layout's context: the renderer's formats and depth outputs.
   Context* rows1Ctx = nullptr;
@@ -308,7 +309,7 @@ int main(int argc, char** argv) {
         d.specular = {g.specular.view, g.specular.format, g.width, g.height};
         d.supersample = v.ss;
         for (int i = 0; i < 2; ++i) {
-          const Image& l = v.r11 ? r11Out[i] : renderer->layer(i);
+          const Image& l = v.b10g11r11 ? b10g11r11Out[i] : renderer->layer(i);
           d.outputs[i] = {l.view, l.format, l.width, l.height};
         }
         d.form = OutputForm::StereoPair;
@@ -320,15 +321,15 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
-        Context* ctx = v.r11     ? r11Ctx
-                       : v.rows1 ? rows1Ctx
-                       : v.depth ? depthCtx
-                                 : (v.statistics ? renderer->passes() : noStats);
+        Context* ctx = v.b10g11r11 ? b10g11r11Ctx
+                       : v.rows1   ? rows1Ctx
+                       : v.depth   ? depthCtx
+                                   : (v.statistics ? renderer->passes() : noStats);
         // The depth variant writes its own images; a scene with transparent draws makes the
         // renderer's context declare depth outputs too (then every variant writes them, except the
         // statistics-off one, whose context declares none).
         for (int e = 0; e < 2; ++e) {
-          const Image* z = v.depth ? &depthOut[e] : (v.statistics && !v.r11 ? renderer->eyeDepth(e) : nullptr);
+          const Image* z = v.depth ? &depthOut[e] : (v.statistics && !v.b10g11r11 ? renderer->eyeDepth(e) : nullptr);
           if (z) d.depthOutputs[e] = {z->view, z->format, z->width, z->height};
         }
         const VariantDesc variant = variantOf(d);
@@ -366,8 +367,8 @@ int main(int argc, char** argv) {
   destroyContext(noStats);
   vkDeviceWaitIdle(dev->device());
   for (Image& im : depthOut) destroyImage(*dev, im);
-  for (Image& im : r11Out) destroyImage(*dev, im);
-  destroyContext(r11Ctx);
+  for (Image& im : b10g11r11Out) destroyImage(*dev, im);
+  destroyContext(b10g11r11Ctx);
   destroyContext(rows1Ctx);
   destroyContext(depthCtx);
   destroyImage(*dev, fpMask);
