@@ -111,6 +111,20 @@ Result createObjects(Context& c) {
   return createPipelines(c);
 }
 
+// ContextDesc::prepareRowsPerInvocation = 0: on a CPU implementation as many rows as make the
+// 8 x (8 / rows) workgroup one subgroup (8 on lavapipe's 8-lane subgroups, 4 on 16-lane ones), so
+// that a tile takes one subgroup reduction and one set of atomics; 1 (the 8 x 8 tile) on GPUs.
+uint32_t defaultPrepareRows(const ContextDesc& d) {
+  VkPhysicalDeviceVulkan11Properties p11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  p2.pNext = &p11;
+  vkGetPhysicalDeviceProperties2(d.physicalDevice, &p2);
+  if (p2.properties.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return 1;
+  uint32_t rows = 8;  // 64 / subgroupSize, a power of two in 1..8
+  while (rows > 1 && rows * p11.subgroupSize > shader::LUSTER_TILE * shader::LUSTER_TILE) rows /= 2;
+  return rows;
+}
+
 }  // namespace
 
 uint32_t version() { return LUSTER_VERSION_MAJOR * 10000u + LUSTER_VERSION_MINOR * 100u + LUSTER_VERSION_PATCH; }
@@ -153,10 +167,7 @@ Result createContext(const ContextDesc& desc, Context** out) {
   if (!c) return Result::OutOfDeviceMemory;
   c->desc = desc;
   c->properties = props;
-  // 0: 8 rows per invocation where a CPU implementation runs 8-lane subgroups, the 8 x 8 tile elsewhere.
-  c->prepareRows = desc.prepareRowsPerInvocation != 0                ? desc.prepareRowsPerInvocation
-                   : props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 8u
-                                                                     : 1u;
+  c->prepareRows = desc.prepareRowsPerInvocation != 0 ? desc.prepareRowsPerInvocation : defaultPrepareRows(c->desc);
   r = createObjects(*c);
   if (r != Result::Success) {
     destroyContext(c);

@@ -245,11 +245,12 @@ struct ContextDesc {
   /// message) and zeroed counters: none are available.
   bool statistics = true;
   /// Rows of its 8 x 8 tile that one `prepare` invocation computes: 1, 2, 4 or 8 (workgroups of
-  /// 8 x 8/rows invocations), or 0 (the default): the library chooses, 8 on CPU implementations
-  /// (VK_PHYSICAL_DEVICE_TYPE_CPU, e.g. lavapipe) and 1 elsewhere. With 8 rows on an 8-lane subgroup
-  /// the workgroup is one subgroup, so a tile's disparity bounds and counts take one subgroup
-  /// reduction and one set of atomics instead of eight (measured on lavapipe: docs/passes.md); GPUs
-  /// keep 8 x 8 workgroups. Every choice gives the same outputs, maps and statistics.
+  /// 8 x 8/rows invocations), or 0 (the default): the library chooses. On CPU implementations
+  /// (VK_PHYSICAL_DEVICE_TYPE_CPU) it takes 64 / subgroupSize rows, at most 8 (8 on lavapipe's 8-lane
+  /// subgroups): the workgroup is then one subgroup, so a tile's disparity bounds and counts take
+  /// one subgroup reduction and one set of atomics instead of eight (measured on lavapipe:
+  /// docs/passes.md). Elsewhere 1: GPUs keep 8 x 8 workgroups. Every choice gives the same outputs,
+  /// maps and statistics.
   uint32_t prepareRowsPerInvocation = 0;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
