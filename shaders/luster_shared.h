@@ -70,8 +70,8 @@ LUSTER_CONST uint LUSTER_SPEC_STATS = 13;           // prepare, reproject: 1 cou
 // prepare: 1 reduces the per-tile disparity bounds (and first-person flags) the tile pass reads; 0 for
 // b = 0 (identity) frames, which run no tile pass.
 LUSTER_CONST uint LUSTER_SPEC_TILE_BOUNDS = 14;
-// prepare: its workgroup height, 8 / ContextDesc::prepareRowsPerInvocation (1, 2, 4 or 8); each
-// invocation computes LUSTER_TILE / height consecutive rows of its tile column.
+// prepare: its workgroup height, 8 / ContextDesc::preparePixelsPerInvocation (1, 2, 4 or 8); each
+// invocation computes LUSTER_TILE / height consecutive pixels of one tile row.
 LUSTER_CONST uint LUSTER_SPEC_PREPARE_WG_Y = 15;
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;

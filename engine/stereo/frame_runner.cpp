@@ -38,7 +38,7 @@ void FrameRunner::onMessage(Result, const char* message, void* user) {
 
 std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
                                                  float maxDisparityPx, std::string& error, bool depthOutputs,
-                                                 uint32_t prepareRowsPerInvocation) {
+                                                 uint32_t preparePixelsPerInvocation) {
   std::unique_ptr<FrameRunner> r(new FrameRunner(device));
   r->depthOutputs_ = depthOutputs;
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
@@ -46,7 +46,7 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   cd.roughnessFormat = VK_FORMAT_R8_UNORM;        // frames with a roughness plane upload it as R8 (k / 255 is exact)
   cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // frames with a first-person mask upload it as R8
   if (depthOutputs) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
-  cd.prepareRowsPerInvocation = prepareRowsPerInvocation;
+  cd.preparePixelsPerInvocation = preparePixelsPerInvocation;
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);

@@ -47,11 +47,11 @@ class FrameRunner {
  public:
   /// Creates a pass context for inputs up to maxWidth x maxHeight. nullptr + error on failure.
   /// `depthOutputs`: the context declares R32_SFLOAT per-eye depth outputs and every run reads
-  /// them back (GpuFrameResult::depthLeft / depthRight). `prepareRowsPerInvocation`: the context's
-  /// ContextDesc::prepareRowsPerInvocation (0: the library's choice for the device).
+  /// them back (GpuFrameResult::depthLeft / depthRight). `preparePixelsPerInvocation`: the context's
+  /// ContextDesc::preparePixelsPerInvocation (0: the library's choice for the device).
   static std::unique_ptr<FrameRunner> create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
                                              float maxDisparityPx, std::string& error, bool depthOutputs = false,
-                                             uint32_t prepareRowsPerInvocation = 0);
+                                             uint32_t preparePixelsPerInvocation = 0);
   ~FrameRunner();
 
   /// Uploads `frame`, records one dispatch with `settings` and the given form and encoding, reads

@@ -111,19 +111,20 @@ Result createObjects(Context& c) {
   return createPipelines(c);
 }
 
-// ContextDesc::prepareRowsPerInvocation = 0: on a CPU implementation as many rows as make the
-// 8 x (8 / rows) workgroup one subgroup (8 on lavapipe's 8-lane subgroups, 4 on 16-lane ones), so
-// that a tile takes one subgroup reduction and one set of atomics; 1 (the 8 x 8 tile) on GPUs.
+// ContextDesc::preparePixelsPerInvocation = 0: on a CPU implementation as many pixels as make the
+// 8 x (8 / run) workgroup one subgroup (8 on lavapipe's 8-lane subgroups, 4 on 16-lane ones), so
+// that a tile takes one subgroup reduction and one set of atomics and each pixel one normal fetch;
+// 1 (the 8 x 8 tile) on GPUs.
 // `props` are the device's, already read by createContext; only a CPU device asks for its subgroup size.
-uint32_t defaultPrepareRows(VkPhysicalDevice device, const VkPhysicalDeviceProperties& props) {
+uint32_t defaultPrepareRun(VkPhysicalDevice device, const VkPhysicalDeviceProperties& props) {
   if (props.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return 1;
   VkPhysicalDeviceVulkan11Properties p11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
   VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
   p2.pNext = &p11;
   vkGetPhysicalDeviceProperties2(device, &p2);
-  uint32_t rows = 8;  // 64 / subgroupSize, a power of two in 1..8
-  while (rows > 1 && rows * p11.subgroupSize > shader::LUSTER_TILE * shader::LUSTER_TILE) rows /= 2;
-  return rows;
+  uint32_t run = 8;  // 64 / subgroupSize, a power of two in 1..8
+  while (run > 1 && run * p11.subgroupSize > shader::LUSTER_TILE * shader::LUSTER_TILE) run /= 2;
+  return run;
 }
 
 }  // namespace
@@ -168,8 +169,8 @@ Result createContext(const ContextDesc& desc, Context** out) {
   if (!c) return Result::OutOfDeviceMemory;
   c->desc = desc;
   c->properties = props;
-  c->prepareRows = desc.prepareRowsPerInvocation != 0 ? desc.prepareRowsPerInvocation
-                                                      : defaultPrepareRows(desc.physicalDevice, props);
+  c->prepareRun = desc.preparePixelsPerInvocation != 0 ? desc.preparePixelsPerInvocation
+                                                       : defaultPrepareRun(desc.physicalDevice, props);
   r = createObjects(*c);
   if (r != Result::Success) {
     destroyContext(c);

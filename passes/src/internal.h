@@ -31,7 +31,7 @@ struct Range {
 struct Context {
   ContextDesc desc{};
   VkPhysicalDeviceProperties properties{};
-  uint32_t prepareRows = 1;  // ContextDesc::prepareRowsPerInvocation; 0 resolved by device type and subgroup size
+  uint32_t prepareRun = 1;  // ContextDesc::preparePixelsPerInvocation; 0 resolved by device type and subgroup size
   PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
   VkSampler nearest = VK_NULL_HANDLE, linear = VK_NULL_HANDLE;

@@ -184,7 +184,7 @@ Result createPipelines(Context& c) {
                                    {LUSTER_SPEC_FIRST_PERSON, fp},
                                    {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u},
                                    {LUSTER_SPEC_TILE_BOUNDS, bounds},
-                                   {LUSTER_SPEC_PREPARE_WG_Y, LUSTER_TILE / c.prepareRows}});
+                                   {LUSTER_SPEC_PREPARE_WG_Y, LUSTER_TILE / c.prepareRun}});
               if (!pipe) return Result::VulkanError;
             }
           }

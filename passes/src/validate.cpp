@@ -99,8 +99,9 @@ Result validateContextDesc(const ContextDesc& d, std::string& error) {
   c.require(finite(d.maxDisparityPx) && d.maxDisparityPx >= 1.0f && d.maxDisparityPx <= 512.0f,
             "ContextDesc.maxDisparityPx must be finite and in [1, 512]");
   c.require(d.maxFramesInFlight >= 1 && d.maxFramesInFlight <= 16, "ContextDesc.maxFramesInFlight must be in 1..16");
-  c.require(d.prepareRowsPerInvocation <= 8 && (d.prepareRowsPerInvocation & (d.prepareRowsPerInvocation - 1)) == 0,
-            "ContextDesc.prepareRowsPerInvocation must be 0 (the library chooses), 1, 2, 4 or 8");
+  c.require(
+      d.preparePixelsPerInvocation <= 8 && (d.preparePixelsPerInvocation & (d.preparePixelsPerInvocation - 1)) == 0,
+      "ContextDesc.preparePixelsPerInvocation must be 0 (the library chooses), 1, 2, 4 or 8");
   c.require(d.variantCount <= 256, "ContextDesc.variantCount must be <= 256");
   c.require(d.variantCount == 0 || d.variants != nullptr, "ContextDesc.variants is null but variantCount > 0");
   if (c.result != Result::Success) return c.result;

@@ -44,9 +44,8 @@ struct LusterTileAcc {
   bool firstPerson;
 };
 
-void luster_prepare_pixel(ivec2 p, inout LusterTileAcc acc) {
+void luster_prepare_pixel(ivec2 p, LusterWeights r, inout LusterTileAcc acc) {
   if (p.x >= P.inputWidth || p.y >= P.inputHeight) return;
-  LusterWeights r = LUSTER_WEIGHTS != 0u ? luster_weights(p) : luster_disparity_only(p);
   uint i = uint(p.y * P.inputWidth + p.x);
   luster_disp[i] = r.disparity;
   if (LUSTER_WEIGHTS != 0u) luster_weight[i] = r.w;
@@ -67,14 +66,29 @@ void luster_prepare_pixel(ivec2 p, inout LusterTileAcc acc) {
 }
 
 void main() {
-  // One workgroup is one 8 x 8 tile, 8 x (8 / rows) invocations, each computing `rows` consecutive
-  // rows of its column (LUSTER_SPEC_PREPARE_WG_Y = 8 / rows, ContextDesc::prepareRowsPerInvocation).
-  // On an 8-lane subgroup with rows = 8 the workgroup is one subgroup: the tile's bounds then take one
-  // reduction and one set of atomics instead of eight.
-  const uint rows = LUSTER_TILE / gl_WorkGroupSize.y;
+  // One workgroup is one 8 x 8 tile, 8 x (8 / run) invocations, each computing `run` consecutive
+  // pixels of one tile row (LUSTER_SPEC_PREPARE_WG_Y = 8 / run, ContextDesc::preparePixelsPerInvocation),
+  // carrying the taps a pixel shares with its right neighbour. With run > 1 the invocation's x picks
+  // the row: llvmpipe fills its SIMD lanes along the workgroup's x, so its 8 lanes walk 8 rows side by
+  // side, and on its 8-lane subgroups with run = 8 the workgroup is one subgroup (the tile's bounds
+  // take one reduction and one set of atomics). With run = 1 (GPUs) x and y are the pixel's own.
+  const uint run = LUSTER_TILE / gl_WorkGroupSize.y;
   LusterTileAcc acc = LusterTileAcc(3.0e38, -3.0e38, 0u, 0u, false);
-  ivec2 first = ivec2(gl_GlobalInvocationID.x, gl_WorkGroupID.y * LUSTER_TILE + gl_LocalInvocationID.y * rows);
-  for (uint row = 0u; row < rows; ++row) luster_prepare_pixel(first + ivec2(0, row), acc);
+  uvec2 tile = gl_WorkGroupID.xy * LUSTER_TILE;
+  uvec2 local = gl_LocalInvocationID.xy;
+  ivec2 first = ivec2(run == 1u ? tile + local : tile + uvec2(local.y * run, local.x));
+  if (LUSTER_WEIGHTS != 0u) {
+    LusterRowTaps taps = luster_row_taps(first);
+    for (uint k = 0u; k < run; ++k) {
+      ivec2 p = first + ivec2(k, 0);
+      luster_prepare_pixel(p, luster_weights(p, taps), acc);
+    }
+  } else {
+    for (uint k = 0u; k < run; ++k) {
+      ivec2 p = first + ivec2(k, 0);
+      luster_prepare_pixel(p, luster_disparity_only(p), acc);
+    }
+  }
   // Reduce in the subgroup, then one atomic per subgroup. Without the tile pass (LUSTER_TILE_BOUNDS
   // = 0: b = 0) the bounds, the first-person flags and their atomics are compiled out (lo > hi skips
   // the stores).

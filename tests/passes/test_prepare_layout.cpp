@@ -1,11 +1,12 @@
-// ContextDesc::prepareRowsPerInvocation: `prepare` computes 1, 2, 4 or 8 rows of its 8 x 8 tile per
-// invocation (workgroups of 8 x 8/rows). The layout changes only how a tile's disparity bounds, its
-// first-person flag and the counters are reduced (min, max, sums and "any" are order-free), so every
-// layout must give the same frame bit for bit: outputs, debug maps (weights, warp maps, sources,
-// holes) and statistics. A wrong bound would change the exact mode's source choice, so the frames
-// have depth edges inside tiles, an input size that is not a multiple of 8 (partial tiles) and, in
-// one case, the first-person layer (its per-tile flag). Each layout also meets the GPU = CPU bars
-// of test_gpu_vs_cpu.cpp against the CPU reference. Values outside 0, 1, 2, 4, 8 are refused.
+// ContextDesc::preparePixelsPerInvocation: `prepare` computes runs of 1, 2, 4 or 8 pixels of one row
+// of its 8 x 8 tile per invocation (workgroups of 8 x 8/run), carrying the taps a pixel shares with
+// its right neighbour. The layout changes only which invocation fetches a tap (a carried one is the
+// same texel) and how a tile's disparity bounds, its first-person flag and the counters are reduced
+// (min, max, sums and "any" are order-free), so every layout must give the same frame bit for bit: outputs, debug maps
+// (weights, warp maps, sources, holes) and statistics. A wrong bound would change the exact mode's source choice, so
+// the frames have depth edges inside tiles, an input size that is not a multiple of 8 (partial tiles) and, in one case,
+// the first-person layer (its per-tile flag). Each layout also meets the GPU = CPU bars of test_gpu_vs_cpu.cpp against
+// the CPU reference. Values outside 0, 1, 2, 4, 8 are refused.
 #include "gpu_fixture.h"
 #include "synthetic.h"
 
@@ -30,7 +31,7 @@ bool sameBits(const std::vector<cpu::Vec4>& a, const std::vector<cpu::Vec4>& b) 
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(cpu::Vec4)) == 0;
 }
 
-TEST_P(PrepareLayout, EveryRowCountGivesTheSameFrame) {
+TEST_P(PrepareLayout, EveryRunLengthGivesTheSameFrame) {
   const LayoutCase c = GetParam();
   // 101 x 69 output pixels: neither side a multiple of the 8-px tile.
   const uint32_t W = 101 * c.supersample, H = 69 * c.supersample;
@@ -58,26 +59,26 @@ TEST_P(PrepareLayout, EveryRowCountGivesTheSameFrame) {
   struct Run {
     engine::GpuFrameResult withMaps, plain;
   };
-  std::vector<Run> runs;
-  for (uint32_t rows : {1u, 2u, 4u, 8u}) {
+  std::vector<Run> frames;  // one per run length
+  for (uint32_t run : {1u, 2u, 4u, 8u}) {
     std::string error;
-    auto runner = engine::FrameRunner::create(*device_, 512, 512, 128.0f, error, false, rows);
+    auto runner = engine::FrameRunner::create(*device_, 512, 512, 128.0f, error, false, run);
     ASSERT_TRUE(runner) << error;
     Run r;
     ASSERT_EQ(runner->run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, r.withMaps, error),
               Result::Success)
-        << "rows " << rows << ": " << error;
+        << "run " << run << ": " << error;
     // Without debug maps: the pipelines a frame runs in production.
     ASSERT_EQ(runner->run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, false, r.plain, error),
               Result::Success)
-        << "rows " << rows << ": " << error;
+        << "run " << run << ": " << error;
     expectLayersMatchCpu(r.withMaps, ref);
-    EXPECT_EQ(r.withMaps.statistics.clampedDisparity, maps.clamped) << "rows " << rows;
-    EXPECT_EQ(r.withMaps.statistics.nonFinite, maps.nonFinite) << "rows " << rows;
-    runs.push_back(std::move(r));
+    EXPECT_EQ(r.withMaps.statistics.clampedDisparity, maps.clamped) << "run " << run;
+    EXPECT_EQ(r.withMaps.statistics.nonFinite, maps.nonFinite) << "run " << run;
+    frames.push_back(std::move(r));
   }
   if (c.mode == DibrMode::Exact) {  // (fast does not detect holes)
-    ASSERT_GT(runs[0].withMaps.statistics.holesLeft + runs[0].withMaps.statistics.holesRight, 0u)
+    ASSERT_GT(frames[0].withMaps.statistics.holesLeft + frames[0].withMaps.statistics.holesRight, 0u)
         << "the frame must have disocclusions, or the tile ranges are not exercised";
   }
   auto expectSame = [](const engine::GpuFrameResult& a, const engine::GpuFrameResult& b, const std::string& what) {
@@ -93,11 +94,11 @@ TEST_P(PrepareLayout, EveryRowCountGivesTheSameFrame) {
     EXPECT_TRUE(a.debug.empty() || std::memcmp(a.debug.data(), b.debug.data(), a.debug.size() * sizeof(float)) == 0)
         << what << ": debug maps";
   };
-  const uint32_t rowCounts[4] = {1, 2, 4, 8};
-  for (size_t k = 1; k < runs.size(); ++k) {
-    const std::string what = "rows " + std::to_string(rowCounts[k]) + " against rows 1";
-    expectSame(runs[k].withMaps, runs[0].withMaps, what + ", debug maps on");
-    expectSame(runs[k].plain, runs[0].plain, what + ", debug maps off");
+  const uint32_t runLengths[4] = {1, 2, 4, 8};
+  for (size_t k = 1; k < frames.size(); ++k) {
+    const std::string what = "run " + std::to_string(runLengths[k]) + " against run 1";
+    expectSame(frames[k].withMaps, frames[0].withMaps, what + ", debug maps on");
+    expectSame(frames[k].plain, frames[0].plain, what + ", debug maps off");
   }
 }
 
@@ -109,24 +110,24 @@ INSTANTIATE_TEST_SUITE_P(
                       LayoutCase{"exact_micro_first_person", DibrMode::Exact, SpecularMode::Microdisparity, 1, true}),
     [](const ::testing::TestParamInfo<LayoutCase>& i) { return std::string(i.param.name); });
 
-class PrepareRowsValidation : public GpuTest {};
+class PrepareRunValidation : public GpuTest {};
 
-TEST_F(PrepareRowsValidation, RefusesRowCountsThatDoNotDivideTheTile) {
+TEST_F(PrepareRunValidation, RefusesRunLengthsThatDoNotDivideTheTile) {
   struct Messages {
     std::string last;
     static void callback(Result, const char* message, void* user) {
       static_cast<Messages*>(user)->last = message ? message : "";
     }
   } msgs;
-  for (uint32_t rows : {3u, 5u, 6u, 16u, 0xFFFFFFFFu}) {
+  for (uint32_t run : {3u, 5u, 6u, 16u, 0xFFFFFFFFu}) {
     ContextDesc cd = engine::exactFloatContextDesc(*device_, 64, 64);
-    cd.prepareRowsPerInvocation = rows;
+    cd.preparePixelsPerInvocation = run;
     cd.onMessage = &Messages::callback;
     cd.messageUser = &msgs;
     Context* ctx = nullptr;
-    EXPECT_EQ(createContext(cd, &ctx), Result::InvalidArgument) << "rows " << rows;
+    EXPECT_EQ(createContext(cd, &ctx), Result::InvalidArgument) << "run " << run;
     EXPECT_EQ(ctx, nullptr);
-    EXPECT_NE(msgs.last.find("ContextDesc.prepareRowsPerInvocation"), std::string::npos) << msgs.last;
+    EXPECT_NE(msgs.last.find("ContextDesc.preparePixelsPerInvocation"), std::string::npos) << msgs.last;
   }
 }
 

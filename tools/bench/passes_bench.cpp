@@ -6,8 +6,8 @@
 // inside the timed interval, so the per-pass split is reliable on lavapipe.
 // The *-depth variants run the same dispatch on a second context that declares the per-eye depth
 // outputs (ContextDesc::depthOutputFormat): their ratio to the plain variant is the output's cost.
-// The *-b10g11r11 variants write B10G11R11 outputs, the *-rows1 variants run `prepare` one row per
-// invocation (ContextDesc::prepareRowsPerInvocation = 1, what GPUs get), each on a context of its own.
+// The *-b10g11r11 variants write B10G11R11 outputs, the *-px1 variants run `prepare` one pixel per
+// invocation (ContextDesc::preparePixelsPerInvocation = 1, what GPUs get), each on a context of its own.
 #include "passes_bench.h"
 
 #include "scene/scene_description.h"
@@ -43,7 +43,7 @@ struct Variant {
   bool statistics = true;  // false: on a second context made with ContextDesc::statistics = false
   bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
   bool b10g11r11 = false;  // writes B10G11R11 outputs (a context that declares them): the stores' cost
-  bool rows1 = false;      // prepare one row per invocation (ContextDesc::prepareRowsPerInvocation = 1)
+  bool px1 = false;        // prepare one pixel per invocation (ContextDesc::preparePixelsPerInvocation = 1)
 };
 
 // A context for the renderer's G-buffer and layer formats (read off its targets), inputs up to
@@ -60,6 +60,23 @@ ContextDesc rendererContextDesc(const Device& dev, StereoRenderer& renderer, uin
   cd.colorFormat = g.diffuse.format;
   cd.outputFormat = renderer.layer(0).format;
   return cd;
+}
+
+// A context of the bench's own, destroyed with its owner (after the last submitAndWait: the device
+// is idle by then).
+struct OwnedContext {
+  Context* ctx = nullptr;
+  OwnedContext() = default;
+  OwnedContext(const OwnedContext&) = delete;
+  OwnedContext& operator=(const OwnedContext&) = delete;
+  ~OwnedContext() { destroyContext(ctx); }
+};
+
+// Creates `out` from `cd`; false (message naming `what` printed) on failure.
+bool makeContext(const ContextDesc& cd, const char* what, OwnedContext& out) {
+  if (createContext(cd, &out.ctx) == Result::Success) return true;
+  std::fprintf(stderr, "luster-passes-bench: creating the %s context failed\n", what);
+  return false;
 }
 
 // A pair of W x H storage images of `format` (one per eye), moved to GENERAL for compute writes.
@@ -197,9 +214,9 @@ int main(int argc, char** argv) {
   };
   addCopies({"copy-floor", "fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-b10g11r11",
             &Variant::b10g11r11);
-  // The GPUs' prepare layout (8 x 8 invocations of one row each): against the default rows, the
+  // The GPUs' prepare layout (8 x 8 invocations of one pixel each): against the default run, the
   // layout's cost on this device.
-  addCopies({"fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-rows1", &Variant::rows1);
+  addCopies({"fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-px1", &Variant::px1);
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
@@ -207,52 +224,32 @@ int main(int argc, char** argv) {
     vs = keep;
   }
   // The variants without statistics run on a context of their own (the counters are a context choice).
-  Context* noStats = nullptr;
-  {
-    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
-    cd.statistics = false;
-    if (createContext(cd, &noStats) != Result::Success) {
-      std::fprintf(stderr, "luster-passes-bench: createContext (statistics off) failed\n");
-      return 1;
-    }
-  }
+  OwnedContext noStats;
+  ContextDesc noStatsDesc = rendererContextDesc(*dev, *renderer, width, height);
+  noStatsDesc.statistics = false;
+  if (!makeContext(noStatsDesc, "statistics-off", noStats)) return 1;
   // The depth-output context: the renderer's formats (read off its targets) plus the R32F outputs.
-  Context* depthCtx = nullptr;
+  OwnedContext depthCtx;
+  ContextDesc depthDesc = rendererContextDesc(*dev, *renderer, width, height);
+  depthDesc.roughnessFormat = renderer->cyclopean(1).roughness.format;
+  depthDesc.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+  if (!makeContext(depthDesc, "depth-output", depthCtx)) return 1;
   Image depthOut[2];
-  {
-    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
-    cd.normalEncoding = NormalEncoding::Octahedral;
-    cd.roughnessFormat = renderer->cyclopean(1).roughness.format;
-    cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
-    if (createContext(cd, &depthCtx) != Result::Success) {
-      std::fprintf(stderr, "luster-passes-bench: creating the depth-output context failed\n");
-      return 1;
-    }
-    makeStorageImages(*dev, width, height, VK_FORMAT_R32_SFLOAT, depthOut);
-  }
+  makeStorageImages(*dev, width, height, VK_FORMAT_R32_SFLOAT, depthOut);
   // The B10G11R11-output context: the renderer's formats, 4-byte outputs (the `-b10g11r11` variants).
-  Context* b10g11r11Ctx = nullptr;
+  OwnedContext b10g11r11Ctx;
+  ContextDesc b10g11r11Desc = rendererContextDesc(*dev, *renderer, width, height);
+  b10g11r11Desc.outputFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
+  if (!makeContext(b10g11r11Desc, "B10G11R11-output", b10g11r11Ctx)) return 1;
   Image b10g11r11Out[2];
-  {
-    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
-    cd.outputFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
-    if (createContext(cd, &b10g11r11Ctx) != Result::Success) {
-      std::fprintf(stderr, "luster-passes-bench: creating the B10G11R11-output context failed\n");
-      return 1;
-    }
-    makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, b10g11r11Out);
-  }
-  // The one-row prepare layout's context: the renderer's formats and depth outputs.
-  Context* rows1Ctx = nullptr;
-  {
-    ContextDesc cd = rendererContextDesc(*dev, *renderer, width, height);
-    cd.prepareRowsPerInvocation = 1;
-    if (renderer->eyeDepth(0)) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
-    if (createContext(cd, &rows1Ctx) != Result::Success) {
-      std::fprintf(stderr, "luster-passes-bench: creating the one-row prepare context failed\n");
-      return 1;
-    }
-  }
+  makeStorageImages(*dev, width, height, VK_FORMAT_B10G11R11_UFLOAT_PACK32, b10g11r11Out);
+  // The one-pixel prepare layout's context: the renderer's formats and, like the renderer's own, its
+  // depth outputs when the scene needs them.
+  OwnedContext px1Ctx;
+  ContextDesc px1Desc = rendererContextDesc(*dev, *renderer, width, height);
+  px1Desc.preparePixelsPerInvocation = 1;
+  if (renderer->eyeDepth(0)) px1Desc.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+  if (!makeContext(px1Desc, "one-pixel prepare", px1Ctx)) return 1;
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -321,10 +318,10 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
-        Context* ctx = v.b10g11r11 ? b10g11r11Ctx
-                       : v.rows1   ? rows1Ctx
-                       : v.depth   ? depthCtx
-                                   : (v.statistics ? renderer->passes() : noStats);
+        Context* ctx = v.b10g11r11 ? b10g11r11Ctx.ctx
+                       : v.px1     ? px1Ctx.ctx
+                       : v.depth   ? depthCtx.ctx
+                                   : (v.statistics ? renderer->passes() : noStats.ctx);
         // The depth variant writes its own images; a scene with transparent draws makes the
         // renderer's context declare depth outputs too (then every variant writes them, except the
         // statistics-off one, whose context declares none).
@@ -364,13 +361,9 @@ int main(int argc, char** argv) {
                 median(v.pass[1]) / floorMs, median(v.pass[2]) / floorMs, median(v.cpu), median(v.cpu) / floorCpu);
   }
   vkDestroyQueryPool(dev->device(), pool, nullptr);
-  destroyContext(noStats);
   vkDeviceWaitIdle(dev->device());
   for (Image& im : depthOut) destroyImage(*dev, im);
   for (Image& im : b10g11r11Out) destroyImage(*dev, im);
-  destroyContext(b10g11r11Ctx);
-  destroyContext(rows1Ctx);
-  destroyContext(depthCtx);
   destroyImage(*dev, fpMask);
   if (dev->validationErrorCount() > 0) {  // LUSTER_VALIDATION=1 turns the layer on
     std::fprintf(stderr, "luster-passes-bench: %u validation errors, the first: %s\n", dev->validationErrorCount(),

@@ -111,12 +111,14 @@
 #include <cstddef>
 #include <cstdint>
 
-/// Library version (semantic versioning: the major changes when this header breaks source compatibility;
-/// the minor when it gains API, e.g. 0.3: per-eye depth outputs, the first-person layer, optional
-/// statistics; 0.4: the guard band; 0.5: ContextDesc::prepareRowsPerInvocation). CMakeLists.txt
-/// reads these three lines as the package version.
+/// Library version (semantic versioning: from 1.0 the major changes when this header breaks source
+/// compatibility; before 1.0 a minor may, which is why the CMake package accepts only the same
+/// minor; the minor changes when the header gains or changes API, e.g. 0.3: per-eye depth outputs,
+/// the first-person layer, optional statistics; 0.4: the guard band; 0.5:
+/// ContextDesc::prepareRowsPerInvocation; 0.6: that field became preparePixelsPerInvocation, runs
+/// along the tile's rows). CMakeLists.txt reads these three lines as the package version.
 #define LUSTER_VERSION_MAJOR 0
-#define LUSTER_VERSION_MINOR 5
+#define LUSTER_VERSION_MINOR 6
 #define LUSTER_VERSION_PATCH 0
 
 namespace luster {
@@ -244,14 +246,16 @@ struct ContextDesc {
   /// false: the pipelines are made without them, and readStatistics returns InvalidArgument (with a
   /// message) and zeroed counters: none are available.
   bool statistics = true;
-  /// Rows of its 8 x 8 tile that one `prepare` invocation computes: 1, 2, 4 or 8 (workgroups of
-  /// 8 x 8/rows invocations), or 0 (the default): the library chooses. On CPU implementations
-  /// (VK_PHYSICAL_DEVICE_TYPE_CPU) it takes 64 / subgroupSize rows, at most 8 (8 on lavapipe's 8-lane
-  /// subgroups): the workgroup is then one subgroup, so a tile's disparity bounds and counts take
-  /// one subgroup reduction and one set of atomics instead of eight (measured on lavapipe:
-  /// docs/passes.md). Elsewhere 1: GPUs keep 8 x 8 workgroups. Every choice gives the same outputs,
-  /// maps and statistics.
-  uint32_t prepareRowsPerInvocation = 0;
+  /// Consecutive pixels of one row of its 8 x 8 tile that one `prepare` invocation computes: 1, 2, 4
+  /// or 8 (workgroups of 8 x 8/run invocations), or 0 (the default): the library chooses. An
+  /// invocation carries the taps a pixel shares with its right neighbour (normals, depth), so it
+  /// fetches one normal per pixel instead of three. On CPU implementations
+  /// (VK_PHYSICAL_DEVICE_TYPE_CPU) it takes 64 / subgroupSize pixels, at most 8 (8 on lavapipe's
+  /// 8-lane subgroups): the workgroup is then one subgroup, so a tile's disparity bounds and counts
+  /// take one subgroup reduction and one set of atomics instead of eight (measured on lavapipe:
+  /// docs/passes.md). Elsewhere 1: GPUs keep 8 x 8 workgroups of one pixel each. Every choice
+  /// gives the same outputs, maps and statistics.
+  uint32_t preparePixelsPerInvocation = 0;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
   const VkAllocationCallbacks* allocator = nullptr;

@@ -12,16 +12,25 @@ float luster_q(float d) {
   return luster_finite(d) ? max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0) : P.qFar;
 }
 
-// Slope g_x = n_x / n_z (view space, z toward the viewer): the paper's -n_x / n_z with z away,
-// measured in the frame of the view ray x / -z = u: the normal turned about the vertical axis by
-// atan u (n_x' = n_x + u n_z, n_z' = n_z - u n_x, all times sqrt(1 + u^2)), so that a camera turn
-// does not change it (docs/passes.md, "Temporal behaviour"); u = 0 is the paper's slope.
+// The decoded normal (not normalised) of input pixel p, clamped to the image (the border rule).
+vec3 luster_normal_at(ivec2 p) {
+  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
+  return luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+}
+
+// The depth of input pixel p, clamped to the image like the gathers' clamp-to-edge sampler.
+float luster_depth_at(ivec2 p) {
+  return texelFetch(luster_depth, clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1)), 0).r;
+}
+
+// Slope g_x = n_x / n_z of the decoded normal n0 (view space, z toward the viewer): the paper's
+// -n_x / n_z with z away, measured in the frame of the view ray x / -z = u: the normal turned about
+// the vertical axis by atan u (n_x' = n_x + u n_z, n_z' = n_z - u n_x, all times sqrt(1 + u^2)), so
+// that a camera turn does not change it (docs/passes.md, "Temporal behaviour"); u = 0 is the paper's slope.
 // The denominator is kept at least 1e-4 |n| in magnitude: an edge-on silhouette (n_x != 0) gets a
 // huge slope and so w_c = 0, while a floor seen level (n_x = n_z = 0) keeps slope 0. Zero or
 // non-finite normals return false: no microdisparity.
-bool luster_slope(ivec2 p, float u, out float g) {
-  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
-  vec3 n0 = luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+bool luster_slope(vec3 n0, float u, out float g) {
   vec3 n = vec3(n0.x + u * n0.z, n0.y * sqrt(1.0 + u * u), n0.z - u * n0.x);
   float len = length(n);
   bool ok = luster_finite(len) && len > 0.0;
@@ -65,26 +74,49 @@ LusterWeights luster_disparity_only(ivec2 p) {
   return r;
 }
 
-LusterWeights luster_weights(ivec2 p) {
+// The taps a pixel shares with its right neighbour, carried along a run of pixels of one row
+// (ContextDesc::preparePixelsPerInvocation): the left neighbour's and the pixel's own decoded normal,
+// q and first-person flag, and the pixel's depth. Each step then fetches only its right neighbour's
+// normal and flag: one normal fetch per pixel instead of three (on lavapipe fetches are the cost).
+struct LusterRowTaps {
+  vec3 nLeft, nHere;
+  float qLeft, depthHere;
+  bool fpLeft, fpHere;
+};
+
+LusterRowTaps luster_row_taps(ivec2 p) {
+  LusterRowTaps t;
+  t.nLeft = luster_normal_at(p + ivec2(-1, 0));
+  t.nHere = luster_normal_at(p);
+  t.qLeft = luster_q(luster_depth_at(p + ivec2(-1, 0)));
+  t.depthHere = luster_depth_at(p);
+  t.fpLeft = luster_first_person_at(p + ivec2(-1, 0));
+  t.fpHere = luster_first_person_at(p);
+  return t;
+}
+
+// The weights of pixel p, whose taps `t` hold; leaves in `t` the taps of p + (1, 0).
+LusterWeights luster_weights(ivec2 p, inout LusterRowTaps t) {
   LusterWeights r;
-  // The 3x3 cross of depth in two gathers (clamp-to-edge sampler = the image border rule):
-  //   g0 at the corner (x, y):     x = (x-1, y), y = (x, y),   z = (x, y-1)
-  //   g1 at the corner (x+1, y+1): x = (x, y+1), z = (x+1, y)
-  vec4 g0 = textureGather(luster_depth, vec2(p) * vec2(P.invInputWidth, P.invInputHeight));
+  // The rest of the 3x3 cross of depth: one gather at the corner (x+1, y+1) (clamp-to-edge sampler
+  // = the image border rule): x = (x, y+1), z = (x+1, y); and (x, y-1).
   vec4 g1 = textureGather(luster_depth, (vec2(p) + 1.0) * vec2(P.invInputWidth, P.invInputHeight));
-  bool nfC = !luster_finite(g0.y);
-  float q = luster_q(g0.y);
-  bool fp = luster_first_person_at(p);
-  r.disparity = luster_disparity_of(g0.y, fp, r.clamped);
+  float depthUp = luster_depth_at(p + ivec2(0, -1));
+  vec3 nRight = luster_normal_at(p + ivec2(1, 0));
+  bool fpRight = luster_first_person_at(p + ivec2(1, 0));
+  bool nfC = !luster_finite(t.depthHere);
+  float q = luster_q(t.depthHere);
+  bool fp = t.fpHere;
+  r.disparity = luster_disparity_of(t.depthHere, fp, r.clamped);
 
   // w_c: |h_x| = |g(p+) - g(p-)| / 2, per output pixel, against c_max, with the three slopes in
   // the centre pixel's ray frame (a plane's slopes stay equal: h = 0 on planes).
   // The pixel's own normal must be valid too, though h_x does not read it.
   float gl, gr, gc;
   float u = (float(p.x) + 0.5) * P.rayScale + P.rayBias;  // all three in the centre pixel's ray frame
-  bool okL = luster_slope(p + ivec2(-1, 0), u, gl);
-  bool okR = luster_slope(p + ivec2(1, 0), u, gr);
-  bool okC = luster_slope(p, u, gc);
+  bool okL = luster_slope(t.nLeft, u, gl);
+  bool okR = luster_slope(nRight, u, gr);
+  bool okC = luster_slope(t.nHere, u, gc);
   // |h| less the slope error the normal format's quantisation can cause: a slope g = tan(angle)
   // moves by (1 + g^2) per radian of normal error (docs/passes.md, "Temporal behaviour").
   float noiseL = P.slopeNoise * (1.0 + gl * gl), noiseR = P.slopeNoise * (1.0 + gr * gr);
@@ -98,7 +130,7 @@ LusterWeights luster_weights(ivec2 p) {
   r.wc = (okL && okR && okC && luster_finite(h)) ? clamp(1.0 - abs(h) / P.cmax, 0.0, 1.0) : 0.0;
 
   // w_e: 3x3 Laplacian of 1/z, relative to 1/z (zero on planes, independent of scene scale).
-  float lap = luster_q(g0.x) + luster_q(g1.z) + luster_q(g0.z) + luster_q(g1.x) - 4.0 * q;
+  float lap = t.qLeft + luster_q(g1.z) + luster_q(depthUp) + luster_q(g1.x) - 4.0 * q;
   r.we = abs(lap) > P.edgeThreshold * q ? 0.0 : 1.0;
 
   // w_a = 2^s with s the sum of Gaussian RBF constraints, positions in output pixels.
@@ -133,10 +165,18 @@ LusterWeights luster_weights(ivec2 p) {
   if (LUSTER_FADE != 0u) w *= r.wz;
   // The shift stops at the first-person layer's outline: the warp never carries one layer's
   // highlight onto the other.
-  bool outline = luster_first_person_at(p + ivec2(-1, 0)) != fp || luster_first_person_at(p + ivec2(1, 0)) != fp;
+  bool outline = t.fpLeft != fp || fpRight != fp;
   if (LUSTER_FIRST_PERSON != 0u && outline) w = 0.0;
   r.w = luster_finite(w) ? clamp(w, 0.0, P.wMax) : 0.0;
   r.nonFinite = nfC;  // non-finite normals need no count: they only zero w_c
+
+  // Move the taps one pixel right: the right neighbour's depth is the gather's z.
+  t.nLeft = t.nHere;
+  t.nHere = nRight;
+  t.qLeft = q;
+  t.depthHere = g1.z;
+  t.fpLeft = fp;
+  t.fpHere = fpRight;
   return r;
 }
 
