@@ -44,6 +44,7 @@ struct LusterTileAcc {
   bool firstPerson;
 };
 
+// A run's pixels past the image edge were computed from clamped taps; they are dropped here.
 void luster_prepare_pixel(ivec2 p, LusterWeights r, inout LusterTileAcc acc) {
   if (p.x >= P.inputWidth || p.y >= P.inputHeight) return;
   uint i = uint(p.y * P.inputWidth + p.x);

@@ -1,4 +1,5 @@
-// Luster core: disparity and the microdisparity weights of one centre pixel (paper section 3).
+// Luster core: disparity and the microdisparity weights of centre pixels (paper section 3), one
+// pixel at a time or along a run of a row with the shared taps carried (LusterRowTaps).
 // Needs: LusterPrepareParams P; sampler2D luster_depth, luster_normal; constraint buffer
 // luster_constraints[]; spec constants LUSTER_NORMAL_ENC, LUSTER_ROUGHNESS (with sampler2D
 // luster_roughness), LUSTER_FADE, LUSTER_FIRST_PERSON (with sampler2D luster_fp_mask).
@@ -12,16 +13,17 @@ float luster_q(float d) {
   return luster_finite(d) ? max(clamp(d, 0.0, 1.0) * P.qScale + P.qBias, 0.0) : P.qFar;
 }
 
-// The decoded normal (not normalised) of input pixel p, clamped to the image (the border rule).
+// p clamped to the input image: the border rule of every tap (the gathers' clamp-to-edge sampler
+// applies the same), and what keeps a run's pixels past the image edge inside it.
+ivec2 luster_clamp_input(ivec2 p) { return clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1)); }
+
+// The decoded normal (not normalised) of input pixel p.
 vec3 luster_normal_at(ivec2 p) {
-  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
-  return luster_decode_normal(texelFetch(luster_normal, p, 0), LUSTER_NORMAL_ENC);
+  return luster_decode_normal(texelFetch(luster_normal, luster_clamp_input(p), 0), LUSTER_NORMAL_ENC);
 }
 
-// The depth of input pixel p, clamped to the image like the gathers' clamp-to-edge sampler.
-float luster_depth_at(ivec2 p) {
-  return texelFetch(luster_depth, clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1)), 0).r;
-}
+// The depth of input pixel p.
+float luster_depth_at(ivec2 p) { return texelFetch(luster_depth, luster_clamp_input(p), 0).r; }
 
 // Slope g_x = n_x / n_z of the decoded normal n0 (view space, z toward the viewer): the paper's
 // -n_x / n_z with z away, measured in the frame of the view ray x / -z = u: the normal turned about
@@ -49,8 +51,7 @@ struct LusterWeights {
 // Whether a centre pixel belongs to the first-person layer (always false without the layer).
 bool luster_first_person_at(ivec2 p) {
   if (LUSTER_FIRST_PERSON == 0u) return false;
-  p = clamp(p, ivec2(0), ivec2(P.inputWidth - 1, P.inputHeight - 1));
-  return texelFetch(luster_fp_mask, p, 0).r >= 0.5;
+  return texelFetch(luster_fp_mask, luster_clamp_input(p), 0).r >= 0.5;
 }
 
 // Disparity (left eye, input px) of one depth value with its layer's rig, clamped to the search
@@ -67,7 +68,7 @@ float luster_disparity_of(float depth, bool fp, out bool clamped) {
 // Only the disparity: what on-surface frames need (no normals, no curvature, no w).
 LusterWeights luster_disparity_only(ivec2 p) {
   LusterWeights r;
-  float depth = texelFetch(luster_depth, p, 0).r;
+  float depth = luster_depth_at(p);
   r.nonFinite = !luster_finite(depth);
   r.disparity = luster_disparity_of(depth, luster_first_person_at(p), r.clamped);
   r.wc = r.we = r.wa = r.wg = r.wz = r.w = 0.0;
@@ -154,7 +155,7 @@ LusterWeights luster_weights(ivec2 p, inout LusterRowTaps t) {
   // w_g: the glossiness term of the roughness input (the spec constant removes it otherwise).
   r.wg = 1.0;
   if (LUSTER_ROUGHNESS != 0u) {
-    float rough = texelFetch(luster_roughness, p, 0).r;
+    float rough = texelFetch(luster_roughness, luster_clamp_input(p), 0).r;
     rough = luster_finite(rough) ? clamp(rough, 0.0, 1.0) : 1.0;
     float r2 = rough * rough;
     r.wg = P.glossFloor + (1.0 - P.glossFloor) / sqrt(1.0 + r2 * r2 * P.glossInvKnee4);
