@@ -78,17 +78,11 @@ void main() {
   uvec2 tile = gl_WorkGroupID.xy * LUSTER_TILE;
   uvec2 local = gl_LocalInvocationID.xy;
   ivec2 first = ivec2(run == 1u ? tile + local : tile + uvec2(local.y * run, local.x));
-  if (LUSTER_WEIGHTS != 0u) {
-    LusterRowTaps taps = luster_row_taps(first);
-    for (uint k = 0u; k < run; ++k) {
-      ivec2 p = first + ivec2(k, 0);
-      luster_prepare_pixel(p, luster_weights(p, taps), acc);
-    }
-  } else {
-    for (uint k = 0u; k < run; ++k) {
-      ivec2 p = first + ivec2(k, 0);
-      luster_prepare_pixel(p, luster_disparity_only(p), acc);
-    }
+  LusterRowTaps taps;  // only frames with weights fetch and carry them
+  if (LUSTER_WEIGHTS != 0u) taps = luster_row_taps(first);
+  for (uint k = 0u; k < run; ++k) {
+    ivec2 p = first + ivec2(k, 0);
+    luster_prepare_pixel(p, LUSTER_WEIGHTS != 0u ? luster_weights(p, taps) : luster_disparity_only(p), acc);
   }
   // Reduce in the subgroup, then one atomic per subgroup. Without the tile pass (LUSTER_TILE_BOUNDS
   // = 0: b = 0) the bounds, the first-person flags and their atomics are compiled out (lo > hi skips

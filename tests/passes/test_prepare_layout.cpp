@@ -2,11 +2,12 @@
 // of its 8 x 8 tile per invocation (workgroups of 8 x 8/run), carrying the taps a pixel shares with
 // its right neighbour. The layout changes only which invocation fetches a tap (a carried one is the
 // same texel) and how a tile's disparity bounds, its first-person flag and the counters are reduced
-// (min, max, sums and "any" are order-free), so every layout must give the same frame bit for bit: outputs, debug maps
-// (weights, warp maps, sources, holes) and statistics. A wrong bound would change the exact mode's source choice, so
-// the frames have depth edges inside tiles, an input size that is not a multiple of 8 (partial tiles) and, in one case,
-// the first-person layer (its per-tile flag). Each layout also meets the GPU = CPU bars of test_gpu_vs_cpu.cpp against
-// the CPU reference. Values outside 0, 1, 2, 4, 8 are refused.
+// (min, max, sums and "any" are order-free), so every layout must give the same frame bit for bit:
+// outputs, debug maps (weights, warp maps, sources, holes) and statistics. A wrong bound would change
+// the exact mode's source choice, so the frames have depth edges inside tiles, an input size that
+// is not a multiple of 8 (partial tiles) and, in one case, the first-person layer (its per-tile
+// flag). Each layout also meets the GPU = CPU bars of test_gpu_vs_cpu.cpp against the CPU
+// reference. Values outside 0, 1, 2, 4, 8 are refused.
 #include "gpu_fixture.h"
 #include "synthetic.h"
 
