@@ -43,6 +43,12 @@ LUSTER_CONST float LUSTER_MAX_SHIFT_OUTPUT_PX = 4.0f;       // clamp on w, per v
 LUSTER_CONST float LUSTER_STRETCH_LIMIT_PX = 1.0f;          // |d(a+1)-d(a)| >= this: a depth discontinuity
 LUSTER_CONST float LUSTER_SPHERE_SLOPE_EPS = 1e-4f;         // slope denominator kept >= this * |n|
 LUSTER_CONST float LUSTER_MAX_OWN_SLOPE = 5000.0f;  // a pixel whose own |slope| exceeds this is seen edge-on: w_c = 0
+// A step to a nearer surface below the stretch limit (a thin rod just in front of a wall): the
+// pair's texel on the mirror's side is this much nearer than the other, and this much above the
+// line through the other and its own outer neighbour (so a plane's slope is not a step, d being
+// affine along a row on a plane, and neither is the far edge of a rod two or more texels wide).
+// The disocclusion fill's mirror stops there as at a discontinuity to a nearer surface.
+LUSTER_CONST float LUSTER_MIRROR_STEP_PX = 0.25f;
 // w-bar is stored as two signed 16-bit fixed-point values per input pixel (left in the low half,
 // right in the high half of one uint): q = clamp(roundEven(wbar * SCALE), -LIMIT, LIMIT). A step
 // of 1/2048 input px (error <= 2.4e-4 px) over |wbar| <= 16 px = the largest w_max (4 output px at

@@ -13,9 +13,9 @@ namespace luster::cpu {
 namespace {
 
 constexpr int kTile = 8;
-constexpr float kStretchLimit = 1.0f;             // mirrors LUSTER_STRETCH_LIMIT_PX
-constexpr float kSlopeEps = 1e-4f;                // mirrors LUSTER_SPHERE_SLOPE_EPS
-constexpr float kMaxOwnSlope = 0.5f / kSlopeEps;  // mirrors LUSTER_MAX_OWN_SLOPE: edge-on pixel
+// The shader's constants (luster_shared.h), so that the reference cannot drift from them.
+constexpr float kSlopeEps = shader::LUSTER_SPHERE_SLOPE_EPS;
+constexpr float kMaxOwnSlope = shader::LUSTER_MAX_OWN_SLOPE;  // a pixel seen edge-on
 
 bool finite(float v) { return std::isfinite(v); }
 
@@ -253,7 +253,6 @@ void computeTileRanges(const Maps& maps, TileRanges& t, bool firstPersonLayer) {
       unionOver(float(x0) + rowLo - 1.0f, float(x1) + rowHi + 1.0f, r[2], r[3]);
     }
   }
-  (void)kStretchLimit;
 }
 
 }  // namespace luster::cpu

@@ -12,7 +12,7 @@ namespace luster::cpu {
 namespace {
 
 constexpr int kTile = 8;
-constexpr float kStretchLimit = 1.0f;  // LUSTER_STRETCH_LIMIT_PX
+constexpr float kStretchLimit = shader::LUSTER_STRETCH_LIMIT_PX;
 
 int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
 
@@ -138,6 +138,14 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
     const int a = g > 0 ? aMin + k : aMax - k;
     const float d0 = r.d(a), d1 = r.d(a + 1);
     const float f0 = float(a) + float(g) * d0, f1 = float(a + 1) + float(g) * d1;
+    // A step to a nearer surface below the stretch limit, where the mirror stops too: the pair's
+    // end on the mirror's side (a for g > 0, a+1 for g < 0) nearer than its other end and than the
+    // line through that end and its own outer neighbour (at the window's end the pair's end stands
+    // in for that neighbour). Not with the layer (luster_select_exact).
+    const float dBeyond = g > 0 ? d0 : d1, dHoleSide = g > 0 ? d1 : d0;
+    const float dOuter = k == 0 ? dBeyond : r.d(g > 0 ? a - 1 : a + 2);
+    const float rise = dBeyond - dHoleSide;
+    const bool bump = !r.layered && std::min(rise, rise + dBeyond - dOuter) >= shader::LUSTER_MIRROR_STEP_PX;
     const bool fp0 = r.layered && shader::luster_is_first_person(d0);
     const bool fp1 = r.layered && shader::luster_is_first_person(d1);
     // A cover: take it if it is first person (or there is no layer), else keep the first world one.
@@ -203,6 +211,7 @@ void selectExact(const Row& r, int g, float x, float lo, float hi, EyeSample& ou
       const bool nearerBeyond = r.layered || (g > 0 ? d0 > d1 : d1 > d0);
       if (!haveFallback && nearerBeyond) lastCut = float(a);
     }
+    if (!haveFallback && bump) lastCut = float(a);
   }
   if (haveWorld) {
     out = world;

@@ -377,5 +377,56 @@ TEST_F(Silhouettes, AThinObjectBesideAHoleIsMirroredThenTheWallBehindIt) {
   EXPECT_GT(checked, 4u * kH) << "the holes must reach past the rod in every row for this test to mean something";
 }
 
+TEST_F(Silhouettes, AHoleNeverCopiesARodJustInFrontOfTheWall) {
+  // A bright square (0.95) on a wall (0.5), and near it on the wall a dark rod (0.05) whose disparity
+  // is only about 0.6 px above the wall's: below the stretch limit, so the selection treats it as
+  // the wall's surface, but it is another object. The hole beside the square mirrors the wall
+  // strip between the square and the rod and must stop at the rod (LUSTER_MIRROR_STEP_PX), not
+  // copy it into the hole: a dark hook that the other eye does not see. Left of the square a
+  // one-texel rod, right of it a two-texel rod (the far edge of a wide rod is no step).
+  const int p = 40, q = 55, rodL = p - 5, rodR0 = q + 5, rodR1 = q + 6;
+  auto wallZ = [](uint32_t y) { return 9.0f + 0.17f * float(y); };
+  const cpu::Frame f = layeredFrame([&](uint32_t x, uint32_t y) {
+    const int i = int(x);
+    if (i >= p && i <= q) return Texel{2.0f + 0.031f * float(y), 0.95f, 0.0f};
+    // 1/z 0.011 above the wall's: about 0.6 px of disparity at the doubled interaxial below.
+    if (i == rodL || i == rodR0 || i == rodR1) return Texel{1.0f / (1.0f / wallZ(y) + 0.011f), 0.05f, 0.0f};
+    return Texel{wallZ(y), 0.5f, 0.0f};
+  });
+  cpu::Settings settings = layeredSettings(DibrMode::Exact);
+  settings.stereo.interaxial *= 2.0f;  // a hole of about 20 px: the mirror reaches past the rods
+  const Outputs r = runBoth(f, settings);
+  ASSERT_EQ(r.gpu.outputs.size(), 4u);
+  size_t pastRod = 0;
+  for (int img = 0; img < 2; ++img) {
+    const int g = img == 0 ? +1 : -1;
+    const int wallEnd = g > 0 ? p - 1 : q + 1, rod = g > 0 ? rodL : rodR0;  // rod: its texel nearest the square
+    for (const auto* out : {&r.cpuImage(img), &r.gpu.outputs[size_t(img)]}) {
+      for (uint32_t y = 0; y < kH; ++y) {
+        const float dWall = r.d(uint32_t(wallEnd), y), dRod = r.d(uint32_t(rod), y), dSq = r.d(uint32_t(p), y);
+        ASSERT_GT(dRod - dWall, 0.4f) << "the rod must be a step of more than LUSTER_MIRROR_STEP_PX";
+        ASSERT_LT(dRod - dWall, 0.9f) << "the rod must be below the stretch limit";
+        const float fillPos = float(wallEnd) + float(g) * dWall;  // the wall end's eye position
+        const float squareEdge = float(g > 0 ? p : q) + float(g) * dSq - 0.5f * float(g);
+        for (uint32_t x = 0; x < kW; ++x) {
+          const float fx = float(x), dist = float(g) * (fx - fillPos);
+          const bool inHole = dist > 0.0f && float(g) * (squareEdge - fx) > 1.0f;  // not the silhouette pixel
+          if (!inHole) continue;
+          // Where the mirror without the stop would read the rod or beyond it (clamped to the
+          // scanned window, whose end lies about dSq before x).
+          const float mirrored = float(wallEnd) - float(g) * std::max(dist - 1.0f, 0.0f);
+          const float windowEnd = fx - float(g) * dSq;
+          const bool reachesRod = g > 0 ? mirrored < float(rod) + 1.0f && windowEnd < float(rod) + 1.0f
+                                        : mirrored > float(rod) - 1.0f && windowEnd > float(rod) - 1.0f;
+          pastRod += reachesRod ? 1u : 0u;
+          const float v = (*out)[size_t(y) * kW + x][0];
+          ASSERT_NEAR(v, 0.5f, 1e-5f) << "eye " << g << " at (" << x << ", " << y << "): the wall, not the rod";
+        }
+      }
+    }
+  }
+  EXPECT_GT(pastRod, 4u * kH) << "the holes must reach past the rods for this test to mean something";
+}
+
 }  // namespace
 }  // namespace luster::test

@@ -100,6 +100,9 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   // Walking a moves one pixel per step: carry d(a+1) over as the next d(a) (one load per step).
   int a = g > 0 ? aMin : aMax;
   float dNext = luster_d(a + (g > 0 ? 0 : 1));
+  // The texel beyond the pair on the mirror's side (d(a-1) for g > 0, d(a+2) for g < 0), carried
+  // from the step before; at the window's end the pair's own end texel stands in for it.
+  float dOuter = dNext;
   for (int k = 0; k < count; ++k) {
     float d0, d1;
     if (g > 0) {
@@ -113,6 +116,19 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     }
     f0 = float(a) + fg * d0;
     f1 = float(a + 1) + fg * d1;
+    // A step to a nearer surface below the stretch limit (LUSTER_MIRROR_STEP_PX): the pair's end
+    // on the mirror's side (a for g > 0, a+1 for g < 0) nearer than its other end, and nearer than
+    // the line through that end and its own outer neighbour.
+    // Not with the first-person layer, and tested in a statement of its own below: that variant
+    // sits at llvmpipe's code-size step, and one stop test combining both rules made it 1.3-1.5x
+    // slower (docs/benchmark.md).
+    bool bump = false;
+    if (LUSTER_FIRST_PERSON == 0u) {
+      float dBeyond = g > 0 ? d0 : d1, dHoleSide = g > 0 ? d1 : d0;
+      float rise = dBeyond - dHoleSide;
+      bump = min(rise, rise + dBeyond - dOuter) >= LUSTER_MIRROR_STEP_PX;
+      dOuter = dBeyond;
+    }
     bool cont = !luster_cut(d0, d1);
     bool inC = cont && f0 <= x && x <= f1;
     bool inA = !cont && f0 <= x && x <= f0 + 0.5;
@@ -157,10 +173,13 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
     // Only a cut whose far side (away from the hole, where the mirror goes) is nearer stops the
     // mirror: that is another object. Across a step down the mirror goes on into the deeper surface
     // (a thin object in front of a wall beside the hole is mirrored, then the wall, not the thin
-    // object's texel repeated over the whole hole). With the first-person layer every cut stops it
-    // (the layer test per step pushed that variant over llvmpipe's code-size step: +45 %).
+    // object's texel repeated over the whole hole). So does a nearer surface below the stretch
+    // limit (the bump): the fill never copies a rod just in front of the wall into the hole. With
+    // the first-person layer every cut stops it and the bump is not tested (the layer test per
+    // step pushed that variant over llvmpipe's code-size step: +45 %).
     bool nearerBeyond = LUSTER_FIRST_PERSON != 0u || (g > 0 ? d0 > d1 : d1 > d0);
     lastCut = (!cont && !haveFallback && nearerBeyond) ? float(a) : lastCut;
+    if (LUSTER_FIRST_PERSON == 0u) lastCut = (bump && !haveFallback) ? float(a) : lastCut;
     a += g;
   }
   if (kind >= 0) {
