@@ -37,16 +37,16 @@ void FrameRunner::onMessage(Result, const char* message, void* user) {
 }
 
 std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
-                                                 float maxDisparityPx, std::string& error, bool depthOutputs,
-                                                 uint32_t preparePixelsPerInvocation) {
+                                                 float maxDisparityPx, std::string& error,
+                                                 const FrameRunnerOptions& options) {
   std::unique_ptr<FrameRunner> r(new FrameRunner(device));
-  r->depthOutputs_ = depthOutputs;
+  r->depthOutputs_ = options.depthOutputs;
   ContextDesc cd = exactFloatContextDesc(device, maxWidth, maxHeight);
   cd.maxDisparityPx = maxDisparityPx;
   cd.roughnessFormat = VK_FORMAT_R8_UNORM;        // frames with a roughness plane upload it as R8 (k / 255 is exact)
   cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // frames with a first-person mask upload it as R8
-  if (depthOutputs) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
-  cd.preparePixelsPerInvocation = preparePixelsPerInvocation;
+  if (options.depthOutputs) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
+  cd.preparePixelsPerInvocation = options.preparePixelsPerInvocation;
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);

@@ -43,15 +43,21 @@ ContextDesc exactFloatContextDesc(const Device& device, uint32_t maxWidth, uint3
 /// settings the reference does. `d` points at `s.constraints`: `s` must outlive the dispatch.
 void applyReferenceSettings(const cpu::Settings& s, DispatchDesc& d);
 
+/// The context choices a FrameRunner can be made with (the rest is exactFloatContextDesc's).
+struct FrameRunnerOptions {
+  /// The context declares R32_SFLOAT per-eye depth outputs and every run reads them back
+  /// (GpuFrameResult::depthLeft / depthRight).
+  bool depthOutputs = false;
+  /// ContextDesc::preparePixelsPerInvocation (0: the library's choice for the device).
+  uint32_t preparePixelsPerInvocation = 0;
+};
+
 class FrameRunner {
  public:
   /// Creates a pass context for inputs up to maxWidth x maxHeight. nullptr + error on failure.
-  /// `depthOutputs`: the context declares R32_SFLOAT per-eye depth outputs and every run reads
-  /// them back (GpuFrameResult::depthLeft / depthRight). `preparePixelsPerInvocation`: the context's
-  /// ContextDesc::preparePixelsPerInvocation (0: the library's choice for the device).
   static std::unique_ptr<FrameRunner> create(Device& device, uint32_t maxWidth, uint32_t maxHeight,
-                                             float maxDisparityPx, std::string& error, bool depthOutputs = false,
-                                             uint32_t preparePixelsPerInvocation = 0);
+                                             float maxDisparityPx, std::string& error,
+                                             const FrameRunnerOptions& options = {});
   ~FrameRunner();
 
   /// Uploads `frame`, records one dispatch with `settings` and the given form and encoding, reads

@@ -124,7 +124,9 @@ class DepthOutputGpuVsCpu : public GpuTest, public ::testing::WithParamInterface
 TEST_P(DepthOutputGpuVsCpu, DepthIsTheCpuReferencesCopiedValue) {
   const Case c = GetParam();
   std::string error;
-  std::unique_ptr<engine::FrameRunner> runner = engine::FrameRunner::create(*device_, 384, 256, 128.0f, error, true);
+  engine::FrameRunnerOptions options;
+  options.depthOutputs = true;
+  std::unique_ptr<engine::FrameRunner> runner = engine::FrameRunner::create(*device_, 384, 256, 128.0f, error, options);
   ASSERT_TRUE(runner) << error;
   const uint32_t W = 96 * c.supersample, H = 64 * c.supersample;
   float proj[16];

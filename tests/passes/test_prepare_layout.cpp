@@ -63,7 +63,9 @@ TEST_P(PrepareLayout, EveryRunLengthGivesTheSameFrame) {
   std::vector<Run> frames;  // one per run length
   for (uint32_t run : {1u, 2u, 4u, 8u}) {
     std::string error;
-    auto runner = engine::FrameRunner::create(*device_, 512, 512, 128.0f, error, false, run);
+    engine::FrameRunnerOptions options;
+    options.preparePixelsPerInvocation = run;
+    auto runner = engine::FrameRunner::create(*device_, 512, 512, 128.0f, error, options);
     ASSERT_TRUE(runner) << error;
     Run r;
     ASSERT_EQ(runner->run(frame, s, OutputForm::Layers, OutputEncoding::Linear, 1.0f, true, r.withMaps, error),
