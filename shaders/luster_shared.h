@@ -79,8 +79,6 @@ LUSTER_CONST uint LUSTER_SPEC_TILE_BOUNDS = 14;
 // prepare: its workgroup height, 8 / ContextDesc::preparePixelsPerInvocation (1, 2, 4 or 8); each
 // invocation computes LUSTER_TILE / height consecutive pixels of one tile row.
 LUSTER_CONST uint LUSTER_SPEC_PREPARE_WG_Y = 15;
-// reproject (exact mode at s = 1): which tiles a pipeline runs, LUSTER_TILE_CLASS_*.
-LUSTER_CONST uint LUSTER_SPEC_TILE_CLASS = 16;
 
 LUSTER_CONST uint LUSTER_MODE_FAST = 0;
 LUSTER_CONST uint LUSTER_MODE_SEARCH = 1;
@@ -97,21 +95,6 @@ LUSTER_CONST uint LUSTER_FORM_ANAGLYPH = 4;      // 1 image, W x H, Dubois red-c
 LUSTER_CONST uint LUSTER_ENCODING_LINEAR = 0;
 LUSTER_CONST uint LUSTER_ENCODING_SRGB = 1;  // tonemapped, sRGB-encoded values in a UNORM image
 
-// Tile classes (exact mode, s = 1): the tile pass sorts the output tiles into two lists. A tile
-// whose disparity range spans less than the stretch limit in both eyes (and that no first-person
-// source reaches) holds no depth discontinuity anywhere its scan can look, so it runs a pipeline
-// without the silhouette, hole-fill and mirror code; the others run the full scan. Each list is
-// dispatched indirectly (on a CPU every branch runs masked, so only a pipeline of its own skips code;
-// on a GPU a wave never diverges between the two).
-LUSTER_CONST uint LUSTER_TILE_CLASS_GRID = 0;    // one dispatch over the grid of output tiles, full scan
-LUSTER_CONST uint LUSTER_TILE_CLASS_SMOOTH = 1;  // the smooth list: continuous segments only
-LUSTER_CONST uint LUSTER_TILE_CLASS_EDGES = 2;   // the other list: full scan
-// Tile-list buffer (uints): [0, 3) the smooth list's indirect dispatch (count, 1, 1), [4, 7) the
-// edges list's; from LUSTER_TILE_LIST_HEADER the output tiles (x | y << 16), the smooth list from
-// the front, the edges list from the back.
-LUSTER_CONST uint LUSTER_TILE_LIST_HEADER = 8;
-LUSTER_CONST uint LUSTER_TILE_LIST_SMOOTH_ARGS = 0;
-LUSTER_CONST uint LUSTER_TILE_LIST_EDGES_ARGS = 4;
 LUSTER_CONST uint LUSTER_NORMALS_OCTAHEDRAL = 0;  // rg: octahedral, [-1,1]
 LUSTER_CONST uint LUSTER_NORMALS_XYZ_SIGNED = 1;  // rgb: n in [-1,1]
 LUSTER_CONST uint LUSTER_NORMALS_XYZ_UNORM = 2;   // rgb: n * 0.5 + 0.5
@@ -139,8 +122,6 @@ LUSTER_CONST uint LUSTER_BIND_WARP_DEBUG = 2;   // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_TILES_MINMAX = 0;  // uint[] from prepare
 LUSTER_CONST uint LUSTER_BIND_TILES_RANGE = 1;   // vec4[] per tile (lo_L, hi_L, lo_R, hi_R)
 LUSTER_CONST uint LUSTER_BIND_TILES_FP = 2;      // uint[] per tile from prepare (first-person layer only)
-LUSTER_CONST uint LUSTER_BIND_TILES_LIST = 3;    // uint[] tile lists (LUSTER_TILE_LIST_*), when classifying
-LUSTER_CONST uint LUSTER_BIND_TILES_STATS = 4;   // uint[] LusterStats (the smooth-tile count)
 // With the first-person layer, the lowest bit of lo_L / lo_R says whether a first-person source can
 // reach the tile in that eye (luster_with_layer): where none can, the exact scan stops at its first
 // cover as without the layer.
@@ -160,7 +141,6 @@ LUSTER_CONST uint LUSTER_BIND_REPRO_OUT3 = 11;         // image2D: specular R
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEBUG = 12;        // float[] debug planes
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_L = 13;  // image2D r32f: left-eye depth (outputs[0] when absent)
 LUSTER_CONST uint LUSTER_BIND_REPRO_DEPTH_OUT_R = 14;  // image2D r32f: right-eye depth
-LUSTER_CONST uint LUSTER_BIND_REPRO_TILE_LIST = 15;    // uint[] tile lists (read by the classed pipelines)
 
 // Statistics counters (uint each), read back with luster::readStatistics.
 LUSTER_CONST uint LUSTER_STAT_CLAMPED = 0;     // input pixels whose disparity was clamped
@@ -168,7 +148,6 @@ LUSTER_CONST uint LUSTER_STAT_NONFINITE = 1;   // input pixels with a non-finite
 LUSTER_CONST uint LUSTER_STAT_HOLES_LEFT = 2;  // eye samples filled from the background (left)
 LUSTER_CONST uint LUSTER_STAT_HOLES_RIGHT = 3;
 LUSTER_CONST uint LUSTER_STAT_OUT_OF_RANGE = 4;  // eye samples whose source lay outside the search range
-LUSTER_CONST uint LUSTER_STAT_SMOOTH_TILES = 5;  // output tiles the smooth pipeline ran (tile classes)
 LUSTER_CONST uint LUSTER_STAT_COUNT = 8;
 
 // Debug planes: each inputWidth * inputHeight floats, in this order.
@@ -247,13 +226,7 @@ struct LusterTilesParams {
   int tilesX;
   int tilesY;
   int inputWidth;
-  // Tile classes (classify = 1, only at s = 1 with a guard band of whole tiles): input tile
-  // (tx, ty) is output tile (tx - tileOffsetX, ty) of the outTilesX x outTilesY output tiles.
-  int classify;
-  int outTilesX;
-  int outTilesY;
-  int tileOffsetX;  // G / LUSTER_TILE
-  int _pad0;        // 8 scalars: a 16-byte multiple
+  int _pad0;
 };
 
 struct LusterReprojectParams {

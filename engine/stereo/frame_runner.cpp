@@ -47,7 +47,6 @@ std::unique_ptr<FrameRunner> FrameRunner::create(Device& device, uint32_t maxWid
   cd.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // frames with a first-person mask upload it as R8
   if (options.depthOutputs) cd.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
   cd.preparePixelsPerInvocation = options.preparePixelsPerInvocation;
-  cd.tileClasses = options.tileClasses;
   cd.onMessage = &FrameRunner::onMessage;
   cd.messageUser = r.get();
   const Result res = createContext(cd, &r->context_);

@@ -50,8 +50,6 @@ struct FrameRunnerOptions {
   bool depthOutputs = false;
   /// ContextDesc::preparePixelsPerInvocation (0: the library's choice for the device).
   uint32_t preparePixelsPerInvocation = 0;
-  /// ContextDesc::tileClasses.
-  bool tileClasses = true;
 };
 
 class FrameRunner {

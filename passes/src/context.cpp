@@ -77,7 +77,6 @@ Result createObjects(Context& c) {
   place(c.tileRange, tilesX * tilesY * 16);
   place(c.constraints, LUSTER_MAX_CONSTRAINTS * 16);
   place(c.firstPersonTiles, tilesX * tilesY * 4);
-  place(c.tileList, (LUSTER_TILE_LIST_HEADER + tilesX * tilesY) * 4);  // output tiles <= input tiles
   // Every binding must fit the device's storage-buffer range (the largest per-pixel ones hold 4
   // bytes per input pixel), and the one allocation its allocation limit: refuse clearly instead of letting
   // a dispatch fail later.
@@ -93,11 +92,9 @@ Result createObjects(Context& c) {
                   std::to_string(c.properties.limits.maxStorageBufferRange) + ") or maxMemoryAllocationSize");
     return Result::InvalidArgument;
   }
-  r = makeBuffer(c, at,
-                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,  // the tile classes' dispatch arguments
-                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);
+  r = makeBuffer(
+      c, at, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, c.buffer, c.memory);
   if (r != VK_SUCCESS) {
     c.message(fromVk(r), "allocating the intermediate buffer (" + std::to_string(at) + " bytes) failed");
     return fromVk(r);
@@ -201,10 +198,9 @@ Result readStatistics(const Context* c, uint32_t frameSlot, Statistics* out) {
   if (!c || !out || frameSlot >= c->desc.maxFramesInFlight) return Result::InvalidArgument;
   if (!c->desc.statistics) {
     *out = Statistics{};
-    c->message(
-        Result::InvalidArgument,
-        "readStatistics: no statistics are counted, the context was created with ContextDesc.statistics = "
-        "false (clampedDisparity, nonFinite, holesLeft, holesRight, outOfRange and smoothTiles are unavailable)");
+    c->message(Result::InvalidArgument,
+               "readStatistics: no statistics are counted, the context was created with ContextDesc.statistics = "
+               "false (clampedDisparity, nonFinite, holesLeft, holesRight and outOfRange are unavailable)");
     return Result::InvalidArgument;
   }
   using namespace shader;
@@ -214,7 +210,6 @@ Result readStatistics(const Context* c, uint32_t frameSlot, Statistics* out) {
   out->holesLeft = s[LUSTER_STAT_HOLES_LEFT];
   out->holesRight = s[LUSTER_STAT_HOLES_RIGHT];
   out->outOfRange = s[LUSTER_STAT_OUT_OF_RANGE];
-  out->smoothTiles = s[LUSTER_STAT_SMOOTH_TILES];
   return Result::Success;
 }
 

@@ -17,11 +17,9 @@ namespace luster {
 struct ReprojectKey {
   uint32_t mode, steps, supersample, form, encoding, micro, debug;
   uint32_t firstPerson = 0;  ///< 1: the first-person layer (only for modes that read disparities)
-  uint32_t tileClass = 0;    ///< LUSTER_TILE_CLASS_*: the grid, or one list of the tile classes
   bool operator==(const ReprojectKey& o) const {
     return mode == o.mode && steps == o.steps && supersample == o.supersample && form == o.form &&
-           encoding == o.encoding && micro == o.micro && debug == o.debug && firstPerson == o.firstPerson &&
-           tileClass == o.tileClass;
+           encoding == o.encoding && micro == o.micro && debug == o.debug && firstPerson == o.firstPerson;
   }
 };
 
@@ -55,7 +53,6 @@ struct Context {
   VkDeviceMemory memory = VK_NULL_HANDLE;
   Range disp, weight, wbar, tileMinMax, tileRange, constraints;
   Range firstPersonTiles;                 // uint per tile: holds a first-person pixel (the layer's early exit)
-  Range tileList;                         // the tile classes' indirect arguments and lists (LUSTER_TILE_LIST_*)
   VkBuffer statsBuffer = VK_NULL_HANDLE;  // host-visible counters, one slot per frame in flight
   VkDeviceSize statsStride = 0;           // bytes between slots (the storage-buffer offset alignment)
   VkDeviceMemory statsMemory = VK_NULL_HANDLE;
@@ -83,23 +80,15 @@ void destroyPipelines(Context& c);
 /// What validation finds out about a dispatch, so recording never derives or looks it up again.
 struct ValidatedDispatch {
   shader::LusterPrepareParams constants{};  ///< the frame's derived constants
-  VkPipeline reproject = VK_NULL_HANDLE;    ///< the variant's reproject pipeline (over the grid of tiles)
-  /// With tile classes (classedFrame): the pipelines of the smooth and the edges list; else null.
-  VkPipeline reprojectSmooth = VK_NULL_HANDLE, reprojectEdges = VK_NULL_HANDLE;
+  VkPipeline reproject = VK_NULL_HANDLE;    ///< the variant's reproject pipeline
 };
 
 /// Checks every field; on success `out` holds the frame's constants and pipeline.
 Result validateDispatchDesc(const Context& c, const DispatchDesc& d, ValidatedDispatch& out, std::string& error);
 
 /// The reproject pipeline of a variant; `identity` for its interaxial = 0 twin, `firstPerson` for
-/// its first-person-layer twin (ignored by the modes that read no disparity), `tileClass` for one of
-/// its tile-class twins (LUSTER_TILE_CLASS_*).
-ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson = false, uint32_t tileClass = 0);
-/// Whether a variant has tile-class twins in a context: exact mode at s = 1, ContextDesc::tileClasses.
-bool hasTileClasses(const Context& c, const VariantDesc& v);
-/// Whether a dispatch runs with tile classes: its variant has them, it reprojects (b != 0), and its
-/// guard band is whole tiles (so each output tile is one input tile).
-bool classedFrame(const Context& c, const DispatchDesc& d);
+/// its first-person-layer twin (ignored by the modes that read no disparity).
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson = false);
 /// Whether a dispatch has the first-person layer, and whether it reprojects at all (b = 0 for both layers: no).
 inline bool hasFirstPerson(const DispatchDesc& d) { return d.firstPersonMask.view != VK_NULL_HANDLE; }
 inline bool isIdentity(const DispatchDesc& d) {

@@ -102,9 +102,7 @@ VkResult makeLayouts(Context& c) {
     r = makeLayout(c,
                    {{LUSTER_BIND_TILES_MINMAX, BUF, nullptr},
                     {LUSTER_BIND_TILES_RANGE, BUF, nullptr},
-                    {LUSTER_BIND_TILES_FP, BUF, nullptr},
-                    {LUSTER_BIND_TILES_LIST, BUF, nullptr},
-                    {LUSTER_BIND_TILES_STATS, BUF, nullptr}},
+                    {LUSTER_BIND_TILES_FP, BUF, nullptr}},
                    sizeof(LusterTilesParams), c.tilesLayout, c.tilesPipeLayout);
   if (r == VK_SUCCESS)
     r = makeLayout(c,
@@ -122,8 +120,7 @@ VkResult makeLayouts(Context& c) {
                     {LUSTER_BIND_REPRO_OUT3, IMG, nullptr},
                     {LUSTER_BIND_REPRO_DEBUG, BUF, nullptr},
                     {LUSTER_BIND_REPRO_DEPTH_OUT_L, IMG, nullptr},
-                    {LUSTER_BIND_REPRO_DEPTH_OUT_R, IMG, nullptr},
-                    {LUSTER_BIND_REPRO_TILE_LIST, BUF, nullptr}},
+                    {LUSTER_BIND_REPRO_DEPTH_OUT_R, IMG, nullptr}},
                    sizeof(LusterReprojectParams), c.reprojectLayout, c.reprojectPipeLayout);
   if (r == VK_SUCCESS) r = makeModule(c, luster_spv_prepare_comp, sizeof(luster_spv_prepare_comp), c.prepareModule);
   if (r == VK_SUCCESS) r = makeModule(c, luster_spv_warpmap_comp, sizeof(luster_spv_warpmap_comp), c.warpModule);
@@ -148,8 +145,7 @@ Result createReprojectPipeline(Context& c, const ReprojectKey& k) {
                                // A context-wide choice: without a declared depth output no pipeline writes one.
                                {LUSTER_SPEC_DEPTH_OUTPUT, c.desc.depthOutputFormat != VK_FORMAT_UNDEFINED ? 1u : 0u},
                                {LUSTER_SPEC_FIRST_PERSON, k.firstPerson},
-                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u},
-                               {LUSTER_SPEC_TILE_CLASS, k.tileClass}});
+                               {LUSTER_SPEC_STATS, c.desc.statistics ? 1u : 0u}});
   if (!p) {
     c.message(Result::VulkanError, "creating a reproject pipeline variant failed");
     return Result::VulkanError;
@@ -198,12 +194,10 @@ Result createPipelines(Context& c) {
     c.warp[dbg] = makePipeline(c, c.warpModule, c.warpPipeLayout, {{LUSTER_SPEC_DEBUG, dbg}});
     if (!c.warp[dbg]) return Result::VulkanError;
   }
-  const uint32_t stats = c.desc.statistics ? 1u : 0u;
-  c.tiles = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {{LUSTER_SPEC_STATS, stats}});
+  c.tiles = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {});
   if (!c.tiles) return Result::VulkanError;
   if (c.desc.firstPersonMaskFormat != VK_FORMAT_UNDEFINED) {
-    c.tilesFirstPerson =
-        makePipeline(c, c.tilesModule, c.tilesPipeLayout, {{LUSTER_SPEC_FIRST_PERSON, 1u}, {LUSTER_SPEC_STATS, stats}});
+    c.tilesFirstPerson = makePipeline(c, c.tilesModule, c.tilesPipeLayout, {{LUSTER_SPEC_FIRST_PERSON, 1u}});
     if (!c.tilesFirstPerson) return Result::VulkanError;
   }
   if (c.desc.variantCount == 0) {
@@ -213,7 +207,7 @@ Result createPipelines(Context& c) {
   return createVariantPipelines(c, c.desc.variants, c.desc.variantCount);
 }
 
-ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson, uint32_t tileClass) {
+ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson) {
   using namespace shader;
   const bool floor = v.mode == DibrMode::CopyFloor;
   const bool micro = v.specularMode == SpecularMode::Microdisparity && !floor;
@@ -225,19 +219,7 @@ ReprojectKey reprojectKey(const VariantDesc& v, bool identity, bool firstPerson,
   ReprojectKey k{
       mode, steps, v.supersample, uint32_t(v.form), uint32_t(v.encoding), micro ? 1u : 0u, v.debugMaps ? 1u : 0u};
   k.firstPerson = layered ? 1u : 0u;
-  k.tileClass = mode == LUSTER_MODE_EXACT ? tileClass : LUSTER_TILE_CLASS_GRID;
   return k;
-}
-
-bool hasTileClasses(const Context& c, const VariantDesc& v) {
-  return c.desc.tileClasses && v.mode == DibrMode::Exact && v.supersample == 1;
-}
-
-bool classedFrame(const Context& c, const DispatchDesc& d) {
-  VariantDesc v;
-  v.mode = d.mode;
-  v.supersample = d.supersample;
-  return hasTileClasses(c, v) && !isIdentity(d) && d.guardBand % shader::LUSTER_TILE == 0;
 }
 
 VkPipeline findReprojectPipeline(const Context& c, const ReprojectKey& k) {
@@ -252,13 +234,8 @@ Result createVariantPipelines(Context& c, const VariantDesc* variants, uint32_t 
     for (bool identity : {false, true}) {
       for (bool fp : {false, true}) {
         if (fp && c.desc.firstPersonMaskFormat == VK_FORMAT_UNDEFINED) continue;
-        Result r = createReprojectPipeline(c, reprojectKey(variants[i], identity, fp));
+        const Result r = createReprojectPipeline(c, reprojectKey(variants[i], identity, fp));
         if (r != Result::Success) return r;
-        if (identity || !hasTileClasses(c, variants[i])) continue;
-        for (uint32_t cls : {shader::LUSTER_TILE_CLASS_SMOOTH, shader::LUSTER_TILE_CLASS_EDGES}) {
-          r = createReprojectPipeline(c, reprojectKey(variants[i], false, fp, cls));
-          if (r != Result::Success) return r;
-        }
       }
     }
   }

@@ -3,9 +3,8 @@
 //   fill/update (tile ranges, stats, constraints)
 //   prepare   (input px)  disparity d, weight w (microdisparity only), tile min/max and flags (not at b = 0)
 //   warpmap   (input px)  wbar_L, wbar_R                 [only with Microdisparity or debug maps]
-//   tiles     (tiles)     per-tile search ranges; with tile classes also the smooth and edges lists
-//   reproject (output px) both eyes, supersample filter, output form; with tile classes two indirect
-//                         dispatches (the smooth list's pipeline without the edge code, then the rest)
+//   tiles     (tiles)     per-tile search ranges
+//   reproject (output px) both eyes, supersample filter, output form
 // What a frame does not need is not run: CopyFloor runs reproject alone; b = 0 (Identity) skips
 // the ranges and tiles, and prepare too unless microdisparity or debug maps need w (then its twin
 // without the tile bounds, LUSTER_SPEC_TILE_BOUNDS = 0, runs).
@@ -96,12 +95,11 @@ struct FramePlan {
   uint32_t tilesX = 0, tilesY = 0, outTilesX = 0, outTilesY = 0;
   bool copyFloor = false, identity = false, micro = false, weights = false;
   bool runPrepare = false, runWarp = false, runTiles = false;
-  bool classes = false;  // tile classes: the tile pass lists the tiles, reproject runs two indirect dispatches
   uint32_t debug = 0;
   uint32_t mode = 0;  // LUSTER_MODE_*
 };
 
-FramePlan planFrame(const DispatchDesc& d, const ValidatedDispatch& checked) {
+FramePlan planFrame(const DispatchDesc& d) {
   FramePlan f;
   f.wi = d.depth.width;
   f.hi = d.depth.height;
@@ -120,7 +118,6 @@ FramePlan planFrame(const DispatchDesc& d, const ValidatedDispatch& checked) {
   f.runWarp = f.runPrepare && f.weights;
   f.runTiles = !f.copyFloor && !f.identity;
   f.mode = f.identity ? LUSTER_MODE_IDENTITY : uint32_t(d.mode);
-  f.classes = f.runTiles && checked.reprojectSmooth != VK_NULL_HANDLE && checked.reprojectEdges != VK_NULL_HANDLE;
   return f;
 }
 
@@ -129,23 +126,18 @@ void recordClears(const Context& c, const DispatchDesc& d, const FramePlan& f) {
   const VkCommandBuffer cmd = d.commandBuffer;
   // Order this frame after the previous frame's use of the intermediates (WAR/WAW) and the host's
   // reads of the statistics.
-  bufferBarrier(cmd, {c.buffer, c.statsBuffer},
-                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT |
-                    VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT,
-                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  bufferBarrier(
+      cmd, {c.buffer, c.statsBuffer},
+      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
+          VK_ACCESS_2_HOST_READ_BIT,
+      VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, c.statsBuffer, d.frameSlot * c.statsStride, c.statsStride, 0u);
   if (f.runTiles) {  // the tile bounds and flags prepare reduces for the tile pass
     const VkDeviceSize half = VkDeviceSize(luster_minmax_half(f.tilesX, f.tilesY)) * 4;
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset, half, 0xFFFFFFFFu);  // ordered +max
     vkCmdFillBuffer(cmd, c.buffer, c.tileMinMax.offset + half, half, 0u);    // ordered -max
     if (hasFirstPerson(d)) vkCmdFillBuffer(cmd, c.buffer, c.firstPersonTiles.offset, c.firstPersonTiles.size, 0u);
-  }
-  if (f.classes) {  // both lists empty: (count, 1, 1) dispatch arguments with count 0
-    const uint32_t header[LUSTER_TILE_LIST_HEADER] = {0, 1, 1, 0, 0, 1, 1, 0};
-    static_assert(LUSTER_TILE_LIST_SMOOTH_ARGS == 0 && LUSTER_TILE_LIST_EDGES_ARGS == 4, "the header above");
-    vkCmdUpdateBuffer(cmd, c.buffer, c.tileList.offset, sizeof(header), header);
   }
   if (f.runPrepare && d.stereo.microdisparity.constraintCount > 0) {
     float packed[kMaxConstraints * 4];
@@ -175,7 +167,7 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     c->message(r, error);
     return r;
   }
-  const FramePlan f = planFrame(d, checked);
+  const FramePlan f = planFrame(d);
   const LusterPrepareParams& pp = checked.constants;
   const VkPipeline reproject = checked.reproject;  // created up front; nothing is compiled here
   const VkDeviceSize statsOffset = d.frameSlot * c->statsStride;
@@ -249,25 +241,13 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
     t.buffer(LUSTER_BIND_TILES_MINMAX, c->buffer, c->tileMinMax);
     t.buffer(LUSTER_BIND_TILES_RANGE, c->buffer, c->tileRange);
     t.buffer(LUSTER_BIND_TILES_FP, c->buffer, c->firstPersonTiles);  // read only with the layer
-    t.buffer(LUSTER_BIND_TILES_LIST, c->buffer, c->tileList);        // written only with classes
-    t.buffer(LUSTER_BIND_TILES_STATS, c->statsBuffer, statsOffset, c->statsStride);
-    const LusterTilesParams tp{int(f.tilesX),
-                               int(f.tilesY),
-                               int(f.wi),
-                               f.classes ? 1 : 0,
-                               int(f.outTilesX),
-                               int(f.outTilesY),
-                               int(d.guardBand / LUSTER_TILE),
-                               0};
+    const LusterTilesParams tp{int(f.tilesX), int(f.tilesY), int(f.wi), 0};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hasFirstPerson(d) ? c->tilesFirstPerson : c->tiles);
     t.record(*c, cmd, c->tilesPipeLayout);
     vkCmdPushConstants(cmd, c->tilesPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(tp), &tp);
     vkCmdDispatch(cmd, groups(f.tilesX * f.tilesY, LUSTER_TILE_PASS_WG), 1, 1);
   }
   if (f.runWarp || f.runTiles) computeBarrier();
-  if (f.classes)  // the lists' dispatch arguments
-    bufferBarrier(cmd, {c->buffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
   stamp(2);
 
   Push p;
@@ -289,26 +269,14 @@ Result recordDispatch(Context* c, const DispatchDesc& d) {
   const bool depthOut = c->desc.depthOutputFormat != VK_FORMAT_UNDEFINED;
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_L, depthOut ? d.depthOutputs[0].view : d.outputs[0].view);
   p.storage(LUSTER_BIND_REPRO_DEPTH_OUT_R, depthOut ? d.depthOutputs[1].view : d.outputs[0].view);
-  p.buffer(LUSTER_BIND_REPRO_TILE_LIST, c->buffer, c->tileList);  // read only by the classed pipelines
   const int reversed = d.depthConvention == DepthConvention::ReversedZ ? 1 : 0;
   const int inputOffsetX = int(d.guardBand * d.supersample);
   const LusterReprojectParams rp{
       int(f.wo), int(f.ho), int(f.wi), int(f.hi), int(f.tilesX), d.exposure, 0.0f, reversed, inputOffsetX, 0, 0, 0};
-  if (f.classes) {
-    // One workgroup per listed tile; the two lists write disjoint tiles, so no barrier between them.
-    // Push descriptors and constants stay bound across the pipeline switch (one layout).
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, checked.reprojectSmooth);
-    p.record(*c, cmd, c->reprojectPipeLayout);
-    vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
-    vkCmdDispatchIndirect(cmd, c->buffer, c->tileList.offset + LUSTER_TILE_LIST_SMOOTH_ARGS * 4);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, checked.reprojectEdges);
-    vkCmdDispatchIndirect(cmd, c->buffer, c->tileList.offset + LUSTER_TILE_LIST_EDGES_ARGS * 4);
-  } else {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
-    p.record(*c, cmd, c->reprojectPipeLayout);
-    vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
-    vkCmdDispatch(cmd, f.outTilesX, f.outTilesY, 1);
-  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, reproject);
+  p.record(*c, cmd, c->reprojectPipeLayout);
+  vkCmdPushConstants(cmd, c->reprojectPipeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(rp), &rp);
+  vkCmdDispatch(cmd, f.outTilesX, f.outTilesY, 1);
   stamp(3);
 
   bufferBarrier(cmd, {c->statsBuffer}, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

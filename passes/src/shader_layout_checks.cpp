@@ -18,19 +18,14 @@ static_assert(offsetof(LusterPrepareParams, fadeScale) == 72, "LusterPreparePara
 static_assert(offsetof(LusterPrepareParams, glossFloor) == 84, "LusterPrepareParams layout");
 static_assert(offsetof(LusterPrepareParams, fpDispScale) == 92, "LusterPrepareParams layout");
 static_assert(sizeof(LusterWarpParams) == 16, "LusterWarpParams layout");
-static_assert(sizeof(LusterTilesParams) == 32, "LusterTilesParams layout: 8 scalars");
-static_assert(offsetof(LusterTilesParams, tileOffsetX) == 24, "LusterTilesParams layout");
+static_assert(sizeof(LusterTilesParams) == 16, "LusterTilesParams layout");
 static_assert(sizeof(LusterReprojectParams) == 48, "LusterReprojectParams layout: 12 scalars");
 static_assert(offsetof(LusterReprojectParams, inputOffsetX) == 32, "LusterReprojectParams layout");
 static_assert(offsetof(LusterReprojectParams, exposure) == 20, "LusterReprojectParams layout");
 static_assert(sizeof(LusterPrepareParams) <= 128 && sizeof(LusterReprojectParams) <= 128,
               "push constants must fit the guaranteed 128 bytes");
 static_assert(LUSTER_TILE == 8, "tile size is baked into the tile-range layout");
-static_assert(LUSTER_STAT_COUNT >= 6, "statistics counters");
-// The indirect dispatch arguments (x, y, z) of each list are three consecutive uints, 4-byte aligned.
-static_assert(LUSTER_TILE_LIST_EDGES_ARGS >= LUSTER_TILE_LIST_SMOOTH_ARGS + 3 &&
-                  LUSTER_TILE_LIST_HEADER >= LUSTER_TILE_LIST_EDGES_ARGS + 3,
-              "tile-list header layout");
+static_assert(LUSTER_STAT_COUNT >= 5, "statistics counters");
 static_assert(LUSTER_DEBUG_PLANES == uint32_t(DebugPlane::Count) && LUSTER_DEBUG_WC == uint32_t(DebugPlane::Wc) &&
                   LUSTER_DEBUG_WE == uint32_t(DebugPlane::We) && LUSTER_DEBUG_WA == uint32_t(DebugPlane::Wa) &&
                   LUSTER_DEBUG_W == uint32_t(DebugPlane::W) && LUSTER_DEBUG_WBAR_L == uint32_t(DebugPlane::WbarLeft) &&

@@ -308,12 +308,6 @@ Result validateDispatchDesc(const Context& ctx, const DispatchDesc& d, Validated
   c.require(d.frameSlot < cd.maxFramesInFlight, "DispatchDesc.frameSlot must be < ContextDesc.maxFramesInFlight");
   if (c.result != Result::Success) return c.result;
   out.reproject = findReprojectPipeline(ctx, reprojectKey(variantOf(d), isIdentity(d), hasFirstPerson(d)));
-  if (out.reproject && classedFrame(ctx, d)) {  // made with the variant: never missing when it is not
-    out.reprojectSmooth = findReprojectPipeline(
-        ctx, reprojectKey(variantOf(d), false, hasFirstPerson(d), shader::LUSTER_TILE_CLASS_SMOOTH));
-    out.reprojectEdges = findReprojectPipeline(
-        ctx, reprojectKey(variantOf(d), false, hasFirstPerson(d), shader::LUSTER_TILE_CLASS_EDGES));
-  }
   if (!out.reproject) {
     return c.fail(Result::InvalidArgument,
                   "the dispatch's variant (DispatchDesc mode, searchSteps, specularMode, form, encoding, supersample, "

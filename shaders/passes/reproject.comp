@@ -21,7 +21,6 @@ layout(constant_id = LUSTER_SPEC_DEBUG) const uint LUSTER_DEBUG = 0;
 layout(constant_id = LUSTER_SPEC_DEPTH_OUTPUT) const uint LUSTER_DEPTH_OUT = 0;
 layout(constant_id = LUSTER_SPEC_FIRST_PERSON) const uint LUSTER_FIRST_PERSON = 0;
 layout(constant_id = LUSTER_SPEC_STATS) const uint LUSTER_STATS = 1;
-layout(constant_id = LUSTER_SPEC_TILE_CLASS) const uint LUSTER_TILE_CLASS = LUSTER_TILE_CLASS_GRID;
 
 layout(push_constant) uniform Push { LusterReprojectParams P; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH) uniform sampler2D luster_depth;
@@ -39,7 +38,6 @@ layout(set = 0, binding = LUSTER_BIND_REPRO_OUT3) uniform writeonly image2D lust
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEBUG, std430) writeonly buffer Debug { float luster_debug[]; };
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_L) uniform writeonly image2D luster_depth_out_l;
 layout(set = 0, binding = LUSTER_BIND_REPRO_DEPTH_OUT_R) uniform writeonly image2D luster_depth_out_r;
-layout(set = 0, binding = LUSTER_BIND_REPRO_TILE_LIST, std430) readonly buffer TileList { uint luster_tile_list[]; };
 
 #include "core/dibr.glsl"
 #include "core/present.glsl"
@@ -107,19 +105,8 @@ void luster_eye_sample(int g, ivec2 p, vec2 range, inout vec4 dAcc, inout vec4 s
   }
 }
 
-// The output pixel of this invocation: on the grid, or in the tile its list names (tile classes:
-// one workgroup per listed tile, dispatched indirectly).
-ivec2 luster_output_pixel() {
-  if (LUSTER_TILE_CLASS == LUSTER_TILE_CLASS_GRID) return ivec2(gl_GlobalInvocationID.xy);
-  uint tilesX = (uint(P.outputWidth) + LUSTER_TILE - 1u) / LUSTER_TILE;
-  uint last = tilesX * ((uint(P.outputHeight) + LUSTER_TILE - 1u) / LUSTER_TILE) - 1u;
-  uint k = LUSTER_TILE_CLASS == LUSTER_TILE_CLASS_SMOOTH ? gl_WorkGroupID.x : last - gl_WorkGroupID.x;
-  uint t = luster_tile_list[LUSTER_TILE_LIST_HEADER + k];  // x | y << 16
-  return ivec2(t & 0xFFFFu, t >> 16u) * int(LUSTER_TILE) + ivec2(gl_LocalInvocationID.xy);
-}
-
 void main() {
-  ivec2 o = luster_output_pixel();
+  ivec2 o = ivec2(gl_GlobalInvocationID.xy);
   bool inside = o.x < P.outputWidth && o.y < P.outputHeight;
   vec4 dEye[2] = vec4[2](vec4(0.0), vec4(0.0));
   vec4 sEye[2] = vec4[2](vec4(0.0), vec4(0.0));

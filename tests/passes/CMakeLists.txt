@@ -50,10 +50,6 @@ if(LUSTER_BUILD_ENGINE)
     SOURCES test_depth_output.cpp
     LIBS luster_pass_test_support
     LABELS gpu passes)
-  luster_add_test(passes_tile_class_tests
-    SOURCES test_tile_classes.cpp
-    LIBS luster_pass_test_support
-    LABELS gpu passes)
 endif()
 
 # GPU against the CPU reference on rendered G-buffers (default scene, webxr-garage if present).

@@ -44,7 +44,6 @@ struct Variant {
   bool depth = false;      // writes the per-eye depth outputs (a context that declares them)
   bool b10g11r11 = false;  // writes B10G11R11 outputs (a context that declares them): the stores' cost
   bool px1 = false;        // prepare one pixel per invocation (ContextDesc::preparePixelsPerInvocation = 1)
-  bool oneClass = false;   // reproject every tile with one pipeline (ContextDesc::tileClasses = false)
 };
 
 // A context for the renderer's G-buffer and layer formats (read off its targets), inputs up to
@@ -218,9 +217,6 @@ int main(int argc, char** argv) {
   // The GPUs' prepare layout (8 x 8 invocations of one pixel each): against the default run, the
   // layout's cost on this device.
   addCopies({"fast-on-surface", "exact-on-surface", "exact-microdisparity"}, "-px1", &Variant::px1);
-  // Without the tile classes (one reproject pipeline over every tile, as before 0.7): against the
-  // default run, what the classes save on this device, in one process.
-  addCopies({"exact-on-surface", "exact-microdisparity", "exact-microdisparity-fp"}, "-oneclass", &Variant::oneClass);
   if (!filter.empty()) {
     std::vector<Variant> keep;
     for (auto& v : vs)
@@ -254,13 +250,6 @@ int main(int argc, char** argv) {
   px1Desc.preparePixelsPerInvocation = 1;
   if (renderer->eyeDepth(0)) px1Desc.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
   if (!makeContext(px1Desc, "one-pixel prepare", px1Ctx)) return 1;
-  // The one-class context: the renderer's formats and depth outputs, tile classes off.
-  OwnedContext oneClassCtx;
-  ContextDesc oneClassDesc = rendererContextDesc(*dev, *renderer, width, height);
-  oneClassDesc.tileClasses = false;
-  oneClassDesc.firstPersonMaskFormat = VK_FORMAT_R8_UNORM;  // the -fp copy's mask (fpMask below)
-  if (renderer->eyeDepth(0)) oneClassDesc.depthOutputFormat = VK_FORMAT_R32_SFLOAT;
-  if (!makeContext(oneClassDesc, "one-class", oneClassCtx)) return 1;
   VkQueryPool pool = VK_NULL_HANDLE;
   VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -329,11 +318,10 @@ int main(int argc, char** argv) {
         d.specularMode = v.specular;
         if (v.firstPerson) d.firstPersonMask = {fpMask.view, fpMask.format, g.width, g.height};
         d.timestamps = pool;
-        Context* ctx = v.b10g11r11  ? b10g11r11Ctx.ctx
-                       : v.px1      ? px1Ctx.ctx
-                       : v.oneClass ? oneClassCtx.ctx
-                       : v.depth    ? depthCtx.ctx
-                                    : (v.statistics ? renderer->passes() : noStats.ctx);
+        Context* ctx = v.b10g11r11 ? b10g11r11Ctx.ctx
+                       : v.px1     ? px1Ctx.ctx
+                       : v.depth   ? depthCtx.ctx
+                                   : (v.statistics ? renderer->passes() : noStats.ctx);
         // The depth variant writes its own images; a scene with transparent draws makes the
         // renderer's context declare depth outputs too (then every variant writes them, except the
         // statistics-off one, whose context declares none).

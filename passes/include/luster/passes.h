@@ -116,10 +116,9 @@
 /// minor; the minor changes when the header gains or changes API, e.g. 0.3: per-eye depth outputs,
 /// the first-person layer, optional statistics; 0.4: the guard band; 0.5:
 /// ContextDesc::prepareRowsPerInvocation; 0.6: that field became preparePixelsPerInvocation, runs
-/// along the tile's rows; 0.7: ContextDesc::tileClasses, Statistics::smoothTiles). CMakeLists.txt
-/// reads these three lines as the package version.
+/// along the tile's rows). CMakeLists.txt reads these three lines as the package version.
 #define LUSTER_VERSION_MAJOR 0
-#define LUSTER_VERSION_MINOR 7
+#define LUSTER_VERSION_MINOR 6
 #define LUSTER_VERSION_PATCH 0
 
 namespace luster {
@@ -257,15 +256,6 @@ struct ContextDesc {
   /// docs/passes.md). Elsewhere 1: GPUs keep 8 x 8 workgroups of one pixel each. Every choice
   /// gives the same outputs, maps and statistics.
   uint32_t preparePixelsPerInvocation = 0;
-  /// Tile classes for DibrMode::Exact at supersample 1 (with a guard band of whole 8-px tiles): the
-  /// tile pass sorts the output tiles into those whose disparity range spans less than 1 input px
-  /// in both eyes (no depth discontinuity within reach; with the first-person layer also none that
-  /// a first-person source reaches) and the others, and `reproject` runs each list with its own
-  /// pipeline (two indirect dispatches): the smooth tiles without the silhouette, hole-fill and
-  /// mirror code. The outputs, maps and statistics are bit-identical either way
-  /// (Statistics::smoothTiles says how many tiles took the smooth pipeline). false: one dispatch
-  /// over every tile, as before 0.7 (kept for A/B measurement and tests).
-  bool tileClasses = true;
   MessageCallback onMessage = nullptr;
   void* messageUser = nullptr;
   const VkAllocationCallbacks* allocator = nullptr;
@@ -434,9 +424,6 @@ struct Statistics {
   uint32_t holesLeft = 0;         ///< left-eye samples filled from the background (Exact mode)
   uint32_t holesRight = 0;
   uint32_t outOfRange = 0;  ///< eye samples with no candidate in range (clamped sources)
-  /// Output tiles (8 x 8) the smooth pipeline of the tile classes ran (ContextDesc::tileClasses);
-  /// 0 for frames without them (other modes, supersample > 1, b = 0, a guard band not a multiple of 8).
-  uint32_t smoothTiles = 0;
 };
 
 struct Context;  ///< opaque

@@ -1,5 +1,5 @@
 // Luster core: per eye sample source selection (gathered DIBR). Needs: LusterReprojectParams P,
-// buffer luster_disp[], spec constants LUSTER_MODE, LUSTER_STEPS, LUSTER_FIRST_PERSON, LUSTER_TILE_CLASS.
+// buffer luster_disp[], spec constants LUSTER_MODE, LUSTER_STEPS, LUSTER_FIRST_PERSON.
 //
 // First-person layer (LUSTER_FIRST_PERSON): each disparity's lowest bit is its pixel's layer. The
 // layer has its own z_c, so "larger d = nearer" holds only within a layer; across layers the rule is
@@ -211,60 +211,6 @@ LusterSource luster_select_exact(int g, float x, float lo, float hi) {
   return r;
 }
 
-// luster_select_exact where the tile's range spans less than the stretch limit (the smooth tile
-// class, luster_shared.h): no pair the scan reads is a discontinuity, so no half footprint, no
-// silhouette blend and no fallback can occur, and the first continuous cover wins. The same source,
-// weight and flags as luster_select_exact there, with none of its edge code: on a CPU, where every
-// branch runs masked, the edge code costs every pixel of every tile that runs it.
-LusterSource luster_select_exact_smooth(int g, float x, float lo, float hi) {
-  LusterSource r;
-  float fg = float(g);
-  float s0 = x - fg * hi, s1 = x - fg * lo;
-  int aLo = int(floor(min(s0, s1))) - 1, aHi = int(floor(max(s0, s1)));
-  int aMin = clamp(aLo, -1, P.inputWidth - 1), aMax = clamp(aHi, -1, P.inputWidth - 1);
-  bool pastBorder = aLo < -1 || aHi > P.inputWidth - 1;
-  int count = aMax - aMin + 1;
-  bool found = false;
-  int ka = 0;
-  float kf0 = 0.0, kf1 = 1.0;
-  int a = g > 0 ? aMin : aMax;
-  float dNext = luster_d(a + (g > 0 ? 0 : 1));
-  for (int k = 0; k < count; ++k) {
-    float d0, d1;
-    if (g > 0) {
-      d0 = dNext;
-      d1 = luster_d(a + 1);
-      dNext = d1;
-    } else {
-      d1 = dNext;
-      d0 = luster_d(a);
-      dNext = d0;
-    }
-    float f0 = float(a) + fg * d0, f1 = float(a + 1) + fg * d1;
-    if (f0 <= x && x <= f1) {
-      found = true;
-      ka = a;
-      kf0 = f0;
-      kf1 = f1;
-      break;
-    }
-    a += g;
-  }
-  if (found) {
-    r.sigma = float(ka) + (x - kf0) / (kf1 - kf0);
-    r.w = r.sigma - floor(r.sigma);
-    r.hole = r.sigma < 0.0 || r.sigma > float(P.inputWidth - 1);
-    r.outOfRange = false;
-    return r;
-  }
-  // No cover in the window (beyond the image border): luster_select_exact's fill without a fallback.
-  r.hole = true;
-  r.outOfRange = !pastBorder;
-  r.sigma = clamp(x - fg * luster_d(int(x)), 0.0, float(P.inputWidth - 1));
-  r.w = r.sigma - floor(r.sigma);
-  return r;
-}
-
 LusterSource luster_select_search(int g, float x, float lo, float hi) {
   LusterSource r;
   r.hole = false;
@@ -323,9 +269,7 @@ LusterSource luster_select_fast(int g, float x, float lo, float hi) {
 
 LusterSource luster_select(int g, int x, float lo, float hi) {
   LusterSource r;
-  if (LUSTER_MODE == LUSTER_MODE_EXACT && LUSTER_TILE_CLASS == LUSTER_TILE_CLASS_SMOOTH)
-    r = luster_select_exact_smooth(g, float(x), lo, hi);
-  else if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
+  if (LUSTER_MODE == LUSTER_MODE_EXACT) r = luster_select_exact(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_SEARCH) r = luster_select_search(g, float(x), lo, hi);
   else if (LUSTER_MODE == LUSTER_MODE_FAST) r = luster_select_fast(g, float(x), lo, hi);
   else { r.sigma = float(x); r.w = 0.0; r.hole = false; r.outOfRange = false; }
